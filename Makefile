@@ -1,0 +1,60 @@
+# clayfilm build. Determinism is part of the build contract: strict C99, no FP contraction,
+# never fast-math. Targets: all (default), run, check, verify, clean; more in mk/*.mk.
+CC      ?= cc
+OPT     ?= -O2
+STD      = -std=c99 -pedantic -Wall -Wextra -Werror -Wshadow -Wstrict-prototypes -Wvla
+FPFLAGS  = -ffp-contract=off -fno-fast-math -fno-math-errno
+CFLAGS  ?=
+ALLCFLAGS = $(STD) $(FPFLAGS) $(OPT) $(CFLAGS) -Iinclude
+LDLIBS   = -lm
+B       ?= build
+
+CORE_SRC = $(sort $(wildcard src/core/*.c))
+CLI_SRC  = $(sort $(filter-out src/cli/main.c,$(wildcard src/cli/*.c)))
+TEST_SRC = $(sort $(wildcard verify/*.c))
+CORE_OBJ = $(CORE_SRC:%.c=$(B)/obj/%.o)
+CLI_OBJ  = $(CLI_SRC:%.c=$(B)/obj/%.o)
+TEST_OBJ = $(TEST_SRC:%.c=$(B)/obj/%.o)
+
+.PHONY: all run check verify clean symbols
+all: $(B)/clayfilm $(B)/cftest
+
+$(B)/obj/%.o: %.c $(wildcard include/*.h src/core/*.h src/cli/*.h verify/*.h)
+	@mkdir -p $(dir $@)
+	$(CC) $(ALLCFLAGS) -Isrc/core -Isrc/cli -c $< -o $@
+
+# The core is freestanding: compile it with -ffreestanding too.
+$(B)/obj/src/core/%.o: src/core/%.c $(wildcard include/*.h src/core/*.h)
+	@mkdir -p $(dir $@)
+	$(CC) $(ALLCFLAGS) -ffreestanding -Isrc/core -c $< -o $@
+
+$(B)/libclayfilm.a: $(CORE_OBJ)
+	@rm -f $@
+	$(AR) rcs $@ $^
+
+$(B)/clayfilm: $(B)/obj/src/cli/main.o $(CLI_OBJ) $(B)/libclayfilm.a
+	$(CC) $(OPT) $(CFLAGS) $(LDFLAGS) -o $@ $^ $(LDLIBS)
+
+$(B)/cftest: $(TEST_OBJ) $(CLI_OBJ) $(B)/libclayfilm.a
+	$(CC) $(OPT) $(CFLAGS) $(LDFLAGS) -o $@ $^ $(LDLIBS)
+
+# The default scene, end to end.
+run: $(B)/clayfilm
+	$(B)/clayfilm run scenes/default.scene --out $(B)/run
+
+# The quick suite: symbol policy of the core, then the in-house runner's quick tier.
+check: symbols $(B)/cftest $(B)/clayfilm
+	$(B)/cftest --tier quick
+
+# The whole harness (docs/verification.md says what each check proves).
+verify: symbols $(B)/cftest $(B)/clayfilm
+	$(B)/cftest --tier full
+
+# The core may reference no allocator and no stdio, and export only cf_ names.
+symbols: $(B)/libclayfilm.a
+	@sh verify/check_symbols.sh $(B)/libclayfilm.a
+
+clean:
+	rm -rf $(B)
+
+-include $(sort $(wildcard mk/*.mk))

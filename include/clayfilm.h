@@ -1,0 +1,231 @@
+/* clayfilm.h - the one public header of clayfilm, a spring-network model of a drying clay film
+ * that cracks or peels off its substrate (Sadhukhan et al., "Desiccation of a clay film:
+ * Cracking versus peeling").
+ *
+ * MEMORY POLICY. The library never allocates. It uses no malloc/free, no VLAs, no stdio and no
+ * mutable globals. All state lives in one caller-provided workspace:
+ *
+ *     cf_scene s;  cf_scene_default(&s);  s.L = 20;  s.H = 8;
+ *     size_t n;    cf_workspace_bytes(&s, &n);          // exact size, alignment slack included
+ *     void *mem = <any n bytes>;  cf_sim *sim;
+ *     if (cf_init(&s, mem, n, &sim) == CF_OK) st = cf_run(sim);
+ *
+ * A buffer smaller than cf_workspace_bytes() is rejected with CF_ERR_WORKSPACE; there is no
+ * fallback. The library keeps no pointer to the scene struct passed in (it copies it).
+ *
+ * DETERMINISM. Every result is a function of the scene alone: fixed summation order, no FMA
+ * contraction (build with -ffp-contract=off), no libm transcendental (cf_exp/cf_log are our own,
+ * built from + - * / only), IEEE-754 sqrt and division. See docs/model.md for the model and
+ * every choice in it, docs/porting.md for what a target must provide.
+ */
+#ifndef CLAYFILM_H
+#define CLAYFILM_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define CF_VERSION_STRING "0.1.0"
+
+/* Status codes. CF_OK is 0; bad data and numerical faults are distinct codes. */
+typedef enum cf_status {
+    CF_OK = 0,
+    CF_ERR_ARG,          /* a NULL pointer or a scene not made by cf_scene_default() */
+    CF_ERR_RANGE,        /* a scene field is out of its documented range */
+    CF_ERR_WORKSPACE,    /* the workspace is smaller than cf_workspace_bytes() */
+    CF_ERR_NAN,          /* a force or position became NaN or infinite */
+    CF_ERR_DIVERGED,     /* the max node force exceeded CF_FORCE_LIMIT: the step is unstable */
+    CF_ERR_UPDATE_LIMIT, /* a relaxation needed more than scene.max_updates updates */
+    CF_ERR_STEP_LIMIT,   /* the run needed more than scene.max_steps timesteps */
+    CF_ERR_DONE          /* cf_step() called on a run that has already ended */
+} cf_status;
+
+/* Relaxation termination (spec section 3). */
+typedef enum cf_criterion {
+    CF_CRIT_FORCE = 0,     /* (a) max over free nodes of |net force| < ftol */
+    CF_CRIT_STAGNATION = 1 /* (b) |fmax(k) - fmax(k-1)| < ftol between successive updates */
+} cf_criterion;
+
+/* Breaking per timestep (spec section 4). */
+typedef enum cf_break_mode {
+    CF_BREAK_ONE = 0,         /* at most one spring per timestep (the paper read literally) */
+    CF_BREAK_UNTIL_STABLE = 1 /* break the worst, relax, repeat until no candidate is left */
+} cf_break_mode;
+
+/* When a run ends (spec section 2 and 6). */
+typedef enum cf_stop {
+    CF_STOP_DRIED = 0, /* the final dried state: drying saturated and a timestep broke nothing */
+    CF_STOP_FIRST = 1, /* as soon as a crack or peeling completes (which comes first?) */
+    CF_STOP_BOTH = 2   /* as soon as both have completed, or at the dried state */
+} cf_stop;
+
+/* How a substrate node slides when slip is on (spec section 5). */
+typedef enum cf_slip_rule {
+    CF_SLIP_GATE = 0,   /* pinned while |Fx| <= vth, moves under the full Fx otherwise */
+    CF_SLIP_COULOMB = 1 /* pinned while |Fx| <= vth, moves under Fx - sign(Fx) vth otherwise */
+} cf_slip_rule;
+
+/* Relaxation solver. Only the paper's scheme exists so far. */
+typedef enum cf_solver {
+    CF_SOLVER_PAPER = 0 /* x <- x + F dt^2 (the paper's "simplified Verlet"), unit mass */
+} cf_solver;
+
+/* What completed first. */
+typedef enum cf_outcome {
+    CF_OUTCOME_NONE = 0,  /* neither a crack nor peeling completed */
+    CF_OUTCOME_CRACK = 1, /* a crack completed before peeling (or peeling never did) */
+    CF_OUTCOME_PEEL = 2,  /* peeling completed before a crack (or a crack never did) */
+    CF_OUTCOME_BOTH = 3   /* both completed in the same timestep */
+} cf_outcome;
+
+/* Spring kinds. */
+typedef enum cf_spring_kind {
+    CF_SPRING_HORIZONTAL = 0, /* (i,j)-(i+1,j), rows j = 1..H */
+    CF_SPRING_VERTICAL = 1,   /* (i,j)-(i,j+1), j = 1..H-1 */
+    CF_SPRING_ADHESION = 2    /* (i,0)-(i,1): substrate to the bottom sample row */
+} cf_spring_kind;
+
+#define CF_SCENE_MAGIC 0x43465343u /* "CFSC": set by cf_scene_default() */
+#define CF_MAX_SIDE 4096           /* largest L and largest H + 1 */
+#define CF_FORCE_LIMIT 1.0e6       /* a max node force above this is divergence */
+
+/* A scene: everything that determines a run. Make one with cf_scene_default(), change fields,
+ * check with cf_scene_validate(). Lengths are in lattice spacings, forces in units of k * spacing,
+ * time in the paper's units (unit mass, unit spring constant). */
+typedef struct cf_scene {
+    uint32_t magic;          /* CF_SCENE_MAGIC; cf_init() rejects a struct without it */
+    int L;                   /* nodes per row, 2..CF_MAX_SIDE (default 20) */
+    int H;                   /* sample rows above the substrate, 1..CF_MAX_SIDE-1 (default 8) */
+    double S1;               /* breaking strain of every non-adhesion spring, > 0 (0.1) */
+    double S2;               /* breaking strain of the adhesion springs, > 0 (0.05) */
+    int td;                  /* timesteps each layer lags the one above, 1..100000 (1) */
+    double b;                /* drying rate b of d_n = exp(b (r^-n - 1) / ln r), (0, 10] (0.05) */
+    double r;                /* drying ratio r, (1, 100] (1.1) */
+    double dry_tol;          /* a layer is saturated when d_n - d_min < dry_tol, (0, 1) (1e-7) */
+    double dt;               /* relaxation step; positions move by F dt^2, (0, 10] (0.005) */
+    double ftol;             /* force tolerance of both criteria, (0, 1) (1e-7) */
+    cf_criterion criterion;  /* termination reading of spec section 3 (stagnation) */
+    cf_break_mode breaks;    /* one break per timestep or until stable (one) */
+    int adhesion_dries;      /* 1: adhesion springs dry with layer 1; 0: keep length 1 (0) */
+    int tension_only;        /* 1: break when strain > S; 0: when |strain| > S (1) */
+    double tie_tol;          /* relative strain tolerance for ties, [0, 1e-2] (1e-9) */
+    double vth;              /* slip threshold V_th >= 0; +inf = no slip (inf) */
+    double slip_ky;          /* vertical harmonic stiffness of slipping substrate nodes, > 0 (1) */
+    cf_slip_rule slip_rule;  /* sliding rule (gate) */
+    cf_stop stop;            /* when the run ends (dried) */
+    int max_steps;           /* timestep cap; reaching it is CF_ERR_STEP_LIMIT, >= 1 (100000) */
+    int64_t max_updates;     /* update cap per relaxation; CF_ERR_UPDATE_LIMIT, >= 1 (1e9) */
+    cf_solver solver;        /* relaxation solver (paper) */
+} cf_scene;
+
+/* One broken spring, in the order they broke. */
+typedef struct cf_break_event {
+    int timestep;          /* T at which it broke, 1.. */
+    int spring;            /* canonical spring index (see cf_spring_info) */
+    double strain;         /* its strain when it broke, (len - l) / l */
+    int64_t updates;       /* cumulative relaxation updates of the run when it broke */
+} cf_break_event;
+
+/* Summary of a run so far (final once cf_run() returned CF_OK). */
+typedef struct cf_result {
+    cf_outcome outcome;    /* what completed first */
+    int t_crack;           /* timestep a (vertical) crack completed, 0 = never */
+    int t_peel;            /* timestep peeling completed, 0 = never */
+    int t_hcrack;          /* timestep a horizontal crack (piece off row 1) appeared, 0 = never */
+    int steps;             /* timesteps done */
+    int64_t updates;       /* relaxation updates done, all timesteps */
+    int breaks;            /* springs broken */
+    int pieces;            /* connected pieces of the sample (rows 1..H, intact springs) */
+    int cracks_top;        /* openings in the top row: runs of broken top-row springs */
+    int cracks_through;    /* clusters of broken springs reaching every sample row */
+    int cracks_half;       /* clusters of broken springs reaching at least ceil(H/2) rows */
+    int cracks_pieces;     /* pieces with at least 2H nodes, minus one (0 if none) */
+    double fmax;           /* max node force at the end of the last relaxation */
+    uint64_t hash;         /* canonical hash of the state (cf_state_hash) */
+} cf_result;
+
+typedef struct cf_sim cf_sim; /* opaque; lives inside the workspace */
+
+/* Fill *s with the defaults listed beside each field, and the magic. */
+void cf_scene_default(cf_scene *s);
+
+/* CF_OK, or CF_ERR_ARG / CF_ERR_RANGE with *field set to the offending field's name and *why to
+ * its allowed range (both static strings; either pointer may be NULL). */
+cf_status cf_scene_validate(const cf_scene *s, const char **field, const char **why);
+
+/* Bytes of workspace cf_init() needs for this scene, alignment slack included. */
+cf_status cf_workspace_bytes(const cf_scene *s, size_t *bytes);
+
+/* Build the undeformed lattice in mem (any alignment) and point *sim at it. */
+cf_status cf_init(const cf_scene *s, void *mem, size_t bytes, cf_sim **sim);
+
+/* One timestep: dry, relax, break (and relax again in CF_BREAK_UNTIL_STABLE mode), classify.
+ * Returns CF_OK while the run goes on, CF_ERR_DONE once it has ended, or an error. */
+cf_status cf_step(cf_sim *sim);
+
+/* Step until the run ends; CF_OK when it ended normally. */
+cf_status cf_run(cf_sim *sim);
+
+/* 1 when the run has ended by its stop rule. */
+int cf_done(const cf_sim *sim);
+
+/* The summary so far (crack counts and hash are computed on the current state). */
+void cf_result_get(const cf_sim *sim, cf_result *out);
+
+/* The break history: *count events, oldest first (pointer into the workspace). */
+const cf_break_event *cf_breaks(const cf_sim *sim, int *count);
+
+/* Widths of the top-row openings, left to right: *count values (cracks_top of them), each the
+ * horizontal gap between the two nodes that bound the opening, in lattice spacings. */
+const double *cf_crack_widths(const cf_sim *sim, int *count);
+
+/* Canonical order. Node (i,j), column i = 0..L-1, row j = 0..H (row 0 = substrate), has index
+ * j*L + i. Springs: first the horizontal ones, row by row (j = 1..H) and left to right,
+ * index (j-1)(L-1) + i; then the vertical ones from row j to j+1, j = 0..H-1 (j = 0 are the
+ * adhesion springs), index H(L-1) + jL + i. */
+int cf_node_count(const cf_sim *sim);
+int cf_spring_count(const cf_sim *sim);
+
+/* Current positions: arrays of cf_node_count() doubles. */
+const double *cf_positions_x(const cf_sim *sim);
+const double *cf_positions_y(const cf_sim *sim);
+
+/* Spring k: its end nodes a < b, kind, row of node a, natural length, current length, strain
+ * (len - l) / l, and whether it is broken. Any output pointer may be NULL. CF_ERR_ARG for a bad k. */
+typedef struct cf_spring_state {
+    int a, b;
+    cf_spring_kind kind;
+    int row;
+    double natural;
+    double length;
+    double strain;
+    int broken;
+} cf_spring_state;
+cf_status cf_spring_info(const cf_sim *sim, int k, cf_spring_state *out);
+
+/* Canonical 64-bit FNV-1a hash of the state, serialised field by field (little-endian bytes):
+ * L, H, steps, updates, breaks, t_crack, t_peel, t_hcrack, every x then every y (IEEE bits),
+ * then one byte per spring (1 = broken). Independent of struct layout and host byte order. */
+uint64_t cf_state_hash(const cf_sim *sim);
+
+/* The drying law and its deterministic building blocks (+ - * / only; |error| < 1 ulp on the
+ * domain used, checked against libm in verify/). */
+double cf_exp(double x);              /* e^x; 0 below -745.2, +inf above 709.78 */
+double cf_log(double x);              /* ln x for x > 0; NaN for x < 0, -inf at 0 */
+double cf_dry_length(double b, double r, int n); /* d_n = exp(b (r^-n - 1) / ln r), d_0 = 1 */
+double cf_dry_min(double b, double r);            /* d_min = exp(-b / ln r) */
+/* The first n with d_n - d_min < tol (the saturation step of one layer). */
+int cf_dry_saturation_step(double b, double r, double tol);
+
+/* Names for printing (static strings). */
+const char *cf_status_name(cf_status st);
+const char *cf_outcome_name(cf_outcome o);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* CLAYFILM_H */

@@ -1,0 +1,181 @@
+/* lattice.c - the workspace layout, the undeformed lattice in canonical order (spec section 1),
+ * and read access to nodes and springs. */
+#include "sim.h"
+
+#include <float.h>
+#include <math.h>
+
+/* Every array starts on a 16-byte boundary (room for vector loads of doubles). */
+#define CF_ALIGN 16u
+
+typedef struct layout {
+    uint64_t sim, x, y, fx, fy, sfx, sfy, l0, k, history, widths, parent, scratch, broken, total;
+} layout;
+
+static uint64_t round_up(uint64_t n) { return (n + (CF_ALIGN - 1)) & ~(uint64_t)(CF_ALIGN - 1); }
+
+/* Offsets of every array from the aligned base; all sizes fit in 64 bits for L, H <= 4096. */
+static void plan(int L, int H, layout *p)
+{
+    const uint64_t nodes = (uint64_t)(H + 1) * (uint64_t)L;
+    const uint64_t springs = (uint64_t)H * (uint64_t)(L - 1) + (uint64_t)H * (uint64_t)L;
+    const uint64_t nuf = (uint64_t)(L + 1) * (uint64_t)(H + 1); /* nodes or dual vertices */
+    uint64_t at = 0;
+#define TAKE(field, bytes) (p->field = at, at = round_up(at + (bytes)))
+    TAKE(sim, sizeof(cf_sim));
+    TAKE(x, nodes * sizeof(double));
+    TAKE(y, nodes * sizeof(double));
+    TAKE(fx, nodes * sizeof(double));
+    TAKE(fy, nodes * sizeof(double));
+    TAKE(sfx, springs * sizeof(double));
+    TAKE(sfy, springs * sizeof(double));
+    TAKE(l0, springs * sizeof(double));
+    TAKE(k, springs * sizeof(double));
+    TAKE(history, springs * sizeof(cf_break_event));
+    TAKE(widths, (uint64_t)L * sizeof(double));
+    TAKE(parent, nuf * sizeof(int));
+    TAKE(scratch, 2 * nuf * sizeof(int));
+    TAKE(broken, springs);
+#undef TAKE
+    p->total = at + CF_ALIGN; /* slack to align an arbitrary base */
+}
+
+cf_status cf_workspace_bytes(const cf_scene *s, size_t *bytes)
+{
+    layout p;
+    cf_status st;
+    if (!bytes) return CF_ERR_ARG;
+    *bytes = 0;
+    st = cf_scene_validate(s, 0, 0);
+    if (st != CF_OK) return st;
+    plan(s->L, s->H, &p);
+    if (p.total > (uint64_t)SIZE_MAX) return CF_ERR_RANGE; /* too big for a 32-bit target */
+    *bytes = (size_t)p.total;
+    return CF_OK;
+}
+
+cf_status cf_init(const cf_scene *s, void *mem, size_t bytes, cf_sim **out)
+{
+    layout p;
+    size_t need;
+    unsigned char *base;
+    cf_sim *sim;
+    int n, i, j, ok;
+    cf_status st;
+    if (!out) return CF_ERR_ARG;
+    *out = 0;
+    if (!mem) return CF_ERR_ARG;
+    st = cf_workspace_bytes(s, &need);
+    if (st != CF_OK) return st;
+    if (bytes < need) return CF_ERR_WORKSPACE;
+    plan(s->L, s->H, &p);
+    base = (unsigned char *)mem;
+    base += (CF_ALIGN - (uintptr_t)base % CF_ALIGN) % CF_ALIGN;
+
+    sim = (cf_sim *)(void *)(base + p.sim);
+    sim->sc = *s;
+    sim->L = s->L;
+    sim->H = s->H;
+    sim->nodes = (s->H + 1) * s->L;
+    sim->n_horizontal = s->H * (s->L - 1);
+    sim->springs = sim->n_horizontal + s->H * s->L;
+    sim->slip = s->vth <= DBL_MAX;
+    sim->x = (double *)(void *)(base + p.x);
+    sim->y = (double *)(void *)(base + p.y);
+    sim->fx = (double *)(void *)(base + p.fx);
+    sim->fy = (double *)(void *)(base + p.fy);
+    sim->sfx = (double *)(void *)(base + p.sfx);
+    sim->sfy = (double *)(void *)(base + p.sfy);
+    sim->l0 = (double *)(void *)(base + p.l0);
+    sim->k = (double *)(void *)(base + p.k);
+    sim->history = (cf_break_event *)(void *)(base + p.history);
+    sim->widths = (double *)(void *)(base + p.widths);
+    sim->parent = (int *)(void *)(base + p.parent);
+    sim->scratch = (int *)(void *)(base + p.scratch);
+    sim->broken = base + p.broken;
+
+    for (j = 0; j <= s->H; j++) {
+        for (i = 0; i < s->L; i++) {
+            n = j * s->L + i;
+            sim->x[n] = (double)i;
+            sim->y[n] = (double)j;
+            sim->fx[n] = 0.0;
+            sim->fy[n] = 0.0;
+        }
+    }
+    for (n = 0; n < sim->springs; n++) {
+        sim->sfx[n] = 0.0;
+        sim->sfy[n] = 0.0;
+        sim->l0[n] = 1.0;
+        sim->k[n] = 1.0;
+        sim->broken[n] = 0;
+    }
+    for (i = 0; i < s->L; i++) sim->widths[i] = 0.0;
+
+    sim->T = 0;
+    sim->updates = 0;
+    sim->n_breaks = 0;
+    sim->t_crack = sim->t_peel = sim->t_hcrack = 0;
+    sim->done = 0;
+    sim->dirty = 0;
+    sim->d_min = cf_dry_min(s->b, s->r);
+    sim->layer_step_sat = cf_dry_saturation_step(s->b, s->r, s->dry_tol);
+    sim->last_relax.updates = 0;
+    sim->last_relax.fmax_first = sim->last_relax.fmax_prev = sim->last_relax.fmax_last = 0.0;
+    sim->fmax = 0.0;
+    cf_topology_update(sim, &ok, &ok, &ok);
+    *out = sim;
+    return CF_OK;
+}
+
+void cf_spring_nodes(const cf_sim *sim, int s, int *a, int *b)
+{
+    if (s < sim->n_horizontal) {
+        int j = s / (sim->L - 1) + 1, i = s % (sim->L - 1);
+        *a = j * sim->L + i;
+        *b = *a + 1;
+    } else {
+        *a = s - sim->n_horizontal; /* vertical spring from node a up to a + L */
+        *b = *a + sim->L;
+    }
+}
+
+double cf_spring_length(const cf_sim *sim, int s)
+{
+    int a, b;
+    double dx, dy;
+    cf_spring_nodes(sim, s, &a, &b);
+    dx = sim->x[b] - sim->x[a];
+    dy = sim->y[b] - sim->y[a];
+    return sqrt(dx * dx + dy * dy);
+}
+
+/* strain = (len - l) / l against the current natural length l (spec section 1) */
+double cf_spring_strain(const cf_sim *sim, int s)
+{
+    return (cf_spring_length(sim, s) - sim->l0[s]) / sim->l0[s];
+}
+
+cf_spring_kind cf_spring_kind_of(const cf_sim *sim, int s)
+{
+    if (s < sim->n_horizontal) return CF_SPRING_HORIZONTAL;
+    return s - sim->n_horizontal < sim->L ? CF_SPRING_ADHESION : CF_SPRING_VERTICAL;
+}
+
+int cf_node_count(const cf_sim *sim) { return sim->nodes; }
+int cf_spring_count(const cf_sim *sim) { return sim->springs; }
+const double *cf_positions_x(const cf_sim *sim) { return sim->x; }
+const double *cf_positions_y(const cf_sim *sim) { return sim->y; }
+
+cf_status cf_spring_info(const cf_sim *sim, int k, cf_spring_state *out)
+{
+    if (!sim || !out || k < 0 || k >= sim->springs) return CF_ERR_ARG;
+    cf_spring_nodes(sim, k, &out->a, &out->b);
+    out->kind = cf_spring_kind_of(sim, k);
+    out->row = out->a / sim->L;
+    out->natural = sim->l0[k];
+    out->length = cf_spring_length(sim, k);
+    out->strain = cf_spring_strain(sim, k);
+    out->broken = sim->broken[k];
+    return CF_OK;
+}

@@ -1,0 +1,108 @@
+/* scene.c - the scene's defaults, its validation (field name and allowed range for every
+ * error), and printable names of the library's enums. */
+#include "sim.h"
+
+#include <math.h>
+
+void cf_scene_default(cf_scene *s)
+{
+    s->magic = CF_SCENE_MAGIC;
+    s->L = 20;
+    s->H = 8;
+    s->S1 = 0.1;
+    s->S2 = 0.05;
+    s->td = 1;
+    s->b = 0.05;
+    s->r = 1.1;
+    s->dry_tol = 1e-7;
+    s->dt = 0.005;
+    s->ftol = 1e-7;
+    s->criterion = CF_CRIT_STAGNATION;
+    s->breaks = CF_BREAK_ONE;
+    s->adhesion_dries = 0;
+    s->tension_only = 1;
+    s->tie_tol = 1e-9;
+    s->vth = HUGE_VAL; /* +inf on IEEE-754: no slip */
+    s->slip_ky = 1.0;
+    s->slip_rule = CF_SLIP_GATE;
+    s->stop = CF_STOP_DRIED;
+    s->max_steps = 100000;
+    s->max_updates = 1000000000;
+    s->solver = CF_SOLVER_PAPER;
+}
+
+static int in_open_closed(double v, double lo, double hi) { return v > lo && v <= hi; }
+
+#define REJECT(name, range)                  \
+    do {                                     \
+        if (field) *field = (name);          \
+        if (why) *why = (range);             \
+        return CF_ERR_RANGE;                 \
+    } while (0)
+
+cf_status cf_scene_validate(const cf_scene *s, const char **field, const char **why)
+{
+    if (field) *field = "";
+    if (why) *why = "";
+    if (!s) { if (why) *why = "scene is NULL"; return CF_ERR_ARG; }
+    if (s->magic != CF_SCENE_MAGIC) {
+        if (field) *field = "magic";
+        if (why) *why = "scene not made by cf_scene_default()";
+        return CF_ERR_ARG;
+    }
+    if (s->L < 2 || s->L > CF_MAX_SIDE) REJECT("L", "an integer in [2, 4096]");
+    if (s->H < 1 || s->H > CF_MAX_SIDE - 1) REJECT("H", "an integer in [1, 4095]");
+    if (!in_open_closed(s->S1, 0.0, 1e6)) REJECT("S1", "a number in (0, 1e6]");
+    if (!in_open_closed(s->S2, 0.0, 1e6)) REJECT("S2", "a number in (0, 1e6]");
+    if (s->td < 1 || s->td > 100000) REJECT("td", "an integer in [1, 100000]");
+    if (!in_open_closed(s->b, 0.0, 10.0)) REJECT("b", "a number in (0, 10]");
+    if (!in_open_closed(s->r, 1.0, 100.0)) REJECT("r", "a number in (1, 100]");
+    if (!(s->dry_tol > 0.0 && s->dry_tol < 1.0)) REJECT("dry_tol", "a number in (0, 1)");
+    if (!in_open_closed(s->dt, 0.0, 10.0)) REJECT("dt", "a number in (0, 10]");
+    if (!(s->ftol > 0.0 && s->ftol < 1.0)) REJECT("ftol", "a number in (0, 1)");
+    if (s->criterion != CF_CRIT_FORCE && s->criterion != CF_CRIT_STAGNATION)
+        REJECT("criterion", "force or stagnation");
+    if (s->breaks != CF_BREAK_ONE && s->breaks != CF_BREAK_UNTIL_STABLE)
+        REJECT("breaks", "one or until_stable");
+    if (s->adhesion_dries != 0 && s->adhesion_dries != 1) REJECT("adhesion_dries", "0 or 1");
+    if (s->tension_only != 0 && s->tension_only != 1) REJECT("tension_only", "0 or 1");
+    if (!(s->tie_tol >= 0.0 && s->tie_tol <= 1e-2)) REJECT("tie_tol", "a number in [0, 0.01]");
+    if (!(s->vth >= 0.0)) REJECT("vth", "a number >= 0, or inf (no slip)");
+    if (!in_open_closed(s->slip_ky, 0.0, 1e6)) REJECT("slip_ky", "a number in (0, 1e6]");
+    if (s->slip_rule != CF_SLIP_GATE && s->slip_rule != CF_SLIP_COULOMB)
+        REJECT("slip_rule", "gate or coulomb");
+    if (s->stop != CF_STOP_DRIED && s->stop != CF_STOP_FIRST && s->stop != CF_STOP_BOTH)
+        REJECT("stop", "dried, first or both");
+    if (s->max_steps < 1 || s->max_steps > 100000000)
+        REJECT("max_steps", "an integer in [1, 100000000]");
+    if (s->max_updates < 1) REJECT("max_updates", "an integer >= 1");
+    if (s->solver != CF_SOLVER_PAPER) REJECT("solver", "paper");
+    return CF_OK;
+}
+
+const char *cf_status_name(cf_status st)
+{
+    switch (st) {
+    case CF_OK: return "ok";
+    case CF_ERR_ARG: return "bad argument";
+    case CF_ERR_RANGE: return "value out of range";
+    case CF_ERR_WORKSPACE: return "workspace too small";
+    case CF_ERR_NAN: return "NaN or infinite force";
+    case CF_ERR_DIVERGED: return "relaxation diverged";
+    case CF_ERR_UPDATE_LIMIT: return "relaxation update limit reached";
+    case CF_ERR_STEP_LIMIT: return "timestep limit reached";
+    case CF_ERR_DONE: return "run already ended";
+    }
+    return "unknown status";
+}
+
+const char *cf_outcome_name(cf_outcome o)
+{
+    switch (o) {
+    case CF_OUTCOME_NONE: return "none";
+    case CF_OUTCOME_CRACK: return "crack";
+    case CF_OUTCOME_PEEL: return "peel";
+    case CF_OUTCOME_BOTH: return "both";
+    }
+    return "unknown";
+}

@@ -1,0 +1,77 @@
+/* sim.h - private to the core (and to white-box tests in verify/): the simulation state that
+ * lives in the workspace, and the functions the core's files share. */
+#ifndef CF_SIM_H
+#define CF_SIM_H
+
+#include "clayfilm.h"
+
+/* One relaxation's record, kept for instrumented checks (verify/) and the summary. */
+typedef struct cf_relax_record {
+    int64_t updates;   /* updates applied by the last relaxation */
+    double fmax_first; /* max node force when it started */
+    double fmax_prev;  /* max node force one update before it stopped (= first if 0 updates) */
+    double fmax_last;  /* max node force where it stopped */
+} cf_relax_record;
+
+struct cf_sim {
+    cf_scene sc;       /* a copy of the scene */
+    int L, H;
+    int nodes;         /* (H+1) L */
+    int springs;       /* H(L-1) + H L */
+    int n_horizontal;  /* H(L-1): springs [0, n_horizontal) are horizontal */
+    int slip;          /* 1 when vth is finite: substrate nodes move */
+
+    /* Arrays in the workspace, canonical order (see clayfilm.h). */
+    double *x, *y;     /* node positions */
+    double *fx, *fy;   /* net force on each node at the current positions */
+    double *sfx, *sfy; /* force of each spring on its lower-index end a, from b */
+    double *l0;        /* natural length of each spring */
+    double *k;         /* stiffness: 1 intact, 0 broken (so the force loop has no branch) */
+    unsigned char *broken;
+    int *parent;       /* union-find scratch: max(nodes, (L+1)(H+1)) entries */
+    int *scratch;      /* per-piece / per-cluster scratch: twice the length of parent */
+    cf_break_event *history; /* springs entries */
+    double *widths;    /* L entries */
+
+    /* Run state. */
+    int T;             /* timesteps done */
+    int64_t updates;
+    int n_breaks;
+    int t_crack, t_peel, t_hcrack;
+    int done;
+    int dirty;         /* lengths changed or a spring broke since the last relaxation */
+    double d_min;
+    int layer_step_sat; /* the drying step at which a layer counts as saturated */
+    cf_relax_record last_relax;
+    double fmax;       /* max node force at the end of the last relaxation */
+
+    /* Derived results of the current state (refreshed by cf_topology_update). */
+    int pieces, cracks_top, cracks_through, cracks_half, cracks_pieces, n_widths;
+};
+
+/* Geometry helpers: spring index <-> nodes. */
+void cf_spring_nodes(const cf_sim *sim, int s, int *a, int *b);
+cf_spring_kind cf_spring_kind_of(const cf_sim *sim, int s);
+double cf_spring_length(const cf_sim *sim, int s);
+double cf_spring_strain(const cf_sim *sim, int s); /* (len - l) / l */
+
+/* drying.c: set every natural length for timestep T; returns 1 if any length changed.
+ * *saturated = 1 when every layer is within dry_tol of d_min. */
+int cf_drying_apply(cf_sim *sim, int T, int *saturated);
+
+/* relax_paper.c: forces at the current positions into fx, fy (and sfx, sfy); returns the max
+ * node force squared over the nodes that can move. */
+double cf_forces(cf_sim *sim);
+/* Relax with the scene's solver and criterion; fills sim->last_relax. */
+cf_status cf_relax(cf_sim *sim);
+
+/* fracture.c: the spring that breaks next, or -1 when no spring exceeds its threshold. */
+int cf_break_candidate(const cf_sim *sim);
+void cf_break_spring(cf_sim *sim, int s);
+
+/* topology.c: recompute pieces, completion flags and crack counts of the current state.
+ * *cracked = a (vertical) crack exists, *peeled = no adhesion spring intact,
+ * *hcracked = a piece has no node in row 1. */
+void cf_topology_update(cf_sim *sim, int *cracked, int *peeled, int *hcracked);
+
+#endif
