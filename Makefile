@@ -16,8 +16,13 @@ CORE_OBJ = $(CORE_SRC:%.c=$(B)/obj/%.o)
 CLI_OBJ  = $(CLI_SRC:%.c=$(B)/obj/%.o)
 TEST_OBJ = $(TEST_SRC:%.c=$(B)/obj/%.o)
 
-.PHONY: all run check verify clean symbols
-all: $(B)/clayfilm $(B)/cftest
+.PHONY: all run check verify clean symbols prereq
+all: prereq $(B)/clayfilm $(B)/cftest
+
+# Say exactly which package is missing instead of failing obscurely.
+prereq:
+	@command -v $(firstword $(CC)) >/dev/null 2>&1 || { echo "clayfilm: compiler '$(CC)' not found: apt-get install build-essential"; exit 1; }
+	@command -v nm >/dev/null 2>&1 && command -v $(AR) >/dev/null 2>&1 || { echo "clayfilm: nm/ar not found: apt-get install binutils"; exit 1; }
 
 $(B)/obj/%.o: %.c $(wildcard include/*.h src/core/*.h src/cli/*.h verify/*.h)
 	@mkdir -p $(dir $@)
@@ -39,15 +44,15 @@ $(B)/cftest: $(TEST_OBJ) $(CLI_OBJ) $(B)/libclayfilm.a
 	$(CC) $(OPT) $(CFLAGS) $(LDFLAGS) -o $@ $^ $(LDLIBS)
 
 # The default scene, end to end.
-run: $(B)/clayfilm
+run: prereq $(B)/clayfilm
 	$(B)/clayfilm run scenes/default.scene --out $(B)/run
 
 # The quick suite: symbol policy of the core, then the in-house runner's quick tier.
-check: symbols $(B)/cftest $(B)/clayfilm
+check: prereq symbols $(B)/cftest $(B)/clayfilm
 	$(B)/cftest --tier quick
 
 # The whole harness (docs/verification.md says what each check proves).
-verify: symbols $(B)/cftest $(B)/clayfilm
+verify: prereq symbols $(B)/cftest $(B)/clayfilm
 	$(B)/cftest --tier full
 
 # The core may reference no allocator and no stdio, and export only cf_ names.

@@ -1,0 +1,447 @@
+/* sweep.c - `clayfilm sweep` and `clayfilm merge` (see sweep.h for the spec format and the
+ * numbering of runs). Each run is an independent process-free call into the library; local
+ * parallelism forks one child per run, at most -j at a time. */
+#define _POSIX_C_SOURCE 200809L
+#include "sweep.h"
+
+#include <errno.h>
+#include <inttypes.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "clayfilm.h"
+#include "exit_codes.h"
+#include "output.h"
+#include "scene_file.h"
+
+typedef struct sweep_key {
+    char name[SWEEP_MAX_VALUE_LEN];
+    int line;
+    int count;
+    char values[SWEEP_MAX_VALUES][SWEEP_MAX_VALUE_LEN];
+} sweep_key;
+
+typedef struct sweep {
+    const char *spec;
+    int nkeys;
+    long runs;
+    sweep_key keys[SWEEP_MAX_KEYS];
+} sweep;
+
+static const char result_header[] =
+    "status,outcome,t_crack,t_peel,t_hcrack,breaks,pieces,cracks_top,cracks_through,"
+    "cracks_half,cracks_pieces,steps,updates,hash";
+
+static char *trim(char *s)
+{
+    char *e;
+    while (*s == ' ' || *s == '\t') s++;
+    e = s + strlen(s);
+    while (e > s && (e[-1] == ' ' || e[-1] == '\t' || e[-1] == '\r' || e[-1] == '\n')) *--e = 0;
+    return s;
+}
+
+static int add_value(sweep_key *k, const char *v, char *err, size_t errlen, const char *where)
+{
+    if (k->count >= SWEEP_MAX_VALUES) {
+        snprintf(err, errlen, "%s: key '%s': more than %d values", where, k->name, SWEEP_MAX_VALUES);
+        return -1;
+    }
+    if (strlen(v) >= SWEEP_MAX_VALUE_LEN || !*v) {
+        snprintf(err, errlen, "%s: key '%s': empty or too long value '%s'", where, k->name, v);
+        return -1;
+    }
+    strcpy(k->values[k->count++], v);
+    return 0;
+}
+
+/* One list item: a value, or an integer range A..B[:STEP] with STEP > 0. */
+static int add_item(sweep_key *k, char *item, char *err, size_t errlen, const char *where)
+{
+    char *dots = strstr(item, ".."), *end;
+    long a, b, step = 1, v;
+    if (!dots) return add_value(k, item, err, errlen, where);
+    *dots = 0;
+    errno = 0;
+    a = strtol(item, &end, 10);
+    if (*end || end == item) goto bad;
+    b = strtol(dots + 2, &end, 10);
+    if (end == dots + 2 || (*end && *end != ':')) goto bad;
+    if (*end == ':') {
+        char *s = end + 1;
+        step = strtol(s, &end, 10);
+        if (*end || end == s || step < 1) goto bad;
+    }
+    if (errno || b < a) goto bad;
+    for (v = a; v <= b; v += step) {
+        char buf[32];
+        snprintf(buf, sizeof buf, "%ld", v);
+        if (add_value(k, buf, err, errlen, where)) return -1;
+    }
+    return 0;
+bad:
+    snprintf(err, errlen, "%s: key '%s': bad range (expected A..B or A..B:STEP, A <= B, STEP >= 1)",
+             where, k->name);
+    return -1;
+}
+
+static int load_spec(sweep *w, const char *path, char *err, size_t errlen)
+{
+    FILE *f = fopen(path, "r");
+    char line[SCENE_MAX_LINE + 2];
+    int lineno = 0, i;
+    double runs = 1.0;
+    w->spec = path;
+    w->nkeys = 0;
+    if (!f) {
+        snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno));
+        return -1;
+    }
+    while (fgets(line, sizeof line, f)) {
+        char where[OUT_PATH_MAX + 32], *eq, *key, *val, *item, *hash = strchr(line, '#');
+        sweep_key *k;
+        cf_scene probe;
+        lineno++;
+        snprintf(where, sizeof where, "%s:%d", path, lineno);
+        if (hash) *hash = 0;
+        key = trim(line);
+        if (!*key) continue;
+        eq = strchr(key, '=');
+        if (!eq) {
+            snprintf(err, errlen, "%s: expected `key = value`", where);
+            goto fail;
+        }
+        *eq = 0;
+        key = trim(key);
+        val = trim(eq + 1);
+        for (i = 0; i < w->nkeys; i++)
+            if (!strcmp(w->keys[i].name, key)) {
+                snprintf(err, errlen, "%s: key '%s' given twice (first on line %d)", where, key,
+                         w->keys[i].line);
+                goto fail;
+            }
+        if (w->nkeys >= SWEEP_MAX_KEYS || strlen(key) >= SWEEP_MAX_VALUE_LEN) {
+            snprintf(err, errlen, "%s: too many keys or key too long", where);
+            goto fail;
+        }
+        k = &w->keys[w->nkeys++];
+        strcpy(k->name, key);
+        k->line = lineno;
+        k->count = 0;
+        for (item = strtok(val, ","); item; item = strtok(NULL, ","))
+            if (add_item(k, trim(item), err, errlen, where)) goto fail;
+        if (k->count == 0) {
+            snprintf(err, errlen, "%s: key '%s' has no value", where, key);
+            goto fail;
+        }
+        for (i = 0; i < k->count; i++) { /* type and range of every value, with its line */
+            char msg[512];
+            cf_scene_default(&probe);
+            if (scene_set(&probe, key, k->values[i], msg, sizeof msg)) {
+                snprintf(err, errlen, "%s: %s", where, msg);
+                goto fail;
+            }
+        }
+        runs *= k->count;
+    }
+    fclose(f);
+    if (runs > SWEEP_MAX_RUNS) {
+        snprintf(err, errlen, "%s: %.0f runs, more than %d", path, runs, SWEEP_MAX_RUNS);
+        return -1;
+    }
+    w->runs = (long)runs;
+    return 0;
+fail:
+    fclose(f);
+    return -1;
+}
+
+/* Value index of key i in run `run`: mixed radix, last key fastest. */
+static int value_index(const sweep *w, int i, long run)
+{
+    int j;
+    for (j = w->nkeys - 1; j > i; j--) run /= w->keys[j].count;
+    return (int)(run % w->keys[i].count);
+}
+
+static int swept(const sweep *w, int i) { return w->keys[i].count > 1; }
+
+static int scene_of_run(const sweep *w, long run, cf_scene *s, char *err, size_t errlen)
+{
+    char name[64];
+    int i;
+    cf_scene_default(s);
+    for (i = 0; i < w->nkeys; i++) {
+        const char *v = w->keys[i].values[value_index(w, i, run)];
+        if (scene_set(s, w->keys[i].name, v, err, errlen)) return -1;
+    }
+    snprintf(name, sizeof name, "run %ld", run);
+    return scene_check(s, name, err, errlen);
+}
+
+static void row_path(char *out, size_t n, const char *dir, long run)
+{
+    snprintf(out, n, "%s/runs/%ld.csv", dir, run);
+}
+
+static int run_done(const char *dir, long run)
+{
+    char p[OUT_PATH_MAX];
+    struct stat st;
+    row_path(p, sizeof p, dir, run);
+    return stat(p, &st) == 0;
+}
+
+static void write_header(FILE *f, const sweep *w)
+{
+    int i;
+    fprintf(f, "run");
+    for (i = 0; i < w->nkeys; i++)
+        if (swept(w, i)) fprintf(f, ",%s", w->keys[i].name);
+    fprintf(f, ",%s\n", result_header);
+}
+
+/* Run one grid point and write its row; the row records a numerical failure as its status. */
+static int run_one(const sweep *w, const char *dir, long run)
+{
+    char err[1024], name[32], runs_dir[OUT_PATH_MAX];
+    cf_scene s;
+    cf_sim *sim;
+    cf_result r;
+    cf_status st;
+    size_t bytes;
+    void *mem;
+    out_file o;
+    int i, code = EXIT_CF_OK;
+    if (scene_of_run(w, run, &s, err, sizeof err)) {
+        fprintf(stderr, "clayfilm sweep: %s: %s\n", w->spec, err);
+        return EXIT_CF_INPUT;
+    }
+    if (cf_workspace_bytes(&s, &bytes) != CF_OK || !(mem = malloc(bytes))) {
+        fprintf(stderr, "clayfilm sweep: run %ld: cannot allocate the workspace\n", run);
+        return EXIT_CF_INPUT;
+    }
+    st = cf_init(&s, mem, bytes, &sim);
+    if (st == CF_OK) st = cf_run(sim);
+    if (st != CF_OK) code = EXIT_CF_NUMERIC;
+    cf_result_get(sim, &r);
+    snprintf(runs_dir, sizeof runs_dir, "%s/runs", dir);
+    snprintf(name, sizeof name, "%ld.csv", run);
+    memset(&o, 0, sizeof o);
+    if (out_mkdir(runs_dir, err, sizeof err) || out_open(&o, runs_dir, name, err, sizeof err)) {
+        fprintf(stderr, "clayfilm sweep: %s\n", err);
+        free(mem);
+        return EXIT_CF_OUTPUT;
+    }
+    fprintf(o.f, "%ld", run);
+    for (i = 0; i < w->nkeys; i++)
+        if (swept(w, i)) fprintf(o.f, ",%s", w->keys[i].values[value_index(w, i, run)]);
+    fprintf(o.f, ",%s,%s,%d,%d,%d,%d,%d,%d,%d,%d,%d,%d,%" PRId64 ",0x%016" PRIx64 "\n",
+            st == CF_OK ? "ok" : cf_status_name(st), cf_outcome_name(r.outcome), r.t_crack,
+            r.t_peel, r.t_hcrack, r.breaks, r.pieces, r.cracks_top, r.cracks_through,
+            r.cracks_half, r.cracks_pieces, r.steps, r.updates, r.hash);
+    free(mem);
+    if (out_finish(&o, err, sizeof err) || out_commit(&o, runs_dir, err, sizeof err)) {
+        fprintf(stderr, "clayfilm sweep: %s\n", err);
+        out_abort(&o);
+        return EXIT_CF_OUTPUT;
+    }
+    if (code != EXIT_CF_OK)
+        fprintf(stderr, "clayfilm sweep: run %ld failed: %s\n", run, cf_status_name(st));
+    return code;
+}
+
+/* Every run not yet done, at most `jobs` child processes at a time. */
+static int run_local(const sweep *w, const char *dir, int jobs)
+{
+    long run, skipped = 0, ran = 0, failed = 0;
+    int active = 0, status;
+    for (run = 0; run < w->runs || active > 0;) {
+        if (run < w->runs && active < jobs) {
+            pid_t pid;
+            if (run_done(dir, run)) { skipped++; run++; continue; }
+            fflush(NULL);
+            pid = fork();
+            if (pid < 0) { perror("clayfilm sweep: fork"); return EXIT_CF_OUTPUT; }
+            if (pid == 0) _exit(run_one(w, dir, run));
+            active++;
+            run++;
+            continue;
+        }
+        if (wait(&status) > 0) {
+            active--;
+            ran++;
+            if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) failed++;
+        }
+    }
+    fprintf(stderr, "clayfilm sweep: %ld runs: %ld already done, %ld ran, %ld failed\n", w->runs,
+            skipped, ran, failed);
+    return failed ? EXIT_CF_NUMERIC : EXIT_CF_OK;
+}
+
+static void emit_commands(const sweep *w, const char *exe, const char *dir)
+{
+    long run;
+    for (run = 0; run < w->runs; run++)
+        if (!run_done(dir, run)) printf("%s sweep %s --out %s --only %ld\n", exe, w->spec, dir, run);
+}
+
+static void emit_slurm(const sweep *w, const char *exe, const char *dir)
+{
+    printf("#!/bin/bash\n"
+           "#SBATCH --job-name=clayfilm-sweep\n"
+           "#SBATCH --array=0-%ld\n"
+           "#SBATCH --ntasks=1\n"
+           "#SBATCH --cpus-per-task=1\n"
+           "# One array task per run; a finished run is skipped, so resubmitting resumes.\n"
+           "exec %s sweep %s --out %s --only \"$SLURM_ARRAY_TASK_ID\"\n",
+           w->runs - 1, exe, w->spec, dir);
+}
+
+/* Outcome of a row as one letter for the phase table. */
+static char phase_letter(const char *status, const char *outcome)
+{
+    if (strcmp(status, "ok")) return 'E';
+    if (!strcmp(outcome, "crack")) return 'c';
+    if (!strcmp(outcome, "peel")) return 'p';
+    if (!strcmp(outcome, "both")) return 'b';
+    return 'n';
+}
+
+static const char *letter_name(char c)
+{
+    switch (c) {
+    case 'c': return "crack";
+    case 'p': return "peel";
+    case 'b': return "both";
+    case 'n': return "none";
+    }
+    return "error";
+}
+
+/* results.csv: every row in run order; phase.txt: rows = the swept keys but the last, columns
+ * = the last swept key, cells = outcome letters, and where the outcome changes along a row. */
+static int merge(const sweep *w, const char *dir)
+{
+    char err[1024], line[4096];
+    out_file res, ph;
+    long run, missing = 0, errors = 0, cols = 1;
+    int i, last = -1, nsw = 0;
+    char *letters;
+    for (i = 0; i < w->nkeys; i++)
+        if (swept(w, i)) last = i, nsw++;
+    if (last >= 0) cols = w->keys[last].count;
+    letters = malloc((size_t)w->runs + 1);
+    if (!letters) return EXIT_CF_OUTPUT;
+    memset(&res, 0, sizeof res);
+    memset(&ph, 0, sizeof ph);
+    if (out_open(&res, dir, "results.csv", err, sizeof err)) goto io_error;
+    write_header(res.f, w);
+    for (run = 0; run < w->runs; run++) {
+        char p[OUT_PATH_MAX], *field[64], *tok;
+        int nf = 0;
+        FILE *f;
+        row_path(p, sizeof p, dir, run);
+        letters[run] = '?';
+        if (!(f = fopen(p, "r"))) { missing++; continue; }
+        if (!fgets(line, sizeof line, f)) line[0] = 0;
+        fclose(f);
+        fputs(line, res.f);
+        for (tok = strtok(line, ",\n"); tok && nf < 64; tok = strtok(NULL, ",\n")) field[nf++] = tok;
+        if (nf < 3 + nsw) { errors++; letters[run] = 'E'; continue; }
+        letters[run] = phase_letter(field[1 + nsw], field[2 + nsw]);
+        if (letters[run] == 'E') errors++;
+    }
+    if (out_finish(&res, err, sizeof err) || out_open(&ph, dir, "phase.txt", err, sizeof err))
+        goto io_error;
+    fprintf(ph.f, "# phase table of %s: c crack, p peel, b both, n none, E error, ? missing\n",
+            w->spec);
+    fprintf(ph.f, "# columns: %s =", last >= 0 ? w->keys[last].name : "-");
+    for (i = 0; last >= 0 && i < cols; i++) fprintf(ph.f, " %s", w->keys[last].values[i]);
+    fprintf(ph.f, "\n");
+    for (run = 0; run < w->runs; run += cols) {
+        long c;
+        int changes = 0;
+        for (i = 0; i < w->nkeys; i++)
+            if (swept(w, i) && i != last)
+                fprintf(ph.f, "%s=%s ", w->keys[i].name, w->keys[i].values[value_index(w, i, run)]);
+        fprintf(ph.f, "| %.*s |", (int)cols, letters + run);
+        for (c = 1; c < cols; c++) {
+            if (letters[run + c] == letters[run + c - 1]) continue;
+            fprintf(ph.f, " %s->%s at %s %s..%s", letter_name(letters[run + c - 1]),
+                    letter_name(letters[run + c]), w->keys[last].name,
+                    w->keys[last].values[c - 1], w->keys[last].values[c]);
+            changes++;
+        }
+        if (!changes) fprintf(ph.f, " %s for all", letter_name(letters[run]));
+        fprintf(ph.f, "\n");
+    }
+    if (out_finish(&ph, err, sizeof err) || out_commit(&res, dir, err, sizeof err) ||
+        out_commit(&ph, dir, err, sizeof err))
+        goto io_error;
+    free(letters);
+    fprintf(stderr, "clayfilm merge: %ld runs, %ld missing, %ld failed; wrote %s/results.csv and "
+            "%s/phase.txt\n", w->runs, missing, errors, dir, dir);
+    return missing || errors ? EXIT_CF_NUMERIC : EXIT_CF_OK;
+io_error:
+    fprintf(stderr, "clayfilm merge: %s\n", err);
+    out_abort(&res);
+    out_abort(&ph);
+    free(letters);
+    return EXIT_CF_OUTPUT;
+}
+
+static int usage(const char *msg)
+{
+    fprintf(stderr,
+            "clayfilm: %s\n"
+            "usage: clayfilm sweep SPEC --out DIR [-j N | --list | --slurm | --only K]\n"
+            "       clayfilm merge SPEC --out DIR\n", msg);
+    return EXIT_CF_USAGE;
+}
+
+int sweep_main(int argc, char **argv)
+{
+    const char *spec = NULL, *dir = NULL;
+    char err[2048];
+    long only = -1;
+    int i, jobs = 1, list = 0, slurm = 0, code;
+    sweep *w;
+    for (i = 2; i < argc; i++) {
+        const char *o = argv[i];
+        int has = i + 1 < argc;
+        if (!strcmp(o, "--out") && has) dir = argv[++i];
+        else if (!strcmp(o, "-j") && has) jobs = atoi(argv[++i]);
+        else if (!strcmp(o, "--only") && has) only = atol(argv[++i]);
+        else if (!strcmp(o, "--list")) list = 1;
+        else if (!strcmp(o, "--slurm")) slurm = 1;
+        else if (o[0] != '-' && !spec) spec = o;
+        else return usage("bad or incomplete argument");
+    }
+    if (!spec || !dir) return usage("a sweep needs SPEC and --out DIR");
+    if (jobs < 1 || jobs > 1024) return usage("-j takes 1..1024");
+    if (!(w = malloc(sizeof *w))) return EXIT_CF_INPUT;
+    if (load_spec(w, spec, err, sizeof err)) {
+        fprintf(stderr, "clayfilm: %s\n", err);
+        free(w);
+        return EXIT_CF_INPUT;
+    }
+    if (out_mkdir(dir, err, sizeof err)) {
+        fprintf(stderr, "clayfilm: %s\n", err);
+        free(w);
+        return EXIT_CF_OUTPUT;
+    }
+    if (!strcmp(argv[1], "merge")) code = merge(w, dir);
+    else if (only >= 0 && only < w->runs) code = run_done(dir, only) ? EXIT_CF_OK : run_one(w, dir, only);
+    else if (only >= 0) code = usage("--only K needs 0 <= K < number of runs");
+    else if (list) emit_commands(w, argv[0], dir), code = EXIT_CF_OK;
+    else if (slurm) emit_slurm(w, argv[0], dir), code = EXIT_CF_OK;
+    else code = run_local(w, dir, jobs);
+    free(w);
+    return code;
+}
