@@ -105,11 +105,12 @@ typedef struct cf_scene {
     double b;                /* drying rate b of d_n = exp(b (r^-n - 1) / ln r), (0, 10] (0.05) */
     double r;                /* drying ratio r, (1, 100] (1.1) */
     double dry_tol;          /* a layer is saturated when d_n - d_min < dry_tol, (0, 1) (1e-7) */
-    double dt;               /* relaxation step; positions move by F dt^2, (0, 10] (0.005) */
+    double dt;               /* relaxation step; positions move by F dt^2, (0, 0.5) and, with
+                                slip, dt^2 (2 + slip_ky) < 2: the stability bound (0.005) */
     double ftol;             /* force tolerance of both criteria, (0, 1) (1e-7) */
     cf_criterion criterion;  /* termination reading of spec section 3 (stagnation) */
     cf_break_mode breaks;    /* one break per timestep or until stable (one) */
-    int adhesion_dries;      /* 1: adhesion springs dry with layer 1; 0: keep length 1 (0) */
+    int adhesion_dries;      /* 1: adhesion springs dry as a layer 0, td behind layer 1 (0) */
     int tension_only;        /* 1: break when strain > S; 0: when |strain| > S (1) */
     double tie_tol;          /* relative strain tolerance for ties, [0, 1e-2] (1e-9) */
     double vth;              /* slip threshold V_th >= 0; +inf = no slip (inf) */

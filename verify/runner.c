@@ -1,5 +1,6 @@
 /* runner.c - main() of build/cftest: parses --tier/--filter, runs every suite, prints a line per
  * test with its time, and closes with "N passed, N failed". Exit 0 only when nothing failed. */
+#define _POSIX_C_SOURCE 200809L /* clock_gettime */
 #include "runner.h"
 
 #include <stdarg.h>

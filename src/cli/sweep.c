@@ -209,7 +209,7 @@ static void write_header(FILE *f, const sweep *w)
 /* Run one grid point and write its row; the row records a numerical failure as its status. */
 static int run_one(const sweep *w, const char *dir, long run)
 {
-    char err[1024], name[32], runs_dir[OUT_PATH_MAX];
+    char err[3 * OUT_PATH_MAX], name[32], runs_dir[OUT_PATH_MAX];
     cf_scene s;
     cf_sim *sim;
     cf_result r;
@@ -328,7 +328,7 @@ static const char *letter_name(char c)
  * = the last swept key, cells = outcome letters, and where the outcome changes along a row. */
 static int merge(const sweep *w, const char *dir)
 {
-    char err[1024], line[4096];
+    char err[3 * OUT_PATH_MAX], line[4096];
     out_file res, ph;
     long run, missing = 0, errors = 0, cols = 1;
     int i, last = -1, nsw = 0;
@@ -408,7 +408,7 @@ static int usage(const char *msg)
 int sweep_main(int argc, char **argv)
 {
     const char *spec = NULL, *dir = NULL;
-    char err[2048];
+    char err[3 * OUT_PATH_MAX];
     long only = -1;
     int i, jobs = 1, list = 0, slurm = 0, code;
     sweep *w;

@@ -46,6 +46,7 @@ cf_status cf_step(cf_sim *sim)
     }
     st = break_springs(sim, &broke);
     if (broke) record_completion(sim);
+    else cf_top_openings(sim); /* the widths follow the nodes even when nothing broke */
     if (st != CF_OK) return st;
     if (sim->sc.stop == CF_STOP_FIRST && (sim->t_crack || sim->t_peel)) sim->done = 1;
     if (sim->sc.stop == CF_STOP_BOTH && sim->t_crack && sim->t_peel) sim->done = 1;

@@ -2,6 +2,7 @@
  * error), and printable names of the library's enums. */
 #include "sim.h"
 
+#include <float.h>
 #include <math.h>
 
 void cf_scene_default(cf_scene *s)
@@ -31,6 +32,17 @@ void cf_scene_default(cf_scene *s)
     s->solver = CF_SOLVER_PAPER;
 }
 
+/* Gershgorin bound on the stiffness matrix's largest eigenvalue: a sample node has at most four
+ * unit springs (8 while no spring is compressed below half its natural length); a slipping
+ * substrate node has one spring and the vertical hold. Gradient descent with step h = dt^2 is
+ * stable for h * bound < 2; beyond it a run can end with a "result" before the growth shows
+ * (the stagnation criterion stops on any two equal successive force maxima). */
+static double stiffness_bound(const cf_scene *s)
+{
+    const double slip = s->vth <= DBL_MAX ? 2.0 + s->slip_ky : 0.0;
+    return slip > 8.0 ? slip : 8.0;
+}
+
 static int in_open_closed(double v, double lo, double hi) { return v > lo && v <= hi; }
 
 #define REJECT(name, range)                  \
@@ -58,7 +70,9 @@ cf_status cf_scene_validate(const cf_scene *s, const char **field, const char **
     if (!in_open_closed(s->b, 0.0, 10.0)) REJECT("b", "a number in (0, 10]");
     if (!in_open_closed(s->r, 1.0, 100.0)) REJECT("r", "a number in (1, 100]");
     if (!(s->dry_tol > 0.0 && s->dry_tol < 1.0)) REJECT("dry_tol", "a number in (0, 1)");
-    if (!in_open_closed(s->dt, 0.0, 10.0)) REJECT("dt", "a number in (0, 10]");
+    if (!(s->dt > 0.0 && s->dt * s->dt * stiffness_bound(s) < 2.0))
+        REJECT("dt", "a number in (0, 0.5), and dt^2 (2 + slip_ky) < 2 with slip: larger steps "
+                     "make x <- x + F dt^2 unstable");
     if (!(s->ftol > 0.0 && s->ftol < 1.0)) REJECT("ftol", "a number in (0, 1)");
     if (s->criterion != CF_CRIT_FORCE && s->criterion != CF_CRIT_STAGNATION)
         REJECT("criterion", "force or stagnation");

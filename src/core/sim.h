@@ -73,5 +73,7 @@ void cf_break_spring(cf_sim *sim, int s);
  * *cracked = a (vertical) crack exists, *peeled = no adhesion spring intact,
  * *hcracked = a piece has no node in row 1. */
 void cf_topology_update(cf_sim *sim, int *cracked, int *peeled, int *hcracked);
+/* topology.c: the top-row openings and their widths at the current positions. */
+void cf_top_openings(cf_sim *sim);
 
 #endif

@@ -60,8 +60,9 @@ static void sample_pieces(cf_sim *sim, int *cracked, int *hcracked)
     *cracked = bottom_pieces >= 2;
 }
 
-/* Runs of broken springs in the top row, and the gap each leaves between its bounding nodes. */
-static void top_openings(cf_sim *sim)
+/* Runs of broken springs in the top row, and the gap each leaves between its bounding nodes
+ * (positions move after the break, so run.c refreshes this at the end of every timestep). */
+void cf_top_openings(cf_sim *sim)
 {
     const int L = sim->L, top = sim->H * L;
     const unsigned char *brk = sim->broken + (sim->H - 1) * (L - 1);
@@ -111,7 +112,7 @@ void cf_topology_update(cf_sim *sim, int *cracked, int *peeled, int *hcracked)
 {
     int i;
     sample_pieces(sim, cracked, hcracked);
-    top_openings(sim);
+    cf_top_openings(sim);
     broken_clusters(sim);
     *peeled = 1;
     for (i = 0; i < sim->L; i++)

@@ -1,0 +1,257 @@
+/* main.c - build/clayfilm: runs one scene file and reports the result. The command line, the
+ * exit codes (exit_codes.h) and the all-or-nothing output rule are documented in usage_text. */
+#define _POSIX_C_SOURCE 200809L
+#include <errno.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "clayfilm.h"
+#include "exit_codes.h"
+#include "output.h"
+#include "report.h"
+#include "scene_file.h"
+#include "svg.h"
+#include "sweep.h"
+
+static const char usage_text[] =
+    "usage: clayfilm run SCENE [--set KEY=VALUE ...] [--out DIR] [--workspace BYTES]\n"
+    "       clayfilm sweep SPEC --out DIR [-j N | --list | --slurm | --only K]\n"
+    "       clayfilm merge SPEC --out DIR\n"
+    "       clayfilm --help | --version\n"
+    "\n"
+    "Runs the spring-network model of a drying clay film on the scene file SCENE\n"
+    "(`key = value` lines, # comments; scenes/default.scene lists every key with its\n"
+    "default and range) and prints the result as `key: value` lines on stdout.\n"
+    "\n"
+    "  --set KEY=VALUE    override one scene key after SCENE is read; repeatable,\n"
+    "                     applied in order; the result is validated again\n"
+    "  --out DIR          also write DIR/summary.txt (the summary and the exact scene),\n"
+    "                     DIR/events.csv (one row per broken spring) and DIR/final.svg\n"
+    "                     (a picture of the final state); DIR is created\n"
+    "                     if missing; old files are replaced only by a complete run\n"
+    "  --workspace BYTES  hand cf_init exactly BYTES of workspace instead of the size\n"
+    "                     cf_workspace_bytes reports (to test the too-small error)\n"
+    "  --help             this text;  --version  the version\n"
+    "\n"
+    "sweep: SPEC is a scene file whose values may be lists (`S2 = 0.04, 0.05`) or integer\n"
+    "ranges (`td = 1..80`, `1..80:5`); run K of the grid writes DIR/runs/K.csv (a finished\n"
+    "run is skipped). -j N runs N at a time here; --list prints one command per run for GNU\n"
+    "parallel; --slurm prints a SLURM job-array script; --only K runs one. merge writes\n"
+    "DIR/results.csv and DIR/phase.txt (outcome against the last swept key).\n"
+    "\n"
+    "exit codes:\n"
+    "  0  success\n"
+    "  1  usage error (bad arguments)\n"
+    "  2  bad input (scene file unreadable, bad key, value or range, workspace too small)\n"
+    "  3  numerical failure (NaN, divergence, update limit, timestep limit)\n"
+    "  4  output error (cannot write DIR or stdout)\n"
+    "On any error nothing is written to DIR and the problem is reported on stderr.\n";
+
+typedef struct args {
+    const char *scene;
+    const char *out;
+    int have_workspace;
+    size_t workspace;
+} args;
+
+static int usage_error(const char *fmt, const char *what)
+{
+    fprintf(stderr, "clayfilm: ");
+    fprintf(stderr, fmt, what);
+    fprintf(stderr, "\n(clayfilm --help for usage)\n");
+    return EXIT_CF_USAGE;
+}
+
+static int parse_size(const char *text, size_t *out)
+{
+    char *end;
+    unsigned long long v;
+    if (text[0] < '0' || text[0] > '9') return -1; /* strtoull would accept and negate "-1" */
+    errno = 0;
+    v = strtoull(text, &end, 10);
+    if (*end || errno == ERANGE || v > SIZE_MAX) return -1;
+    *out = (size_t)v;
+    return 0;
+}
+
+/* Syntax only; --set values are applied later, in order, by apply_sets. -1 means exit 0. */
+static int parse_args(int argc, char **argv, args *a)
+{
+    int i;
+    memset(a, 0, sizeof *a);
+    for (i = 1; i < argc; i++) {
+        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
+            fputs(usage_text, stdout);
+            return -1;
+        }
+        if (!strcmp(argv[i], "--version")) {
+            printf("clayfilm %s\n", CF_VERSION_STRING);
+            return -1;
+        }
+    }
+    if (argc < 2) return usage_error("%s", "missing command");
+    if (strcmp(argv[1], "run")) return usage_error("unknown command '%s' (the command is run)", argv[1]);
+    for (i = 2; i < argc; i++) {
+        const char *o = argv[i];
+        int opt = !strcmp(o, "--set") || !strcmp(o, "--out") || !strcmp(o, "--workspace");
+        if (opt && i + 1 >= argc) return usage_error("%s needs an argument", o);
+        if (!strcmp(o, "--set")) {
+            const char *kv = argv[++i];
+            if (!strchr(kv, '=') || kv[0] == '=')
+                return usage_error("--set '%s': expected KEY=VALUE", kv);
+        } else if (!strcmp(o, "--out")) {
+            if (a->out) return usage_error("%s given twice", o);
+            a->out = argv[++i];
+            if (!a->out[0]) return usage_error("%s", "--out needs a directory name");
+        } else if (!strcmp(o, "--workspace")) {
+            if (parse_size(argv[++i], &a->workspace))
+                return usage_error("--workspace '%s': expected a number of bytes", argv[i]);
+            a->have_workspace = 1;
+        } else if (o[0] == '-' && o[1]) {
+            return usage_error("unknown option '%s'", o);
+        } else if (a->scene) {
+            return usage_error("more than one scene file ('%s')", o);
+        } else {
+            a->scene = o;
+        }
+    }
+    if (!a->scene) return usage_error("%s", "run needs a scene file");
+    return 0;
+}
+
+static int apply_sets(int argc, char **argv, cf_scene *s)
+{
+    char key[SCENE_MAX_LINE + 1], err[2 * OUT_PATH_MAX + 256];
+    int i;
+    for (i = 2; i + 1 < argc; i++) {
+        const char *kv, *eq;
+        size_t klen;
+        if (strcmp(argv[i], "--set")) {
+            if (!strcmp(argv[i], "--out") || !strcmp(argv[i], "--workspace")) i++;
+            continue;
+        }
+        kv = argv[++i];
+        eq = strchr(kv, '=');
+        klen = (size_t)(eq - kv);
+        if (klen > SCENE_MAX_LINE) klen = SCENE_MAX_LINE;
+        memcpy(key, kv, klen);
+        key[klen] = '\0';
+        if (scene_set(s, key, eq + 1, err, sizeof err)) {
+            fprintf(stderr, "clayfilm: --set %s: %s\n", kv, err);
+            return -1;
+        }
+    }
+    return 0;
+}
+
+/* Both files are complete on disk before either replaces an old one. */
+static int write_outputs(const char *dir, const char *scene_path, const cf_scene *s,
+                         const cf_sim *sim, char *err, size_t errlen)
+{
+    out_file ev, sum, pic;
+    int rc = -1;
+    memset(&ev, 0, sizeof ev);
+    memset(&sum, 0, sizeof sum);
+    memset(&pic, 0, sizeof pic);
+    if (out_mkdir(dir, err, errlen) || out_open(&ev, dir, "events.csv", err, errlen)) goto done;
+    if (report_events(ev.f, sim, s->L)) {
+        snprintf(err, errlen, "cannot write the break history to '%s'", ev.tmp);
+        goto done;
+    }
+    if (out_finish(&ev, err, errlen) || out_open(&sum, dir, "summary.txt", err, errlen)) goto done;
+    report_summary(sum.f, scene_path, sim);
+    fprintf(sum.f, "\n# The exact scene of this run (a valid scene file):\n");
+    scene_write(sum.f, s);
+    if (out_finish(&sum, err, errlen) || out_open(&pic, dir, "final.svg", err, errlen)) goto done;
+    if (svg_write_state(pic.f, sim, scene_path)) {
+        snprintf(err, errlen, "cannot write the picture to '%s'", pic.tmp);
+        goto done;
+    }
+    if (out_finish(&pic, err, errlen)) goto done;
+    if (out_commit(&ev, dir, err, errlen) || out_commit(&sum, dir, err, errlen) ||
+        out_commit(&pic, dir, err, errlen))
+        goto done;
+    rc = 0;
+done:
+    out_abort(&ev);
+    out_abort(&sum);
+    out_abort(&pic);
+    return rc;
+}
+
+static int run(const args *a, int argc, char **argv)
+{
+    char err[2 * OUT_PATH_MAX + 256];
+    cf_scene s;
+    cf_sim *sim = NULL;
+    cf_status st;
+    size_t need = 0, bytes;
+    void *mem;
+    int code = EXIT_CF_OK;
+
+    cf_scene_default(&s);
+    if (scene_load(a->scene, &s, err, sizeof err)) {
+        fprintf(stderr, "clayfilm: %s\n", err);
+        return EXIT_CF_INPUT;
+    }
+    if (apply_sets(argc, argv, &s)) return EXIT_CF_INPUT;
+    if (scene_check(&s, "scene after --set", err, sizeof err)) {
+        fprintf(stderr, "clayfilm: %s\n", err);
+        return EXIT_CF_INPUT;
+    }
+    st = cf_workspace_bytes(&s, &need);
+    if (st != CF_OK) {
+        fprintf(stderr, "clayfilm: %s: cannot size the workspace: %s\n", a->scene,
+                cf_status_name(st));
+        return EXIT_CF_INPUT;
+    }
+    /* Check the output directory before a run that may take hours, not after it. */
+    if (a->out && out_dir_usable(a->out, err, sizeof err)) {
+        fprintf(stderr, "clayfilm: %s\n", err);
+        return EXIT_CF_OUTPUT;
+    }
+    bytes = a->have_workspace ? a->workspace : need;
+    mem = malloc(bytes ? bytes : 1);
+    if (!mem) {
+        fprintf(stderr, "clayfilm: cannot allocate a workspace of %lu bytes\n",
+                (unsigned long)bytes);
+        return EXIT_CF_INPUT;
+    }
+    st = cf_init(&s, mem, bytes, &sim);
+    if (st == CF_ERR_WORKSPACE) {
+        fprintf(stderr, "clayfilm: workspace too small: %lu bytes given, this scene needs %lu\n",
+                (unsigned long)bytes, (unsigned long)need);
+        code = EXIT_CF_INPUT;
+    } else if (st != CF_OK) {
+        fprintf(stderr, "clayfilm: %s: cf_init failed: %s\n", a->scene, cf_status_name(st));
+        code = EXIT_CF_INPUT;
+    } else if ((st = cf_run(sim)) != CF_OK) {
+        cf_result r;
+        cf_result_get(sim, &r);
+        fprintf(stderr, "clayfilm: %s: run failed at timestep %d: %s (max node force %.3e)\n",
+                a->scene, r.steps, cf_status_name(st), r.fmax);
+        code = EXIT_CF_NUMERIC;
+    } else if (a->out && write_outputs(a->out, a->scene, &s, sim, err, sizeof err)) {
+        fprintf(stderr, "clayfilm: %s\n", err);
+        code = EXIT_CF_OUTPUT;
+    } else if (report_summary(stdout, a->scene, sim) || fflush(stdout)) {
+        fprintf(stderr, "clayfilm: cannot write the summary to stdout\n");
+        code = EXIT_CF_OUTPUT;
+    }
+    free(mem);
+    return code;
+}
+
+int main(int argc, char **argv)
+{
+    args a;
+    int rc;
+    if (argc >= 2 && (!strcmp(argv[1], "sweep") || !strcmp(argv[1], "merge")))
+        return sweep_main(argc, argv);
+    rc = parse_args(argc, argv, &a);
+    if (rc < 0) return fflush(stdout) ? EXIT_CF_OUTPUT : EXIT_CF_OK;
+    if (rc > 0) return rc;
+    return run(&a, argc, argv);
+}

@@ -1,0 +1,37 @@
+/* scene_file.h - scene files (`key = value` lines) to and from a cf_scene, for the CLI and tests.
+ * Every function returns 0 on success and -1 on an error, with a one-line message in err that
+ * names the source, the line and the key. Keys are the cf_scene field names (see clayfilm.h). */
+#ifndef CF_SCENE_FILE_H
+#define CF_SCENE_FILE_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+#include "clayfilm.h"
+
+#define SCENE_MAX_FILE_BYTES (1L << 20) /* scene_load refuses larger files */
+#define SCENE_MAX_LINE 1024             /* longest line, newline excluded */
+
+/* Set one field from text, checking type then range. err gets "key 'K': <problem>". */
+int scene_set(cf_scene *s, const char *key, const char *value, char *err, size_t errlen);
+
+/* Apply the lines of text on top of *s (which should come from cf_scene_default()), then
+ * validate the whole scene. name is used in messages ("name:LINE: key 'K': ..."). Each key may
+ * appear once. On error *s may be partly changed. */
+int scene_parse_text(const char *text, const char *name, cf_scene *s, char *err, size_t errlen);
+
+/* scene_parse_text on the contents of a file of at most SCENE_MAX_FILE_BYTES. */
+int scene_load(const char *path, cf_scene *s, char *err, size_t errlen);
+
+/* cf_scene_validate with a message "name: key 'K': value V out of range (...)". */
+int scene_check(const cf_scene *s, const char *name, char *err, size_t errlen);
+
+/* Print every key as `key = value`, in canonical order and form (doubles %.17g, vth inf when
+ * infinite): the output is itself a scene file that reproduces *s exactly. */
+void scene_write(FILE *f, const cf_scene *s);
+
+/* The keys, in canonical order: scene_key_name(i) for i = 0..scene_key_count()-1. */
+int scene_key_count(void);
+const char *scene_key_name(int i);
+
+#endif

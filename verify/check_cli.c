@@ -1,0 +1,303 @@
+/* check_cli.c - suite_cli: build/clayfilm end to end, run from the repository root. Every error
+ * class must exit with its documented code, say what is wrong on stderr and leave --out alone;
+ * a good run must write complete files and repeat byte for byte. Scratch space: build/test-tmp. */
+#define _POSIX_C_SOURCE 200809L
+#include <dirent.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+
+#include "exit_codes.h"
+#include "runner.h"
+#include "scene_file.h"
+
+#define TMP_ROOT "build/test-tmp"
+#define BIG 65536
+
+static char out_a[BIG], out_b[BIG], buf[BIG];
+
+/* Empty dir of files and of directories of files (the scratch layout is two levels deep). */
+static void clean_dir(const char *dir)
+{
+    char path[1024];
+    struct dirent *e;
+    struct stat st;
+    DIR *d = opendir(dir);
+    if (!d) return;
+    while ((e = readdir(d)) != NULL) {
+        if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, "..")) continue;
+        snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
+        if (stat(path, &st) == 0 && S_ISDIR(st.st_mode)) clean_dir(path);
+        remove(path);
+    }
+    closedir(d);
+}
+
+/* A fresh build/test-tmp/NAME with an out/ directory holding the sentinel keep.txt. */
+static void fresh(const char *name, char *dir, size_t n)
+{
+    char path[1024];
+    FILE *f;
+    mkdir("build", 0777);
+    mkdir(TMP_ROOT, 0777);
+    snprintf(dir, n, "%s/%s", TMP_ROOT, name);
+    mkdir(dir, 0777);
+    clean_dir(dir);
+    snprintf(path, sizeof path, "%s/out", dir);
+    mkdir(path, 0777);
+    snprintf(path, sizeof path, "%s/out/keep.txt", dir);
+    f = fopen(path, "wb");
+    if (f) {
+        fputs("sentinel\n", f);
+        fclose(f);
+    }
+}
+
+/* build/clayfilm ARGS, stdout and stderr to DIR/stdout.txt and DIR/stderr.txt; exit code. */
+static int run_cli(const char *dir, const char *args)
+{
+    char cmd[2048];
+    int rc;
+    snprintf(cmd, sizeof cmd, "build/clayfilm %s </dev/null >%s/stdout.txt 2>%s/stderr.txt", args,
+             dir, dir);
+    rc = system(cmd);
+    return rc != -1 && WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+/* Contents of DIR/NAME into b (NUL-terminated); -1 if missing. */
+static long slurp(const char *dir, const char *name, char *b, size_t cap)
+{
+    char path[1024];
+    size_t n;
+    FILE *f;
+    snprintf(path, sizeof path, "%s/%s", dir, name);
+    b[0] = '\0';
+    f = fopen(path, "rb");
+    if (!f) return -1;
+    n = fread(b, 1, cap - 1, f);
+    fclose(f);
+    b[n] = '\0';
+    return (long)n;
+}
+
+/* Entries of DIR/out besides keep.txt (temporary files count: none may be left behind). */
+static int out_extra(const char *dir)
+{
+    char path[1024];
+    struct dirent *e;
+    int n = 0;
+    DIR *d;
+    snprintf(path, sizeof path, "%s/out", dir);
+    d = opendir(path);
+    if (!d) return -1;
+    while ((e = readdir(d)) != NULL)
+        if (strcmp(e->d_name, ".") && strcmp(e->d_name, "..") && strcmp(e->d_name, "keep.txt")) n++;
+    closedir(d);
+    return n;
+}
+
+/* The common checks of a failed run: code, stderr naming the problem, --out untouched. */
+static void expect_failure(cft *t, const char *dir, const char *args, int code,
+                           const char *needle1, const char *needle2)
+{
+    int rc = run_cli(dir, args);
+    CFT_CHECK(t, rc == code, "'%s' exited %d, want %d", args, rc, code);
+    slurp(dir, "stderr.txt", buf, sizeof buf);
+    CFT_CHECK(t, strstr(buf, needle1) != NULL, "'%s': stderr lacks \"%s\": %s", args, needle1, buf);
+    CFT_CHECK(t, !needle2 || strstr(buf, needle2), "'%s': stderr lacks \"%s\": %s", args, needle2,
+              buf);
+    slurp(dir, "stdout.txt", buf, sizeof buf);
+    CFT_CHECK(t, buf[0] == '\0', "'%s': a failed run printed on stdout: %s", args, buf);
+    CFT_CHECK(t, out_extra(dir) == 0, "'%s': files appeared in --out", args);
+    slurp(dir, "out/keep.txt", buf, sizeof buf);
+    CFT_CHECK(t, !strcmp(buf, "sentinel\n"), "'%s': keep.txt changed", args);
+}
+
+static void test_help_version(cft *t)
+{
+    char dir[256];
+    fresh("cli-help", dir, sizeof dir);
+    CFT_CHECK(t, run_cli(dir, "--help") == 0, "--help did not exit 0");
+    slurp(dir, "stdout.txt", buf, sizeof buf);
+    CFT_CHECK(t, strstr(buf, "usage: clayfilm run SCENE") && strstr(buf, "--workspace") &&
+                     strstr(buf, "4  output error"), "--help text: %s", buf);
+    CFT_CHECK(t, run_cli(dir, "--version") == 0, "--version did not exit 0");
+    slurp(dir, "stdout.txt", buf, sizeof buf);
+    CFT_CHECK(t, !strcmp(buf, "clayfilm " CF_VERSION_STRING "\n"), "--version: %s", buf);
+}
+
+static void test_usage_errors(cft *t)
+{
+    char dir[256];
+    fresh("cli-usage", dir, sizeof dir);
+    CFT_CHECK(t, run_cli(dir, "") == EXIT_CF_USAGE, "no arguments");
+    CFT_CHECK(t, run_cli(dir, "run") == EXIT_CF_USAGE, "run without a scene");
+    CFT_CHECK(t, run_cli(dir, "frobnicate x") == EXIT_CF_USAGE, "unknown command");
+    expect_failure(t, dir, "run scenes/small.scene --bogus --out build/test-tmp/cli-usage/out",
+                   EXIT_CF_USAGE, "--bogus", NULL);
+    expect_failure(t, dir, "run scenes/small.scene --set L --out build/test-tmp/cli-usage/out",
+                   EXIT_CF_USAGE, "KEY=VALUE", NULL);
+    expect_failure(t, dir, "run scenes/small.scene --workspace -5 --out build/test-tmp/cli-usage/out",
+                   EXIT_CF_USAGE, "--workspace", NULL);
+}
+
+static void test_bad_values(cft *t)
+{
+    char dir[256];
+    fresh("cli-values", dir, sizeof dir);
+    expect_failure(t, dir, "run scenes/small.scene --set L=abc --out build/test-tmp/cli-values/out",
+                   EXIT_CF_INPUT, "--set L=abc", "'abc' is not an integer");
+    expect_failure(t, dir, "run scenes/small.scene --set S2=-1 --out build/test-tmp/cli-values/out",
+                   EXIT_CF_INPUT, "--set S2=-1", "out of range");
+    expect_failure(t, dir, "run build/test-tmp/cli-values/none.scene --out build/test-tmp/cli-values/out",
+                   EXIT_CF_INPUT, "none.scene", "cannot open");
+}
+
+static void test_unknown_key_file(cft *t)
+{
+    char dir[256], path[512];
+    FILE *f;
+    fresh("cli-unknown", dir, sizeof dir);
+    snprintf(path, sizeof path, "%s/bad.scene", dir);
+    f = fopen(path, "wb");
+    CFT_REQUIRE(t, f != NULL, "cannot write %s", path);
+    fputs("L = 12\nH = 3\nwibble = 1\n", f);
+    fclose(f);
+    expect_failure(t, dir, "run build/test-tmp/cli-unknown/bad.scene --out build/test-tmp/cli-unknown/out",
+                   EXIT_CF_INPUT, "bad.scene:3: key 'wibble'", "unknown key");
+}
+
+static void test_workspace(cft *t)
+{
+    char dir[256], err[256], need_text[64];
+    cf_scene s;
+    size_t need = 0;
+    fresh("cli-workspace", dir, sizeof dir);
+    cf_scene_default(&s);
+    CFT_REQUIRE(t, scene_load("scenes/small.scene", &s, err, sizeof err) == 0, "%s", err);
+    CFT_REQUIRE(t, cf_workspace_bytes(&s, &need) == CF_OK, "cf_workspace_bytes failed");
+    snprintf(need_text, sizeof need_text, "needs %lu", (unsigned long)need);
+    expect_failure(t, dir, "run scenes/small.scene --workspace 100 --out build/test-tmp/cli-workspace/out",
+                   EXIT_CF_INPUT, "too small", need_text);
+}
+
+/* A numerical failure after a good run: the good files stay exactly as they were. */
+static void test_numeric_keeps_old(cft *t)
+{
+    char dir[256], path[512];
+    FILE *f;
+    fresh("cli-numeric", dir, sizeof dir);
+    snprintf(path, sizeof path, "%s/out/events.csv", dir);
+    f = fopen(path, "wb");
+    CFT_REQUIRE(t, f != NULL, "cannot write %s", path);
+    fputs("OLD\n", f);
+    fclose(f);
+    CFT_CHECK(t, run_cli(dir, "run scenes/small.scene --set max_steps=1 --out "
+                              "build/test-tmp/cli-numeric/out") == EXIT_CF_NUMERIC,
+              "max_steps=1 did not exit %d", EXIT_CF_NUMERIC);
+    slurp(dir, "stderr.txt", buf, sizeof buf);
+    CFT_CHECK(t, strstr(buf, "timestep limit"), "stderr: %s", buf);
+    CFT_CHECK(t, run_cli(dir, "run scenes/small.scene --set max_updates=1 --out "
+                              "build/test-tmp/cli-numeric/out") == EXIT_CF_NUMERIC,
+              "max_updates=1 did not exit %d", EXIT_CF_NUMERIC);
+    slurp(dir, "out/events.csv", buf, sizeof buf);
+    CFT_CHECK(t, !strcmp(buf, "OLD\n"), "a failed run replaced events.csv: %s", buf);
+    CFT_CHECK(t, out_extra(dir) == 1, "files other than events.csv appeared in --out");
+}
+
+static void test_output_errors(cft *t)
+{
+    char dir[256];
+    fresh("cli-output", dir, sizeof dir);
+    expect_failure(t, dir, "run scenes/small.scene --out build/test-tmp/cli-output/out/keep.txt",
+                   EXIT_CF_OUTPUT, "not a directory", NULL);
+    expect_failure(t, dir, "run scenes/small.scene --out build/test-tmp/cli-output/no/such",
+                   EXIT_CF_OUTPUT, "build/test-tmp/cli-output/no", NULL);
+}
+
+/* Lines of s that begin a CSV data row (everything after the header). */
+static int data_rows(const char *s)
+{
+    int n = -1;
+    for (; *s; s++)
+        if (*s == '\n') n++;
+    return n;
+}
+
+static void test_good_run(cft *t)
+{
+    char dir[256], err[512], ev_a[BIG];
+    const char *p, *scene_part;
+    cf_scene want, got;
+    int breaks = -1;
+    fresh("cli-good", dir, sizeof dir);
+    CFT_REQUIRE(t, run_cli(dir, "run scenes/small.scene --out build/test-tmp/cli-good/out") == 0,
+                "good run failed: %s", (slurp(dir, "stderr.txt", buf, sizeof buf), buf));
+    slurp(dir, "stdout.txt", out_a, sizeof out_a);
+    CFT_CHECK(t, !strncmp(out_a, "scene: scenes/small.scene\nstatus: ok\n", 37), "stdout: %s",
+              out_a);
+    CFT_CHECK(t, strstr(out_a, "\noutcome: ") && strstr(out_a, "\nt_crack: ") &&
+                     strstr(out_a, "\nt_peel: ") && strstr(out_a, "\nwidths: ") &&
+                     strstr(out_a, "\nfmax: ") && strstr(out_a, "\nhash: 0x"),
+              "summary keys missing: %s", out_a);
+    p = strstr(out_a, "\nbreaks: ");
+    CFT_CHECK(t, p && sscanf(p, "\nbreaks: %d", &breaks) == 1, "no breaks line");
+    slurp(dir, "out/events.csv", ev_a, sizeof ev_a);
+    CFT_CHECK(t, !strncmp(ev_a, "timestep,kind,spring,i,j,strain,updates\n", 40),
+              "events.csv header: %.60s", ev_a);
+    CFT_CHECK(t, data_rows(ev_a) == breaks, "events.csv has %d rows, summary says %d breaks",
+              data_rows(ev_a), breaks);
+    CFT_CHECK(t, out_extra(dir) == 3,
+              "--out should hold keep.txt, events.csv, summary.txt, final.svg only");
+
+    /* summary.txt = the stdout summary, then a scene dump that reads back to the scene run. */
+    slurp(dir, "out/summary.txt", buf, sizeof buf);
+    CFT_CHECK(t, !strncmp(buf, out_a, strlen(out_a)), "summary.txt does not start with stdout");
+    scene_part = strstr(buf, "\n# The exact scene");
+    CFT_REQUIRE(t, scene_part != NULL, "summary.txt has no scene dump");
+    cf_scene_default(&want);
+    cf_scene_default(&got);
+    CFT_REQUIRE(t, scene_load("scenes/small.scene", &want, err, sizeof err) == 0, "%s", err);
+    CFT_CHECK(t, scene_parse_text(scene_part, "summary.txt", &got, err, sizeof err) == 0, "%s",
+              err);
+    CFT_CHECK(t, got.L == want.L && got.H == want.H && got.S2 == want.S2 && got.vth == want.vth &&
+                     got.max_updates == want.max_updates, "scene dump differs from the scene");
+
+    /* Again, into the same directory: identical bytes, and still no stray files. */
+    CFT_REQUIRE(t, run_cli(dir, "run scenes/small.scene --out build/test-tmp/cli-good/out") == 0,
+                "second run failed");
+    slurp(dir, "stdout.txt", out_b, sizeof out_b);
+    CFT_CHECK(t, !strcmp(out_a, out_b), "stdout differs between runs:\n%s\n---\n%s", out_a, out_b);
+    slurp(dir, "out/events.csv", buf, sizeof buf);
+    CFT_CHECK(t, !strcmp(ev_a, buf), "events.csv differs between runs");
+    CFT_CHECK(t, out_extra(dir) == 3, "stray files after the second run");
+}
+
+/* --set applies in order on top of the file, and the dump records the result. */
+static void test_set_applies(cft *t)
+{
+    char dir[256];
+    fresh("cli-set", dir, sizeof dir);
+    CFT_REQUIRE(t, run_cli(dir, "run scenes/small.scene --set stop=first --set S2=1 --set S2=0.07 "
+                                "--out build/test-tmp/cli-set/out") == 0,
+                "run with --set failed: %s", (slurp(dir, "stderr.txt", buf, sizeof buf), buf));
+    slurp(dir, "out/summary.txt", buf, sizeof buf);
+    CFT_CHECK(t, strstr(buf, "\nstop = first\n") && strstr(buf, "\nS2 = 0.070000000000000007\n"),
+              "overrides not recorded: %s", buf);
+}
+
+void suite_cli(cft *t)
+{
+    cft_run(t, "cli/help_version", CFT_QUICK, test_help_version);
+    cft_run(t, "cli/usage_errors", CFT_QUICK, test_usage_errors);
+    cft_run(t, "cli/bad_values", CFT_QUICK, test_bad_values);
+    cft_run(t, "cli/unknown_key_in_file", CFT_QUICK, test_unknown_key_file);
+    cft_run(t, "cli/workspace_too_small", CFT_QUICK, test_workspace);
+    cft_run(t, "cli/numeric_failure_keeps_old_files", CFT_QUICK, test_numeric_keeps_old);
+    cft_run(t, "cli/output_errors", CFT_QUICK, test_output_errors);
+    cft_run(t, "cli/good_run_repeats", CFT_QUICK, test_good_run);
+    cft_run(t, "cli/set_applies_in_order", CFT_QUICK, test_set_applies);
+}
