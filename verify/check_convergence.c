@@ -1,0 +1,432 @@
+/* check_convergence.c - suite "convergence": the two termination criteria of cf_relax (spec
+ * section 3) at ftol = 1e-7, instrumented: where a relaxation stops, that it stops at the first
+ * update where its criterion holds and not before, that the update cap is an error, and that an
+ * unstable step is reported as divergence (white box, through sim.h).
+ *
+ * Every relaxation here starts from the state after drying step 1: the top row's horizontal
+ * springs at d_1, every other spring at natural length 1, the undeformed unit lattice. */
+#include "runner.h"
+#include "sim.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define FTOL 1e-7
+
+static int verbose(const cft *t) { return t->verbose || getenv("CFT_VERBOSE") != 0; }
+
+static int same_bits(double a, double b) { return memcmp(&a, &b, sizeof a) == 0; }
+
+typedef struct simbuf {
+    void *mem;
+    cf_sim *sim;
+} simbuf;
+
+/* A sim after drying step 1, set by hand: top-row horizontal springs at d_1. */
+static double g_top = 0.0; /* natural length of the top row; 0 means d_1 */
+
+static cf_sim *make_dried1(simbuf *sb, int L, int H, double dt, cf_criterion crit,
+                           int64_t max_updates)
+{
+    cf_scene s;
+    size_t n;
+    int i;
+    cf_scene_default(&s);
+    s.L = L;
+    s.H = H;
+    s.ftol = FTOL;
+    s.criterion = crit;
+    s.max_updates = max_updates;
+    sb->sim = 0;
+    sb->mem = 0;
+    if (cf_workspace_bytes(&s, &n) != CF_OK) return 0;
+    sb->mem = malloc(n);
+    if (!sb->mem) return 0;
+    if (cf_init(&s, sb->mem, n, &sb->sim) != CF_OK) { free(sb->mem); sb->mem = 0; return 0; }
+    /* dt in the private copy: the white-box divergence checks use steps that
+     * cf_scene_validate refuses (dt^2 * 8 >= 2) */
+    sb->sim->sc.dt = dt;
+    for (i = 0; i < L - 1; i++)
+        sb->sim->l0[(H - 1) * (L - 1) + i] = g_top > 0.0 ? g_top : cf_dry_length(s.b, s.r, 1);
+    return sb->sim;
+}
+
+/* Max over sample nodes of |net force|, recomputed from positions and natural lengths with an
+ * order-free formula (per node, over its springs, k (|d| - l) d / |d| via hypot). Independent of
+ * the core's force arrays and of sim->fmax. */
+static double max_force_from_positions(const cf_sim *sim)
+{
+    const int L = sim->L, nn = sim->nodes;
+    double *gx = calloc((size_t)nn, sizeof *gx), *gy = calloc((size_t)nn, sizeof *gy);
+    double fmax = 0.0;
+    int s, n;
+    if (!gx || !gy) { free(gx); free(gy); return HUGE_VAL; }
+    for (s = 0; s < sim->springs; s++) {
+        cf_spring_state st;
+        double dx, dy, len, c;
+        cf_spring_info(sim, s, &st);
+        if (st.broken) continue;
+        dx = sim->x[st.b] - sim->x[st.a];
+        dy = sim->y[st.b] - sim->y[st.a];
+        len = hypot(dx, dy);
+        c = (len - st.natural) / len;
+        gx[st.a] += c * dx;
+        gy[st.a] += c * dy;
+        gx[st.b] -= c * dx;
+        gy[st.b] -= c * dy;
+    }
+    for (n = L; n < nn; n++) fmax = fmax > hypot(gx[n], gy[n]) ? fmax : hypot(gx[n], gy[n]);
+    free(gx);
+    free(gy);
+    return fmax;
+}
+
+/* Replay of a relaxation from the initial state of `sim` (which must not have moved yet):
+ * forces by cf_forces on a clone, the update x += F dt^2 applied here by hand, and the stopping
+ * rule of each criterion evaluated here, the k-th fmax being the max force after k updates.
+ * Checks that the rule does not hold for k < n and holds at k = n, and that the replayed
+ * positions after n updates are those cf_relax left in `done` (bit for bit). */
+static void replay(cft *t, const char *what, const cf_sim *done, int64_t n)
+{
+    simbuf sb;
+    cf_sim *c = make_dried1(&sb, done->L, done->H, done->sc.dt, done->sc.criterion,
+                            done->sc.max_updates);
+    const double dt2 = done->sc.dt * done->sc.dt, tol = done->sc.ftol;
+    const int stag = done->sc.criterion == CF_CRIT_STAGNATION;
+    double f, prev = 0.0;
+    int64_t k;
+    int bad = 0, i;
+    CFT_REQUIRE(t, c, "cf_init");
+    for (k = 0;; k++) {
+        int stop;
+        f = sqrt(cf_forces(c));
+        stop = f < tol || (stag && k > 0 && fabs(f - prev) < tol);
+        if (k < n && stop) {
+            if (bad++ < 5)
+                cft_fail(t, __FILE__, __LINE__, "%s: the criterion already held after %lld "
+                         "updates (fmax %.17g, previous %.17g), cf_relax went on to %lld", what,
+                         (long long)k, f, prev, (long long)n);
+        }
+        if (k == n) {
+            CFT_CHECK(t, stop, "%s: the criterion does not hold where cf_relax stopped (%lld "
+                      "updates): fmax %.17g, previous %.17g", what, (long long)n, f, prev);
+            break;
+        }
+        for (i = c->L; i < c->nodes; i++) {
+            c->x[i] += c->fx[i] * dt2;
+            c->y[i] += c->fy[i] * dt2;
+        }
+        prev = f;
+    }
+    CFT_CHECK(t, same_bits(done->last_relax.fmax_last, f), "%s: fmax_last %.17g, replay %.17g",
+              what, done->last_relax.fmax_last, f);
+    if (n > 0)
+        CFT_CHECK(t, same_bits(done->last_relax.fmax_prev, prev), "%s: fmax_prev %.17g, replay "
+                  "%.17g", what, done->last_relax.fmax_prev, prev);
+    for (i = 0; i < c->nodes; i++)
+        if (!same_bits(c->x[i], done->x[i]) || !same_bits(c->y[i], done->y[i])) {
+            cft_fail(t, __FILE__, __LINE__, "%s: replayed node %d at (%.17g, %.17g), cf_relax "
+                     "left (%.17g, %.17g)", what, i, c->x[i], c->y[i], done->x[i], done->y[i]);
+            break;
+        }
+    free(sb.mem);
+}
+
+/* Relax once with the real cap and record n; relax again from the same state with cap n - 1,
+ * which must be CF_ERR_UPDATE_LIMIT after exactly n - 1 updates (so the first run did not stop
+ * early by some other path), and with cap n, which must be CF_OK; then replay the loop. */
+static void check_stop(cft *t, int L, int H, double dt, cf_criterion crit, int64_t *n_out,
+                       double *f_out)
+{
+    simbuf a, b;
+    cf_sim *s1 = make_dried1(&a, L, H, dt, crit, 20000000), *s2; /* 20x the most needed */
+    char what[96];
+    cf_status st;
+    int64_t n;
+    double fmax;
+    sprintf(what, "L%d H%d dt %g %s", L, H, dt, crit == CF_CRIT_FORCE ? "force" : "stagnation");
+    *n_out = 0;
+    *f_out = 0.0;
+    CFT_REQUIRE(t, s1, "cf_init");
+    st = cf_relax(s1);
+    n = s1->last_relax.updates;
+    CFT_REQUIRE(t, st == CF_OK, "%s: cf_relax returned %s", what, cf_status_name(st));
+    CFT_REQUIRE(t, n >= 1, "%s: stopped after %lld updates: nothing to instrument", what,
+                (long long)n);
+    CFT_CHECK(t, s1->updates == n, "%s: sim->updates %lld, last_relax.updates %lld", what,
+              (long long)s1->updates, (long long)n);
+    CFT_CHECK(t, same_bits(s1->fmax, s1->last_relax.fmax_last), "%s: sim->fmax != fmax_last",
+              what);
+
+    /* the max force recomputed from the positions, not from the core's arrays */
+    fmax = max_force_from_positions(s1);
+    *n_out = n;
+    *f_out = fmax;
+    if (crit == CF_CRIT_FORCE) {
+        CFT_CHECK(t, fmax < FTOL, "%s: max force from positions %.17g >= ftol", what, fmax);
+        CFT_CHECK(t, s1->last_relax.fmax_prev >= FTOL, "%s: the force was already below ftol one "
+                  "update earlier (%.17g)", what, s1->last_relax.fmax_prev);
+    } else {
+        CFT_CHECK(t, fabs(s1->last_relax.fmax_last - s1->last_relax.fmax_prev) < FTOL,
+                  "%s: |fmax_last - fmax_prev| = %.3g >= ftol", what,
+                  fabs(s1->last_relax.fmax_last - s1->last_relax.fmax_prev));
+        CFT_CHECK(t, fabs(fmax - s1->last_relax.fmax_last) < 1e-15, "%s: max force from "
+                  "positions %.17g, core %.17g", what, fmax, s1->last_relax.fmax_last);
+    }
+
+    s2 = make_dried1(&b, L, H, dt, crit, n > 1 ? n - 1 : 1);
+    CFT_REQUIRE(t, s2, "cf_init");
+    s2->sc.max_updates = n - 1; /* 0 is below the scene's range: set it in the private copy */
+    st = cf_relax(s2);
+    CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT, "%s: with cap n - 1 = %lld cf_relax returned %s", what,
+              (long long)(n - 1), cf_status_name(st));
+    CFT_CHECK(t, s2->last_relax.updates == n - 1, "%s: with cap n - 1 it applied %lld updates",
+              what, (long long)s2->last_relax.updates);
+    free(b.mem);
+    s2 = make_dried1(&b, L, H, dt, crit, n);
+    CFT_REQUIRE(t, s2, "cf_init");
+    st = cf_relax(s2);
+    CFT_CHECK(t, st == CF_OK && s2->last_relax.updates == n, "%s: with cap n = %lld cf_relax "
+              "returned %s after %lld updates", what, (long long)n, cf_status_name(st),
+              (long long)s2->last_relax.updates);
+    free(b.mem);
+
+    replay(t, what, s1, n);
+    free(a.mem);
+}
+
+static void test_force_criterion_large_step(cft *t)
+{
+    int64_t n;
+    double f;
+    check_stop(t, 4, 2, 0.3, CF_CRIT_FORCE, &n, &f);
+    if (verbose(t)) printf("    force, L4 H2, dt 0.3: %lld updates, max force %.3g\n",
+                           (long long)n, f);
+    check_stop(t, 6, 3, 0.3, CF_CRIT_FORCE, &n, &f);
+    if (verbose(t)) printf("    force, L6 H3, dt 0.3: %lld updates, max force %.3g\n",
+                           (long long)n, f);
+}
+
+static void test_force_criterion_paper_dt(cft *t)
+{
+    int64_t n;
+    double f;
+    check_stop(t, 3, 2, 0.005, CF_CRIT_FORCE, &n, &f);
+    if (verbose(t)) printf("    force, L3 H2, dt 0.005: %lld updates, max force %.3g\n",
+                           (long long)n, f);
+}
+
+static void test_stagnation_criterion(cft *t)
+{
+    int64_t n;
+    double f;
+    check_stop(t, 4, 2, 0.005, CF_CRIT_STAGNATION, &n, &f);
+    if (verbose(t)) printf("    stagnation, L4 H2, dt 0.005: %lld updates, max force left %.3g\n",
+                           (long long)n, f);
+}
+
+/* Late in a run the stagnation rule may stop after a single update (spec section 8): a nearly
+ * relaxed state (top row at 1 - 1e-4, fmax 1e-4) changes fmax by ~1e-9 per update at
+ * dt = 0.005. The rule must be tested at k = 1 already, and the cap-(n-1) rerun is cap 0. */
+static void test_stagnation_one_update(cft *t)
+{
+    int64_t n;
+    double f;
+    g_top = 1.0 - 1e-4;
+    check_stop(t, 4, 2, 0.005, CF_CRIT_STAGNATION, &n, &f);
+    g_top = 0.0;
+    CFT_CHECK(t, n == 1, "stagnation from fmax 1e-4 stopped after %lld updates, want 1",
+              (long long)n);
+}
+
+static void test_stagnation_criterion_wider(cft *t)
+{
+    int64_t n;
+    double f;
+    check_stop(t, 8, 4, 0.005, CF_CRIT_STAGNATION, &n, &f);
+    if (verbose(t)) printf("    stagnation, L8 H4, dt 0.005: %lld updates, max force left %.3g\n",
+                           (long long)n, f);
+}
+
+/* The cap is an error at every level: cf_relax, cf_step and cf_run all return
+ * CF_ERR_UPDATE_LIMIT, never CF_OK, and the state is not reported as a finished run. */
+static void test_update_cap_is_error(cft *t)
+{
+    static const cf_criterion crits[] = {CF_CRIT_FORCE, CF_CRIT_STAGNATION};
+    size_t c;
+    for (c = 0; c < 2; c++) {
+        simbuf sb;
+        cf_scene s;
+        size_t n;
+        cf_sim *sim = make_dried1(&sb, 20, 8, 0.005, crits[c], 10);
+        cf_status st;
+        CFT_REQUIRE(t, sim, "cf_init");
+        st = cf_relax(sim);
+        CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT, "cf_relax with cap 10: %s", cf_status_name(st));
+        CFT_CHECK(t, sim->last_relax.updates == 10, "applied %lld updates",
+                  (long long)sim->last_relax.updates);
+        free(sb.mem);
+
+        /* through the public API: a whole timestep and a whole run */
+        cf_scene_default(&s);
+        s.criterion = crits[c];
+        s.max_updates = 10;
+        CFT_REQUIRE(t, cf_workspace_bytes(&s, &n) == CF_OK, "workspace");
+        sb.mem = malloc(n);
+        CFT_REQUIRE(t, sb.mem && cf_init(&s, sb.mem, n, &sim) == CF_OK, "cf_init");
+        st = cf_step(sim);
+        CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT, "cf_step with cap 10 returned %s",
+                  cf_status_name(st));
+        CFT_CHECK(t, !cf_done(sim), "a capped timestep marked the run done");
+        CFT_REQUIRE(t, cf_init(&s, sb.mem, n, &sim) == CF_OK, "cf_init");
+        st = cf_run(sim);
+        CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT, "cf_run with cap 10 returned %s",
+                  cf_status_name(st));
+        free(sb.mem);
+    }
+}
+
+/* The public API refuses a step at or above the stability bound: dt^2 * 8 >= 2, i.e. dt >= 0.5
+ * without slip (the Hessian of the energy is at most 8 for unit springs), and
+ * dt^2 (2 + slip_ky) >= 2 with slip. That is what keeps the failure below out of any run. */
+static void test_unstable_dt_refused(cft *t)
+{
+    static const double bad[] = {0.5, 0.75, 1.0, 3.0, 10.0};
+    static const double good[] = {0.005, 0.3, 0.45, 0.49};
+    size_t i;
+    for (i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        cf_scene s;
+        const char *field = 0, *why = 0;
+        size_t n;
+        cf_scene_default(&s);
+        s.dt = bad[i];
+        CFT_CHECK(t, cf_scene_validate(&s, &field, &why) == CF_ERR_RANGE && field &&
+                     !strcmp(field, "dt"), "dt = %g accepted (or not blamed on dt)", bad[i]);
+        CFT_CHECK(t, cf_workspace_bytes(&s, &n) == CF_ERR_RANGE, "dt = %g: workspace size given",
+                  bad[i]);
+    }
+    for (i = 0; i < sizeof good / sizeof good[0]; i++) {
+        cf_scene s;
+        cf_scene_default(&s);
+        s.dt = good[i];
+        CFT_CHECK(t, cf_scene_validate(&s, 0, 0) == CF_OK, "dt = %g refused", good[i]);
+    }
+    /* with slip the vertical hold adds slip_ky to the bound: at dt = 0.005, ky < 79998 */
+    {
+        cf_scene s;
+        cf_scene_default(&s);
+        s.vth = 1e-4;
+        s.slip_ky = 7e4;
+        CFT_CHECK(t, cf_scene_validate(&s, 0, 0) == CF_OK, "slip_ky 7e4 at dt 0.005 refused");
+        s.slip_ky = 1e5;
+        CFT_CHECK(t, cf_scene_validate(&s, 0, 0) == CF_ERR_RANGE, "slip_ky 1e5 at dt 0.005 "
+                  "(dt^2 (2 + ky) = 2.5) accepted");
+    }
+}
+
+/* Behind the validation the relaxation must still report an unstable step as divergence:
+ * forced into the private copy, dt = 1 and 3 (dt^2 = 1 > 2 / lambda_max, lambda_max about 4
+ * here) must end in CF_ERR_DIVERGED at the first update whose max force exceeds
+ * CF_FORCE_LIMIT, never in CF_OK. */
+static void check_diverges(cft *t, double dt)
+{
+    simbuf sb;
+    cf_sim *sim = make_dried1(&sb, 20, 8, dt, CF_CRIT_FORCE, 1000000);
+    cf_status st;
+    CFT_REQUIRE(t, sim, "cf_init");
+    st = cf_relax(sim);
+    CFT_CHECK(t, st == CF_ERR_DIVERGED, "dt %g: cf_relax returned %s after %lld updates (fmax "
+              "%.17g, one update earlier %.17g)", dt, cf_status_name(st),
+              (long long)sim->last_relax.updates, sim->last_relax.fmax_last,
+              sim->last_relax.fmax_prev);
+    /* a smooth blow-up crosses the limit before anything overflows: stop at the first update
+     * beyond it */
+    CFT_CHECK(t, sim->last_relax.fmax_last > CF_FORCE_LIMIT &&
+                 sim->last_relax.fmax_prev <= CF_FORCE_LIMIT, "dt %g: stopped at fmax %g (one "
+              "update before: %g), not where it first crossed %g", dt, sim->last_relax.fmax_last,
+              sim->last_relax.fmax_prev, CF_FORCE_LIMIT);
+    if (verbose(t))
+        printf("    dt %g: cf_relax %s after %lld updates (fmax %.3g, before %.3g)\n", dt,
+               cf_status_name(st), (long long)sim->last_relax.updates,
+               sim->last_relax.fmax_last, sim->last_relax.fmax_prev);
+    free(sb.mem);
+}
+
+static void test_divergence(cft *t)
+{
+    check_diverges(t, 1.0);
+    check_diverges(t, 3.0);
+}
+
+/* Just past the limit (dt = 0.75, dt^2 = 0.5625 > 2/4, forced into the private copy) the
+ * lattice does not blow up: the unstable mode saturates in a bounded, large oscillation (fmax
+ * about 1.5). With a cap that must end in an error, never in CF_OK. */
+static void test_unstable_capped(cft *t)
+{
+    simbuf sb;
+    cf_sim *sim = make_dried1(&sb, 20, 8, 0.75, CF_CRIT_FORCE, 20000);
+    cf_status st;
+    CFT_REQUIRE(t, sim, "cf_init");
+    st = cf_relax(sim);
+    CFT_CHECK(t, st != CF_OK, "dt 0.75: cf_relax returned ok after %lld updates with fmax %g",
+              (long long)sim->last_relax.updates, sim->last_relax.fmax_last);
+    if (verbose(t)) printf("    dt 0.75, force, cap 20000: %s, fmax %.3g\n", cf_status_name(st),
+                           sim->last_relax.fmax_last);
+    free(sb.mem);
+}
+
+/* A slipping substrate with a vertical hold beyond the bound (ky = 1e5 at dt = 0.005, forced
+ * into the private copy) diverges: the bound the validation uses is a real one. */
+static void test_slip_stiffness_diverges(cft *t)
+{
+    cf_scene s;
+    size_t n;
+    void *mem;
+    cf_sim *sim;
+    cf_status st;
+    cf_scene_default(&s);
+    s.vth = 1e-4;
+    s.slip_ky = 7e4;
+    CFT_REQUIRE(t, cf_workspace_bytes(&s, &n) == CF_OK, "workspace");
+    mem = malloc(n);
+    CFT_REQUIRE(t, mem && cf_init(&s, mem, n, &sim) == CF_OK, "cf_init");
+    sim->sc.slip_ky = 1e5;
+    sim->sc.max_updates = 1000000;
+    st = cf_step(sim);
+    CFT_CHECK(t, st == CF_ERR_DIVERGED || st == CF_ERR_NAN, "slip_ky 1e5, dt 0.005: cf_step "
+              "returned %s", cf_status_name(st));
+    free(mem);
+}
+
+/* Just below the limit the same lattice converges: the divergence above is the step's doing. */
+static void test_stable_below_limit(cft *t)
+{
+    simbuf sb;
+    cf_sim *sim = make_dried1(&sb, 20, 8, 0.49, CF_CRIT_FORCE, 1000000);
+    cf_status st;
+    CFT_REQUIRE(t, sim, "cf_init");
+    st = cf_relax(sim);
+    CFT_CHECK(t, st == CF_OK, "dt 0.49 (dt^2 = 0.2401 < 2/8): cf_relax returned %s",
+              cf_status_name(st));
+    CFT_CHECK(t, max_force_from_positions(sim) < FTOL, "dt 0.49: max force %.3g",
+              max_force_from_positions(sim));
+    if (verbose(t)) printf("    dt 0.49, force, L20 H8: %lld updates\n",
+                           (long long)sim->last_relax.updates);
+    free(sb.mem);
+}
+
+void suite_convergence(cft *t)
+{
+    cft_run(t, "convergence/force_criterion_dt0.3", CFT_QUICK, test_force_criterion_large_step);
+    cft_run(t, "convergence/stagnation_first_update", CFT_QUICK, test_stagnation_criterion);
+    cft_run(t, "convergence/stagnation_after_one_update", CFT_QUICK, test_stagnation_one_update);
+    cft_run(t, "convergence/update_cap_is_error", CFT_QUICK, test_update_cap_is_error);
+    cft_run(t, "convergence/unstable_dt_refused", CFT_QUICK, test_unstable_dt_refused);
+    cft_run(t, "convergence/divergence_dt1_dt3", CFT_QUICK, test_divergence);
+    cft_run(t, "convergence/unstable_dt0.75_never_ok", CFT_QUICK, test_unstable_capped);
+    cft_run(t, "convergence/slip_stiffness_diverges", CFT_QUICK, test_slip_stiffness_diverges);
+    cft_run(t, "convergence/stable_at_dt0.49", CFT_QUICK, test_stable_below_limit);
+    cft_run(t, "convergence/force_criterion_paper_dt", CFT_FULL, test_force_criterion_paper_dt);
+    cft_run(t, "convergence/stagnation_L8H4", CFT_FULL, test_stagnation_criterion_wider);
+}

@@ -1,0 +1,483 @@
+/* check_drying.c - suite "drying": the deterministic exp/log against the host libm, the drying
+ * law d_n = exp(b (r^-n - 1) / ln r) against its libm evaluation and the spec's printed digits,
+ * the saturation step, and the layer front with its t_d lag (white box, through sim.h).
+ *
+ * libm is the independent oracle here: glibc's exp and log are accurate to well under 1 ulp, so
+ * "within 1 ulp of libm" bounds cf_exp/cf_log's own error by about 1.5 ulp in the worst case and
+ * catches any wrong coefficient, reduction or scaling step (those cost many ulps). */
+#include "runner.h"
+#include "sim.h"
+
+#include <float.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define B_PAPER 0.05
+#define R_PAPER 1.1
+
+/* Distance in ulps between two finite doubles (or equal infinities): the difference of their
+ * positions on the ordered line of doubles. NaN gives a huge distance unless both are NaN. */
+static int64_t ordered(double d)
+{
+    int64_t i;
+    memcpy(&i, &d, sizeof i);
+    return i < 0 ? INT64_MIN - i : i;
+}
+
+static int64_t ulps(double a, double b)
+{
+    int64_t d;
+    if (a != a || b != b) return (a != a && b != b) ? 0 : INT64_MAX;
+    d = ordered(a) - ordered(b);
+    return d < 0 ? -d : d;
+}
+
+/* ulp statistics over one range. */
+typedef struct ulp_stats {
+    long n, exact, one, worse;
+    int64_t max;
+    double worst_x;
+} ulp_stats;
+
+static void stats_add(ulp_stats *s, double x, double got, double want)
+{
+    const int64_t u = ulps(got, want);
+    s->n++;
+    if (u == 0) s->exact++;
+    else if (u == 1) s->one++;
+    else s->worse++;
+    if (u > s->max) { s->max = u; s->worst_x = x; }
+}
+
+/* Figures are printed when CFT_VERBOSE is set in the environment (or on a failure). */
+static int verbose(const cft *t) { return t->verbose || getenv("CFT_VERBOSE") != 0; }
+
+static void stats_report(cft *t, const char *what, const ulp_stats *s)
+{
+    if (verbose(t) || s->worse)
+        printf("    %s: %ld points, %ld exact, %ld at 1 ulp, %ld worse (max %lld ulp at %.17g)\n",
+               what, s->n, s->exact, s->one, s->worse, (long long)s->max, s->worst_x);
+}
+
+/* Sweep cf_exp over [lo, hi] with n + 1 evenly spaced points. */
+static void sweep_exp(cft *t, const char *what, double lo, double hi, long n)
+{
+    ulp_stats s;
+    long i;
+    memset(&s, 0, sizeof s);
+    for (i = 0; i <= n; i++) {
+        const double x = lo + (hi - lo) * ((double)i / (double)n);
+        stats_add(&s, x, cf_exp(x), exp(x));
+    }
+    stats_report(t, what, &s);
+    CFT_CHECK(t, s.max <= 1, "cf_exp on %s: %ld points off by more than 1 ulp, worst %lld ulp "
+              "at x = %.17g", what, s.worse, (long long)s.max, s.worst_x);
+}
+
+/* Sweep cf_log over [lo, hi] geometrically (evenly in log x) with n + 1 points. */
+static void sweep_log_geometric(cft *t, const char *what, double lo, double hi, long n)
+{
+    ulp_stats s;
+    const double llo = log(lo), span = log(hi) - llo;
+    long i;
+    memset(&s, 0, sizeof s);
+    for (i = 0; i <= n; i++) {
+        const double x = exp(llo + span * ((double)i / (double)n));
+        stats_add(&s, x, cf_log(x), log(x));
+    }
+    stats_report(t, what, &s);
+    CFT_CHECK(t, s.max <= 1, "cf_log on %s: %ld points off by more than 1 ulp, worst %lld ulp "
+              "at x = %.17g", what, s.worse, (long long)s.max, s.worst_x);
+}
+
+static void sweep_log_linear(cft *t, const char *what, double lo, double hi, long n)
+{
+    ulp_stats s;
+    long i;
+    memset(&s, 0, sizeof s);
+    for (i = 0; i <= n; i++) {
+        const double x = lo + (hi - lo) * ((double)i / (double)n);
+        stats_add(&s, x, cf_log(x), log(x));
+    }
+    stats_report(t, what, &s);
+    CFT_CHECK(t, s.max <= 1, "cf_log on %s: %ld points off by more than 1 ulp, worst %lld ulp "
+              "at x = %.17g", what, s.worse, (long long)s.max, s.worst_x);
+}
+
+/* Random bit patterns: a fixed-seed 64-bit LCG (Knuth's MMIX constants). */
+static uint64_t lcg_next(uint64_t *s)
+{
+    *s = *s * 6364136223846793005ull + 1442695040888963407ull;
+    return *s;
+}
+
+static double from_bits(uint64_t u)
+{
+    double d;
+    memcpy(&d, &u, sizeof d);
+    return d;
+}
+
+/* ---------------------------------------------------------------------------------------- */
+
+static void test_exp_drying_range(cft *t)
+{
+    /* the drying law calls exp on -n ln r (n = 0..400: [-38.2, 0]) and on b (p - 1) / ln r
+     * in [-b / ln r, 0] = [-0.525, 0] */
+    sweep_exp(t, "[-40, 0]", -40.0, 0.0, 200000);
+    sweep_exp(t, "[-0.6, 0.6]", -0.6, 0.6, 200000);
+    sweep_exp(t, "[-1e-8, 1e-8] (tiny-argument branch)", -1e-8, 1e-8, 20000);
+}
+
+static void test_exp_full_range(cft *t)
+{
+    ulp_stats s;
+    uint64_t seed = 12345;
+    long i;
+    sweep_exp(t, "[-745.2, 709.79] (full domain, subnormal results included)", -745.2, 709.79,
+              4000000);
+    sweep_exp(t, "[-2, 2]", -2.0, 2.0, 2000000);
+    /* random doubles of every magnitude below the overflow threshold */
+    memset(&s, 0, sizeof s);
+    for (i = 0; i < 1000000; i++) {
+        double x = from_bits(lcg_next(&seed));
+        if (x != x || fabs(x) > 709.78) continue;
+        stats_add(&s, x, cf_exp(x), exp(x));
+    }
+    stats_report(t, "random bit patterns", &s);
+    CFT_CHECK(t, s.max <= 1, "cf_exp on random doubles: worst %lld ulp at %.17g", (long long)s.max,
+              s.worst_x);
+    /* dense near the branch points: overflow (k = 1024, the scaled y must stay below 1),
+     * the switch to the subnormal path (k = -1021, x ~ -707.7) and underflow */
+    sweep_exp(t, "[709, 709.7827128933839] (below overflow)", 709.0, 709.782712893383973096,
+              200000);
+    sweep_exp(t, "[-709, -706] (k = -1021 switch)", -709.0, -706.0, 200000);
+    sweep_exp(t, "[-745.1332191019411, -744] (last subnormals)", -745.13321910194110842, -744.0,
+              200000);
+    {
+        double x = 709.782712893383973096;
+        int q;
+        for (q = 0; q < 1000; q++, x = nextafter(x, 0.0))
+            CFT_CHECK(t, ulps(cf_exp(x), exp(x)) <= 1, "cf_exp(%.17g) = %.17g, libm %.17g", x,
+                      cf_exp(x), exp(x));
+    }
+    /* the edges: overflow, underflow, zero, NaN */
+    CFT_CHECK(t, cf_exp(709.78) == exp(709.78), "exp(709.78)");
+    CFT_CHECK(t, cf_exp(710.0) == HUGE_VAL, "cf_exp(710) = %g, want inf", cf_exp(710.0));
+    CFT_CHECK(t, cf_exp(-746.0) == 0.0, "cf_exp(-746) = %g, want 0", cf_exp(-746.0));
+    CFT_CHECK(t, cf_exp(0.0) == 1.0 && cf_exp(-0.0) == 1.0, "cf_exp(0) = %.17g", cf_exp(0.0));
+    CFT_CHECK(t, cf_exp(NAN) != cf_exp(NAN), "cf_exp(NaN) is not NaN");
+    CFT_CHECK(t, cf_exp(-HUGE_VAL) == 0.0 && cf_exp(HUGE_VAL) == HUGE_VAL, "cf_exp(+-inf)");
+}
+
+static void test_log_drying_range(cft *t)
+{
+    sweep_log_linear(t, "[0.5, 2]", 0.5, 2.0, 300000);
+    sweep_log_linear(t, "[1, 1.2] (r of the paper)", 1.0, 1.2, 100000);
+    sweep_log_linear(t, "[1 - 2^-18, 1 + 2^-18] (short-series branch)", 1.0 - 1.0 / 262144.0,
+                     1.0 + 1.0 / 262144.0, 100000);
+    CFT_CHECK(t, cf_log(1.0) == 0.0, "cf_log(1) = %.17g", cf_log(1.0));
+}
+
+static void test_log_full_range(cft *t)
+{
+    ulp_stats s;
+    uint64_t seed = 987654321;
+    long i;
+    sweep_log_geometric(t, "[2^-1074, 2^1023] (all magnitudes, subnormals included)",
+                        4.9406564584124654e-324, 8.98846567431158e307, 4000000);
+    sweep_log_linear(t, "[0.25, 4]", 0.25, 4.0, 2000000);
+    memset(&s, 0, sizeof s);
+    for (i = 0; i < 1000000; i++) {
+        const double x = from_bits(lcg_next(&seed) >> 1); /* positive: sign bit clear */
+        if (x != x || x == HUGE_VAL || x == 0.0) continue;
+        stats_add(&s, x, cf_log(x), log(x));
+    }
+    stats_report(t, "random positive bit patterns", &s);
+    CFT_CHECK(t, s.max <= 1, "cf_log on random doubles: worst %lld ulp at %.17g", (long long)s.max,
+              s.worst_x);
+    CFT_CHECK(t, ulps(cf_log(DBL_MAX), log(DBL_MAX)) <= 1, "cf_log(DBL_MAX)");
+    CFT_CHECK(t, ulps(cf_log(DBL_MIN), log(DBL_MIN)) <= 1, "cf_log(DBL_MIN)");
+    CFT_CHECK(t, ulps(cf_log(nextafter(1.0, 2.0)), log(nextafter(1.0, 2.0))) <= 1, "cf_log(1+)");
+    CFT_CHECK(t, ulps(cf_log(nextafter(1.0, 0.0)), log(nextafter(1.0, 0.0))) <= 1, "cf_log(1-)");
+    CFT_CHECK(t, cf_log(0.0) == -HUGE_VAL, "cf_log(0) = %g, want -inf", cf_log(0.0));
+    CFT_CHECK(t, cf_log(-1.0) != cf_log(-1.0), "cf_log(-1) is not NaN");
+    CFT_CHECK(t, cf_log(HUGE_VAL) == HUGE_VAL, "cf_log(inf)");
+    CFT_CHECK(t, cf_log(NAN) != cf_log(NAN), "cf_log(NaN) is not NaN");
+    CFT_CHECK(t, ulps(cf_log(4.9406564584124654e-324), log(4.9406564584124654e-324)) <= 1,
+              "cf_log(min subnormal)");
+}
+
+/* The exact arguments of the drying law, n = 0..400, with the core's own evaluation order:
+ * ln r, then exp(-n ln r), then exp((b (p - 1)) / ln r). */
+static void test_exp_log_drying_arguments(cft *t)
+{
+    static const double rs[] = {1.1, 1.01, 1.5, 2.0, 3.7};
+    static const double bs[] = {0.05, 0.01, 0.2, 1.0};
+    size_t ir, ib;
+    int n;
+    for (ir = 0; ir < sizeof rs / sizeof rs[0]; ir++) {
+        const double lnr = cf_log(rs[ir]);
+        CFT_CHECK(t, ulps(lnr, log(rs[ir])) <= 1, "cf_log(%g) = %.17g, libm %.17g", rs[ir], lnr,
+                  log(rs[ir]));
+        for (n = 0; n <= 400; n++) {
+            const double a = -(double)n * lnr, p = cf_exp(a);
+            CFT_CHECK(t, ulps(p, exp(a)) <= 1, "cf_exp(%.17g) (n = %d, r = %g)", a, n, rs[ir]);
+            for (ib = 0; ib < sizeof bs / sizeof bs[0]; ib++) {
+                const double e = (bs[ib] * (p - 1.0)) / lnr;
+                CFT_CHECK(t, ulps(cf_exp(e), exp(e)) <= 1, "cf_exp(%.17g) (n = %d, r = %g, b = %g)",
+                          e, n, rs[ir], bs[ib]);
+            }
+        }
+    }
+}
+
+/* The libm evaluation of the law, written from the spec: exp(b (r^-n - 1) / ln r). */
+static double libm_dry(double b, double r, int n)
+{
+    return exp(b * (pow(r, -(double)n) - 1.0) / log(r));
+}
+
+/* The spacing of doubles at d (d > 0). */
+static double ulp_of(double d) { return nextafter(d, HUGE_VAL) - d; }
+
+static void test_dry_length_vs_libm(cft *t)
+{
+    static const double rs[] = {1.1, 1.01, 1.05, 1.5, 2.0};
+    static const double bs[] = {0.05, 0.02, 0.5, 2.0};
+    size_t ir, ib;
+    int n, worst_n = 0;
+    int64_t worst = 0;
+    for (n = 0; n <= 400; n++) {
+        const double d = cf_dry_length(B_PAPER, R_PAPER, n);
+        const int64_t u = ulps(d, libm_dry(B_PAPER, R_PAPER, n));
+        if (u > worst) { worst = u; worst_n = n; }
+        CFT_CHECK(t, u <= 1, "d_%d = %.17g, libm %.17g (%lld ulp)", n, d,
+                  libm_dry(B_PAPER, R_PAPER, n), (long long)u);
+    }
+    if (verbose(t)) printf("    d_n (b 0.05, r 1.1), n = 0..400: max %lld ulp (n = %d)\n",
+                           (long long)worst, worst_n);
+    /* Other parameters the scene accepts. There the law itself is ill-conditioned: an argument
+     * a = b (r^-n - 1) / ln r carries a rounding error of order |a| eps, which exp turns into a
+     * relative error of the same size, in any evaluation (libm's too). So compare with a
+     * long double evaluation (x86: 64-bit mantissa) and allow 2 + 2 b / ln r ulps: measured
+     * errors are about 1.1 b / ln r + 1 (b 0.5, r 1.01: 55 ulps; b 0.05, r 1.1: 1.1 ulps).
+     * A wrong formula (r^-(n+1), b / log10 r, ...) is off by ~1e12 ulps. Where long double is
+     * double the oracle has the same error again, so the allowance doubles. */
+    for (ir = 0; ir < sizeof rs / sizeof rs[0]; ir++)
+        for (ib = 0; ib < sizeof bs / sizeof bs[0]; ib++) {
+            const double b = bs[ib], r = rs[ir];
+            const double allow = (LDBL_MANT_DIG > DBL_MANT_DIG ? 1.0 : 2.0) *
+                                 (2.0 + 2.0 * b / log(r));
+            double worst_u = 0.0;
+            for (n = 0; n <= 400; n++) {
+                const long double w = expl((long double)b *
+                                           (powl((long double)r, -(long double)n) - 1.0L) /
+                                           logl((long double)r));
+                const double d = cf_dry_length(b, r, n);
+                const double u = fabs((double)(((long double)d - w) / (long double)ulp_of(d)));
+                if (u > worst_u) worst_u = u;
+                CFT_CHECK(t, u <= allow, "d_%d(b %g, r %g) = %.17g, long double %.17Lg: %.2f ulp "
+                          "> %.2f allowed", n, b, r, d, w, u, allow);
+            }
+            if (verbose(t)) printf("    d_n (b %g, r %g), n = 0..400: max %.2f ulp from the long "
+                                   "double law (allowed %.2f)\n", b, r, worst_u, allow);
+        }
+    /* d_min against exp(-b / ln r) */
+    CFT_CHECK(t, ulps(cf_dry_min(B_PAPER, R_PAPER), exp(-B_PAPER / log(R_PAPER))) <= 1,
+              "d_min = %.17g, libm %.17g", cf_dry_min(B_PAPER, R_PAPER),
+              exp(-B_PAPER / log(R_PAPER)));
+    CFT_CHECK(t, cf_dry_length(B_PAPER, R_PAPER, 0) == 1.0, "d_0 = %.17g, want 1",
+              cf_dry_length(B_PAPER, R_PAPER, 0));
+    CFT_CHECK(t, cf_dry_length(B_PAPER, R_PAPER, -3) == 1.0, "d_-3 = %.17g, want 1 (no drying)",
+              cf_dry_length(B_PAPER, R_PAPER, -3));
+}
+
+/* The digits the spec prints (section 2) and the value the LAMMPS reference used. */
+static void test_dry_spec_digits(cft *t)
+{
+    const double d1 = cf_dry_length(B_PAPER, R_PAPER, 1), dmin = cf_dry_min(B_PAPER, R_PAPER);
+    CFT_CHECK(t, d1 >= 0.95342818326400 && d1 < 0.95342818326401,
+              "d_1 = %.17g does not start 0.95342818326400", d1);
+    CFT_CHECK(t, dmin >= 0.591790297 && dmin < 0.591790298,
+              "d_min = %.17g does not start 0.591790297", dmin);
+    /* ../shared/reference/README.md: d_1 = 0.9534281832640076 (17 digits round-trip exactly) */
+    CFT_CHECK(t, d1 == strtod("0.9534281832640076", 0), "d_1 = %.17g, the reference used "
+              "0.9534281832640076", d1);
+    /* far past saturation r^-n - 1 rounds to -1 and d_n is d_min to the last bit */
+    CFT_CHECK(t, cf_dry_length(B_PAPER, R_PAPER, 1000) == dmin, "d_1000 = %.17g != d_min %.17g",
+              cf_dry_length(B_PAPER, R_PAPER, 1000), dmin);
+}
+
+static void test_dry_monotone(cft *t)
+{
+    const double dmin = cf_dry_min(B_PAPER, R_PAPER);
+    double prev = cf_dry_length(B_PAPER, R_PAPER, 0);
+    int n, strict_until = 0;
+    for (n = 1; n <= 2000; n++) {
+        const double d = cf_dry_length(B_PAPER, R_PAPER, n);
+        CFT_CHECK(t, d <= prev, "d_%d = %.17g > d_%d = %.17g", n, d, n - 1, prev);
+        CFT_CHECK(t, d >= dmin, "d_%d = %.17g below d_min %.17g", n, d, dmin);
+        if (d < prev && strict_until == n - 1) strict_until = n;
+        prev = d;
+    }
+    /* the decrement d_n - d_n+1 ~ 0.028 r^-n exceeds a few ulps of 0.6 up to n ~ 300 */
+    CFT_CHECK(t, strict_until >= 300, "d_n stops decreasing strictly at n = %d", strict_until + 1);
+    if (verbose(t)) printf("    d_n strictly decreasing for n <= %d\n", strict_until);
+}
+
+/* First n with d_n - d_min < tol, evaluated with libm only. */
+static int libm_saturation(double b, double r, double tol)
+{
+    const double dmin = exp(-b / log(r));
+    int n;
+    for (n = 0; n < 100000; n++)
+        if (libm_dry(b, r, n) - dmin < tol) return n;
+    return -1;
+}
+
+static void test_dry_saturation(cft *t)
+{
+    static const double tols[] = {1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-12};
+    static const double rs[] = {1.1, 1.5, 1.02};
+    static const double bs[] = {0.05, 0.3};
+    size_t it, ir, ib;
+    CFT_CHECK(t, libm_saturation(B_PAPER, R_PAPER, 1e-7) == 157,
+              "libm: the top layer saturates (1e-7) at step %d, the spec says 157",
+              libm_saturation(B_PAPER, R_PAPER, 1e-7));
+    CFT_CHECK(t, cf_dry_saturation_step(B_PAPER, R_PAPER, 1e-7) == 157,
+              "cf_dry_saturation_step(0.05, 1.1, 1e-7) = %d, the spec says 157",
+              cf_dry_saturation_step(B_PAPER, R_PAPER, 1e-7));
+    for (ir = 0; ir < sizeof rs / sizeof rs[0]; ir++)
+        for (ib = 0; ib < sizeof bs / sizeof bs[0]; ib++)
+            for (it = 0; it < sizeof tols / sizeof tols[0]; it++) {
+                const double b = bs[ib], r = rs[ir], tol = tols[it];
+                const int want = libm_saturation(b, r, tol);
+                const int got = cf_dry_saturation_step(b, r, tol);
+                /* the two can only disagree if d_n - d_min is within rounding of tol */
+                const double gap = libm_dry(b, r, want) - exp(-b / log(r)) - tol;
+                if (fabs(gap) < 1e-15) continue;
+                CFT_CHECK(t, got == want, "saturation step (b %g, r %g, tol %g) = %d, libm %d", b,
+                          r, tol, got, want);
+            }
+}
+
+/* ---- the layer front through cf_drying_apply (white box) ------------------------------- */
+
+typedef struct simbuf {
+    void *mem;
+    cf_sim *sim;
+} simbuf;
+
+static int make_sim(simbuf *sb, const cf_scene *s)
+{
+    size_t n;
+    sb->mem = 0;
+    sb->sim = 0;
+    if (cf_workspace_bytes(s, &n) != CF_OK) return 0;
+    sb->mem = malloc(n);
+    if (!sb->mem) return 0;
+    if (cf_init(s, sb->mem, n, &sb->sim) != CF_OK) { free(sb->mem); sb->mem = 0; return 0; }
+    return 1;
+}
+
+/* Which layer a spring belongs to, from the spec: layer p = horizontal springs of row p and
+ * vertical springs from row p up; the adhesion springs (row 0 -> 1) are "layer 0". Computed from
+ * cf_spring_info (end nodes), not from the core's index arithmetic. */
+static int layer_of(const cf_sim *sim, int s)
+{
+    cf_spring_state st;
+    cf_spring_info(sim, s, &st);
+    return st.a / sim->L; /* the row of the lower end: the row of a horizontal spring */
+}
+
+static void check_front(cft *t, int L, int H, int td, int adhesion_dries, double dry_tol)
+{
+    cf_scene sc;
+    simbuf sb;
+    cf_sim *sim;
+    int T, s, sat_step, last_T, sat_seen = 0;
+    double *prev;
+    cf_scene_default(&sc);
+    sc.L = L;
+    sc.H = H;
+    sc.td = td;
+    sc.adhesion_dries = adhesion_dries;
+    sc.dry_tol = dry_tol;
+    CFT_REQUIRE(t, make_sim(&sb, &sc), "cf_init failed");
+    sim = sb.sim;
+    prev = malloc((size_t)sim->springs * sizeof *prev);
+    CFT_REQUIRE(t, prev != 0, "malloc");
+    for (s = 0; s < sim->springs; s++) prev[s] = sim->l0[s];
+    sat_step = cf_dry_saturation_step(sc.b, sc.r, dry_tol);
+    /* the lowest drying layer (1, or 0 with adhesion_dries) reaches sat_step at this T */
+    last_T = sat_step + (H - (adhesion_dries ? 0 : 1)) * td;
+    for (T = 1; T <= last_T + td + 2; T++) {
+        int saturated = -1, changed, any = 0, all_close = 1;
+        changed = cf_drying_apply(sim, T, &saturated);
+        for (s = 0; s < sim->springs; s++) {
+            const int p = layer_of(sim, s);
+            double want;
+            if (p == 0 && !adhesion_dries) {
+                want = 1.0;
+            } else {
+                const int step = T - (H - p) * td;
+                want = cf_dry_length(sc.b, sc.r, step > 0 ? step : 0);
+            }
+            CFT_CHECK(t, sim->l0[s] == want, "L%d H%d td%d adh%d T=%d spring %d (layer %d): "
+                      "l0 = %.17g, want %.17g", L, H, td, adhesion_dries, T, s, p, sim->l0[s],
+                      want);
+            if (sim->l0[s] != prev[s]) any = 1;
+            prev[s] = sim->l0[s];
+            if (!(p == 0 && !adhesion_dries) && !(sim->l0[s] - sim->d_min < dry_tol))
+                all_close = 0;
+        }
+        CFT_CHECK(t, changed == any, "T=%d: cf_drying_apply says changed=%d, lengths changed=%d",
+                  T, changed, any);
+        /* saturated exactly when every drying spring is within dry_tol of d_min (spec 2) */
+        CFT_CHECK(t, saturated == all_close, "L%d H%d td%d adh%d T=%d: saturated=%d, every "
+                  "drying length within tol: %d", L, H, td, adhesion_dries, T, saturated,
+                  all_close);
+        CFT_CHECK(t, saturated == (T >= last_T), "T=%d: saturated=%d, want %d (lowest layer "
+                  "reaches step %d at T=%d)", T, saturated, T >= last_T, sat_step, last_T);
+        if (saturated) sat_seen = 1;
+    }
+    CFT_CHECK(t, sat_seen, "never saturated");
+    free(prev);
+    free(sb.mem);
+}
+
+static void test_front_small(cft *t)
+{
+    check_front(t, 3, 4, 1, 0, 1e-3);
+    check_front(t, 3, 4, 3, 0, 1e-3);
+    check_front(t, 3, 4, 2, 1, 1e-3);
+    check_front(t, 2, 1, 1, 0, 1e-3);
+    check_front(t, 2, 1, 5, 1, 1e-3);
+    /* a long lag: the top layer reaches d_min to the last bit (n ~ 400) while the adhesion
+     * layer still dries, so only vertical springs change in those timesteps */
+    check_front(t, 2, 1, 300, 1, 1e-3);
+}
+
+static void test_front_paper_tol(cft *t)
+{
+    check_front(t, 4, 3, 1, 0, 1e-7);
+    check_front(t, 4, 3, 7, 1, 1e-7);
+    check_front(t, 3, 8, 2, 0, 1e-7);
+}
+
+void suite_drying(cft *t)
+{
+    cft_run(t, "drying/exp_drying_range_1ulp", CFT_QUICK, test_exp_drying_range);
+    cft_run(t, "drying/log_drying_range_1ulp", CFT_QUICK, test_log_drying_range);
+    cft_run(t, "drying/exp_log_exact_law_arguments", CFT_QUICK, test_exp_log_drying_arguments);
+    cft_run(t, "drying/dry_length_vs_libm_n0_400", CFT_QUICK, test_dry_length_vs_libm);
+    cft_run(t, "drying/spec_digits_d1_dmin", CFT_QUICK, test_dry_spec_digits);
+    cft_run(t, "drying/monotone_decrease", CFT_QUICK, test_dry_monotone);
+    cft_run(t, "drying/saturation_step_157", CFT_QUICK, test_dry_saturation);
+    cft_run(t, "drying/layer_front_td_lag", CFT_QUICK, test_front_small);
+    cft_run(t, "drying/layer_front_paper_tol", CFT_QUICK, test_front_paper_tol);
+    cft_run(t, "drying/exp_full_domain_1ulp", CFT_FULL, test_exp_full_range);
+    cft_run(t, "drying/log_full_domain_1ulp", CFT_FULL, test_log_full_range);
+}

@@ -1,0 +1,612 @@
+/* check_verlet.c - suite "verlet": the paper's force and update ("simplified Verlet",
+ * x <- x + F dt^2, unit mass) checked to the last bit against forces written out here by hand,
+ * the force against minus the gradient of the energy, and energy descent below the stability
+ * limit (white box, through sim.h).
+ *
+ * The hand computation follows the evaluation order documented in relax_paper.c, so equality is
+ * exact (compared bit for bit): per spring d = x_b - x_a, len = sqrt(dx dx + dy dy),
+ * c = (k (len - l)) / len, f = c d (the force on the lower-index end a); per sample node
+ * g = ((right - left) + up) - down, a missing spring contributing +0.0. A different order or
+ * formula is caught by the bit comparison; a wrong formula also by the order-free checks. */
+#include "runner.h"
+#include "sim.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+static int verbose(const cft *t) { return t->verbose || getenv("CFT_VERBOSE") != 0; }
+
+static int same_bits(double a, double b) { return memcmp(&a, &b, sizeof a) == 0; }
+
+/* Fixed-seed LCG (Knuth's MMIX constants); uniform in [0, 1) from the top 53 bits. */
+static double lcg_uniform(uint64_t *s)
+{
+    *s = *s * 6364136223846793005ull + 1442695040888963407ull;
+    return (double)(*s >> 11) * (1.0 / 9007199254740992.0);
+}
+
+typedef struct simbuf {
+    void *mem;
+    cf_sim *sim;
+} simbuf;
+
+static cf_sim *make_sim(simbuf *sb, int L, int H, double dt)
+{
+    cf_scene s;
+    size_t n;
+    cf_scene_default(&s);
+    s.L = L;
+    s.H = H;
+    s.dt = dt;
+    s.criterion = CF_CRIT_FORCE;
+    sb->sim = 0;
+    sb->mem = 0;
+    if (cf_workspace_bytes(&s, &n) != CF_OK) return 0;
+    sb->mem = malloc(n);
+    if (!sb->mem) return 0;
+    if (cf_init(&s, sb->mem, n, &sb->sim) != CF_OK) { free(sb->mem); sb->mem = 0; return 0; }
+    return sb->sim;
+}
+
+/* Canonical spring indices, from the order documented in clayfilm.h. */
+static int h_index(int L, int i, int j) { return (j - 1) * (L - 1) + i; }          /* (i,j)-(i+1,j) */
+static int v_index(int L, int H, int i, int j) { return H * (L - 1) + j * L + i; } /* (i,j)-(i,j+1) */
+
+/* Force of a spring on end a = (xa, ya) from end b, written from the spec's formula
+ * k (|d| - l) d / |d| in the documented evaluation order. */
+static void spring_force(double xa, double ya, double xb, double yb, double k, double l,
+                         double *fx, double *fy)
+{
+    const double dx = xb - xa, dy = yb - ya;
+    const double len = sqrt(dx * dx + dy * dy);
+    const double c = (k * (len - l)) / len;
+    *fx = c * dx;
+    *fy = c * dy;
+}
+
+/* The same force evaluated in another order, k (len - l) (d / len): equal up to rounding. */
+static void spring_force_alt(double xa, double ya, double xb, double yb, double k, double l,
+                             double *fx, double *fy)
+{
+    const double dx = xb - xa, dy = yb - ya;
+    const double len = hypot(dx, dy);
+    *fx = k * (len - l) * (dx / len);
+    *fy = k * (len - l) * (dy / len);
+}
+
+typedef void (*force_fn)(double, double, double, double, double, double, double *, double *);
+
+/* Net force on every sample node by hand (substrate nodes: 0), and the max of fx^2 + fy^2. */
+static double hand_forces(const cf_sim *sim, const double *x, const double *y, force_fn f,
+                          double *fx, double *fy)
+{
+    const int L = sim->L, H = sim->H;
+    double fmax2 = 0.0;
+    int i, j;
+    for (i = 0; i < L; i++) fx[i] = fy[i] = 0.0;
+    for (j = 1; j <= H; j++) {
+        for (i = 0; i < L; i++) {
+            const int n = j * L + i;
+            double rx = 0.0, ry = 0.0, lx = 0.0, ly = 0.0, ux = 0.0, uy = 0.0, dx, dy, f2;
+            int s;
+            if (i < L - 1) {
+                s = h_index(L, i, j);
+                f(x[n], y[n], x[n + 1], y[n + 1], sim->k[s], sim->l0[s], &rx, &ry);
+            }
+            if (i > 0) {
+                s = h_index(L, i - 1, j);
+                f(x[n - 1], y[n - 1], x[n], y[n], sim->k[s], sim->l0[s], &lx, &ly);
+            }
+            if (j < H) {
+                s = v_index(L, H, i, j);
+                f(x[n], y[n], x[n + L], y[n + L], sim->k[s], sim->l0[s], &ux, &uy);
+            }
+            s = v_index(L, H, i, j - 1);
+            f(x[n - L], y[n - L], x[n], y[n], sim->k[s], sim->l0[s], &dx, &dy);
+            fx[n] = ((rx - lx) + ux) - dx;
+            fy[n] = ((ry - ly) + uy) - dy;
+            f2 = fx[n] * fx[n] + fy[n] * fy[n];
+            if (f2 > fmax2) fmax2 = f2;
+        }
+    }
+    return fmax2;
+}
+
+/* E = sum over intact springs of k (len - l)^2 / 2, from positions alone. */
+static double energy(const cf_sim *sim, const double *x, const double *y)
+{
+    double e = 0.0;
+    int s;
+    for (s = 0; s < sim->springs; s++) {
+        cf_spring_state st;
+        double dx, dy, len;
+        cf_spring_info(sim, s, &st);
+        dx = x[st.b] - x[st.a];
+        dy = y[st.b] - y[st.a];
+        len = sqrt(dx * dx + dy * dy);
+        e += 0.5 * sim->k[s] * (len - sim->l0[s]) * (len - sim->l0[s]);
+    }
+    return e;
+}
+
+/* Perturb every node by up to +-amp (substrate nodes too: they are fixed, not at the origin),
+ * and give every spring a natural length in [lo, hi]. */
+static void perturb(cf_sim *sim, uint64_t seed, double amp, double lo, double hi)
+{
+    int n, s;
+    for (n = 0; n < sim->nodes; n++) {
+        sim->x[n] += amp * (2.0 * lcg_uniform(&seed) - 1.0);
+        sim->y[n] += amp * (2.0 * lcg_uniform(&seed) - 1.0);
+    }
+    for (s = 0; s < sim->springs; s++) sim->l0[s] = lo + (hi - lo) * lcg_uniform(&seed);
+}
+
+/* Compare the core's forces with the hand computation: bits for every sample node, the
+ * returned max squared force, and zero force stored for the fixed substrate. */
+static void check_forces_exact(cft *t, cf_sim *sim, const char *what)
+{
+    double *fx = malloc((size_t)sim->nodes * sizeof *fx), *fy = malloc((size_t)sim->nodes * sizeof *fy);
+    double want2, got2;
+    int n, bad = 0;
+    CFT_REQUIRE(t, fx && fy, "malloc");
+    want2 = hand_forces(sim, sim->x, sim->y, spring_force, fx, fy);
+    got2 = cf_forces(sim);
+    for (n = sim->L; n < sim->nodes; n++) {
+        if (!same_bits(sim->fx[n], fx[n]) || !same_bits(sim->fy[n], fy[n])) {
+            if (bad++ < 5)
+                cft_fail(t, __FILE__, __LINE__, "%s: node %d force (%.17g, %.17g), by hand "
+                         "(%.17g, %.17g)", what, n, sim->fx[n], sim->fy[n], fx[n], fy[n]);
+        }
+    }
+    CFT_CHECK(t, same_bits(got2, want2), "%s: cf_forces returned max f^2 %.17g, by hand %.17g",
+              what, got2, want2);
+    free(fx);
+    free(fy);
+}
+
+/* ---------------------------------------------------------------------------------------- */
+
+/* L = 2, H = 1: two sample nodes, one horizontal and two adhesion springs; every force is
+ * written out literally. */
+static void test_forces_L2H1(cft *t)
+{
+    simbuf sb;
+    cf_sim *sim = make_sim(&sb, 2, 1, 0.005);
+    double h_x, h_y, a0x, a0y, a1x, a1y, g;
+    CFT_REQUIRE(t, sim, "cf_init");
+    /* nodes: 0 = (0,0), 1 = (1,0) substrate; 2 = (0,1), 3 = (1,1) sample */
+    sim->x[2] = 0.1;   sim->y[2] = 1.05;
+    sim->x[3] = 0.93;  sim->y[3] = 0.98;
+    sim->l0[0] = 0.95; /* horizontal (0,1)-(1,1) */
+    sim->l0[1] = 1.0;  /* adhesion (0,0)-(0,1) */
+    sim->l0[2] = 0.97; /* adhesion (1,0)-(1,1) */
+    spring_force(0.1, 1.05, 0.93, 0.98, 1.0, 0.95, &h_x, &h_y);
+    spring_force(0.0, 0.0, 0.1, 1.05, 1.0, 1.0, &a0x, &a0y);
+    spring_force(1.0, 0.0, 0.93, 0.98, 1.0, 0.97, &a1x, &a1y);
+    cf_forces(sim);
+    /* node 2: right = horizontal, no left, no up (top row), down = adhesion 0 */
+    g = ((h_x - 0.0) + 0.0) - a0x;
+    CFT_CHECK(t, same_bits(sim->fx[2], g), "node 2 fx %.17g, want %.17g", sim->fx[2], g);
+    g = ((h_y - 0.0) + 0.0) - a0y;
+    CFT_CHECK(t, same_bits(sim->fy[2], g), "node 2 fy %.17g, want %.17g", sim->fy[2], g);
+    /* node 3: no right, left = horizontal, down = adhesion 1 */
+    g = ((0.0 - h_x) + 0.0) - a1x;
+    CFT_CHECK(t, same_bits(sim->fx[3], g), "node 3 fx %.17g, want %.17g", sim->fx[3], g);
+    g = ((0.0 - h_y) + 0.0) - a1y;
+    CFT_CHECK(t, same_bits(sim->fy[3], g), "node 3 fy %.17g, want %.17g", sim->fy[3], g);
+    /* the per-spring record: force on end a */
+    CFT_CHECK(t, same_bits(sim->sfx[0], h_x) && same_bits(sim->sfy[0], h_y), "sfx/sfy of spring 0");
+    CFT_CHECK(t, same_bits(sim->sfx[1], a0x) && same_bits(sim->sfy[1], a0y), "sfx/sfy of spring 1");
+    CFT_CHECK(t, same_bits(sim->sfx[2], a1x) && same_bits(sim->sfy[2], a1y), "sfx/sfy of spring 2");
+    /* the net force on the sample balances the substrate's reactions (a0, a1 act on the
+     * substrate ends): an order-free check of the signs */
+    CFT_CHECK(t, fabs((sim->fx[2] + sim->fx[3]) + (a0x + a1x)) < 1e-15 &&
+                 fabs((sim->fy[2] + sim->fy[3]) + (a0y + a1y)) < 1e-15,
+              "sample forces do not balance the substrate reactions");
+    check_forces_exact(t, sim, "L2H1");
+    free(sb.mem);
+}
+
+/* L = 3, H = 2: the interior node (1,1) has all four springs; written out literally. */
+static void test_forces_four_springs(cft *t)
+{
+    simbuf sb;
+    cf_sim *sim = make_sim(&sb, 3, 2, 0.005);
+    static const double px[9] = {0.0, 1.0, 2.0, 0.03, 1.08, 1.96, -0.05, 0.97, 2.1};
+    static const double py[9] = {0.0, 0.0, 0.0, 0.95, 1.02, 1.01, 2.04, 1.93, 2.0};
+    double rx, ry, lx, ly, ux, uy, dx, dy, gx, gy;
+    int n, s;
+    CFT_REQUIRE(t, sim, "cf_init");
+    for (n = 0; n < 9; n++) { sim->x[n] = px[n]; sim->y[n] = py[n]; }
+    for (s = 0; s < sim->springs; s++) sim->l0[s] = 0.9 + 0.01 * s; /* all different */
+    /* node 4 = (1,1). right: h(1,1) = spring 2 (row 1 has springs 0, 1; row 2 has 2, 3)...
+     * canonical: horizontal (j-1)(L-1)+i: h(0,1) = 0, h(1,1) = 1, h(0,2) = 2, h(1,2) = 3;
+     * vertical H(L-1)+jL+i = 4 + 3j + i: adhesion (1,0)-(1,1) = 5, (1,1)-(1,2) = 8 */
+    spring_force(px[4], py[4], px[5], py[5], 1.0, sim->l0[1], &rx, &ry); /* right */
+    spring_force(px[3], py[3], px[4], py[4], 1.0, sim->l0[0], &lx, &ly); /* left */
+    spring_force(px[4], py[4], px[7], py[7], 1.0, sim->l0[8], &ux, &uy); /* up */
+    spring_force(px[1], py[1], px[4], py[4], 1.0, sim->l0[5], &dx, &dy); /* down (adhesion) */
+    gx = ((rx - lx) + ux) - dx;
+    gy = ((ry - ly) + uy) - dy;
+    cf_forces(sim);
+    CFT_CHECK(t, same_bits(sim->fx[4], gx), "node (1,1) fx %.17g, want %.17g", sim->fx[4], gx);
+    CFT_CHECK(t, same_bits(sim->fy[4], gy), "node (1,1) fy %.17g, want %.17g", sim->fy[4], gy);
+    /* the order matters at this level: a different order gives different bits here, so the
+     * check above really pins the documented order (if these happened to agree the data
+     * would not discriminate) */
+    CFT_CHECK(t, !same_bits(gx, ((rx + ux) - lx) - dx) || !same_bits(gy, ((ry + uy) - ly) - dy) ||
+                 !same_bits(gx, rx - (lx - (ux - dx))) || !same_bits(gy, ry - (ly - (uy - dy))),
+              "test data does not discriminate summation orders");
+    check_forces_exact(t, sim, "L3H2");
+    free(sb.mem);
+}
+
+/* Random perturbed lattices, with broken springs (k = 0): all nodes bit-exact, and within
+ * rounding of a differently evaluated formula (hypot, d / len first). */
+static void check_forces_random(cft *t, int L, int H, uint64_t c)
+{
+    {
+        simbuf sb;
+        cf_sim *sim = make_sim(&sb, L, H, 0.005);
+        double *fx, *fy, scale = 0.0;
+        char what[64];
+        int n, s;
+        uint64_t seed = 77 + c;
+        CFT_REQUIRE(t, sim, "cf_init");
+        perturb(sim, 1000 + c, 0.2, 0.6, 1.1);
+        for (s = 0; s < sim->springs; s++)
+            if (lcg_uniform(&seed) < 0.15) { sim->k[s] = 0.0; sim->broken[s] = 1; }
+        sprintf(what, "random L%d H%d", sim->L, sim->H);
+        check_forces_exact(t, sim, what);
+        fx = malloc((size_t)sim->nodes * sizeof *fx);
+        fy = malloc((size_t)sim->nodes * sizeof *fy);
+        CFT_REQUIRE(t, fx && fy, "malloc");
+        hand_forces(sim, sim->x, sim->y, spring_force_alt, fx, fy);
+        for (n = sim->L; n < sim->nodes; n++) scale = fmax(scale, fabs(fx[n]) + fabs(fy[n]));
+        CFT_CHECK(t, scale > 0.05, "%s: forces too small to test (%g)", what, scale);
+        for (n = sim->L; n < sim->nodes; n++)
+            CFT_CHECK(t, fabs(sim->fx[n] - fx[n]) <= 1e-15 && fabs(sim->fy[n] - fy[n]) <= 1e-15,
+                      "%s node %d: (%.17g, %.17g) vs other order (%.17g, %.17g)", what, n,
+                      sim->fx[n], sim->fy[n], fx[n], fy[n]);
+        free(fx);
+        free(fy);
+        free(sb.mem);
+    }
+}
+
+/* Every width from 2 to 34 nodes and 1 to 3 rows: the force loops may be blocked or vectorised
+ * (chunks of several springs or nodes, boundary columns peeled, a last chunk overlapping the one
+ * before, chunks running across row ends), and every such case must give the same bits as the
+ * plain loop written here. Plus a few larger lattices, the paper's among them. */
+static void test_forces_random(cft *t)
+{
+    static const int big[][2] = {{20, 8}, {37, 5}, {64, 2}, {80, 12}, {81, 4}};
+    int L, H;
+    size_t c;
+    for (L = 2; L <= 34; L++)
+        for (H = 1; H <= 3; H++) check_forces_random(t, L, H, (uint64_t)(100 * L + H));
+    for (c = 0; c < sizeof big / sizeof big[0]; c++)
+        check_forces_random(t, big[c][0], big[c][1], 7 + c);
+}
+
+/* A broken spring (k = 0) exerts exactly nothing: forces equal those of the lattice with that
+ * spring's end nodes pulled by the others only (checked by zeroing its natural length too: a
+ * k = 0 spring is force-free whatever its length). */
+static void test_broken_spring_no_force(cft *t)
+{
+    simbuf sb;
+    cf_sim *sim = make_sim(&sb, 4, 3, 0.005);
+    int s, n;
+    double *fx, *fy;
+    CFT_REQUIRE(t, sim, "cf_init");
+    perturb(sim, 4242, 0.1, 0.8, 1.0);
+    fx = malloc((size_t)sim->nodes * sizeof *fx);
+    fy = malloc((size_t)sim->nodes * sizeof *fy);
+    CFT_REQUIRE(t, fx && fy, "malloc");
+    s = h_index(4, 1, 2); /* a middle horizontal spring */
+    sim->k[s] = 0.0;
+    sim->broken[s] = 1;
+    cf_forces(sim);
+    memcpy(fx, sim->fx, (size_t)sim->nodes * sizeof *fx);
+    memcpy(fy, sim->fy, (size_t)sim->nodes * sizeof *fy);
+    sim->l0[s] = 0.1; /* would pull hard if intact */
+    cf_forces(sim);
+    for (n = 0; n < sim->nodes; n++)
+        CFT_CHECK(t, sim->fx[n] == fx[n] && sim->fy[n] == fy[n], "node %d: a broken spring's "
+                  "natural length changed the force", n);
+    CFT_CHECK(t, sim->sfx[s] == 0.0 && sim->sfy[s] == 0.0, "broken spring force (%g, %g)",
+              sim->sfx[s], sim->sfy[s]);
+    free(fx);
+    free(fy);
+    free(sb.mem);
+}
+
+/* One update x <- x + F dt^2, bit-exact. It goes through cf_relax with max_updates = 1 and a
+ * force tolerance no state meets (1e-300), so cf_relax must apply exactly one update and
+ * return CF_ERR_UPDATE_LIMIT: that exercises the core's own update (a static function) rather
+ * than a copy of it. The expected positions are x0 + F0 * (dt * dt) with F0 by hand. */
+static void check_updates(cft *t, int L, int H, double dt, int updates, uint64_t seed)
+{
+    /* seed 0: no perturbation, the state after drying step 1 (top row at d_1). Its column-0
+     * nodes sit at x = 0 exactly, so x + F dt^2 is the product F * dt^2 itself, unrounded by
+     * the addition: that pins dt^2 = dt * dt (a perturbed x ~ 1 would hide a last-bit
+     * difference of the product, such as (F dt) dt). */
+    simbuf sb;
+    cf_sim *sim = make_sim(&sb, L, H, dt);
+    double *x, *y, *fx, *fy, first2 = 0.0, last2 = 0.0;
+    const double dt2 = dt * dt;
+    int n, u, bad = 0;
+    cf_status st;
+    CFT_REQUIRE(t, sim, "cf_init");
+    if (seed) perturb(sim, seed, 0.1, 0.85, 1.0);
+    else
+        for (n = 0; n < L - 1; n++) sim->l0[h_index(L, n, H)] = cf_dry_length(0.05, 1.1, 1);
+    x = malloc((size_t)sim->nodes * sizeof *x);
+    y = malloc((size_t)sim->nodes * sizeof *y);
+    fx = malloc((size_t)sim->nodes * sizeof *fx);
+    fy = malloc((size_t)sim->nodes * sizeof *fy);
+    CFT_REQUIRE(t, x && y && fx && fy, "malloc");
+    memcpy(x, sim->x, (size_t)sim->nodes * sizeof *x);
+    memcpy(y, sim->y, (size_t)sim->nodes * sizeof *y);
+    /* the hand loop, on copies of the positions */
+    for (u = 0; u < updates; u++) {
+        const double f2 = hand_forces(sim, x, y, spring_force, fx, fy);
+        if (u == 0) first2 = f2;
+        for (n = L; n < sim->nodes; n++) {
+            x[n] += fx[n] * dt2;
+            y[n] += fy[n] * dt2;
+        }
+    }
+    last2 = hand_forces(sim, x, y, spring_force, fx, fy);
+    sim->sc.ftol = 1e-300;
+    sim->sc.max_updates = updates;
+    st = cf_relax(sim);
+    CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT, "cf_relax with cap %d returned %s", updates,
+              cf_status_name(st));
+    CFT_CHECK(t, sim->last_relax.updates == updates, "applied %lld updates, want %d",
+              (long long)sim->last_relax.updates, updates);
+    CFT_CHECK(t, sim->updates == updates, "sim->updates = %lld", (long long)sim->updates);
+    for (n = 0; n < sim->nodes; n++) {
+        if (!same_bits(sim->x[n], x[n]) || !same_bits(sim->y[n], y[n])) {
+            if (bad++ < 5)
+                cft_fail(t, __FILE__, __LINE__, "L%d H%d dt %g, %d updates: node %d at "
+                         "(%.17g, %.17g), by hand (%.17g, %.17g)", L, H, dt, updates, n,
+                         sim->x[n], sim->y[n], x[n], y[n]);
+        }
+    }
+    /* the substrate did not move (no slip) */
+    for (n = 0; n < L; n++)
+        CFT_CHECK(t, sim->x[n] == x[n] && sim->y[n] == y[n], "substrate node %d moved", n);
+    /* the record, and the forces left at the final positions */
+    CFT_CHECK(t, same_bits(sim->last_relax.fmax_first, sqrt(first2)), "fmax_first %.17g, want "
+              "%.17g", sim->last_relax.fmax_first, sqrt(first2));
+    CFT_CHECK(t, same_bits(sim->last_relax.fmax_last, sqrt(last2)), "fmax_last %.17g, want %.17g",
+              sim->last_relax.fmax_last, sqrt(last2));
+    for (n = L; n < sim->nodes; n++)
+        CFT_CHECK(t, same_bits(sim->fx[n], fx[n]) && same_bits(sim->fy[n], fy[n]),
+                  "force at the final positions, node %d", n);
+    free(x);
+    free(y);
+    free(fx);
+    free(fy);
+    free(sb.mem);
+}
+
+static void test_one_update(cft *t)
+{
+    check_updates(t, 2, 1, 0.005, 1, 11);
+    check_updates(t, 3, 1, 0.005, 1, 12);
+    check_updates(t, 3, 2, 0.3, 1, 13);
+    check_updates(t, 4, 2, 0.005, 1, 0);
+    check_updates(t, 4, 2, 0.3, 1, 0);
+}
+
+static void test_many_updates(cft *t)
+{
+    int L;
+    check_updates(t, 5, 3, 0.005, 200, 21);
+    check_updates(t, 6, 4, 0.3, 200, 22);
+    check_updates(t, 5, 3, 0.005, 200, 0);
+    check_updates(t, 5, 3, 0.3, 200, 0);
+    /* widths around any chunking of the node loops */
+    for (L = 2; L <= 26; L++) {
+        check_updates(t, L, 2, 0.3, 5, (uint64_t)(300 + L));
+        check_updates(t, L, 3, 0.3, 5, 0);
+    }
+    check_updates(t, 80, 12, 0.3, 5, 0);
+    check_updates(t, 80, 12, 0.005, 5, 555);
+}
+
+/* Slip on: substrate node i feels its adhesion spring's force on end a and the vertical hold
+ * -ky y; horizontally it is pinned while |Fx| <= vth (gate: otherwise the full Fx; Coulomb:
+ * Fx - sign(Fx) vth). These forces count towards the max, and the substrate then moves by
+ * F dt^2 like every other node. By hand, bit for bit. */
+static void check_slip(cft *t, int L, int H, cf_slip_rule rule, double vth, double ky,
+                       int *pinned, int *moving)
+{
+    cf_scene sc;
+    size_t bytes;
+    void *mem;
+    cf_sim *sim;
+    double *fx, *fy, want2, got2, dt2;
+    double *x0, *y0;
+    int i, n;
+    cf_status st;
+    cf_scene_default(&sc);
+    sc.L = L;
+    sc.H = H;
+    sc.vth = vth;
+    sc.slip_ky = ky;
+    sc.slip_rule = rule;
+    sc.dt = 0.3;
+    sc.criterion = CF_CRIT_FORCE;
+    CFT_REQUIRE(t, cf_workspace_bytes(&sc, &bytes) == CF_OK, "workspace");
+    mem = malloc(bytes);
+    CFT_REQUIRE(t, mem && cf_init(&sc, mem, bytes, &sim) == CF_OK, "cf_init");
+    perturb(sim, 4000 + (uint64_t)L, 0.1, 0.85, 1.0);
+    fx = malloc((size_t)sim->nodes * sizeof *fx);
+    fy = malloc((size_t)sim->nodes * sizeof *fy);
+    x0 = malloc((size_t)sim->nodes * sizeof *x0);
+    y0 = malloc((size_t)sim->nodes * sizeof *y0);
+    CFT_REQUIRE(t, fx && fy && x0 && y0, "malloc");
+    want2 = hand_forces(sim, sim->x, sim->y, spring_force, fx, fy);
+    for (i = 0; i < L; i++) {
+        const int s = v_index(L, H, i, 0);
+        double ax, ay, gx, f2;
+        spring_force(sim->x[i], sim->y[i], sim->x[i + L], sim->y[i + L], sim->k[s], sim->l0[s],
+                     &ax, &ay);
+        gx = ax;
+        if (fabs(gx) <= vth) { gx = 0.0; ++*pinned; }
+        else {
+            ++*moving;
+            if (rule == CF_SLIP_COULOMB) gx = gx > 0.0 ? gx - vth : gx + vth;
+        }
+        fx[i] = gx;
+        fy[i] = ay - ky * sim->y[i];
+        f2 = fx[i] * fx[i] + fy[i] * fy[i];
+        if (f2 > want2) want2 = f2;
+    }
+    got2 = cf_forces(sim);
+    for (n = 0; n < sim->nodes; n++)
+        CFT_CHECK(t, same_bits(sim->fx[n], fx[n]) && same_bits(sim->fy[n], fy[n]), "slip %s "
+                  "L%d: node %d force (%.17g, %.17g), by hand (%.17g, %.17g)",
+                  rule == CF_SLIP_COULOMB ? "coulomb" : "gate", L, n, sim->fx[n], sim->fy[n],
+                  fx[n], fy[n]);
+    CFT_CHECK(t, same_bits(got2, want2), "slip: max f^2 %.17g, by hand %.17g", got2, want2);
+    /* one update moves the substrate too */
+    memcpy(x0, sim->x, (size_t)sim->nodes * sizeof *x0);
+    memcpy(y0, sim->y, (size_t)sim->nodes * sizeof *y0);
+    sim->sc.ftol = 1e-300;
+    sim->sc.max_updates = 1;
+    st = cf_relax(sim);
+    CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT, "slip update: %s", cf_status_name(st));
+    dt2 = sim->sc.dt * sim->sc.dt;
+    for (n = 0; n < sim->nodes; n++)
+        CFT_CHECK(t, same_bits(sim->x[n], x0[n] + fx[n] * dt2) &&
+                     same_bits(sim->y[n], y0[n] + fy[n] * dt2), "slip update: node %d", n);
+    free(fx);
+    free(fy);
+    free(x0);
+    free(y0);
+    free(mem);
+}
+
+static void test_slip_forces(cft *t)
+{
+    static const int widths[] = {2, 3, 9, 10, 11, 17, 20, 33};
+    size_t w;
+    int gp = 0, gm = 0, cp = 0, cm = 0;
+    for (w = 0; w < sizeof widths / sizeof widths[0]; w++) {
+        check_slip(t, widths[w], 2, CF_SLIP_GATE, 0.01, 1.0, &gp, &gm);
+        check_slip(t, widths[w], 3, CF_SLIP_COULOMB, 0.01, 3.0, &cp, &cm);
+    }
+    CFT_CHECK(t, gp > 0 && gm > 0 && cp > 0 && cm > 0, "the data does not exercise both "
+              "branches: gate %d pinned, %d moving; coulomb %d pinned, %d moving", gp, gm, cp, cm);
+    if (verbose(t)) printf("    substrate nodes: gate %d pinned, %d moving; coulomb %d pinned, "
+                           "%d moving\n", gp, gm, cp, cm);
+}
+
+/* F = -grad E by central differences: E(x + h e) - E(x - h e) over 2h, h = 1e-5. Truncation
+ * error ~ h^2 E''' ~ 1e-10 and rounding ~ eps E / h ~ 1e-11 for these lattices, so 1e-8 is a
+ * safe bound; a wrong sign, a missing spring or a factor 2 shows as ~1e-2 or more. */
+static void test_force_is_minus_gradient(cft *t)
+{
+    simbuf sb;
+    cf_sim *sim = make_sim(&sb, 5, 3, 0.005);
+    const double h = 1e-5;
+    double worst = 0.0, fscale = 0.0;
+    int n, s, c;
+    uint64_t seed = 5;
+    CFT_REQUIRE(t, sim, "cf_init");
+    perturb(sim, 99, 0.15, 0.6, 1.05);
+    for (s = 0; s < sim->springs; s++)
+        if (lcg_uniform(&seed) < 0.1) { sim->k[s] = 0.0; sim->broken[s] = 1; }
+    cf_forces(sim);
+    for (n = sim->L; n < sim->nodes; n++) {
+        for (c = 0; c < 2; c++) {
+            double *q = c == 0 ? sim->x : sim->y;
+            const double q0 = q[n], f = c == 0 ? sim->fx[n] : sim->fy[n];
+            double ep, em, g;
+            q[n] = q0 + h;
+            ep = energy(sim, sim->x, sim->y);
+            q[n] = q0 - h;
+            em = energy(sim, sim->x, sim->y);
+            q[n] = q0;
+            g = (ep - em) / (2.0 * h);
+            worst = fmax(worst, fabs(f + g));
+            fscale = fmax(fscale, fabs(f));
+            CFT_CHECK(t, fabs(f + g) < 1e-8, "node %d %c: force %.12g, -dE/dq %.12g", n,
+                      c == 0 ? 'x' : 'y', f, -g);
+        }
+    }
+    CFT_CHECK(t, fscale > 0.05, "forces too small to test (%g)", fscale);
+    if (verbose(t)) printf("    max |F + grad E| = %.3g (max |F| %.3g)\n", worst, fscale);
+    free(sb.mem);
+}
+
+/* Energy descent: the update is gradient descent with step dt^2, and every spring's Hessian
+ * block is at most k = 1 in the stretch direction, so the Hessian of E is at most 8 (4 springs
+ * per node, 2 ends per spring): for dt^2 < 2/8, E never increases, from any state. Run `count`
+ * single updates (cf_relax, cap 1) and return the number of updates where E increased beyond
+ * rounding. */
+static int energy_increases(cft *t, double dt, int count, double *e_first, double *e_last)
+{
+    simbuf sb;
+    cf_sim *sim = make_sim(&sb, 6, 4, 0.005);
+    double e, prev;
+    int u, up = 0;
+    if (!sim) { cft_fail(t, __FILE__, __LINE__, "cf_init"); return -1; }
+    sim->sc.dt = dt; /* the control's dt is one cf_scene_validate refuses */
+    perturb(sim, 31337, 0.15, 0.7, 1.0);
+    sim->sc.ftol = 1e-300;
+    sim->sc.max_updates = 1;
+    prev = *e_first = energy(sim, sim->x, sim->y);
+    for (u = 0; u < count; u++) {
+        const cf_status st = cf_relax(sim);
+        if (st != CF_ERR_UPDATE_LIMIT) { up += count; break; } /* diverged: counts as increase */
+        e = energy(sim, sim->x, sim->y);
+        /* rounding of E: each term (len - l)^2 / 2 carries an error of about
+         * 2 eps len |len - l|, which near a minimum is large relative to E itself; the sum
+         * over springs of |len - l| is at most sqrt(2 E springs) */
+        if (e > prev + 1e-14 * prev + 8.0 * 2.2e-16 * sqrt(2.0 * prev * sim->springs)) up++;
+        prev = e;
+    }
+    *e_last = prev;
+    free(sb.mem);
+    return up;
+}
+
+static void test_energy_descent(cft *t)
+{
+    static const double dts[] = {0.005, 0.1, 0.3, 0.49}; /* dt^2 up to 0.2401 < 0.25 */
+    size_t i;
+    for (i = 0; i < sizeof dts / sizeof dts[0]; i++) {
+        double e0, e1;
+        const int up = energy_increases(t, dts[i], 1500, &e0, &e1);
+        CFT_CHECK(t, up == 0, "dt = %g: energy increased in %d of 1500 updates", dts[i], up);
+        CFT_CHECK(t, e1 < e0, "dt = %g: energy did not decrease (%.6g -> %.6g)", dts[i], e0, e1);
+        if (verbose(t)) printf("    dt %g: E %.6g -> %.6g after 1500 updates\n", dts[i], e0, e1);
+    }
+    /* control: above the limit of this lattice (its largest Hessian eigenvalue is about 3.7,
+     * so dt^2 = 0.64 > 2/3.7) the same check must see the energy go up */
+    {
+        double e0, e1;
+        const int up = energy_increases(t, 0.8, 1500, &e0, &e1);
+        CFT_CHECK(t, up > 0, "dt = 0.8: energy never increased: the descent check has no teeth");
+        if (verbose(t)) printf("    control dt 0.8: energy increased in %d updates\n", up);
+    }
+}
+
+void suite_verlet(cft *t)
+{
+    cft_run(t, "verlet/forces_L2H1_by_hand", CFT_QUICK, test_forces_L2H1);
+    cft_run(t, "verlet/forces_four_spring_node", CFT_QUICK, test_forces_four_springs);
+    cft_run(t, "verlet/forces_random_lattices_bits", CFT_QUICK, test_forces_random);
+    cft_run(t, "verlet/broken_spring_no_force", CFT_QUICK, test_broken_spring_no_force);
+    cft_run(t, "verlet/one_update_bits", CFT_QUICK, test_one_update);
+    cft_run(t, "verlet/200_updates_bits", CFT_QUICK, test_many_updates);
+    cft_run(t, "verlet/slip_substrate_forces_bits", CFT_QUICK, test_slip_forces);
+    cft_run(t, "verlet/force_is_minus_gradient", CFT_QUICK, test_force_is_minus_gradient);
+    cft_run(t, "verlet/energy_descent_below_limit", CFT_QUICK, test_energy_descent);
+}
