@@ -6,7 +6,9 @@
  *  3. among those, the one whose undeformed midpoint is nearest the horizontal centre (L-1)/2
  *     breaks; distances are compared exactly as integers |2 x_mid - (L - 1)|;
  *  4. an exact tie in distance (a mirror pair, or springs in different rows) goes to the lowest
- *     canonical index: horizontal before vertical, lower row first, then the left one. */
+ *     canonical index: lower row first, then the left one. (Horizontal springs come before
+ *     vertical ones in the canonical order, but a horizontal and a vertical spring are never at
+ *     the same distance: |2 x_mid - (L-1)| has the parity of L for one and not the other.) */
 #include "sim.h"
 
 #include <math.h>

@@ -1,0 +1,754 @@
+/* check_engine.c - suite "engine": the public API as a whole (include/clayfilm.h): workspace
+ * sizing and alignment, scene validation (every field, its range and its name), status codes
+ * (CF_ERR_ARG, CF_ERR_RANGE, CF_ERR_WORKSPACE, CF_ERR_STEP_LIMIT, CF_ERR_UPDATE_LIMIT,
+ * CF_ERR_DONE), determinism (two workspaces, different alignments, garbage-filled memory: the
+ * same bits), whole runs with each relaxation criterion, the stop rules, and slip of the
+ * substrate nodes. Mostly black box; sim.h is used to look at forces and the relaxation record.
+ *
+ * Scenes: "small" is L = 12, H = 3 with the defaults (criterion stagnation, one break per
+ * timestep, no slip): a whole run is 159 timesteps and 2.4e6 updates. The force criterion at
+ * the paper's dt = 0.005 needs ~7e6 updates per timestep on it (minutes per run), so the whole
+ * force-criterion run uses dt = 0.2 (updates scale as 1/dt^2; 2.5e6 updates in all). "tiny"
+ * is L = 8, H = 1, which cracks through at T = 7 (7e5 updates): the cheap run for the quick tier. */
+#include "runner.h"
+#include "sim.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+static void small_scene(cf_scene *s)
+{
+    cf_scene_default(s);
+    s->L = 12;
+    s->H = 3;
+}
+
+/* A workspace of exactly cf_workspace_bytes() bytes starting `offset` bytes into a buffer that
+ * is filled with `fill` and has GUARD canary bytes on either side. */
+#define GUARD 64
+typedef struct ws {
+    unsigned char *buf;
+    size_t need;
+    int offset;
+    cf_sim *sim;
+} ws;
+
+static cf_status ws_open(ws *w, const cf_scene *s, int offset, int fill)
+{
+    cf_status st;
+    w->sim = 0;
+    w->buf = 0;
+    w->offset = offset;
+    st = cf_workspace_bytes(s, &w->need);
+    if (st != CF_OK) return st;
+    w->buf = (unsigned char *)malloc(w->need + 2 * GUARD + 16);
+    if (!w->buf) return CF_ERR_WORKSPACE;
+    memset(w->buf, fill, w->need + 2 * GUARD + 16);
+    memset(w->buf, 0x5a, GUARD + offset);
+    memset(w->buf + GUARD + offset + w->need, 0x5a, GUARD + 16 - offset);
+    return cf_init(s, w->buf + GUARD + offset, w->need, &w->sim);
+}
+
+static int ws_guards_intact(const ws *w)
+{
+    size_t k;
+    for (k = 0; k < (size_t)(GUARD + w->offset); k++)
+        if (w->buf[k] != 0x5a) return 0;
+    for (k = GUARD + w->offset + w->need; k < w->need + 2 * GUARD + 16; k++)
+        if (w->buf[k] != 0x5a) return 0;
+    return 1;
+}
+
+static void ws_close(ws *w)
+{
+    free(w->buf);
+    w->buf = 0;
+    w->sim = 0;
+}
+
+static int steps_to(cf_sim *sim, int T)
+{
+    while (sim->T < T && !cf_done(sim)) {
+        const cf_status st = cf_step(sim);
+        if (st != CF_OK) return (int)st;
+    }
+    return 0;
+}
+
+static int same_double(double a, double b) { return memcmp(&a, &b, sizeof a) == 0; }
+
+/* Two sims must be in the same state bit for bit: result, history, positions, broken set. */
+static void check_same_state(cft *t, const char *what, const cf_sim *a, const cf_sim *b)
+{
+    cf_result ra, rb;
+    const cf_break_event *ea, *eb;
+    int na, nb, k;
+    cf_result_get(a, &ra);
+    cf_result_get(b, &rb);
+    CFT_CHECK(t, ra.hash == rb.hash, "%s: hash %016llx vs %016llx", what,
+              (unsigned long long)ra.hash, (unsigned long long)rb.hash);
+    CFT_CHECK(t, ra.steps == rb.steps && ra.updates == rb.updates && ra.breaks == rb.breaks &&
+                     ra.t_crack == rb.t_crack && ra.t_peel == rb.t_peel &&
+                     ra.t_hcrack == rb.t_hcrack && ra.outcome == rb.outcome &&
+                     ra.pieces == rb.pieces && ra.cracks_top == rb.cracks_top &&
+                     ra.cracks_through == rb.cracks_through && ra.cracks_half == rb.cracks_half &&
+                     ra.cracks_pieces == rb.cracks_pieces && same_double(ra.fmax, rb.fmax),
+              "%s: results differ (steps %d/%d updates %lld/%lld breaks %d/%d)", what, ra.steps,
+              rb.steps, (long long)ra.updates, (long long)rb.updates, ra.breaks, rb.breaks);
+    ea = cf_breaks(a, &na);
+    eb = cf_breaks(b, &nb);
+    CFT_CHECK(t, na == nb, "%s: %d vs %d breaks", what, na, nb);
+    for (k = 0; k < na && k < nb; k++)
+        CFT_CHECK(t, ea[k].timestep == eb[k].timestep && ea[k].spring == eb[k].spring &&
+                         same_double(ea[k].strain, eb[k].strain) && ea[k].updates == eb[k].updates,
+                  "%s: break %d differs: T %d/%d spring %d/%d", what, k, ea[k].timestep,
+                  eb[k].timestep, ea[k].spring, eb[k].spring);
+    CFT_CHECK(t, cf_node_count(a) == cf_node_count(b) &&
+                     !memcmp(cf_positions_x(a), cf_positions_x(b), sizeof(double) * (size_t)cf_node_count(a)) &&
+                     !memcmp(cf_positions_y(a), cf_positions_y(b), sizeof(double) * (size_t)cf_node_count(a)),
+              "%s: positions differ", what);
+    {
+        const double *wa, *wb;
+        int ca, cb;
+        wa = cf_crack_widths(a, &ca);
+        wb = cf_crack_widths(b, &cb);
+        CFT_CHECK(t, ca == cb && (ca == 0 || !memcmp(wa, wb, sizeof(double) * (size_t)ca)),
+                  "%s: widths differ", what);
+    }
+}
+
+/* ---- workspace ------------------------------------------------------------------------- */
+
+static void test_workspace_size(cft *t)
+{
+    cf_scene s;
+    size_t need = 0;
+    unsigned char *buf;
+    cf_sim *sim = (cf_sim *)&need; /* must be overwritten with NULL on failure */
+    int off;
+    small_scene(&s);
+    CFT_REQUIRE(t, cf_workspace_bytes(&s, &need) == CF_OK && need > sizeof(cf_sim), "workspace "
+                "bytes %lu", (unsigned long)need);
+    buf = (unsigned char *)malloc(need + 16);
+    CFT_REQUIRE(t, buf, "malloc");
+    for (off = 0; off < 16; off++) {
+        cf_status st;
+        sim = (cf_sim *)&need;
+        st = cf_init(&s, buf + off, need - 1, &sim);
+        CFT_CHECK(t, st == CF_ERR_WORKSPACE, "offset %d, need - 1 bytes: %s, want CF_ERR_WORKSPACE",
+                  off, cf_status_name(st));
+        CFT_CHECK(t, sim == 0, "offset %d: *sim not NULL after CF_ERR_WORKSPACE", off);
+    }
+    sim = (cf_sim *)&need;
+    CFT_CHECK(t, cf_init(&s, buf, 0, &sim) == CF_ERR_WORKSPACE && sim == 0, "0 bytes accepted");
+    CFT_CHECK(t, cf_init(&s, 0, need, &sim) == CF_ERR_ARG && sim == 0, "NULL memory: not CF_ERR_ARG");
+    CFT_CHECK(t, cf_init(&s, buf, need, 0) == CF_ERR_ARG, "NULL out pointer: not CF_ERR_ARG");
+    CFT_CHECK(t, cf_workspace_bytes(&s, 0) == CF_ERR_ARG, "NULL bytes pointer: not CF_ERR_ARG");
+    free(buf);
+
+    /* exactly `need` bytes is enough at every alignment, and nothing outside them is touched:
+     * a tiny film (L=6 H=1 S1=0.03, breaks at T=1) through 1 timestep at every offset, the
+     * small film through 4 timesteps (two breaks) at one odd offset */
+    for (off = 0; off < 16; off++) {
+        ws w;
+        cf_scene tiny;
+        cf_status st;
+        cf_scene_default(&tiny);
+        tiny.L = 6;
+        tiny.H = 1;
+        tiny.S1 = 0.03;
+        st = ws_open(&w, off == 5 ? &s : &tiny, off, 0xa5);
+        CFT_CHECK(t, st == CF_OK, "offset %d, exactly need bytes: %s", off, cf_status_name(st));
+        if (st == CF_OK) {
+            CFT_CHECK(t, steps_to(w.sim, off == 5 ? 4 : 1) == 0, "offset %d: steps failed", off);
+            CFT_CHECK(t, w.sim->n_breaks > 0, "offset %d: no break, the history was not written",
+                      off);
+            CFT_CHECK(t, ws_guards_intact(&w), "offset %d: bytes outside the workspace changed", off);
+        }
+        ws_close(&w);
+    }
+}
+
+/* The largest lattice sizes fit (no overflow in the size computation). */
+static void test_workspace_large(cft *t)
+{
+    cf_scene s;
+    size_t a = 0, b = 0;
+    cf_scene_default(&s);
+    s.L = CF_MAX_SIDE;
+    s.H = CF_MAX_SIDE - 1;
+    CFT_CHECK(t, cf_workspace_bytes(&s, &a) == CF_OK, "L=4096 H=4095: not CF_OK");
+    s.H = 1;
+    s.L = 2;
+    CFT_CHECK(t, cf_workspace_bytes(&s, &b) == CF_OK && b > 0, "L=2 H=1: not CF_OK");
+    if (sizeof(size_t) >= 8)
+        CFT_CHECK(t, a > (size_t)4096 * 4096 * 8 * 4 && a > b, "L=4096 H=4095: %lu bytes is too "
+                  "few for four arrays of doubles per node", (unsigned long)a);
+}
+
+/* ---- scene validation ------------------------------------------------------------------ */
+
+static void set_field(cf_scene *s, const char *f, double v)
+{
+    if (!strcmp(f, "L")) s->L = (int)v;
+    else if (!strcmp(f, "H")) s->H = (int)v;
+    else if (!strcmp(f, "S1")) s->S1 = v;
+    else if (!strcmp(f, "S2")) s->S2 = v;
+    else if (!strcmp(f, "td")) s->td = (int)v;
+    else if (!strcmp(f, "b")) s->b = v;
+    else if (!strcmp(f, "r")) s->r = v;
+    else if (!strcmp(f, "dry_tol")) s->dry_tol = v;
+    else if (!strcmp(f, "dt")) s->dt = v;
+    else if (!strcmp(f, "ftol")) s->ftol = v;
+    else if (!strcmp(f, "criterion")) s->criterion = (cf_criterion)(int)v;
+    else if (!strcmp(f, "breaks")) s->breaks = (cf_break_mode)(int)v;
+    else if (!strcmp(f, "adhesion_dries")) s->adhesion_dries = (int)v;
+    else if (!strcmp(f, "tension_only")) s->tension_only = (int)v;
+    else if (!strcmp(f, "tie_tol")) s->tie_tol = v;
+    else if (!strcmp(f, "vth")) s->vth = v;
+    else if (!strcmp(f, "slip_ky")) s->slip_ky = v;
+    else if (!strcmp(f, "slip_rule")) s->slip_rule = (cf_slip_rule)(int)v;
+    else if (!strcmp(f, "stop")) s->stop = (cf_stop)(int)v;
+    else if (!strcmp(f, "max_steps")) s->max_steps = (int)v;
+    else if (!strcmp(f, "max_updates")) s->max_updates = (int64_t)v;
+    else if (!strcmp(f, "solver")) s->solver = (cf_solver)(int)v;
+}
+
+#define NV 5
+typedef struct range_case {
+    const char *field;
+    int nbad, ngood;
+    double bad[NV], good[NV];
+} range_case;
+
+static void test_validate_ranges(cft *t)
+{
+    const double nan = strtod("nan", 0), inf = HUGE_VAL;
+    const range_case cases[] = {
+        {"L", 4, 2, {1, 0, -5, 4097}, {2, 4096}},
+        {"H", 3, 2, {0, -1, 4096}, {1, 4095}},
+        {"S1", 4, 2, {0, -0.1, nan, 2e6}, {1e6, 1e-300}},
+        {"S2", 4, 2, {0, -0.1, nan, 2e6}, {1e6, 1e-300}},
+        {"td", 3, 2, {0, -1, 100001}, {1, 100000}},
+        {"b", 4, 2, {0, -1, 10.000001, nan}, {10, 1e-9}},
+        {"r", 4, 2, {1.0, 0.5, 100.5, nan}, {1.0000001, 100}},
+        {"dry_tol", 4, 1, {0, 1, -1e-9, nan}, {0.5}},
+        {"dt", 5, 2, {0, -1, 0.5, 10.5, nan}, {0.49, 1e-6}},
+        {"ftol", 4, 1, {0, 1, -1, nan}, {0.999}},
+        {"criterion", 2, 2, {2, -1}, {0, 1}},
+        {"breaks", 2, 2, {2, -1}, {0, 1}},
+        {"adhesion_dries", 2, 2, {2, -1}, {0, 1}},
+        {"tension_only", 2, 2, {2, -1}, {0, 1}},
+        {"tie_tol", 3, 2, {-1e-12, 0.0100001, nan}, {0, 0.01}},
+        {"vth", 3, 3, {-1e-300, nan, -inf}, {0, inf, 1e-4}},
+        {"slip_ky", 4, 1, {0, -1, 2e6, nan}, {1e6}},
+        {"slip_rule", 2, 2, {2, -1}, {0, 1}},
+        {"stop", 2, 3, {3, -1}, {0, 1, 2}},
+        {"max_steps", 3, 2, {0, -1, 100000001}, {1, 100000000}},
+        {"max_updates", 2, 1, {0, -1}, {1}},
+        {"solver", 2, 1, {1, -1}, {0}},
+    };
+    int c, k;
+    for (c = 0; c < (int)(sizeof cases / sizeof cases[0]); c++) {
+        for (k = 0; k < cases[c].nbad; k++) {
+            cf_scene s;
+            const char *field = 0, *why = 0;
+            cf_status st;
+            size_t bytes = 123;
+            cf_scene_default(&s);
+            set_field(&s, cases[c].field, cases[c].bad[k]);
+            st = cf_scene_validate(&s, &field, &why);
+            CFT_CHECK(t, st == CF_ERR_RANGE, "%s = %g: %s, want CF_ERR_RANGE", cases[c].field,
+                      cases[c].bad[k], cf_status_name(st));
+            CFT_CHECK(t, field && !strcmp(field, cases[c].field), "%s = %g: field '%s'",
+                      cases[c].field, cases[c].bad[k], field ? field : "(null)");
+            CFT_CHECK(t, why && why[0], "%s = %g: no range text", cases[c].field, cases[c].bad[k]);
+            CFT_CHECK(t, cf_scene_validate(&s, 0, 0) == CF_ERR_RANGE, "NULL field/why pointers");
+            st = cf_workspace_bytes(&s, &bytes);
+            CFT_CHECK(t, st == CF_ERR_RANGE && bytes == 0, "%s = %g: cf_workspace_bytes %s, %lu "
+                      "bytes", cases[c].field, cases[c].bad[k], cf_status_name(st),
+                      (unsigned long)bytes);
+            {
+                static double mem[4096];
+                cf_sim *sim = (cf_sim *)mem;
+                st = cf_init(&s, mem, sizeof mem, &sim);
+                CFT_CHECK(t, st == CF_ERR_RANGE && sim == 0, "%s = %g: cf_init %s",
+                          cases[c].field, cases[c].bad[k], cf_status_name(st));
+            }
+        }
+        for (k = 0; k < cases[c].ngood; k++) {
+            cf_scene s;
+            const char *field = 0, *why = 0;
+            cf_status st;
+            cf_scene_default(&s);
+            set_field(&s, cases[c].field, cases[c].good[k]);
+            st = cf_scene_validate(&s, &field, &why);
+            CFT_CHECK(t, st == CF_OK, "%s = %g (in range): %s, field '%s' (%s)", cases[c].field,
+                      cases[c].good[k], cf_status_name(st), field ? field : "", why ? why : "");
+        }
+    }
+    {
+        cf_scene s;
+        const char *field = 0;
+        cf_scene_default(&s);
+        CFT_CHECK(t, cf_scene_validate(&s, &field, 0) == CF_OK && field && !field[0],
+                  "defaults do not validate, or field is not \"\"");
+        /* with slip the stability bound is dt^2 (2 + slip_ky) < 2: a stiff vertical hold makes
+         * the default dt too large (the field reported is dt) */
+        s.vth = 1e-4;
+        s.slip_ky = 1e6;
+        CFT_CHECK(t, cf_scene_validate(&s, &field, 0) == CF_ERR_RANGE && !strcmp(field, "dt"),
+                  "vth 1e-4, slip_ky 1e6, dt 0.005: want CF_ERR_RANGE on dt, got field '%s'", field);
+        s.slip_ky = 7e4; /* 2.5e-5 * 70002 = 1.75 < 2 */
+        CFT_CHECK(t, cf_scene_validate(&s, &field, 0) == CF_OK, "vth 1e-4, slip_ky 7e4, dt 0.005: "
+                  "not CF_OK (field '%s')", field);
+    }
+}
+
+static void test_no_magic(cft *t)
+{
+    cf_scene s;
+    const char *field = 0, *why = 0;
+    size_t bytes = 1;
+    static double mem[4096];
+    cf_sim *sim = (cf_sim *)mem;
+    cf_scene_default(&s);
+    CFT_CHECK(t, s.magic == CF_SCENE_MAGIC, "cf_scene_default sets no magic");
+    s.magic = 0;
+    CFT_CHECK(t, cf_scene_validate(&s, &field, &why) == CF_ERR_ARG, "no magic: not CF_ERR_ARG");
+    CFT_CHECK(t, field && !strcmp(field, "magic"), "no magic: field '%s'", field ? field : "");
+    CFT_CHECK(t, cf_workspace_bytes(&s, &bytes) == CF_ERR_ARG && bytes == 0, "no magic: "
+              "cf_workspace_bytes not CF_ERR_ARG");
+    CFT_CHECK(t, cf_init(&s, mem, sizeof mem, &sim) == CF_ERR_ARG && sim == 0, "no magic: cf_init");
+    s.magic = CF_SCENE_MAGIC ^ 1u;
+    CFT_CHECK(t, cf_scene_validate(&s, 0, 0) == CF_ERR_ARG, "wrong magic: not CF_ERR_ARG");
+    /* a scene with no magic and a bad field is an ARG error (magic first) */
+    s.L = 0;
+    CFT_CHECK(t, cf_scene_validate(&s, &field, 0) == CF_ERR_ARG && !strcmp(field, "magic"),
+              "no magic and L=0: want CF_ERR_ARG on magic");
+    CFT_CHECK(t, cf_scene_validate(0, &field, &why) == CF_ERR_ARG, "NULL scene: not CF_ERR_ARG");
+    CFT_CHECK(t, cf_step(0) == CF_ERR_ARG && cf_run(0) == CF_ERR_ARG, "NULL sim: not CF_ERR_ARG");
+}
+
+/* ---- status codes of a run ------------------------------------------------------------- */
+
+/* The tiny film L = 8, H = 1 cracks through at T = 7 (about 7e5 updates in all). */
+static void tiny_scene(cf_scene *s)
+{
+    cf_scene_default(s);
+    s->L = 8;
+    s->H = 1;
+}
+
+static void stop_first_then_done(cft *t, cf_scene *s)
+{
+    ws w, ref;
+    cf_result r;
+    uint64_t h;
+    int T;
+    cf_status st;
+    s->stop = CF_STOP_FIRST;
+    CFT_REQUIRE(t, ws_open(&w, s, 0, 0) == CF_OK, "cf_init");
+    st = cf_run(w.sim);
+    CFT_CHECK(t, st == CF_OK, "stop=first run: %s", cf_status_name(st));
+    cf_result_get(w.sim, &r);
+    CFT_CHECK(t, cf_done(w.sim), "not done after cf_run");
+    CFT_CHECK(t, r.t_crack > 0 || r.t_peel > 0, "stop=first ended with nothing completed");
+    T = r.t_crack && r.t_peel ? (r.t_crack < r.t_peel ? r.t_crack : r.t_peel)
+                              : (r.t_crack ? r.t_crack : r.t_peel);
+    CFT_CHECK(t, r.steps == T, "stop=first: ran %d timesteps, first completion at %d", r.steps, T);
+    /* after the end: CF_ERR_DONE, state untouched; cf_run is a no-op */
+    h = r.hash;
+    st = cf_step(w.sim);
+    CFT_CHECK(t, st == CF_ERR_DONE, "cf_step after the end: %s, want CF_ERR_DONE",
+              cf_status_name(st));
+    CFT_CHECK(t, cf_step(w.sim) == CF_ERR_DONE, "second cf_step after the end");
+    CFT_CHECK(t, cf_run(w.sim) == CF_OK, "cf_run after the end is not CF_OK");
+    cf_result_get(w.sim, &r);
+    CFT_CHECK(t, r.hash == h && r.steps == T, "cf_step after the end changed the state");
+
+    /* the same scene with stop=dried, stepped to the same timestep, is in the same state:
+     * stop=first changes when the run ends, nothing else */
+    s->stop = CF_STOP_DRIED;
+    CFT_REQUIRE(t, ws_open(&ref, s, 0, 0) == CF_OK, "cf_init");
+    CFT_CHECK(t, steps_to(ref.sim, T) == 0, "stepping stop=dried");
+    CFT_CHECK(t, !cf_done(ref.sim), "stop=dried done at T=%d", T);
+    check_same_state(t, "stop=first vs stop=dried at the first completion", w.sim, ref.sim);
+    if (t->verbose)
+        printf("    stop=first: L=%d H=%d ended at T=%d (t_crack %d, t_peel %d)\n", s->L, s->H, T,
+               r.t_crack, r.t_peel);
+    ws_close(&w);
+    ws_close(&ref);
+}
+
+static void test_done_and_stop_first(cft *t)
+{
+    cf_scene s;
+    tiny_scene(&s);
+    stop_first_then_done(t, &s);
+}
+
+static void test_done_and_stop_first_small(cft *t)
+{
+    cf_scene s;
+    small_scene(&s);
+    stop_first_then_done(t, &s);
+}
+
+/* The run needs exactly T_end timesteps: max_steps = T_end is enough, T_end - 1 is
+ * CF_ERR_STEP_LIMIT after T_end - 1 timesteps, and the run does not go on past it. */
+static void test_step_limit(cft *t)
+{
+    cf_scene s;
+    ws w;
+    cf_status st;
+    cf_result r;
+    int T_end;
+    tiny_scene(&s);
+    s.stop = CF_STOP_FIRST;
+    CFT_REQUIRE(t, ws_open(&w, &s, 0, 0) == CF_OK, "cf_init");
+    CFT_REQUIRE(t, cf_run(w.sim) == CF_OK, "reference run");
+    T_end = w.sim->T;
+    ws_close(&w);
+    CFT_REQUIRE(t, T_end > 1, "reference run ended at T=%d", T_end);
+    s.max_steps = T_end - 1;
+    CFT_REQUIRE(t, ws_open(&w, &s, 0, 0) == CF_OK, "cf_init");
+    st = cf_run(w.sim);
+    cf_result_get(w.sim, &r);
+    CFT_CHECK(t, st == CF_ERR_STEP_LIMIT, "max_steps=%d for a %d-step run: %s, want "
+              "CF_ERR_STEP_LIMIT", s.max_steps, T_end, cf_status_name(st));
+    CFT_CHECK(t, r.steps == T_end - 1 && !cf_done(w.sim), "steps %d, done %d", r.steps,
+              cf_done(w.sim));
+    st = cf_step(w.sim);
+    CFT_CHECK(t, st == CF_ERR_STEP_LIMIT && w.sim->T == T_end - 1, "cf_step past the limit: %s, "
+              "T %d", cf_status_name(st), w.sim->T);
+    ws_close(&w);
+    s.max_steps = T_end;
+    CFT_REQUIRE(t, ws_open(&w, &s, 0, 0) == CF_OK, "cf_init");
+    st = cf_run(w.sim);
+    cf_result_get(w.sim, &r);
+    CFT_CHECK(t, st == CF_OK && r.steps == T_end, "max_steps=%d for a %d-step run: %s, steps %d",
+              T_end, T_end, cf_status_name(st), r.steps);
+    ws_close(&w);
+}
+
+static void test_update_limit(cft *t)
+{
+    cf_scene s;
+    ws w;
+    cf_status st;
+    small_scene(&s);
+    s.max_updates = 10;
+    CFT_REQUIRE(t, ws_open(&w, &s, 0, 0) == CF_OK, "cf_init");
+    st = cf_step(w.sim);
+    CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT, "max_updates=10: %s, want CF_ERR_UPDATE_LIMIT",
+              cf_status_name(st));
+    CFT_CHECK(t, w.sim->updates == 10, "max_updates=10: %lld updates done",
+              (long long)w.sim->updates);
+    ws_close(&w);
+}
+
+/* ---- determinism ----------------------------------------------------------------------- */
+
+static void test_determinism_quick(cft *t)
+{
+    cf_scene s;
+    ws a, b;
+    cf_result r1, r2;
+    small_scene(&s);
+    CFT_REQUIRE(t, ws_open(&a, &s, 0, 0x00) == CF_OK, "cf_init a");
+    CFT_REQUIRE(t, ws_open(&b, &s, 3, 0xff) == CF_OK, "cf_init b");
+    CFT_CHECK(t, steps_to(a.sim, 5) == 0 && steps_to(b.sim, 5) == 0, "stepping failed");
+    CFT_CHECK(t, a.sim->n_breaks >= 2, "only %d breaks by T=5: the check would be weak",
+              a.sim->n_breaks);
+    check_same_state(t, "offset 0 zeroed vs offset 3 0xff-filled, T=5", a.sim, b.sim);
+    /* the hash sees one more timestep */
+    cf_result_get(a.sim, &r1);
+    CFT_CHECK(t, steps_to(a.sim, 6) == 0, "step 6");
+    cf_result_get(a.sim, &r2);
+    CFT_CHECK(t, r1.hash != r2.hash, "hash unchanged by a timestep");
+    CFT_CHECK(t, r2.hash == cf_state_hash(a.sim), "cf_result_get hash != cf_state_hash");
+    ws_close(&a);
+    ws_close(&b);
+}
+
+static double max_substrate_dx(const cf_sim *sim)
+{
+    const double *x = cf_positions_x(sim);
+    double m = 0.0;
+    int i;
+    for (i = 0; i < sim->L; i++)
+        if (fabs(x[i] - (double)i) > m) m = fabs(x[i] - (double)i);
+    return m;
+}
+
+static int substrate_exact(const cf_sim *sim)
+{
+    const double *x = cf_positions_x(sim), *y = cf_positions_y(sim);
+    int i;
+    for (i = 0; i < sim->L; i++)
+        if (!same_double(x[i], (double)i) || !same_double(y[i], 0.0)) return 0;
+    return 1;
+}
+
+/* ---- whole runs, each criterion -------------------------------------------------------- */
+
+/* A whole run to the dried state; with `twice`, a second run of the same scene in another
+ * workspace (offset 5, filled with 0xa5) must end in the same state bit for bit. */
+static void whole_run(cft *t, const char *what, cf_scene *s, int twice)
+{
+    ws w;
+    cf_status st;
+    cf_result r;
+    const cf_break_event *ev;
+    int n, sat;
+    CFT_REQUIRE(t, ws_open(&w, s, 0, 0) == CF_OK, "%s: cf_init", what);
+    st = cf_run(w.sim);
+    CFT_REQUIRE(t, st == CF_OK, "%s: cf_run %s at T=%d", what, cf_status_name(st), w.sim->T);
+    if (twice) {
+        ws b;
+        CFT_REQUIRE(t, ws_open(&b, s, 5, 0xa5) == CF_OK, "%s: cf_init (second workspace)", what);
+        st = cf_run(b.sim);
+        CFT_CHECK(t, st == CF_OK, "%s: second run %s", what, cf_status_name(st));
+        check_same_state(t, "whole run, offset 0 zeroed vs offset 5 0xa5-filled", w.sim, b.sim);
+        CFT_CHECK(t, ws_guards_intact(&w) && ws_guards_intact(&b), "%s: bytes outside a "
+                  "workspace changed", what);
+        ws_close(&b);
+    }
+    cf_result_get(w.sim, &r);
+    ev = cf_breaks(w.sim, &n);
+    CFT_CHECK(t, cf_done(w.sim), "%s: not done", what);
+    CFT_CHECK(t, r.breaks > 0 && n == r.breaks, "%s: %d breaks (history %d)", what, r.breaks, n);
+    CFT_CHECK(t, r.steps > 100, "%s: only %d timesteps", what, r.steps);
+    /* stop=dried: drying saturated (the bottom layer lags (H-1) td) and the last timestep broke
+     * nothing */
+    sat = cf_dry_saturation_step(s->b, s->r, s->dry_tol) + (s->H - 1) * s->td;
+    CFT_CHECK(t, r.steps >= sat, "%s: ended at T=%d before the bottom layer saturates at %d", what,
+              r.steps, sat);
+    CFT_CHECK(t, n == 0 || ev[n - 1].timestep < r.steps, "%s: the last timestep %d broke a spring",
+              what, r.steps);
+    /* (with full equilibrium at every timestep the small film only loses adhesion springs) */
+    if (s->criterion == CF_CRIT_STAGNATION)
+        CFT_CHECK(t, r.t_crack > 0 || r.t_peel > 0, "%s: neither crack nor peel", what);
+    if (!w.sim->slip)
+        CFT_CHECK(t, substrate_exact(w.sim), "%s: no slip, but the substrate is not exactly at "
+                  "(i, 0) after the run", what);
+    if (s->criterion == CF_CRIT_FORCE)
+        CFT_CHECK(t, w.sim->last_relax.fmax_last < s->ftol, "%s: force criterion ended with "
+                  "fmax %.3e", what, w.sim->last_relax.fmax_last);
+    else
+        CFT_CHECK(t, w.sim->last_relax.fmax_last < s->ftol ||
+                         fabs(w.sim->last_relax.fmax_last - w.sim->last_relax.fmax_prev) < s->ftol,
+                  "%s: stagnation criterion does not hold at the end", what);
+    if (t->verbose)
+        printf("    %s: %d steps, %lld updates, %d breaks, outcome %s, t_crack %d t_peel %d, "
+               "fmax %.3e, hash %016llx\n", what, r.steps, (long long)r.updates, r.breaks,
+               cf_outcome_name(r.outcome), r.t_crack, r.t_peel, r.fmax,
+               (unsigned long long)r.hash);
+    ws_close(&w);
+}
+
+static void test_run_stagnation(cft *t)
+{
+    cf_scene s;
+    small_scene(&s);
+    whole_run(t, "L12 H3 stagnation", &s, 1);
+}
+
+static void test_run_force(cft *t)
+{
+    cf_scene s;
+    small_scene(&s);
+    s.criterion = CF_CRIT_FORCE;
+    s.dt = 0.2;
+    whole_run(t, "L12 H3 force dt=0.2", &s, 0);
+}
+
+/* stop=dried ends at the first timestep that is saturated AND breaks nothing. Make saturation
+ * fall on a timestep that breaks a spring: the last break T_b of the small run (found by a
+ * first run), and a dry_tol that saturates the bottom layer exactly at T_b (dry_tol only moves
+ * the end of the run, nothing before it). The run must go on to T_b + 1. */
+static void test_dried_needs_quiet_step(cft *t)
+{
+    cf_scene s;
+    ws w;
+    int Tb, n, k;
+    double dmin, lo, hi;
+    small_scene(&s);
+    CFT_REQUIRE(t, ws_open(&w, &s, 0, 0) == CF_OK, "cf_init");
+    CFT_REQUIRE(t, steps_to(w.sim, 45) == 0, "first run");
+    CFT_REQUIRE(t, w.sim->n_breaks > 0, "no breaks");
+    Tb = w.sim->history[w.sim->n_breaks - 1].timestep;
+    ws_close(&w);
+    n = Tb - (s.H - 1) * s.td; /* the bottom layer's drying step at T_b */
+    CFT_REQUIRE(t, Tb < 40 && n > 1, "set-up: last break at T=%d", Tb);
+    dmin = cf_dry_min(s.b, s.r);
+    lo = cf_dry_length(s.b, s.r, n) - dmin;
+    hi = cf_dry_length(s.b, s.r, n - 1) - dmin;
+    s.dry_tol = 0.5 * (lo + hi);
+    CFT_REQUIRE(t, cf_dry_saturation_step(s.b, s.r, s.dry_tol) == n, "set-up: saturation step %d, "
+                "want %d", cf_dry_saturation_step(s.b, s.r, s.dry_tol), n);
+    CFT_REQUIRE(t, ws_open(&w, &s, 0, 0) == CF_OK, "cf_init");
+    CFT_REQUIRE(t, cf_run(w.sim) == CF_OK, "second run");
+    k = w.sim->n_breaks;
+    CFT_CHECK(t, k > 0 && w.sim->history[k - 1].timestep == Tb, "second run: last break at T=%d, "
+              "first run's at %d", k ? w.sim->history[k - 1].timestep : 0, Tb);
+    CFT_CHECK(t, w.sim->T == Tb + 1, "saturated at T=%d, which broke a spring: the run must end "
+              "at T=%d (the next quiet timestep), ended at %d", Tb, Tb + 1, w.sim->T);
+    ws_close(&w);
+}
+
+static void test_stop_both(cft *t)
+{
+    cf_scene s;
+    ws w;
+    cf_result r;
+    small_scene(&s);
+    s.S2 = 0.01; /* cracks at T=5, peels at T=17 */
+    s.stop = CF_STOP_BOTH;
+    CFT_REQUIRE(t, ws_open(&w, &s, 0, 0) == CF_OK, "cf_init");
+    CFT_REQUIRE(t, cf_run(w.sim) == CF_OK, "cf_run");
+    cf_result_get(w.sim, &r);
+    CFT_CHECK(t, r.t_crack > 0 && r.t_peel > 0, "stop=both ended without both: %d %d", r.t_crack,
+              r.t_peel);
+    CFT_CHECK(t, r.t_crack != r.t_peel, "the scene was meant to complete them apart");
+    CFT_CHECK(t, r.steps == (r.t_crack > r.t_peel ? r.t_crack : r.t_peel), "stop=both: %d steps, "
+              "t_crack %d, t_peel %d", r.steps, r.t_crack, r.t_peel);
+    CFT_CHECK(t, r.outcome == (r.t_crack < r.t_peel ? CF_OUTCOME_CRACK : CF_OUTCOME_PEEL),
+              "outcome %s", cf_outcome_name(r.outcome));
+    ws_close(&w);
+    /* stop=first on the peel-first scene ends at t_peel */
+    small_scene(&s);
+    s.S1 = 1.0;
+    s.S2 = 0.02;
+    s.stop = CF_STOP_FIRST;
+    CFT_REQUIRE(t, ws_open(&w, &s, 0, 0) == CF_OK, "cf_init");
+    CFT_REQUIRE(t, cf_run(w.sim) == CF_OK, "cf_run");
+    cf_result_get(w.sim, &r);
+    CFT_CHECK(t, r.t_peel > 0 && r.t_crack == 0 && r.steps == r.t_peel &&
+                     r.outcome == CF_OUTCOME_PEEL,
+              "stop=first, peel scene: steps %d t_peel %d t_crack %d outcome %s", r.steps,
+              r.t_peel, r.t_crack, cf_outcome_name(r.outcome));
+    ws_close(&w);
+}
+
+/* ---- slip ------------------------------------------------------------------------------ */
+
+/* The gate at the current state: a substrate node's horizontal force is zero while the
+ * adhesion spring pulls it by at most vth, the full pull (gate) or pull - sign vth (Coulomb)
+ * otherwise. Returns how many nodes are above the threshold. */
+static int check_gate(cft *t, cf_sim *sim)
+{
+    const int nh = sim->n_horizontal;
+    const double vth = sim->sc.vth;
+    int i, above = 0;
+    cf_forces(sim);
+    for (i = 0; i < sim->L; i++) {
+        const double pull = sim->sfx[nh + i];
+        double want;
+        if (fabs(pull) <= vth) want = 0.0;
+        else if (sim->sc.slip_rule == CF_SLIP_COULOMB) want = pull > 0.0 ? pull - vth : pull + vth;
+        else want = pull;
+        if (fabs(pull) > vth) above++;
+        CFT_CHECK(t, same_double(sim->fx[i], want), "substrate node %d: pull %.6e, vth %g: fx "
+                  "%.17g, want %.17g", i, pull, vth, sim->fx[i], want);
+    }
+    return above;
+}
+
+static void slip_run(cft *t, cf_slip_rule rule, int L, int H, int steps)
+{
+    cf_scene s;
+    ws w, ref;
+    int above;
+    cf_scene_default(&s);
+    s.L = L;
+    s.H = H;
+    s.vth = 1e-4;
+    s.slip_rule = rule;
+    CFT_REQUIRE(t, ws_open(&w, &s, 0, 0) == CF_OK, "cf_init");
+    CFT_REQUIRE(t, w.sim->slip == 1, "vth = 1e-4 does not switch slip on");
+    CFT_CHECK(t, steps_to(w.sim, steps) == 0, "stepping failed");
+    above = check_gate(t, w.sim);
+    CFT_CHECK(t, max_substrate_dx(w.sim) > 1e-6, "%s, vth 1e-4: substrate nodes moved at most "
+              "%.3e horizontally in %d timesteps", rule == CF_SLIP_GATE ? "gate" : "coulomb",
+              max_substrate_dx(w.sim), w.sim->T);
+    if (t->verbose)
+        printf("    %s: T=%d max |x_i - i| = %.3e, %d of %d nodes above vth now\n",
+               rule == CF_SLIP_GATE ? "gate" : "coulomb", w.sim->T, max_substrate_dx(w.sim), above,
+               w.sim->L);
+    /* no slip: the same scene with vth = inf differs and keeps the substrate exactly in place */
+    s.vth = HUGE_VAL;
+    CFT_REQUIRE(t, ws_open(&ref, &s, 0, 0) == CF_OK, "cf_init");
+    CFT_REQUIRE(t, ref.sim->slip == 0, "vth = inf leaves slip on");
+    CFT_CHECK(t, steps_to(ref.sim, steps) == 0, "stepping failed");
+    CFT_CHECK(t, substrate_exact(ref.sim), "vth = inf: a substrate node is not at exactly (i, 0)");
+    CFT_CHECK(t, cf_state_hash(ref.sim) != cf_state_hash(w.sim), "slip made no difference");
+    ws_close(&w);
+    ws_close(&ref);
+}
+
+/* L = 8, H = 1: the substrate starts to slide at T = 2 (L = 12, H = 3: at T = 3). */
+static void test_slip_gate(cft *t) { slip_run(t, CF_SLIP_GATE, 8, 1, 3); }
+static void test_slip_coulomb(cft *t) { slip_run(t, CF_SLIP_COULOMB, 8, 1, 3); }
+
+
+/* Slip on, but vth above every force: the substrate may move vertically (harmonic hold) but
+ * never horizontally, and x stays bit for bit i. */
+static void test_slip_never_exceeded(cft *t)
+{
+    cf_scene s;
+    ws w;
+    int i, moved_y = 0;
+    tiny_scene(&s);
+    s.vth = 1e300;
+    CFT_REQUIRE(t, ws_open(&w, &s, 0, 0) == CF_OK, "cf_init");
+    CFT_REQUIRE(t, w.sim->slip == 1, "finite vth does not switch slip on");
+    CFT_CHECK(t, steps_to(w.sim, 3) == 0, "stepping failed");
+    for (i = 0; i < w.sim->L; i++) {
+        CFT_CHECK(t, same_double(w.sim->x[i], (double)i), "vth 1e300: substrate node %d moved to "
+                  "x = %.17g", i, w.sim->x[i]);
+        if (w.sim->y[i] != 0.0) moved_y = 1;
+    }
+    CFT_CHECK(t, moved_y, "slip on but no substrate node moved vertically (harmonic hold unused?)");
+    CFT_CHECK(t, check_gate(t, w.sim) == 0, "a force above 1e300");
+    ws_close(&w);
+}
+
+/* A whole run with slip: the substrate ends displaced and the gate holds at the end (the
+ * no-slip whole runs check the substrate stays exactly in place). */
+static void test_slip_whole_run(cft *t)
+{
+    cf_scene s;
+    ws w;
+    small_scene(&s);
+    s.vth = 1e-4;
+    CFT_REQUIRE(t, ws_open(&w, &s, 0, 0) == CF_OK, "cf_init");
+    CFT_REQUIRE(t, cf_run(w.sim) == CF_OK, "slip run failed");
+    CFT_CHECK(t, max_substrate_dx(w.sim) > 1e-6, "slip run: substrate moved at most %.3e",
+              max_substrate_dx(w.sim));
+    check_gate(t, w.sim);
+    ws_close(&w);
+}
+
+void suite_engine(cft *t)
+{
+    cft_run(t, "engine/workspace_exact_size", CFT_QUICK, test_workspace_size);
+    cft_run(t, "engine/workspace_largest_lattice", CFT_QUICK, test_workspace_large);
+    cft_run(t, "engine/validate_every_field", CFT_QUICK, test_validate_ranges);
+    cft_run(t, "engine/no_magic_is_arg_error", CFT_QUICK, test_no_magic);
+    cft_run(t, "engine/stop_first_then_done", CFT_QUICK, test_done_and_stop_first);
+    cft_run(t, "engine/max_steps_limit", CFT_QUICK, test_step_limit);
+    cft_run(t, "engine/max_updates_limit", CFT_QUICK, test_update_limit);
+    cft_run(t, "engine/determinism_5_steps", CFT_QUICK, test_determinism_quick);
+    cft_run(t, "engine/slip_gate_moves_substrate", CFT_QUICK, test_slip_gate);
+    cft_run(t, "engine/slip_never_exceeded", CFT_QUICK, test_slip_never_exceeded);
+    cft_run(t, "engine/slip_coulomb_moves_substrate", CFT_QUICK, test_slip_coulomb);
+    cft_run(t, "engine/stop_first_L12H3_then_done", CFT_FULL, test_done_and_stop_first_small);
+    cft_run(t, "engine/run_L12H3_stagnation_twice", CFT_FULL, test_run_stagnation);
+    cft_run(t, "engine/run_L12H3_force_dt0.2", CFT_FULL, test_run_force);
+    cft_run(t, "engine/stop_both_and_peel_first", CFT_FULL, test_stop_both);
+    cft_run(t, "engine/dried_needs_a_quiet_timestep", CFT_FULL, test_dried_needs_quiet_step);
+    cft_run(t, "engine/slip_whole_run", CFT_FULL, test_slip_whole_run);
+}

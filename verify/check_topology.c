@@ -1,0 +1,583 @@
+/* check_topology.c - suite "topology": pieces, completion of a crack, of peeling and of a
+ * horizontal crack, and the four crack counts and the widths (spec section 6, the definitions in
+ * src/core/topology.c), white box through sim.h.
+ *
+ * Hand-built broken sets: a spring is broken by setting sim->broken[s] = 1 and sim->k[s] = 0,
+ * then cf_topology_update() classifies; every case states the whole expected classification
+ * (pieces, cracked, peeled, hcracked, cracks_top, cracks_through, cracks_half, cracks_pieces,
+ * the widths) and cf_result_get() must report the same numbers. Cases: intact film, one and two
+ * straight cuts, a cut through the top half only, a staircase crack with and without its
+ * vertical steps (connectivity of broken springs on the dual lattice), all adhesion springs
+ * broken (peeling), a horizontal cut above row 1 (horizontal crack), a small corner piece.
+ * Real runs: t_crack, t_peel and t_hcrack are set at the timestep the condition first holds and
+ * never change after; the outcome follows from (t_crack, t_peel); the widths describe the
+ * current state. */
+#include "runner.h"
+#include "sim.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct ws {
+    void *mem;
+    cf_sim *sim;
+} ws;
+
+static cf_sim *ws_init(ws *w, const cf_scene *s)
+{
+    size_t n = 0;
+    w->sim = 0;
+    w->mem = 0;
+    if (cf_workspace_bytes(s, &n) != CF_OK) return 0;
+    w->mem = malloc(n);
+    if (!w->mem) return 0;
+    if (cf_init(s, w->mem, n, &w->sim) != CF_OK) {
+        free(w->mem);
+        w->mem = 0;
+        w->sim = 0;
+    }
+    return w->sim;
+}
+
+static void ws_free(ws *w)
+{
+    free(w->mem);
+    w->mem = 0;
+    w->sim = 0;
+}
+
+static cf_sim *film(ws *w, int L, int H)
+{
+    cf_scene s;
+    cf_scene_default(&s);
+    s.L = L;
+    s.H = H;
+    return ws_init(w, &s);
+}
+
+static int node_of(int L, int i, int j) { return j * L + i; }
+static int h_index(int L, int i, int j) { return (j - 1) * (L - 1) + i; }
+static int v_index(int L, int H, int i, int j) { return H * (L - 1) + j * L + i; }
+
+static void brk(cf_sim *sim, int s)
+{
+    sim->broken[s] = 1;
+    sim->k[s] = 0.0;
+}
+
+/* Break the horizontal springs (c, j) for rows j = from..to: a straight vertical cut between
+ * columns c and c+1. */
+static void cut(cf_sim *sim, int c, int from, int to)
+{
+    int j;
+    for (j = from; j <= to; j++) brk(sim, h_index(sim->L, c, j));
+}
+
+/* Shift every sample node right of column c by dx (opens the cuts at c). */
+static void open_at(cf_sim *sim, int c, double dx)
+{
+    int i, j;
+    for (j = 1; j <= sim->H; j++)
+        for (i = c + 1; i < sim->L; i++) sim->x[node_of(sim->L, i, j)] += dx;
+}
+
+typedef struct expect {
+    int pieces, cracked, peeled, hcracked, top, through, half, cpieces;
+} expect;
+
+static void check_topo(cft *t, const char *what, cf_sim *sim, expect e, int nw, const double *w)
+{
+    int cracked = -1, peeled = -1, hcracked = -1, n = -1, k;
+    const double *got;
+    cf_result r;
+    cf_topology_update(sim, &cracked, &peeled, &hcracked);
+    CFT_CHECK(t, sim->pieces == e.pieces, "%s: pieces %d, want %d", what, sim->pieces, e.pieces);
+    CFT_CHECK(t, cracked == e.cracked, "%s: cracked %d, want %d", what, cracked, e.cracked);
+    CFT_CHECK(t, peeled == e.peeled, "%s: peeled %d, want %d", what, peeled, e.peeled);
+    CFT_CHECK(t, hcracked == e.hcracked, "%s: hcracked %d, want %d", what, hcracked, e.hcracked);
+    CFT_CHECK(t, sim->cracks_top == e.top, "%s: cracks_top %d, want %d", what, sim->cracks_top, e.top);
+    CFT_CHECK(t, sim->cracks_through == e.through, "%s: cracks_through %d, want %d", what,
+              sim->cracks_through, e.through);
+    CFT_CHECK(t, sim->cracks_half == e.half, "%s: cracks_half %d, want %d", what, sim->cracks_half,
+              e.half);
+    CFT_CHECK(t, sim->cracks_pieces == e.cpieces, "%s: cracks_pieces %d, want %d", what,
+              sim->cracks_pieces, e.cpieces);
+    cf_result_get(sim, &r);
+    CFT_CHECK(t, r.pieces == e.pieces && r.cracks_top == e.top && r.cracks_through == e.through &&
+                     r.cracks_half == e.half && r.cracks_pieces == e.cpieces,
+              "%s: cf_result_get reports pieces %d top %d through %d half %d pieces-def %d", what,
+              r.pieces, r.cracks_top, r.cracks_through, r.cracks_half, r.cracks_pieces);
+    got = cf_crack_widths(sim, &n);
+    CFT_CHECK(t, n == e.top, "%s: %d widths for %d top openings", what, n, e.top);
+    if (w) {
+        CFT_CHECK(t, n == nw, "%s: %d widths, want %d", what, n, nw);
+        for (k = 0; k < n && k < nw; k++)
+            CFT_CHECK(t, fabs(got[k] - w[k]) < 1e-12, "%s: width %d = %.17g, want %.17g", what, k,
+                      got[k], w[k]);
+    }
+}
+
+static expect ex(int pieces, int cracked, int peeled, int hcracked, int top, int through, int half,
+                 int cpieces)
+{
+    expect e;
+    e.pieces = pieces;
+    e.cracked = cracked;
+    e.peeled = peeled;
+    e.hcracked = hcracked;
+    e.top = top;
+    e.through = through;
+    e.half = half;
+    e.cpieces = cpieces;
+    return e;
+}
+
+/* ---- hand-built cases (L = 10, H = 4 unless stated; 2H = 8 nodes make a "big" piece) ------ */
+
+static void test_intact(cft *t)
+{
+    ws w;
+    cf_sim *sim = film(&w, 10, 4);
+    CFT_REQUIRE(t, sim, "cf_init failed");
+    check_topo(t, "intact", sim, ex(1, 0, 0, 0, 0, 0, 0, 0), 0, 0);
+    ws_free(&w);
+}
+
+static void test_one_cut(cft *t)
+{
+    const double want[1] = {1.25};
+    ws w;
+    cf_sim *sim = film(&w, 10, 4);
+    CFT_REQUIRE(t, sim, "cf_init failed");
+    cut(sim, 4, 1, 4);
+    open_at(sim, 4, 0.25);
+    /* two pieces of 20 nodes, both on row 1: a crack; one opening 1.25 wide; one cluster in
+     * all 4 rows */
+    check_topo(t, "one straight cut", sim, ex(2, 1, 0, 0, 1, 1, 1, 1), 1, want);
+    ws_free(&w);
+}
+
+static void test_two_cuts(cft *t)
+{
+    const double want[2] = {1.25, 1.5};
+    ws w;
+    cf_sim *sim = film(&w, 10, 4);
+    CFT_REQUIRE(t, sim, "cf_init failed");
+    cut(sim, 2, 1, 4);
+    cut(sim, 6, 1, 4);
+    open_at(sim, 2, 0.25);
+    open_at(sim, 6, 0.5);
+    /* pieces of 12, 16, 12 nodes: 3 pieces, cracks_pieces 3 - 1 = 2 */
+    check_topo(t, "two straight cuts", sim, ex(3, 1, 0, 0, 2, 2, 2, 2), 2, want);
+    ws_free(&w);
+}
+
+/* A run of two adjacent broken top springs is one opening; its width spans both. */
+static void test_top_run(cft *t)
+{
+    const double want[2] = {2.0, 1.0};
+    ws w;
+    cf_sim *sim = film(&w, 10, 4);
+    CFT_REQUIRE(t, sim, "cf_init failed");
+    brk(sim, h_index(10, 3, 4));
+    brk(sim, h_index(10, 4, 4));
+    brk(sim, h_index(10, 7, 4));
+    /* only the top row: clusters reach 1 row < ceil(4/2) */
+    check_topo(t, "top-row openings", sim, ex(1, 0, 0, 0, 2, 0, 0, 0), 2, want);
+    ws_free(&w);
+}
+
+/* A cut through the top half only: an opening at the top, no split. */
+static void test_half_cut(cft *t)
+{
+    const double want[1] = {1.5};
+    ws w;
+    cf_sim *sim = film(&w, 10, 4);
+    CFT_REQUIRE(t, sim, "cf_init failed");
+    cut(sim, 4, 3, 4);
+    {
+        int i;
+        for (i = 5; i < 10; i++) sim->x[node_of(10, i, 4)] += 0.5;
+    }
+    check_topo(t, "cut through rows 3-4 of 4", sim, ex(1, 0, 0, 0, 1, 0, 1, 0), 1, want);
+    ws_free(&w);
+    /* rows 4 only: reaches 1 < 2 rows */
+    sim = film(&w, 10, 4);
+    CFT_REQUIRE(t, sim, "cf_init failed");
+    cut(sim, 4, 4, 4);
+    check_topo(t, "cut through row 4 of 4", sim, ex(1, 0, 0, 0, 1, 0, 0, 0), 0, 0);
+    ws_free(&w);
+    /* odd H = 3: ceil(3/2) = 2 rows make half */
+    sim = film(&w, 10, 3);
+    CFT_REQUIRE(t, sim, "cf_init failed");
+    cut(sim, 4, 2, 3);
+    check_topo(t, "H=3, cut through rows 2-3", sim, ex(1, 0, 0, 0, 1, 0, 1, 0), 0, 0);
+    ws_free(&w);
+    /* a cut from the bottom through rows 1-3 of 4: no top opening, half yes, through no */
+    sim = film(&w, 10, 4);
+    CFT_REQUIRE(t, sim, "cf_init failed");
+    cut(sim, 4, 1, 3);
+    check_topo(t, "cut through rows 1-3 of 4", sim, ex(1, 0, 0, 0, 0, 0, 1, 0), 0, 0);
+    ws_free(&w);
+}
+
+/* A staircase crack from the top at column 2 down to the bottom at column 5. On the dual lattice
+ * the horizontal breaks are joined by the vertical breaks at the steps. Without one step the
+ * sample holds together and the clusters fall apart into two that reach 2 rows each. */
+static void staircase(cf_sim *sim, int with_all_steps)
+{
+    const int L = sim->L, H = sim->H;
+    int j;
+    for (j = H; j >= 1; j--) {
+        const int c = 2 + (H - j); /* row 4: c = 2, row 3: c = 3, ... row 1: c = 5 */
+        brk(sim, h_index(L, c, j));
+        /* the step from row j+1 (cut at c-1) down to row j (cut at c): the vertical spring
+         * from (c, j) to (c, j+1) */
+        if (j < H && (with_all_steps || j != 2)) brk(sim, v_index(L, H, c, j));
+    }
+}
+
+static void test_staircase(cft *t)
+{
+    ws w;
+    cf_sim *sim = film(&w, 10, 4);
+    CFT_REQUIRE(t, sim, "cf_init failed");
+    staircase(sim, 1);
+    /* left piece: columns 0..2 of row 4, 0..3 of row 3, 0..4 of row 2, 0..5 of row 1 = 18 nodes;
+     * right piece: 22 nodes; one cluster through all rows */
+    check_topo(t, "staircase", sim, ex(2, 1, 0, 0, 1, 1, 1, 1), 0, 0);
+    ws_free(&w);
+    sim = film(&w, 10, 4);
+    CFT_REQUIRE(t, sim, "cf_init failed");
+    staircase(sim, 0);
+    /* the step between rows 2 and 3 is intact: one piece; clusters {rows 4, 3} and {2, 1} */
+    check_topo(t, "staircase without the middle step", sim, ex(1, 0, 0, 0, 1, 0, 2, 0), 0, 0);
+    ws_free(&w);
+}
+
+/* Broken springs that touch only diagonally across a node are not one cluster; broken springs
+ * that meet at a plaquette corner are. */
+static void test_dual_adjacency(cft *t)
+{
+    ws w;
+    cf_sim *sim = film(&w, 10, 2);
+    CFT_REQUIRE(t, sim, "cf_init failed");
+    /* (3,2)-(4,2) and (4,1)-(5,1): their dual edges are x = 3.5 and x = 4.5, no common vertex */
+    brk(sim, h_index(10, 3, 2));
+    brk(sim, h_index(10, 4, 1));
+    check_topo(t, "diagonal pair", sim, ex(1, 0, 0, 0, 1, 0, 2, 0), 0, 0);
+    /* add the vertical (4,1)-(4,2): its dual edge y = 1.5 from x = 3.5 to 4.5 joins both */
+    brk(sim, v_index(10, 2, 4, 1));
+    check_topo(t, "diagonal pair joined by the vertical between", sim, ex(2, 1, 0, 0, 1, 1, 1, 1),
+               0, 0);
+    ws_free(&w);
+}
+
+static void test_peeled(cft *t)
+{
+    ws w;
+    int i;
+    cf_sim *sim = film(&w, 10, 4);
+    CFT_REQUIRE(t, sim, "cf_init failed");
+    for (i = 0; i < 9; i++) brk(sim, v_index(10, 4, i, 0));
+    check_topo(t, "9 of 10 adhesion springs broken", sim, ex(1, 0, 0, 0, 0, 0, 0, 0), 0, 0);
+    brk(sim, v_index(10, 4, 9, 0));
+    /* peeling is not a crack, not a horizontal crack, and no cluster: adhesion springs are in
+     * none */
+    check_topo(t, "all adhesion springs broken", sim, ex(1, 0, 1, 0, 0, 0, 0, 0), 0, 0);
+    /* peeled and cracked */
+    cut(sim, 4, 1, 4);
+    check_topo(t, "peeled and cut", sim, ex(2, 1, 1, 0, 1, 1, 1, 1), 0, 0);
+    ws_free(&w);
+}
+
+/* A horizontal cut above row 1: the top rows come off as a piece with no node in row 1. */
+static void test_horizontal_crack(cft *t)
+{
+    ws w;
+    int i;
+    cf_sim *sim = film(&w, 10, 4);
+    CFT_REQUIRE(t, sim, "cf_init failed");
+    for (i = 0; i < 10; i++) brk(sim, v_index(10, 4, i, 2)); /* rows 2 | 3 */
+    /* two pieces of 20 nodes (>= 8): cracks_pieces counts it; only one piece is on row 1, so no
+     * (vertical) crack; broken vertical springs reach no row */
+    check_topo(t, "horizontal cut between rows 2 and 3", sim, ex(2, 0, 0, 1, 0, 0, 0, 1), 0, 0);
+    ws_free(&w);
+    /* a horizontal cut between rows 1 and 2: rows 2..4 come off; row 1 alone stays on the
+     * substrate */
+    sim = film(&w, 10, 4);
+    CFT_REQUIRE(t, sim, "cf_init failed");
+    for (i = 0; i < 10; i++) brk(sim, v_index(10, 4, i, 1));
+    check_topo(t, "horizontal cut between rows 1 and 2", sim, ex(2, 0, 0, 1, 0, 0, 0, 1), 0, 0);
+    ws_free(&w);
+    /* a partial horizontal cut does not split */
+    sim = film(&w, 10, 4);
+    CFT_REQUIRE(t, sim, "cf_init failed");
+    for (i = 0; i < 9; i++) brk(sim, v_index(10, 4, i, 1));
+    check_topo(t, "9 of 10 verticals 1|2 broken", sim, ex(1, 0, 0, 0, 0, 0, 0, 0), 0, 0);
+    ws_free(&w);
+    /* a flake: a top corner cut off by a vertical and a horizontal cut */
+    sim = film(&w, 10, 4);
+    CFT_REQUIRE(t, sim, "cf_init failed");
+    cut(sim, 2, 4, 4);
+    for (i = 0; i < 3; i++) brk(sim, v_index(10, 4, i, 3));
+    /* the flake has 3 nodes (< 8) */
+    check_topo(t, "top-corner flake", sim, ex(2, 0, 0, 1, 1, 0, 0, 0), 0, 0);
+    ws_free(&w);
+}
+
+/* A piece smaller than 2H nodes is a piece but does not count for cracks_pieces. */
+static void test_small_piece(cft *t)
+{
+    ws w;
+    cf_sim *sim = film(&w, 10, 4);
+    CFT_REQUIRE(t, sim, "cf_init failed");
+    cut(sim, 1, 1, 4); /* columns 0-1: exactly 2H = 8 nodes count */
+    check_topo(t, "columns 0-1 cut off (8 nodes)", sim, ex(2, 1, 0, 0, 1, 1, 1, 1), 0, 0);
+    ws_free(&w);
+    sim = film(&w, 10, 4);
+    CFT_REQUIRE(t, sim, "cf_init failed");
+    cut(sim, 0, 1, 4); /* column 0 alone: 4 nodes < 8 */
+    check_topo(t, "column 0 cut off", sim, ex(2, 1, 0, 0, 1, 1, 1, 0), 0, 0);
+    cut(sim, 1, 1, 4); /* column 1 too: top springs 0 and 1 are one run, two clusters */
+    check_topo(t, "columns 0 and 1 cut off", sim, ex(3, 1, 0, 0, 1, 2, 2, 0), 0, 0);
+    cut(sim, 5, 1, 4); /* pieces 4, 4, 16, 16 */
+    check_topo(t, "and a cut at 5", sim, ex(4, 1, 0, 0, 2, 3, 3, 1), 0, 0);
+    ws_free(&w);
+}
+
+/* H = 1: one row; a cut through it is through, half and top at once. */
+static void test_single_row(cft *t)
+{
+    ws w;
+    cf_sim *sim = film(&w, 6, 1);
+    CFT_REQUIRE(t, sim, "cf_init failed");
+    cut(sim, 2, 1, 1);
+    check_topo(t, "H=1 cut", sim, ex(2, 1, 0, 0, 1, 1, 1, 1), 0, 0);
+    ws_free(&w);
+}
+
+/* ---- outcome logic --------------------------------------------------------------------- */
+
+static void test_outcome(cft *t)
+{
+    static const struct { int tc, tp; cf_outcome want; } cases[] = {
+        {0, 0, CF_OUTCOME_NONE}, {5, 0, CF_OUTCOME_CRACK}, {0, 5, CF_OUTCOME_PEEL},
+        {5, 5, CF_OUTCOME_BOTH}, {3, 7, CF_OUTCOME_CRACK}, {7, 3, CF_OUTCOME_PEEL},
+        {1, 2, CF_OUTCOME_CRACK}, {2, 1, CF_OUTCOME_PEEL},
+    };
+    ws w;
+    int k;
+    cf_sim *sim = film(&w, 6, 2);
+    CFT_REQUIRE(t, sim, "cf_init failed");
+    for (k = 0; k < (int)(sizeof cases / sizeof cases[0]); k++) {
+        cf_result r;
+        sim->t_crack = cases[k].tc;
+        sim->t_peel = cases[k].tp;
+        sim->t_hcrack = 9;
+        cf_result_get(sim, &r);
+        CFT_CHECK(t, r.outcome == cases[k].want, "t_crack %d t_peel %d: outcome %s, want %s",
+                  cases[k].tc, cases[k].tp, cf_outcome_name(r.outcome),
+                  cf_outcome_name(cases[k].want));
+        CFT_CHECK(t, r.t_crack == cases[k].tc && r.t_peel == cases[k].tp && r.t_hcrack == 9,
+                  "cf_result_get copies t_crack/t_peel/t_hcrack wrongly");
+    }
+    CFT_CHECK(t, !strcmp(cf_outcome_name(CF_OUTCOME_CRACK), "crack") &&
+                     !strcmp(cf_outcome_name(CF_OUTCOME_PEEL), "peel") &&
+                     !strcmp(cf_outcome_name(CF_OUTCOME_BOTH), "both") &&
+                     !strcmp(cf_outcome_name(CF_OUTCOME_NONE), "none"),
+              "outcome names");
+    ws_free(&w);
+}
+
+/* ---- completion timesteps in real runs ------------------------------------------------- */
+
+/* Step scene s to timestep `steps` (or its end); after every step recompute the classification
+ * of the current broken set and check that t_crack / t_peel / t_hcrack were set at exactly the
+ * first timestep at which their condition held, and not changed after. */
+static void completion_run(cft *t, const char *what, cf_scene *s, int steps, int want_crack,
+                           int want_peel, int want_hcrack)
+{
+    ws w;
+    cf_sim *sim = ws_init(&w, s);
+    int first_c = 0, first_p = 0, first_h = 0;
+    CFT_REQUIRE(t, sim, "%s: cf_init failed", what);
+    while (sim->T < steps && !sim->done) {
+        int c, p, h;
+        cf_status st = cf_step(sim);
+        CFT_REQUIRE(t, st == CF_OK, "%s: cf_step T=%d: %s", what, sim->T, cf_status_name(st));
+        cf_topology_update(sim, &c, &p, &h);
+        if (c && !first_c) first_c = sim->T;
+        if (p && !first_p) first_p = sim->T;
+        if (h && !first_h) first_h = sim->T;
+        CFT_CHECK(t, sim->t_crack == first_c, "%s: after T=%d t_crack = %d, condition first held "
+                  "at %d", what, sim->T, sim->t_crack, first_c);
+        CFT_CHECK(t, sim->t_peel == first_p, "%s: after T=%d t_peel = %d, condition first held at "
+                  "%d", what, sim->T, sim->t_peel, first_p);
+        CFT_CHECK(t, sim->t_hcrack == first_h, "%s: after T=%d t_hcrack = %d, condition first "
+                  "held at %d", what, sim->T, sim->t_hcrack, first_h);
+        if (t->current_failed) break;
+    }
+    /* the scenes are chosen so that each event of interest happens */
+    CFT_CHECK(t, !want_crack || first_c > 0, "%s: no crack within %d timesteps", what, sim->T);
+    CFT_CHECK(t, !want_peel || first_p > 0, "%s: no peeling within %d timesteps", what, sim->T);
+    CFT_CHECK(t, !want_hcrack || first_h > 0, "%s: no horizontal crack within %d timesteps", what,
+              sim->T);
+    if (t->verbose)
+        printf("    %s: T=%d t_crack %d t_peel %d t_hcrack %d\n", what, sim->T, sim->t_crack,
+               sim->t_peel, sim->t_hcrack);
+    ws_free(&w);
+}
+
+static void test_completion_crack(cft *t)
+{
+    cf_scene s;
+    cf_scene_default(&s);
+    s.L = 12;
+    s.H = 3;
+    completion_run(t, "L12 H3 crack", &s, 12, 1, 0, 0);
+}
+
+static void test_completion_peel(cft *t)
+{
+    cf_scene s;
+    cf_scene_default(&s);
+    s.L = 12;
+    s.H = 3;
+    s.S2 = 0.01; /* cracks at T = 5, peels at T = 17 */
+    completion_run(t, "L12 H3 S2=0.01 crack then peel", &s, 20, 1, 1, 0);
+}
+
+static void test_completion_hcrack(cft *t)
+{
+    cf_scene s;
+    cf_scene_default(&s);
+    s.L = 10;
+    s.H = 5;
+    completion_run(t, "L10 H5 crack and horizontal crack", &s, 18, 1, 0, 1);
+}
+
+/* Once set, t_peel is never overwritten. A real run peels last (a film floating free of its
+ * substrate rarely breaks again), so the film is peeled by hand before timestep 1: completion is
+ * recorded in the first timestep that breaks a spring (T=3), and the breaks that follow (T=4, 5:
+ * the central cut) must leave t_peel alone. */
+static void test_peel_kept(cft *t)
+{
+    cf_scene s;
+    ws w;
+    cf_sim *sim;
+    int i, first_break = 0;
+    cf_scene_default(&s);
+    s.L = 12;
+    s.H = 3;
+    sim = ws_init(&w, &s);
+    CFT_REQUIRE(t, sim, "cf_init failed");
+    for (i = 0; i < 12; i++) brk(sim, v_index(12, 3, i, 0));
+    while (sim->T < 8) {
+        CFT_REQUIRE(t, cf_step(sim) == CF_OK, "cf_step T=%d", sim->T);
+        if (sim->n_breaks && !first_break) first_break = sim->T;
+    }
+    CFT_REQUIRE(t, first_break && sim->n_breaks >= 2 &&
+                       sim->history[sim->n_breaks - 1].timestep > first_break,
+                "set-up: no break after the first (breaks %d)", sim->n_breaks);
+    CFT_CHECK(t, sim->t_peel == first_break, "t_peel %d, want %d (the first timestep that "
+              "recorded completion); later breaks at T=%d overwrote it?", sim->t_peel, first_break,
+              sim->history[sim->n_breaks - 1].timestep);
+    ws_free(&w);
+}
+
+/* Compare cf_crack_widths() with the gaps of the top-row openings in the current positions. */
+static void check_widths_now(cft *t, const char *what, const cf_sim *sim, int T_last)
+{
+    const int L = sim->L, top = sim->H * L;
+    const unsigned char *brk_top = sim->broken + (sim->H - 1) * (L - 1);
+    const double *x = cf_positions_x(sim), *got;
+    int i = 0, k = 0, n = 0;
+    got = cf_crack_widths(sim, &n);
+    while (i < L - 1) {
+        int first;
+        if (!brk_top[i]) { i++; continue; }
+        first = i;
+        while (i < L - 1 && brk_top[i]) i++;
+        if (k < n)
+            CFT_CHECK(t, got[k] == x[top + i] - x[top + first], "%s: T=%d (last break at T=%d): "
+                      "width %d reported %.9f, current gap between nodes %d and %d is %.9f", what,
+                      sim->T, T_last, k, got[k], first, i, x[top + i] - x[top + first]);
+        k++;
+    }
+    CFT_CHECK(t, k == n, "%s: %d openings, %d widths", what, k, n);
+}
+
+/* A cut made by hand before the first timestep: the timestep moves the nodes (drying, relaxing)
+ * and breaks nothing, and the widths must follow the nodes. */
+static void test_widths_after_step(cft *t)
+{
+    cf_scene s;
+    ws w;
+    cf_sim *sim;
+    int c, p, h;
+    cf_scene_default(&s);
+    s.L = 12;
+    s.H = 3;
+    sim = ws_init(&w, &s);
+    CFT_REQUIRE(t, sim, "cf_init failed");
+    cut(sim, 5, 1, 3);
+    cf_topology_update(sim, &c, &p, &h);
+    CFT_REQUIRE(t, sim->cracks_top == 1 && c, "set-up: cut not classified");
+    check_widths_now(t, "before the first timestep", sim, 0);
+    CFT_REQUIRE(t, cf_step(sim) == CF_OK, "cf_step");
+    CFT_REQUIRE(t, sim->n_breaks == 0, "set-up: timestep 1 broke a spring");
+    CFT_REQUIRE(t, sim->x[node_of(12, 6, 3)] - sim->x[node_of(12, 5, 3)] != 1.0,
+                "set-up: the opening did not move");
+    check_widths_now(t, "hand-made cut, after timestep 1", sim, 0);
+    ws_free(&w);
+}
+
+/* The widths must describe the current state: after a crack has opened and further timesteps
+ * (further drying, no break) have moved the nodes, cf_crack_widths() must still be the gap
+ * between the nodes that bound each top-row opening, measured on the current positions. */
+static void test_widths_current(cft *t)
+{
+    cf_scene s;
+    ws w;
+    cf_sim *sim;
+    int nb, T_last = 0;
+    cf_scene_default(&s);
+    s.L = 12;
+    s.H = 3;
+    sim = ws_init(&w, &s);
+    CFT_REQUIRE(t, sim, "cf_init failed");
+    /* run until the first opening exists, then two timesteps past the last break */
+    while (sim->T < 40) {
+        CFT_REQUIRE(t, cf_step(sim) == CF_OK, "cf_step failed at T=%d", sim->T);
+        nb = sim->n_breaks;
+        if (nb && sim->history[nb - 1].timestep == sim->T) T_last = sim->T;
+        if (sim->cracks_top > 0 && sim->T >= T_last + 2) break;
+    }
+    CFT_REQUIRE(t, sim->cracks_top > 0, "no top opening by T=%d", sim->T);
+    check_widths_now(t, "L12 H3 run", sim, T_last);
+    ws_free(&w);
+}
+
+void suite_topology(cft *t)
+{
+    cft_run(t, "topology/intact", CFT_QUICK, test_intact);
+    cft_run(t, "topology/one_straight_cut", CFT_QUICK, test_one_cut);
+    cft_run(t, "topology/two_straight_cuts", CFT_QUICK, test_two_cuts);
+    cft_run(t, "topology/top_row_runs", CFT_QUICK, test_top_run);
+    cft_run(t, "topology/partial_cuts", CFT_QUICK, test_half_cut);
+    cft_run(t, "topology/staircase_dual_clusters", CFT_QUICK, test_staircase);
+    cft_run(t, "topology/dual_adjacency", CFT_QUICK, test_dual_adjacency);
+    cft_run(t, "topology/peeled", CFT_QUICK, test_peeled);
+    cft_run(t, "topology/horizontal_crack", CFT_QUICK, test_horizontal_crack);
+    cft_run(t, "topology/small_pieces", CFT_QUICK, test_small_piece);
+    cft_run(t, "topology/single_row", CFT_QUICK, test_single_row);
+    cft_run(t, "topology/outcome_logic", CFT_QUICK, test_outcome);
+    cft_run(t, "topology/widths_follow_nodes", CFT_QUICK, test_widths_after_step);
+    cft_run(t, "topology/widths_of_final_state_run", CFT_FULL, test_widths_current);
+    cft_run(t, "topology/t_crack_first_timestep", CFT_FULL, test_completion_crack);
+    cft_run(t, "topology/t_peel_first_timestep", CFT_FULL, test_completion_peel);
+    cft_run(t, "topology/t_hcrack_first_timestep", CFT_FULL, test_completion_hcrack);
+    cft_run(t, "topology/t_peel_not_overwritten", CFT_FULL, test_peel_kept);
+}
