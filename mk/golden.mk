@@ -17,3 +17,15 @@ golden-check-all: $(B)/clayfilm
 
 golden-update: $(B)/clayfilm
 	CLAYFILM=$(B)/clayfilm GOLDEN="$(GOLDEN)" sh verify/golden.sh update --all
+
+# Sweep goldens (golden/sweeps/NAME.spec -> NAME.results.csv and NAME.phase): the slip table and
+# the t_d = 1 cross-over in S2. Long (tens of minutes on 2 cores), so not in CI.
+#   make golden-sweeps-check [SWEEPS="slip_table"]   run from scratch and compare
+#   make golden-sweeps-update [SWEEPS=...]           regenerate, then show the diff for review
+.PHONY: golden-sweeps-check golden-sweeps-update
+SWEEPS ?=
+golden-sweeps-check: $(B)/clayfilm
+	CLAYFILM=$(B)/clayfilm sh verify/golden_sweeps.sh check $(SWEEPS)
+
+golden-sweeps-update: $(B)/clayfilm
+	CLAYFILM=$(B)/clayfilm sh verify/golden_sweeps.sh update $(SWEEPS)
