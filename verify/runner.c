@@ -85,6 +85,7 @@ int main(int argc, char **argv)
     suite_scene(&t);
     suite_cli(&t);
     suite_golden(&t);
+    suite_sweep(&t);
     printf("%d passed, %d failed\n", t.passed, t.failed);
     return t.failed == 0 && t.passed > 0 ? 0 : 1;
 }

@@ -43,5 +43,6 @@ void suite_engine(cft *t);
 void suite_scene(cft *t);
 void suite_cli(cft *t);
 void suite_golden(cft *t);
+void suite_sweep(cft *t);
 
 #endif

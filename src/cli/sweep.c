@@ -324,12 +324,51 @@ static const char *letter_name(char c)
     return "error";
 }
 
+/* phase.svg: the phase table as coloured cells, one row per combination of the other swept
+ * keys, one column per value of the last swept key. */
+static void write_phase_svg(FILE *f, const sweep *w, const char *letters, long cols, int last)
+{
+    const double cw = 14.0, ch = 18.0, left = 170.0, top = 40.0;
+    const long rows = w->runs / cols;
+    long r, c;
+    int i;
+    fprintf(f, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" "
+               "width=\"%.0f\" height=\"%.0f\" font-family=\"sans-serif\" font-size=\"10\">\n",
+            left + cw * (double)cols + 20.0, top + ch * (double)rows + 60.0);
+    fprintf(f, "<title>phase table of %s</title>\n<rect width=\"100%%\" height=\"100%%\" "
+               "fill=\"white\"/>\n<text x=\"4\" y=\"14\" font-size=\"12\">%s</text>\n",
+            w->spec, w->spec);
+    for (r = 0; r < rows; r++) {
+        double y = top + ch * (double)r;
+        fprintf(f, "<text x=\"4\" y=\"%.1f\">", y + 13.0);
+        for (i = 0; i < w->nkeys; i++)
+            if (swept(w, i) && i != last)
+                fprintf(f, "%s=%s ", w->keys[i].name, w->keys[i].values[value_index(w, i, r * cols)]);
+        fprintf(f, "</text>\n");
+        for (c = 0; c < cols; c++) {
+            const char l = letters[r * cols + c];
+            const char *fill = l == 'c' ? "#d62728" : l == 'p' ? "#1f77b4" : l == 'b' ? "#9467bd"
+                             : l == 'n' ? "#dddddd" : "#000000";
+            fprintf(f, "<rect class=\"cell-%c\" x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" "
+                       "height=\"%.1f\" fill=\"%s\" stroke=\"white\"/>\n",
+                    l == '?' ? 'q' : l, left + cw * (double)c, y, cw, ch, fill);
+        }
+    }
+    for (c = 0; last >= 0 && c < cols; c++)
+        fprintf(f, "<text x=\"%.1f\" y=\"%.1f\" transform=\"rotate(90 %.1f %.1f)\">%s</text>\n",
+                left + cw * (double)c + 4.0, top + ch * (double)rows + 4.0,
+                left + cw * (double)c + 4.0, top + ch * (double)rows + 4.0, w->keys[last].values[c]);
+    fprintf(f, "<text x=\"%.1f\" y=\"%.1f\">%s (columns); red crack, blue peel, purple both, "
+               "grey none, black error</text>\n</svg>\n",
+            left, top + ch * (double)rows + 50.0, last >= 0 ? w->keys[last].name : "-");
+}
+
 /* results.csv: every row in run order; phase.txt: rows = the swept keys but the last, columns
  * = the last swept key, cells = outcome letters, and where the outcome changes along a row. */
 static int merge(const sweep *w, const char *dir)
 {
     char err[3 * OUT_PATH_MAX], line[4096];
-    out_file res, ph;
+    out_file res, ph, pic;
     long run, missing = 0, errors = 0, cols = 1;
     int i, last = -1, nsw = 0;
     char *letters;
@@ -340,6 +379,7 @@ static int merge(const sweep *w, const char *dir)
     if (!letters) return EXIT_CF_OUTPUT;
     memset(&res, 0, sizeof res);
     memset(&ph, 0, sizeof ph);
+    memset(&pic, 0, sizeof pic);
     if (out_open(&res, dir, "results.csv", err, sizeof err)) goto io_error;
     write_header(res.f, w);
     for (run = 0; run < w->runs; run++) {
@@ -381,17 +421,21 @@ static int merge(const sweep *w, const char *dir)
         if (!changes) fprintf(ph.f, " %s for all", letter_name(letters[run]));
         fprintf(ph.f, "\n");
     }
-    if (out_finish(&ph, err, sizeof err) || out_commit(&res, dir, err, sizeof err) ||
-        out_commit(&ph, dir, err, sizeof err))
+    if (out_finish(&ph, err, sizeof err) || out_open(&pic, dir, "phase.svg", err, sizeof err))
+        goto io_error;
+    write_phase_svg(pic.f, w, letters, cols, last);
+    if (out_finish(&pic, err, sizeof err) || out_commit(&res, dir, err, sizeof err) ||
+        out_commit(&ph, dir, err, sizeof err) || out_commit(&pic, dir, err, sizeof err))
         goto io_error;
     free(letters);
     fprintf(stderr, "clayfilm merge: %ld runs, %ld missing, %ld failed; wrote %s/results.csv and "
-            "%s/phase.txt\n", w->runs, missing, errors, dir, dir);
+            "%s/phase.txt and phase.svg\n", w->runs, missing, errors, dir, dir);
     return missing || errors ? EXIT_CF_NUMERIC : EXIT_CF_OK;
 io_error:
     fprintf(stderr, "clayfilm merge: %s\n", err);
     out_abort(&res);
     out_abort(&ph);
+    out_abort(&pic);
     free(letters);
     return EXIT_CF_OUTPUT;
 }

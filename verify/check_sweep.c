@@ -1,0 +1,184 @@
+/* check_sweep.c - suite "sweep": `clayfilm sweep` and `clayfilm merge` through the real CLI: grid
+ * expansion and numbering, one row per run, a rerun is a no-op, --list and --slurm, the merged
+ * results and phase tables, and spec errors that name file, line and key. */
+#define _POSIX_C_SOURCE 200809L
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+
+#include "exit_codes.h"
+#include "runner.h"
+
+#define DIR "build/test-tmp/sweep"
+#define BIG 16384
+
+static char text[BIG];
+
+static int sh(const char *cmd)
+{
+    char full[1024];
+    int rc;
+    snprintf(full, sizeof full, "%s </dev/null >" DIR "/stdout.txt 2>" DIR "/stderr.txt", cmd);
+    rc = system(full);
+    return rc != -1 && WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+static long slurp(const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    size_t n = 0;
+    text[0] = 0;
+    if (!f) return -1;
+    n = fread(text, 1, BIG - 1, f);
+    text[n] = 0;
+    fclose(f);
+    return (long)n;
+}
+
+static int lines(const char *s)
+{
+    int n = 0;
+    for (; *s; s++) n += *s == '\n';
+    return n;
+}
+
+static void write_file(const char *path, const char *body)
+{
+    FILE *f = fopen(path, "wb");
+    if (!f) return;
+    fputs(body, f);
+    fclose(f);
+}
+
+static void fresh(void)
+{
+    mkdir("build", 0777);
+    mkdir("build/test-tmp", 0777);
+    (void)system("rm -rf " DIR);
+    mkdir(DIR, 0777);
+}
+
+static const char spec[] =
+    "# a 2 x 2 grid of tiny films\n"
+    "L = 6\nH = 2\nstop = first\n"
+    "S2 = 0.01, 0.3   # peels at the low value\n"
+    "td = 1..2\n";
+
+static void test_grid_rows_and_rerun(cft *t)
+{
+    struct stat st0, st1;
+    fresh();
+    write_file(DIR "/grid.spec", spec);
+    CFT_REQUIRE(t, sh("build/clayfilm sweep " DIR "/grid.spec --out " DIR "/out -j 2") == 0,
+                "sweep failed");
+    CFT_CHECK(t, slurp(DIR "/out/runs/3.csv") > 0, "run 3 wrote no row");
+    /* run 3 = S2 second value, td second value (last key fastest) */
+    CFT_CHECK(t, !strncmp(text, "3,0.3,2,ok,", 11), "row 3: %s", text);
+    CFT_CHECK(t, slurp(DIR "/out/runs/0.csv") > 0 && !strncmp(text, "0,0.01,1,ok,", 12),
+              "row 0: %s", text);
+    CFT_CHECK(t, slurp(DIR "/out/runs/4.csv") < 0, "a fifth row exists");
+    CFT_REQUIRE(t, stat(DIR "/out/runs/0.csv", &st0) == 0, "no row file");
+    CFT_CHECK(t, sh("build/clayfilm sweep " DIR "/grid.spec --out " DIR "/out -j 2") == 0,
+              "rerun failed");
+    slurp(DIR "/stderr.txt");
+    CFT_CHECK(t, strstr(text, "4 already done, 0 ran") != NULL, "rerun was not a no-op: %s", text);
+    CFT_CHECK(t, stat(DIR "/out/runs/0.csv", &st1) == 0 && st1.st_mtime == st0.st_mtime &&
+                     st1.st_ino == st0.st_ino, "rerun rewrote a finished row");
+    CFT_CHECK(t, sh("build/clayfilm sweep " DIR "/grid.spec --out " DIR "/out --list") == 0 &&
+                     slurp(DIR "/stdout.txt") == 0, "--list after completion: %s", text);
+}
+
+static void test_list_slurm_only(cft *t)
+{
+    fresh();
+    write_file(DIR "/grid.spec", spec);
+    CFT_REQUIRE(t, sh("build/clayfilm sweep " DIR "/grid.spec --out " DIR "/out --list") == 0,
+                "--list failed");
+    slurp(DIR "/stdout.txt");
+    CFT_CHECK(t, lines(text) == 4 && strstr(text, "--only 3\n"), "--list: %s", text);
+    CFT_CHECK(t, sh("build/clayfilm sweep " DIR "/grid.spec --out " DIR "/out --slurm") == 0 &&
+                     slurp(DIR "/stdout.txt") > 0 && strstr(text, "#SBATCH --array=0-3") &&
+                     strstr(text, "$SLURM_ARRAY_TASK_ID"), "--slurm: %s", text);
+    CFT_CHECK(t, sh("build/clayfilm sweep " DIR "/grid.spec --out " DIR "/out --only 2") == 0,
+              "--only 2 failed");
+    CFT_CHECK(t, slurp(DIR "/out/runs/2.csv") > 0 && slurp(DIR "/out/runs/1.csv") < 0,
+              "--only 2 ran other runs or none");
+    CFT_CHECK(t, sh("build/clayfilm sweep " DIR "/grid.spec --out " DIR "/out --only 4") ==
+                     EXIT_CF_USAGE, "--only past the grid accepted");
+    /* merge with runs missing: an error, and the tables still say which */
+    CFT_CHECK(t, sh("build/clayfilm merge " DIR "/grid.spec --out " DIR "/out") != 0,
+              "merge with 3 runs missing succeeded");
+    CFT_CHECK(t, slurp(DIR "/out/phase.txt") > 0 && strstr(text, "?"), "phase: %s", text);
+}
+
+static void test_merge_tables(cft *t)
+{
+    fresh();
+    write_file(DIR "/grid.spec", spec);
+    CFT_REQUIRE(t, sh("build/clayfilm sweep " DIR "/grid.spec --out " DIR "/out -j 2") == 0 &&
+                       sh("build/clayfilm merge " DIR "/grid.spec --out " DIR "/out") == 0,
+                "sweep + merge failed");
+    CFT_CHECK(t, slurp(DIR "/out/results.csv") > 0 && lines(text) == 5 &&
+                     !strncmp(text, "run,S2,td,status,outcome,", 25), "results.csv: %s", text);
+    CFT_CHECK(t, slurp(DIR "/out/phase.txt") > 0 && strstr(text, "# columns: td = 1 2\n") &&
+                     strstr(text, "S2=0.01 | ") && strstr(text, "S2=0.3 | "), "phase.txt: %s", text);
+    CFT_CHECK(t, slurp(DIR "/out/phase.svg") > 0 && strstr(text, "<svg") &&
+                     strstr(text, "</svg>") && strstr(text, "class=\"cell-"), "phase.svg: %.200s",
+              text);
+}
+
+static void test_spec_errors(cft *t)
+{
+    static const struct { const char *body, *needle; } bad[] = {
+        {"L = 6\nwibble = 1, 2\n", ":2: key 'wibble'"},
+        {"L = 6\ntd = 5..2\n", ":2: key 'td': bad range"},
+        {"L = 6\nS2 = 0.1, -1\n", ":2: key 'S2'"},
+        {"L = 6\nL = 7\n", "given twice"},
+        {"L = 6\nH\n", ":2: expected `key = value`"},
+    };
+    size_t i;
+    fresh();
+    for (i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        int rc;
+        write_file(DIR "/bad.spec", bad[i].body);
+        rc = sh("build/clayfilm sweep " DIR "/bad.spec --out " DIR "/out");
+        slurp(DIR "/stderr.txt");
+        CFT_CHECK(t, rc == EXIT_CF_INPUT, "case %d exited %d", (int)i, rc);
+        CFT_CHECK(t, strstr(text, bad[i].needle) != NULL, "case %d: stderr lacks \"%s\": %s",
+                  (int)i, bad[i].needle, text);
+    }
+}
+
+/* final.svg of a run: the elements the picture promises, balanced tags, one circle per node. */
+static void test_final_svg(cft *t)
+{
+    const char *p;
+    int circles = 0, open_g = 0, close_g = 0;
+    fresh();
+    CFT_REQUIRE(t, sh("build/clayfilm run scenes/small.scene --set stop=first --set vth=1e-4 "
+                      "--out " DIR "/run") == 0, "run failed");
+    CFT_REQUIRE(t, slurp(DIR "/run/final.svg") > 0, "no final.svg");
+    CFT_CHECK(t, !strncmp(text, "<?xml", 5) && strstr(text, "</svg>\n"), "not a whole SVG");
+    CFT_CHECK(t, strstr(text, "class=\"substrate\"") && strstr(text, "class=\"springs\"") &&
+                     strstr(text, "class=\"broken\"") && strstr(text, "class=\"slip\""),
+              "groups missing");
+    for (p = text; (p = strstr(p, "<circle")) != NULL; p++) circles++;
+    for (p = text; (p = strstr(p, "<g ")) != NULL; p++) open_g++;
+    for (p = text; (p = strstr(p, "</g>")) != NULL; p++) close_g++;
+    CFT_CHECK(t, circles == 12 * 3, "%d node circles, want 36 (L=12, H=3)", circles);
+    CFT_CHECK(t, open_g == close_g && open_g == 4, "%d <g> and %d </g>", open_g, close_g);
+    p = strstr(text, "class=\"broken\"");
+    CFT_CHECK(t, p && strstr(p, "<line") && strstr(p, "<line") < strstr(p, "</g>"),
+              "a cracked film with no broken-spring marks");
+}
+
+void suite_sweep(cft *t)
+{
+    cft_run(t, "svg/final_state", CFT_QUICK, test_final_svg);
+    cft_run(t, "sweep/grid_rows_and_rerun", CFT_QUICK, test_grid_rows_and_rerun);
+    cft_run(t, "sweep/list_slurm_only", CFT_QUICK, test_list_slurm_only);
+    cft_run(t, "sweep/merge_tables", CFT_QUICK, test_merge_tables);
+    cft_run(t, "sweep/spec_errors", CFT_QUICK, test_spec_errors);
+}
