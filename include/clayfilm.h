@@ -103,7 +103,7 @@ typedef struct cf_scene {
     double S2;               /* breaking strain of the adhesion springs, > 0 (0.05) */
     int td;                  /* timesteps each layer lags the one above, 1..100000 (1) */
     double b;                /* drying rate b of d_n = exp(b (r^-n - 1) / ln r), (0, 10] (0.05) */
-    double r;                /* drying ratio r, (1, 100] (1.1) */
+    double r;                /* drying ratio r, (1, 100], with b / ln r <= 7 (1.1) */
     double dry_tol;          /* a layer is saturated when d_n - d_min < dry_tol, (0, 1) (1e-7) */
     double dt;               /* relaxation step; positions move by F dt^2, (0, 0.5) and, with
                                 slip, dt^2 (2 + slip_ky) < 2: the stability bound (0.005) */
@@ -164,7 +164,8 @@ cf_status cf_workspace_bytes(const cf_scene *s, size_t *bytes);
 cf_status cf_init(const cf_scene *s, void *mem, size_t bytes, cf_sim **sim);
 
 /* One timestep: dry, relax, break (and relax again in CF_BREAK_UNTIL_STABLE mode), classify.
- * Returns CF_OK while the run goes on, CF_ERR_DONE once it has ended, or an error. */
+ * Returns CF_OK while the run goes on, CF_ERR_DONE once it has ended, or an error. An error is
+ * final: the state is not relaxed, so every later call returns the same error. */
 cf_status cf_step(cf_sim *sim);
 
 /* Step until the run ends; CF_OK when it ended normally. */
@@ -214,11 +215,11 @@ uint64_t cf_state_hash(const cf_sim *sim);
 
 /* The drying law and its deterministic building blocks (+ - * / only; |error| < 1 ulp on the
  * domain used, checked against libm in verify/). */
-double cf_exp(double x);              /* e^x; 0 below -745.2, +inf above 709.78 */
+double cf_exp(double x);              /* e^x; 0 below -745.1332, +inf above 709.78 */
 double cf_log(double x);              /* ln x for x > 0; NaN for x < 0, -inf at 0 */
 double cf_dry_length(double b, double r, int n); /* d_n = exp(b (r^-n - 1) / ln r), d_0 = 1 */
 double cf_dry_min(double b, double r);            /* d_min = exp(-b / ln r) */
-/* The first n with d_n - d_min < tol (the saturation step of one layer). */
+/* The first n with d_n - d_min < tol (the saturation step of one layer); at most 10^7. */
 int cf_dry_saturation_step(double b, double r, double tol);
 
 /* Names for printing (static strings). */

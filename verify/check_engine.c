@@ -231,8 +231,8 @@ static void test_validate_ranges(cft *t)
         {"S1", 4, 2, {0, -0.1, nan, 2e6}, {1e6, 1e-300}},
         {"S2", 4, 2, {0, -0.1, nan, 2e6}, {1e6, 1e-300}},
         {"td", 3, 2, {0, -1, 100001}, {1, 100000}},
-        {"b", 4, 2, {0, -1, 10.000001, nan}, {10, 1e-9}},
-        {"r", 4, 2, {1.0, 0.5, 100.5, nan}, {1.0000001, 100}},
+        {"b", 4, 2, {0, -1, 10.000001, nan}, {0.6, 1e-9}}, /* b / ln 1.1 <= 7 */
+        {"r", 4, 2, {1.0, 1.005, 100.5, nan}, {1.01, 100}}, /* b / ln 1.005 > 7 */
         {"dry_tol", 4, 1, {0, 1, -1e-9, nan}, {0.5}},
         {"dt", 5, 2, {0, -1, 0.5, 10.5, nan}, {0.49, 1e-6}},
         {"ftol", 4, 1, {0, 1, -1, nan}, {0.999}},
@@ -446,6 +446,12 @@ static void test_update_limit(cft *t)
               cf_status_name(st));
     CFT_CHECK(t, w.sim->updates == 10, "max_updates=10: %lld updates done",
               (long long)w.sim->updates);
+    /* the error sticks: the state is unrelaxed, so no later step may treat it as relaxed */
+    st = cf_step(w.sim);
+    CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT, "the step after a fault returned %s",
+              cf_status_name(st));
+    CFT_CHECK(t, w.sim->updates == 10 && w.sim->T == 1, "the step after a fault did work");
+    CFT_CHECK(t, cf_run(w.sim) == CF_ERR_UPDATE_LIMIT, "cf_run after a fault did not fail");
     ws_close(&w);
 }
 

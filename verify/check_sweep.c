@@ -83,7 +83,7 @@ static void test_grid_rows_and_rerun(cft *t)
     CFT_CHECK(t, sh("build/clayfilm sweep " DIR "/grid.spec --out " DIR "/out -j 2") == 0,
               "rerun failed");
     slurp(DIR "/stderr.txt");
-    CFT_CHECK(t, strstr(text, "4 already done, 0 ran") != NULL, "rerun was not a no-op: %s", text);
+    CFT_CHECK(t, strstr(text, "4 already done (0 of them failed), 0 ran") != NULL, "rerun was not a no-op: %s", text);
     CFT_CHECK(t, stat(DIR "/out/runs/0.csv", &st1) == 0 && st1.st_mtime == st0.st_mtime &&
                      st1.st_ino == st0.st_ino, "rerun rewrote a finished row");
     CFT_CHECK(t, sh("build/clayfilm sweep " DIR "/grid.spec --out " DIR "/out --list") == 0 &&
@@ -123,7 +123,8 @@ static void test_merge_tables(cft *t)
     CFT_CHECK(t, slurp(DIR "/out/results.csv") > 0 && lines(text) == 5 &&
                      !strncmp(text, "run,S2,td,status,outcome,", 25), "results.csv: %s", text);
     CFT_CHECK(t, slurp(DIR "/out/phase.txt") > 0 && strstr(text, "# columns: td = 1 2\n") &&
-                     strstr(text, "S2=0.01 | ") && strstr(text, "S2=0.3 | "), "phase.txt: %s", text);
+                     strstr(text, "S2=0.01 | pp | peel for all") &&
+                     strstr(text, "S2=0.3 | nn | none for all"), "phase.txt: %s", text);
     CFT_CHECK(t, slurp(DIR "/out/phase.svg") > 0 && strstr(text, "<svg") &&
                      strstr(text, "</svg>") && strstr(text, "class=\"cell-"), "phase.svg: %.200s",
               text);
@@ -137,6 +138,8 @@ static void test_spec_errors(cft *t)
         {"L = 6\nS2 = 0.1, -1\n", ":2: key 'S2'"},
         {"L = 6\nL = 7\n", "given twice"},
         {"L = 6\nH\n", ":2: expected `key = value`"},
+        {"L = 6\nS2 = 0.1,,0.2\n", ":2: key 'S2': empty list item"},
+        {"dt = 0.15\nslip_ky = 100\nvth = inf, 1e-4\n", "run 1"},
     };
     size_t i;
     fresh();
@@ -174,8 +177,48 @@ static void test_final_svg(cft *t)
               "a cracked film with no broken-spring marks");
 }
 
+/* A row counts only for the scene it came from; a failed run is a failure, also on resume. */
+static void test_stale_and_failed_rows(cft *t)
+{
+    fresh();
+    write_file(DIR "/grid.spec", spec);
+    CFT_REQUIRE(t, sh("build/clayfilm sweep " DIR "/grid.spec --out " DIR "/out -j 2") == 0,
+                "sweep failed");
+    /* the same grid size with other values: every old row is stale */
+    write_file(DIR "/grid.spec", "L = 6\nH = 2\nstop = first\nS2 = 0.3, 0.01\ntd = 1..2\n");
+    CFT_CHECK(t, sh("build/clayfilm merge " DIR "/grid.spec --out " DIR "/out") != 0,
+              "merge accepted rows computed from another spec");
+    CFT_CHECK(t, slurp(DIR "/stderr.txt") > 0 && strstr(text, "computed from another spec"),
+              "stale rows not named: %s", text);
+    CFT_CHECK(t, sh("build/clayfilm sweep " DIR "/grid.spec --out " DIR "/out -j 2") == 0 &&
+                     slurp(DIR "/stderr.txt") > 0 && strstr(text, "0 already done"),
+              "stale rows were reused: %s", text);
+    CFT_CHECK(t, sh("build/clayfilm merge " DIR "/grid.spec --out " DIR "/out") == 0 &&
+                     slurp(DIR "/out/phase.txt") > 0 && strstr(text, "S2=0.01 | pp"),
+              "phase after the rerun: %s", text);
+    /* a run that hits the update cap: its row holds the status only, and stays a failure */
+    write_file(DIR "/fail.spec", "L = 6\nH = 2\nmax_updates = 10\nS2 = 0.3, 0.5\n");
+    CFT_CHECK(t, sh("build/clayfilm sweep " DIR "/fail.spec --out " DIR "/fail") == EXIT_CF_NUMERIC,
+              "a failing sweep did not exit %d", EXIT_CF_NUMERIC);
+    CFT_CHECK(t, slurp(DIR "/fail/runs/0.csv") > 0 &&
+                     !strncmp(text, "0,0.3,relaxation update limit reached,,,", 40),
+              "failed row: %s", text);
+    CFT_CHECK(t, sh("build/clayfilm sweep " DIR "/fail.spec --out " DIR "/fail") == EXIT_CF_NUMERIC,
+              "resuming a failed sweep exited 0");
+    CFT_CHECK(t, sh("build/clayfilm merge " DIR "/fail.spec --out " DIR "/fail") != 0 &&
+                     slurp(DIR "/fail/phase.txt") > 0 && strstr(text, "| EE |"),
+              "merge of failed runs: %s", text);
+    CFT_CHECK(t, sh("build/clayfilm sweep " DIR "/grid.spec --out " DIR "/out --only abc") ==
+                     EXIT_CF_USAGE, "--only abc accepted");
+    CFT_CHECK(t, sh("build/clayfilm sweep " DIR "/grid.spec --out " DIR "/out -j 2x") ==
+                     EXIT_CF_USAGE, "-j 2x accepted");
+    CFT_CHECK(t, sh("build/clayfilm sweep " DIR "/grid.spec --out " DIR "/out --list --slurm") ==
+                     EXIT_CF_USAGE, "--list with --slurm accepted");
+}
+
 void suite_sweep(cft *t)
 {
+    cft_run(t, "sweep/stale_and_failed_rows", CFT_QUICK, test_stale_and_failed_rows);
     cft_run(t, "svg/final_state", CFT_QUICK, test_final_svg);
     cft_run(t, "sweep/grid_rows_and_rerun", CFT_QUICK, test_grid_rows_and_rerun);
     cft_run(t, "sweep/list_slurm_only", CFT_QUICK, test_list_slurm_only);

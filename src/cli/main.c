@@ -39,7 +39,7 @@ static const char usage_text[] =
     "ranges (`td = 1..80`, `1..80:5`); run K of the grid writes DIR/runs/K.csv (a finished\n"
     "run is skipped). -j N runs N at a time here; --list prints one command per run for GNU\n"
     "parallel; --slurm prints a SLURM job-array script; --only K runs one. merge writes\n"
-    "DIR/results.csv and DIR/phase.txt (outcome against the last swept key).\n"
+    "DIR/results.csv, DIR/phase.txt and DIR/phase.svg (outcome against the last swept key).\n"
     "\n"
     "exit codes:\n"
     "  0  success\n"

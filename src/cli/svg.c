@@ -22,7 +22,7 @@ static void strain_colour(double e, int *r, int *g, int *b)
     else { *r = 150 + (int)(130 * t); *g = 150 + (int)(130 * t); *b = 150 - (int)(105 * t); }
 }
 
-static void escape(FILE *f, const char *s)
+void svg_escape(FILE *f, const char *s)
 {
     for (; s && *s; s++) {
         if (*s == '<') fputs("&lt;", f);
@@ -53,10 +53,10 @@ int svg_write_state(FILE *f, const cf_sim *sim, const char *title)
                "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" "
                "viewBox=\"0 0 %.0f %.0f\">\n", width, fr.height, width, fr.height);
     fprintf(f, "<title>");
-    escape(f, title);
+    svg_escape(f, title);
     fprintf(f, "</title>\n<rect width=\"100%%\" height=\"100%%\" fill=\"white\"/>\n");
     fprintf(f, "<text x=\"%.1f\" y=\"12\" font-family=\"sans-serif\" font-size=\"11\">", MARGIN);
-    escape(f, title);
+    svg_escape(f, title);
     fprintf(f, "</text>\n");
     fprintf(f, "<rect class=\"substrate\" x=\"0\" y=\"%.1f\" width=\"%.0f\" height=\"%.1f\" "
                "fill=\"#b08050\"/>\n", py(&fr, 0.0), width, fr.height - py(&fr, 0.0));
@@ -74,7 +74,7 @@ int svg_write_state(FILE *f, const cf_sim *sim, const char *title)
         double my;
         cf_spring_info(sim, k, &ss);
         if (!ss.broken) continue;
-        my = 0.5 * ((ss.a / L) + (ss.b / L));
+        my = 0.5 * (y[ss.a] + y[ss.b]);
         if (ss.kind == CF_SPRING_HORIZONTAL) /* a tick across the spring */
             fprintf(f, "<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\"/>\n",
                     px(0.5 * (x[ss.a] + x[ss.b])), py(&fr, my - 0.3),

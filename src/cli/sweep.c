@@ -18,6 +18,7 @@
 #include "exit_codes.h"
 #include "output.h"
 #include "scene_file.h"
+#include "svg.h"
 
 typedef struct sweep_key {
     char name[SWEEP_MAX_VALUE_LEN];
@@ -35,7 +36,10 @@ typedef struct sweep {
 
 static const char result_header[] =
     "status,outcome,t_crack,t_peel,t_hcrack,breaks,pieces,cracks_top,cracks_through,"
-    "cracks_half,cracks_pieces,steps,updates,hash";
+    "cracks_half,cracks_pieces,steps,updates,hash,scene_id";
+
+/* A row is done only for the scene it was computed from. */
+typedef enum row_state { ROW_MISSING, ROW_STALE, ROW_OK, ROW_FAILED } row_state;
 
 static char *trim(char *s)
 {
@@ -78,17 +82,19 @@ static int add_item(sweep_key *k, char *item, char *err, size_t errlen, const ch
         if (*end || end == s || step < 1) goto bad;
     }
     if (errno || b < a) goto bad;
-    for (v = a; v <= b; v += step) {
+    for (v = a;; v += step) {
         char buf[32];
         snprintf(buf, sizeof buf, "%ld", v);
         if (add_value(k, buf, err, errlen, where)) return -1;
+        if (b - v < step) return 0; /* before v += step could overflow */
     }
-    return 0;
 bad:
     snprintf(err, errlen, "%s: key '%s': bad range (expected A..B or A..B:STEP, A <= B, STEP >= 1)",
              where, k->name);
     return -1;
 }
+
+static int scene_of_run(const sweep *w, long run, cf_scene *s, char *err, size_t errlen);
 
 static int load_spec(sweep *w, const char *path, char *err, size_t errlen)
 {
@@ -108,6 +114,10 @@ static int load_spec(sweep *w, const char *path, char *err, size_t errlen)
         cf_scene probe;
         lineno++;
         snprintf(where, sizeof where, "%s:%d", path, lineno);
+        if (strlen(line) > SCENE_MAX_LINE && line[strlen(line) - 1] != '\n') {
+            snprintf(err, errlen, "%s: line longer than %d characters", where, SCENE_MAX_LINE);
+            goto fail;
+        }
         if (hash) *hash = 0;
         key = trim(line);
         if (!*key) continue;
@@ -133,6 +143,10 @@ static int load_spec(sweep *w, const char *path, char *err, size_t errlen)
         strcpy(k->name, key);
         k->line = lineno;
         k->count = 0;
+        if (val[0] == ',' || (*val && val[strlen(val) - 1] == ',') || strstr(val, ",,")) {
+            snprintf(err, errlen, "%s: key '%s': empty list item", where, key);
+            goto fail;
+        }
         for (item = strtok(val, ","); item; item = strtok(NULL, ","))
             if (add_item(k, trim(item), err, errlen, where)) goto fail;
         if (k->count == 0) {
@@ -155,6 +169,14 @@ static int load_spec(sweep *w, const char *path, char *err, size_t errlen)
         return -1;
     }
     w->runs = (long)runs;
+    for (i = 0; i < w->runs; i++) { /* combinations too (dt with slip_ky, b with r) */
+        cf_scene s;
+        char msg[1024];
+        if (scene_of_run(w, i, &s, msg, sizeof msg)) {
+            snprintf(err, errlen, "%s: %s", path, msg);
+            return -1;
+        }
+    }
     return 0;
 fail:
     fclose(f);
@@ -184,17 +206,49 @@ static int scene_of_run(const sweep *w, long run, cf_scene *s, char *err, size_t
     return scene_check(s, name, err, errlen);
 }
 
+/* FNV-1a 64 of "key=value\n" for every key of the run: identifies the scene a row came from. */
+static uint64_t scene_id(const sweep *w, long run)
+{
+    uint64_t h = 0xcbf29ce484222325ull;
+    int i;
+    for (i = 0; i < w->nkeys; i++) {
+        const char *p;
+        for (p = w->keys[i].name; *p; p++) h = (h ^ (unsigned char)*p) * 0x100000001b3ull;
+        h = (h ^ '=') * 0x100000001b3ull;
+        for (p = w->keys[i].values[value_index(w, i, run)]; *p; p++)
+            h = (h ^ (unsigned char)*p) * 0x100000001b3ull;
+        h = (h ^ '\n') * 0x100000001b3ull;
+    }
+    return h;
+}
+
 static void row_path(char *out, size_t n, const char *dir, long run)
 {
     snprintf(out, n, "%s/runs/%ld.csv", dir, run);
 }
 
-static int run_done(const char *dir, long run)
+/* The row of `run` into line (if given), and whether it is there for this very scene. */
+static row_state row_read(const sweep *w, const char *dir, long run, char *line, size_t n)
 {
-    char p[OUT_PATH_MAX];
-    struct stat st;
+    char p[OUT_PATH_MAX], buf[4096], want[40], *comma, *last;
+    FILE *f;
+    long got;
     row_path(p, sizeof p, dir, run);
-    return stat(p, &st) == 0;
+    if (!(f = fopen(p, "r"))) return ROW_MISSING;
+    if (!fgets(buf, sizeof buf, f)) buf[0] = 0;
+    fclose(f);
+    if (line) snprintf(line, n, "%s", buf);
+    snprintf(want, sizeof want, ",0x%016" PRIx64 "\n", scene_id(w, run));
+    last = strrchr(buf, ',');
+    got = strtol(buf, &comma, 10);
+    if (got != run || *comma != ',' || !last || strcmp(last, want)) return ROW_STALE;
+    return strstr(buf, ",ok,") ? ROW_OK : ROW_FAILED;
+}
+
+static int run_done(const sweep *w, const char *dir, long run)
+{
+    const row_state r = row_read(w, dir, run, NULL, 0);
+    return r == ROW_OK || r == ROW_FAILED;
 }
 
 static void write_header(FILE *f, const sweep *w)
@@ -229,7 +283,7 @@ static int run_one(const sweep *w, const char *dir, long run)
     st = cf_init(&s, mem, bytes, &sim);
     if (st == CF_OK) st = cf_run(sim);
     if (st != CF_OK) code = EXIT_CF_NUMERIC;
-    cf_result_get(sim, &r);
+    if (sim) cf_result_get(sim, &r);
     snprintf(runs_dir, sizeof runs_dir, "%s/runs", dir);
     snprintf(name, sizeof name, "%ld.csv", run);
     memset(&o, 0, sizeof o);
@@ -241,10 +295,14 @@ static int run_one(const sweep *w, const char *dir, long run)
     fprintf(o.f, "%ld", run);
     for (i = 0; i < w->nkeys; i++)
         if (swept(w, i)) fprintf(o.f, ",%s", w->keys[i].values[value_index(w, i, run)]);
-    fprintf(o.f, ",%s,%s,%d,%d,%d,%d,%d,%d,%d,%d,%d,%d,%" PRId64 ",0x%016" PRIx64 "\n",
-            st == CF_OK ? "ok" : cf_status_name(st), cf_outcome_name(r.outcome), r.t_crack,
-            r.t_peel, r.t_hcrack, r.breaks, r.pieces, r.cracks_top, r.cracks_through,
-            r.cracks_half, r.cracks_pieces, r.steps, r.updates, r.hash);
+    if (st == CF_OK) /* a failed run records its status only: no partial state as a result */
+        fprintf(o.f, ",ok,%s,%d,%d,%d,%d,%d,%d,%d,%d,%d,%d,%" PRId64 ",0x%016" PRIx64,
+                cf_outcome_name(r.outcome), r.t_crack, r.t_peel, r.t_hcrack, r.breaks, r.pieces,
+                r.cracks_top, r.cracks_through, r.cracks_half, r.cracks_pieces, r.steps,
+                r.updates, r.hash);
+    else
+        fprintf(o.f, ",%s,,,,,,,,,,,,,", cf_status_name(st));
+    fprintf(o.f, ",0x%016" PRIx64 "\n", scene_id(w, run));
     free(mem);
     if (out_finish(&o, err, sizeof err) || out_commit(&o, runs_dir, err, sizeof err)) {
         fprintf(stderr, "clayfilm sweep: %s\n", err);
@@ -259,15 +317,25 @@ static int run_one(const sweep *w, const char *dir, long run)
 /* Every run not yet done, at most `jobs` child processes at a time. */
 static int run_local(const sweep *w, const char *dir, int jobs)
 {
-    long run, skipped = 0, ran = 0, failed = 0;
+    long run, skipped = 0, ran = 0, failed = 0, failed_before = 0;
     int active = 0, status;
     for (run = 0; run < w->runs || active > 0;) {
         if (run < w->runs && active < jobs) {
             pid_t pid;
-            if (run_done(dir, run)) { skipped++; run++; continue; }
+            const row_state rs = row_read(w, dir, run, NULL, 0);
+            if (rs == ROW_OK || rs == ROW_FAILED) {
+                skipped++;
+                failed_before += rs == ROW_FAILED;
+                run++;
+                continue;
+            }
             fflush(NULL);
             pid = fork();
-            if (pid < 0) { perror("clayfilm sweep: fork"); return EXIT_CF_OUTPUT; }
+            if (pid < 0) {
+                perror("clayfilm sweep: fork");
+                while (active > 0 && wait(&status) > 0) active--;
+                return EXIT_CF_OUTPUT;
+            }
             if (pid == 0) _exit(run_one(w, dir, run));
             active++;
             run++;
@@ -279,16 +347,16 @@ static int run_local(const sweep *w, const char *dir, int jobs)
             if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) failed++;
         }
     }
-    fprintf(stderr, "clayfilm sweep: %ld runs: %ld already done, %ld ran, %ld failed\n", w->runs,
-            skipped, ran, failed);
-    return failed ? EXIT_CF_NUMERIC : EXIT_CF_OK;
+    fprintf(stderr, "clayfilm sweep: %ld runs: %ld already done (%ld of them failed), %ld ran, "
+            "%ld failed\n", w->runs, skipped, failed_before, ran, failed);
+    return failed || failed_before ? EXIT_CF_NUMERIC : EXIT_CF_OK;
 }
 
 static void emit_commands(const sweep *w, const char *exe, const char *dir)
 {
     long run;
     for (run = 0; run < w->runs; run++)
-        if (!run_done(dir, run)) printf("%s sweep %s --out %s --only %ld\n", exe, w->spec, dir, run);
+        if (!run_done(w, dir, run)) printf("%s sweep %s --out %s --only %ld\n", exe, w->spec, dir, run);
 }
 
 static void emit_slurm(const sweep *w, const char *exe, const char *dir)
@@ -320,6 +388,7 @@ static const char *letter_name(char c)
     case 'p': return "peel";
     case 'b': return "both";
     case 'n': return "none";
+    case '?': return "missing";
     }
     return "error";
 }
@@ -335,15 +404,21 @@ static void write_phase_svg(FILE *f, const sweep *w, const char *letters, long c
     fprintf(f, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" "
                "width=\"%.0f\" height=\"%.0f\" font-family=\"sans-serif\" font-size=\"10\">\n",
             left + cw * (double)cols + 20.0, top + ch * (double)rows + 60.0);
-    fprintf(f, "<title>phase table of %s</title>\n<rect width=\"100%%\" height=\"100%%\" "
-               "fill=\"white\"/>\n<text x=\"4\" y=\"14\" font-size=\"12\">%s</text>\n",
-            w->spec, w->spec);
+    fprintf(f, "<title>phase table of ");
+    svg_escape(f, w->spec);
+    fprintf(f, "</title>\n<rect width=\"100%%\" height=\"100%%\" fill=\"white\"/>\n"
+               "<text x=\"4\" y=\"14\" font-size=\"12\">");
+    svg_escape(f, w->spec);
+    fprintf(f, "</text>\n");
     for (r = 0; r < rows; r++) {
         double y = top + ch * (double)r;
         fprintf(f, "<text x=\"4\" y=\"%.1f\">", y + 13.0);
         for (i = 0; i < w->nkeys; i++)
-            if (swept(w, i) && i != last)
-                fprintf(f, "%s=%s ", w->keys[i].name, w->keys[i].values[value_index(w, i, r * cols)]);
+            if (swept(w, i) && i != last) {
+                fprintf(f, "%s=", w->keys[i].name);
+                svg_escape(f, w->keys[i].values[value_index(w, i, r * cols)]);
+                fputc(' ', f);
+            }
         fprintf(f, "</text>\n");
         for (c = 0; c < cols; c++) {
             const char l = letters[r * cols + c];
@@ -383,14 +458,18 @@ static int merge(const sweep *w, const char *dir)
     if (out_open(&res, dir, "results.csv", err, sizeof err)) goto io_error;
     write_header(res.f, w);
     for (run = 0; run < w->runs; run++) {
-        char p[OUT_PATH_MAX], *field[64], *tok;
+        char *field[64], *tok;
         int nf = 0;
-        FILE *f;
-        row_path(p, sizeof p, dir, run);
+        const row_state rs = row_read(w, dir, run, line, sizeof line);
         letters[run] = '?';
-        if (!(f = fopen(p, "r"))) { missing++; continue; }
-        if (!fgets(line, sizeof line, f)) line[0] = 0;
-        fclose(f);
+        if (rs == ROW_MISSING) { missing++; continue; }
+        if (rs == ROW_STALE) {
+            fprintf(stderr, "clayfilm merge: run %ld: its row was computed from another spec "
+                    "(rerun the sweep)\n", run);
+            errors++;
+            letters[run] = 'E';
+            continue;
+        }
         fputs(line, res.f);
         for (tok = strtok(line, ",\n"); tok && nf < 64; tok = strtok(NULL, ",\n")) field[nf++] = tok;
         if (nf < 3 + nsw) { errors++; letters[run] = 'E'; continue; }
@@ -440,6 +519,19 @@ io_error:
     return EXIT_CF_OUTPUT;
 }
 
+/* A whole decimal number in [0, max]; no sign, no junk. */
+static int parse_count(const char *text, long max, long *out)
+{
+    char *end;
+    long v;
+    if (text[0] < '0' || text[0] > '9') return -1;
+    errno = 0;
+    v = strtol(text, &end, 10);
+    if (*end || errno || v > max) return -1;
+    *out = v;
+    return 0;
+}
+
 static int usage(const char *msg)
 {
     fprintf(stderr,
@@ -453,22 +545,29 @@ int sweep_main(int argc, char **argv)
 {
     const char *spec = NULL, *dir = NULL;
     char err[3 * OUT_PATH_MAX];
-    long only = -1;
+    long only = -1, n;
     int i, jobs = 1, list = 0, slurm = 0, code;
     sweep *w;
     for (i = 2; i < argc; i++) {
         const char *o = argv[i];
         int has = i + 1 < argc;
         if (!strcmp(o, "--out") && has) dir = argv[++i];
-        else if (!strcmp(o, "-j") && has) jobs = atoi(argv[++i]);
-        else if (!strcmp(o, "--only") && has) only = atol(argv[++i]);
-        else if (!strcmp(o, "--list")) list = 1;
+        else if (!strcmp(o, "-j") && has) {
+            if (parse_count(argv[++i], 1024, &n)) return usage("-j takes a whole number 1..1024");
+            jobs = (int)n;
+        } else if (!strcmp(o, "--only") && has) {
+            if (parse_count(argv[++i], SWEEP_MAX_RUNS, &only) || only < 0)
+                return usage("--only takes a run number K >= 0");
+        } else if (!strcmp(o, "--list")) list = 1;
         else if (!strcmp(o, "--slurm")) slurm = 1;
         else if (o[0] != '-' && !spec) spec = o;
         else return usage("bad or incomplete argument");
     }
     if (!spec || !dir) return usage("a sweep needs SPEC and --out DIR");
-    if (jobs < 1 || jobs > 1024) return usage("-j takes 1..1024");
+    if (list + slurm + (only >= 0) + (jobs != 1) > 1)
+        return usage("-j, --list, --slurm and --only exclude each other");
+    if (!strcmp(argv[1], "merge") && (list || slurm || only >= 0 || jobs != 1))
+        return usage("merge takes only SPEC and --out DIR");
     if (!(w = malloc(sizeof *w))) return EXIT_CF_INPUT;
     if (load_spec(w, spec, err, sizeof err)) {
         fprintf(stderr, "clayfilm: %s\n", err);
@@ -481,7 +580,7 @@ int sweep_main(int argc, char **argv)
         return EXIT_CF_OUTPUT;
     }
     if (!strcmp(argv[1], "merge")) code = merge(w, dir);
-    else if (only >= 0 && only < w->runs) code = run_done(dir, only) ? EXIT_CF_OK : run_one(w, dir, only);
+    else if (only >= 0 && only < w->runs) code = run_done(w, dir, only) ? EXIT_CF_OK : run_one(w, dir, only);
     else if (only >= 0) code = usage("--only K needs 0 <= K < number of runs");
     else if (list) emit_commands(w, argv[0], dir), code = EXIT_CF_OK;
     else if (slurm) emit_slurm(w, argv[0], dir), code = EXIT_CF_OK;

@@ -117,6 +117,7 @@ cf_status cf_init(const cf_scene *s, void *mem, size_t bytes, cf_sim **out)
     sim->n_breaks = 0;
     sim->t_crack = sim->t_peel = sim->t_hcrack = 0;
     sim->done = 0;
+    sim->error = CF_OK;
     sim->dirty = 0;
     sim->d_min = cf_dry_min(s->b, s->r);
     sim->layer_step_sat = cf_dry_saturation_step(s->b, s->r, s->dry_tol);

@@ -28,26 +28,34 @@ static cf_status break_springs(cf_sim *sim, int *broke)
     }
 }
 
+/* A fault leaves the state unrelaxed: the run cannot go on from it, so the error sticks. */
+static cf_status fail(cf_sim *sim, cf_status st)
+{
+    sim->error = st;
+    return st;
+}
+
 cf_status cf_step(cf_sim *sim)
 {
     int saturated, broke, T;
     cf_status st;
     if (!sim) return CF_ERR_ARG;
+    if (sim->error != CF_OK) return sim->error;
     if (sim->done) return CF_ERR_DONE;
     T = sim->T + 1;
-    if (T > sim->sc.max_steps) return CF_ERR_STEP_LIMIT;
+    if (T > sim->sc.max_steps) return fail(sim, CF_ERR_STEP_LIMIT);
     sim->T = T;
     if (cf_drying_apply(sim, T, &saturated)) sim->dirty = 1;
     /* Nothing changed since the last relaxation: the state still satisfies the criterion. */
     if (sim->dirty) {
         st = cf_relax(sim);
         sim->dirty = 0;
-        if (st != CF_OK) return st;
+        if (st != CF_OK) return fail(sim, st);
     }
     st = break_springs(sim, &broke);
     if (broke) record_completion(sim);
     else cf_top_openings(sim); /* the widths follow the nodes even when nothing broke */
-    if (st != CF_OK) return st;
+    if (st != CF_OK) return fail(sim, st);
     if (sim->sc.stop == CF_STOP_FIRST && (sim->t_crack || sim->t_peel)) sim->done = 1;
     if (sim->sc.stop == CF_STOP_BOTH && sim->t_crack && sim->t_peel) sim->done = 1;
     if (saturated && !broke) sim->done = 1;

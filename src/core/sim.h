@@ -39,6 +39,7 @@ struct cf_sim {
     int n_breaks;
     int t_crack, t_peel, t_hcrack;
     int done;
+    cf_status error;   /* the first error of the run: cf_step returns it from then on */
     int dirty;         /* lengths changed or a spring broke since the last relaxation */
     double d_min;
     int layer_step_sat; /* the drying step at which a layer counts as saturated */
