@@ -61,7 +61,7 @@ static int run_cli(const char *dir, const char *args)
 {
     char cmd[2048];
     int rc;
-    snprintf(cmd, sizeof cmd, "build/clayfilm %s </dev/null >%s/stdout.txt 2>%s/stderr.txt", args,
+    snprintf(cmd, sizeof cmd, "%s %s </dev/null >%s/stdout.txt 2>%s/stderr.txt", cft_clayfilm(), args,
              dir, dir);
     rc = system(cmd);
     return rc != -1 && WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;

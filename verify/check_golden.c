@@ -23,32 +23,10 @@
 #define NAME_LEN 128
 #define OUT_CAP 65536
 
-static char cli_path[4096];
 static const char *current; /* the scene the running test checks */
 static char actual[OUT_CAP], expected[OUT_CAP];
 
-static const char *cli(void)
-{
-    const char *env = getenv("CFT_CLAYFILM");
-    char self[4096];
-    ssize_t n;
-    if (env && env[0]) return env;
-    if (cli_path[0]) return cli_path;
-    n = readlink("/proc/self/exe", self, sizeof self - 1);
-    if (n > 0) {
-        char *slash;
-        self[n] = '\0';
-        slash = strrchr(self, '/');
-        if (slash && (size_t)(slash - self) + sizeof "/clayfilm" < sizeof cli_path) {
-            *slash = '\0';
-            if (snprintf(cli_path, sizeof cli_path, "%s/clayfilm", self) < (int)sizeof cli_path &&
-                access(cli_path, X_OK) == 0)
-                return cli_path;
-        }
-    }
-    snprintf(cli_path, sizeof cli_path, "build/clayfilm");
-    return cli_path;
-}
+static const char *cli(void) { return cft_clayfilm(); }
 
 /* Names listed in golden/QUICK: one per line, '#' comments, blanks ignored. -1 if unreadable. */
 static int quick_names(char names[][NAME_LEN], int cap)

@@ -16,11 +16,13 @@
 
 static char text[BIG];
 
+/* clayfilm ARGS with stdout/stderr into DIR; its exit code. */
 static int sh(const char *cmd)
 {
     char full[1024];
     int rc;
-    snprintf(full, sizeof full, "%s </dev/null >" DIR "/stdout.txt 2>" DIR "/stderr.txt", cmd);
+    snprintf(full, sizeof full, "%s %s </dev/null >" DIR "/stdout.txt 2>" DIR "/stderr.txt",
+             cft_clayfilm(), cmd);
     rc = system(full);
     return rc != -1 && WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }
@@ -71,7 +73,7 @@ static void test_grid_rows_and_rerun(cft *t)
     struct stat st0, st1;
     fresh();
     write_file(DIR "/grid.spec", spec);
-    CFT_REQUIRE(t, sh("build/clayfilm sweep " DIR "/grid.spec --out " DIR "/out -j 2") == 0,
+    CFT_REQUIRE(t, sh("sweep " DIR "/grid.spec --out " DIR "/out -j 2") == 0,
                 "sweep failed");
     CFT_CHECK(t, slurp(DIR "/out/runs/3.csv") > 0, "run 3 wrote no row");
     /* run 3 = S2 second value, td second value (last key fastest) */
@@ -80,13 +82,13 @@ static void test_grid_rows_and_rerun(cft *t)
               "row 0: %s", text);
     CFT_CHECK(t, slurp(DIR "/out/runs/4.csv") < 0, "a fifth row exists");
     CFT_REQUIRE(t, stat(DIR "/out/runs/0.csv", &st0) == 0, "no row file");
-    CFT_CHECK(t, sh("build/clayfilm sweep " DIR "/grid.spec --out " DIR "/out -j 2") == 0,
+    CFT_CHECK(t, sh("sweep " DIR "/grid.spec --out " DIR "/out -j 2") == 0,
               "rerun failed");
     slurp(DIR "/stderr.txt");
     CFT_CHECK(t, strstr(text, "4 already done (0 of them failed), 0 ran") != NULL, "rerun was not a no-op: %s", text);
     CFT_CHECK(t, stat(DIR "/out/runs/0.csv", &st1) == 0 && st1.st_mtime == st0.st_mtime &&
                      st1.st_ino == st0.st_ino, "rerun rewrote a finished row");
-    CFT_CHECK(t, sh("build/clayfilm sweep " DIR "/grid.spec --out " DIR "/out --list") == 0 &&
+    CFT_CHECK(t, sh("sweep " DIR "/grid.spec --out " DIR "/out --list") == 0 &&
                      slurp(DIR "/stdout.txt") == 0, "--list after completion: %s", text);
 }
 
@@ -94,21 +96,21 @@ static void test_list_slurm_only(cft *t)
 {
     fresh();
     write_file(DIR "/grid.spec", spec);
-    CFT_REQUIRE(t, sh("build/clayfilm sweep " DIR "/grid.spec --out " DIR "/out --list") == 0,
+    CFT_REQUIRE(t, sh("sweep " DIR "/grid.spec --out " DIR "/out --list") == 0,
                 "--list failed");
     slurp(DIR "/stdout.txt");
     CFT_CHECK(t, lines(text) == 4 && strstr(text, "--only 3\n"), "--list: %s", text);
-    CFT_CHECK(t, sh("build/clayfilm sweep " DIR "/grid.spec --out " DIR "/out --slurm") == 0 &&
+    CFT_CHECK(t, sh("sweep " DIR "/grid.spec --out " DIR "/out --slurm") == 0 &&
                      slurp(DIR "/stdout.txt") > 0 && strstr(text, "#SBATCH --array=0-3") &&
                      strstr(text, "$SLURM_ARRAY_TASK_ID"), "--slurm: %s", text);
-    CFT_CHECK(t, sh("build/clayfilm sweep " DIR "/grid.spec --out " DIR "/out --only 2") == 0,
+    CFT_CHECK(t, sh("sweep " DIR "/grid.spec --out " DIR "/out --only 2") == 0,
               "--only 2 failed");
     CFT_CHECK(t, slurp(DIR "/out/runs/2.csv") > 0 && slurp(DIR "/out/runs/1.csv") < 0,
               "--only 2 ran other runs or none");
-    CFT_CHECK(t, sh("build/clayfilm sweep " DIR "/grid.spec --out " DIR "/out --only 4") ==
+    CFT_CHECK(t, sh("sweep " DIR "/grid.spec --out " DIR "/out --only 4") ==
                      EXIT_CF_USAGE, "--only past the grid accepted");
     /* merge with runs missing: an error, and the tables still say which */
-    CFT_CHECK(t, sh("build/clayfilm merge " DIR "/grid.spec --out " DIR "/out") != 0,
+    CFT_CHECK(t, sh("merge " DIR "/grid.spec --out " DIR "/out") != 0,
               "merge with 3 runs missing succeeded");
     CFT_CHECK(t, slurp(DIR "/out/phase.txt") > 0 && strstr(text, "?"), "phase: %s", text);
 }
@@ -117,8 +119,8 @@ static void test_merge_tables(cft *t)
 {
     fresh();
     write_file(DIR "/grid.spec", spec);
-    CFT_REQUIRE(t, sh("build/clayfilm sweep " DIR "/grid.spec --out " DIR "/out -j 2") == 0 &&
-                       sh("build/clayfilm merge " DIR "/grid.spec --out " DIR "/out") == 0,
+    CFT_REQUIRE(t, sh("sweep " DIR "/grid.spec --out " DIR "/out -j 2") == 0 &&
+                       sh("merge " DIR "/grid.spec --out " DIR "/out") == 0,
                 "sweep + merge failed");
     CFT_CHECK(t, slurp(DIR "/out/results.csv") > 0 && lines(text) == 5 &&
                      !strncmp(text, "run,S2,td,status,outcome,", 25), "results.csv: %s", text);
@@ -146,7 +148,7 @@ static void test_spec_errors(cft *t)
     for (i = 0; i < sizeof bad / sizeof bad[0]; i++) {
         int rc;
         write_file(DIR "/bad.spec", bad[i].body);
-        rc = sh("build/clayfilm sweep " DIR "/bad.spec --out " DIR "/out");
+        rc = sh("sweep " DIR "/bad.spec --out " DIR "/out");
         slurp(DIR "/stderr.txt");
         CFT_CHECK(t, rc == EXIT_CF_INPUT, "case %d exited %d", (int)i, rc);
         CFT_CHECK(t, strstr(text, bad[i].needle) != NULL, "case %d: stderr lacks \"%s\": %s",
@@ -160,7 +162,7 @@ static void test_final_svg(cft *t)
     const char *p;
     int circles = 0, open_g = 0, close_g = 0;
     fresh();
-    CFT_REQUIRE(t, sh("build/clayfilm run scenes/small.scene --set stop=first --set vth=1e-4 "
+    CFT_REQUIRE(t, sh("run scenes/small.scene --set stop=first --set vth=1e-4 "
                       "--out " DIR "/run") == 0, "run failed");
     CFT_REQUIRE(t, slurp(DIR "/run/final.svg") > 0, "no final.svg");
     CFT_CHECK(t, !strncmp(text, "<?xml", 5) && strstr(text, "</svg>\n"), "not a whole SVG");
@@ -182,37 +184,37 @@ static void test_stale_and_failed_rows(cft *t)
 {
     fresh();
     write_file(DIR "/grid.spec", spec);
-    CFT_REQUIRE(t, sh("build/clayfilm sweep " DIR "/grid.spec --out " DIR "/out -j 2") == 0,
+    CFT_REQUIRE(t, sh("sweep " DIR "/grid.spec --out " DIR "/out -j 2") == 0,
                 "sweep failed");
     /* the same grid size with other values: every old row is stale */
     write_file(DIR "/grid.spec", "L = 6\nH = 2\nstop = first\nS2 = 0.3, 0.01\ntd = 1..2\n");
-    CFT_CHECK(t, sh("build/clayfilm merge " DIR "/grid.spec --out " DIR "/out") != 0,
+    CFT_CHECK(t, sh("merge " DIR "/grid.spec --out " DIR "/out") != 0,
               "merge accepted rows computed from another spec");
     CFT_CHECK(t, slurp(DIR "/stderr.txt") > 0 && strstr(text, "computed from another spec"),
               "stale rows not named: %s", text);
-    CFT_CHECK(t, sh("build/clayfilm sweep " DIR "/grid.spec --out " DIR "/out -j 2") == 0 &&
+    CFT_CHECK(t, sh("sweep " DIR "/grid.spec --out " DIR "/out -j 2") == 0 &&
                      slurp(DIR "/stderr.txt") > 0 && strstr(text, "0 already done"),
               "stale rows were reused: %s", text);
-    CFT_CHECK(t, sh("build/clayfilm merge " DIR "/grid.spec --out " DIR "/out") == 0 &&
+    CFT_CHECK(t, sh("merge " DIR "/grid.spec --out " DIR "/out") == 0 &&
                      slurp(DIR "/out/phase.txt") > 0 && strstr(text, "S2=0.01 | pp"),
               "phase after the rerun: %s", text);
     /* a run that hits the update cap: its row holds the status only, and stays a failure */
     write_file(DIR "/fail.spec", "L = 6\nH = 2\nmax_updates = 10\nS2 = 0.3, 0.5\n");
-    CFT_CHECK(t, sh("build/clayfilm sweep " DIR "/fail.spec --out " DIR "/fail") == EXIT_CF_NUMERIC,
+    CFT_CHECK(t, sh("sweep " DIR "/fail.spec --out " DIR "/fail") == EXIT_CF_NUMERIC,
               "a failing sweep did not exit %d", EXIT_CF_NUMERIC);
     CFT_CHECK(t, slurp(DIR "/fail/runs/0.csv") > 0 &&
                      !strncmp(text, "0,0.3,relaxation update limit reached,,,", 40),
               "failed row: %s", text);
-    CFT_CHECK(t, sh("build/clayfilm sweep " DIR "/fail.spec --out " DIR "/fail") == EXIT_CF_NUMERIC,
+    CFT_CHECK(t, sh("sweep " DIR "/fail.spec --out " DIR "/fail") == EXIT_CF_NUMERIC,
               "resuming a failed sweep exited 0");
-    CFT_CHECK(t, sh("build/clayfilm merge " DIR "/fail.spec --out " DIR "/fail") != 0 &&
+    CFT_CHECK(t, sh("merge " DIR "/fail.spec --out " DIR "/fail") != 0 &&
                      slurp(DIR "/fail/phase.txt") > 0 && strstr(text, "| EE |"),
               "merge of failed runs: %s", text);
-    CFT_CHECK(t, sh("build/clayfilm sweep " DIR "/grid.spec --out " DIR "/out --only abc") ==
+    CFT_CHECK(t, sh("sweep " DIR "/grid.spec --out " DIR "/out --only abc") ==
                      EXIT_CF_USAGE, "--only abc accepted");
-    CFT_CHECK(t, sh("build/clayfilm sweep " DIR "/grid.spec --out " DIR "/out -j 2x") ==
+    CFT_CHECK(t, sh("sweep " DIR "/grid.spec --out " DIR "/out -j 2x") ==
                      EXIT_CF_USAGE, "-j 2x accepted");
-    CFT_CHECK(t, sh("build/clayfilm sweep " DIR "/grid.spec --out " DIR "/out --list --slurm") ==
+    CFT_CHECK(t, sh("sweep " DIR "/grid.spec --out " DIR "/out --list --slurm") ==
                      EXIT_CF_USAGE, "--list with --slurm accepted");
 }
 

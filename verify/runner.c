@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <unistd.h>
 
 static double now_seconds(void)
 {
@@ -44,6 +45,30 @@ void cft_run(cft *t, const char *name, cft_tier tier, void (*fn)(cft *))
                t->current_failed);
     }
     fflush(stdout);
+}
+
+const char *cft_clayfilm(void)
+{
+    const char *env = getenv("CFT_CLAYFILM");
+    static char cli_path[4096];
+    char self[4096];
+    ssize_t n;
+    if (env && env[0]) return env;
+    if (cli_path[0]) return cli_path;
+    n = readlink("/proc/self/exe", self, sizeof self - 1);
+    if (n > 0) {
+        char *slash;
+        self[n] = '\0';
+        slash = strrchr(self, '/');
+        if (slash && (size_t)(slash - self) + sizeof "/clayfilm" < sizeof cli_path) {
+            *slash = '\0';
+            if (snprintf(cli_path, sizeof cli_path, "%s/clayfilm", self) < (int)sizeof cli_path &&
+                access(cli_path, X_OK) == 0)
+                return cli_path;
+        }
+    }
+    snprintf(cli_path, sizeof cli_path, "build/clayfilm");
+    return cli_path;
 }
 
 static void usage(void)

@@ -29,6 +29,10 @@ void cft_fail(cft *t, const char *file, int line, const char *fmt, ...);
 #define CFT_REQUIRE(t, cond, ...) \
     do { if (!(cond)) { cft_fail((t), __FILE__, __LINE__, __VA_ARGS__); return; } } while (0)
 
+/* The CLI under test: $CFT_CLAYFILM, else the clayfilm beside the running cftest (so the
+ * coverage and sanitizer builds test their own CLI), else build/clayfilm. */
+const char *cft_clayfilm(void);
+
 /* Paths of the repository's data, relative to the working directory (the repository root). */
 #define CFT_SHARED_DIR "../shared"
 
