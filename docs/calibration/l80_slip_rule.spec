@@ -1,0 +1,11 @@
+# l80_slip_rule - crack counts at L = 80 against the sliding rule and the vertical stiffness.
+L = 80
+S1 = 0.1
+S2 = 0.5
+td = 1
+criterion = stagnation
+breaks = until_stable
+vth = 1e-4
+H = 4
+slip_rule = gate, coulomb
+slip_ky = 1, 10
