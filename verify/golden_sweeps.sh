@@ -41,7 +41,8 @@ done
 if [ "$mode" = update ]; then
     git --no-pager diff --stat -- golden/sweeps
     git --no-pager diff -- golden/sweeps
-    exit 0
+    [ $fail -eq 0 ] # a sweep that failed updated nothing: say so in the exit code
+    exit
 fi
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]
