@@ -1,0 +1,66 @@
+#!/usr/bin/env bash
+# cortex_m4.sh - second half of `make cortex-m4` (mk/port.mk builds the core objects for the
+# Cortex-M4 and its ABI twin first): measure the workspace on the bare-metal EABI under qemu-arm,
+# link verify/port/cortex_m4_main.c with that exact static buffer, and print flash/RAM figures.
+# Environment (set by mk/port.mk): CM4_CC CM4_CFLAGS CM4_LDFLAGS CM4_B HOST_WS PORT_SIZES
+set -euo pipefail
+cc=${CM4_CC:-arm-none-eabi-gcc}
+b=${CM4_B:-build/cortex-m4}
+sizes=${PORT_SIZES:-20 8 80 12}
+tool=${cc%gcc}
+size=${tool}size
+nm=${tool}nm
+
+echo "cortex-m4: workspace (cf_workspace_bytes) by ABI:"
+if command -v qemu-arm >/dev/null 2>&1; then
+    # shellcheck disable=SC2086
+    eabi=$(qemu-arm -cpu max "$b/eabi/workspace_bytes" $sizes)
+else
+    echo "cortex-m4: qemu-arm not found (apt-get install qemu-user): cannot measure the EABI workspace"
+    exit 1
+fi
+# shellcheck disable=SC2086
+host=$("${HOST_WS:-build/workspace_bytes}" $sizes)
+printf '  bare-metal ARM EABI (Cortex-M4 layout): %s\n' "$(printf '%s\n' "$eabi" | head -n 1)"
+printf '%s\n' "$eabi" | tail -n +2 | sed 's/^/    /'
+printf '  host %s: %s\n' "$(uname -m)" "$(printf '%s\n' "$host" | head -n 1)"
+printf '%s\n' "$host" | tail -n +2 | sed 's/^/    /'
+ws=$(printf '%s\n' "$eabi" | sed -n 's/^L=20 H=8 workspace_bytes=\([0-9]*\)$/\1/p')
+[ -n "$ws" ] || { echo "cortex-m4: no L=20 H=8 figure from the EABI run"; exit 1; }
+sim_size=$(printf '%s\n' "$eabi" | sed -n 's/.*sizeof(struct cf_sim) = \([0-9]*\).*/\1/p')
+
+# The program, with the workspace measured above as its static buffer. The layout check makes
+# the compiler confirm that the Cortex-M4 build has the same struct cf_sim as the ABI twin.
+cat >"$b/layout_check.c" <<EOF
+#include "sim.h"
+typedef char cm4_layout_check[(sizeof(struct cf_sim) == ${sim_size}u) ? 1 : -1];
+extern cm4_layout_check cm4_layout_ok;
+EOF
+# shellcheck disable=SC2086
+$cc $CM4_CFLAGS -c "$b/layout_check.c" -o "$b/layout_check.o" ||
+    { echo "cortex-m4: struct cf_sim differs between the Cortex-M4 and its ABI twin"; exit 1; }
+# shellcheck disable=SC2086
+$cc $CM4_CFLAGS -DCM4_WORKSPACE_BYTES="${ws}u" -c verify/port/cortex_m4_main.c -o "$b/cortex_m4_main.o"
+# shellcheck disable=SC2086
+$cc $CM4_LDFLAGS -Wl,-Map="$b/cortex_m4.map" -o "$b/cortex_m4.elf" "$b/cortex_m4_main.o" \
+    "$b/libclayfilm.a" -lm
+
+echo
+echo "cortex-m4: core objects (arm-none-eabi-gcc -mcpu=cortex-m4 -mfloat-abi=hard -mfpu=fpv4-sp-d16 -Os):"
+"$size" -t "$b"/core/*.o | sed 's/^/  /'
+echo
+echo "cortex-m4: program verify/port/cortex_m4_main.c (L=20 H=8, static workspace of $ws bytes):"
+"$size" "$b/cortex_m4.elf" | sed 's/^/  /'
+read -r text data bss _ < <("$size" "$b/cortex_m4.elf" | tail -n 1)
+echo "  flash (text+data) = $((text + data)) bytes, static RAM (data+bss) = $((data + bss)) bytes" \
+     "(of which workspace $ws), plus stack"
+# Soft-double and other runtime routines pulled in from libgcc/newlib.
+rt=$("$nm" -S -t d --size-sort "$b/cortex_m4.elf" | awk '$3 ~ /^[tTwW]$/ && $4 ~ /^__(aeabi_[dlu]|[a-z]*df[0-9a-z]*|.*div|.*sqrt)|^sqrt|^mem(set|cpy|move)$/ {
+    s += $2 + 0; n++ } END { printf "%d bytes in %d routines", s, n }')
+echo "  of the flash, runtime routines (soft-double __aeabi_d*, integer division, sqrt, mem*): $rt"
+"$nm" -g --defined-only "$b/libclayfilm.a" | awk 'NF == 3 { print $3 }' | sort -u >"$b/defined.txt"
+"$nm" -u "$b/libclayfilm.a" | awk 'NF { print $NF }' | grep -v ':$' | sort -u >"$b/undefined.txt"
+echo "  the core needs from outside: $(comm -23 "$b/undefined.txt" "$b/defined.txt" | tr '\n' ' ')"
+echo
+echo "cortex-m4: largest stack frames (-fstack-usage, bytes per function):"
+cat "$b"/core/*.su | sort -t$'\t' -k2 -n -r | head -n 5 | sed 's/^/  /'

@@ -1,0 +1,70 @@
+#!/bin/sh
+# coverage.sh - run the full tier of a --coverage build, write the lcov/genhtml report, print the
+# line and branch coverage of src/core and fail when they are below the thresholds.
+# Usage: verify/coverage.sh BUILD_DIR OUT_DIR   (from the repository root; `make coverage`)
+# Environment: COV_LINE_MIN (default 95), COV_BRANCH_MIN (default 85), in percent.
+set -u
+b=${1:?usage: coverage.sh BUILD_DIR OUT_DIR}
+out=${2:?usage: coverage.sh BUILD_DIR OUT_DIR}
+line_min=${COV_LINE_MIN:-95}
+branch_min=${COV_BRANCH_MIN:-85}
+
+for t in lcov genhtml gcov; do
+    command -v $t >/dev/null 2>&1 || { echo "coverage: $t not found (apt-get install lcov)"; exit 1; }
+done
+[ -x "$b/cftest" ] || { echo "coverage: $b/cftest not built"; exit 1; }
+
+# lcov 1.x spells the branch switch lcov_branch_coverage, 2.x branch_coverage.
+v=$(lcov --version 2>/dev/null | sed -n 's/.*version \([0-9][0-9]*\).*/\1/p' | head -n 1)
+if [ "${v:-1}" -ge 2 ]; then
+    rc="--rc branch_coverage=1 --ignore-errors unused,empty"
+else
+    rc="--rc lcov_branch_coverage=1"
+fi
+
+rm -rf "$out"
+mkdir -p "$out"
+lcov --quiet $rc --zerocounters --directory "$b" >/dev/null 2>&1
+
+echo "coverage: $b/cftest --tier full"
+"$b/cftest" --tier full >"$out/cftest.log" 2>&1
+test_rc=$?
+tail -n 1 "$out/cftest.log"
+if [ $test_rc -ne 0 ]; then
+    echo "coverage: the full tier failed under the coverage build (log $out/cftest.log):"
+    grep -E '^FAIL|^    ' "$out/cftest.log" | head -n 40
+fi
+
+# Capture everything of the project, then the core alone.
+lcov --quiet $rc --capture --directory "$b" --base-directory . --output-file "$out/all.info" \
+    >"$out/lcov.log" 2>&1 || { cat "$out/lcov.log"; echo "coverage: lcov --capture failed"; exit 1; }
+lcov --quiet $rc --extract "$out/all.info" "$(pwd)/src/*" "$(pwd)/verify/*" "$(pwd)/include/*" \
+    --output-file "$out/project.info" >>"$out/lcov.log" 2>&1
+lcov --quiet $rc --extract "$out/all.info" '*/src/core/*' --output-file "$out/core.info" \
+    >>"$out/lcov.log" 2>&1 || { cat "$out/lcov.log"; echo "coverage: no src/core data"; exit 1; }
+genhtml --quiet --branch-coverage --title "clayfilm" --output-directory "$out" "$out/project.info" \
+    >>"$out/lcov.log" 2>&1 || echo "coverage: genhtml failed (see $out/lcov.log)"
+
+echo "coverage: per file (src/core):"
+lcov $rc --list "$out/core.info" 2>/dev/null | sed 's/^/  /'
+
+# Totals from the tracefile itself (LF/LH lines, BRF/BRH branches): independent of lcov's
+# summary format, which changed between versions.
+awk -F: -v lmin="$line_min" -v bmin="$branch_min" -v html="$out/index.html" '
+    $1 == "LF" { lf += $2 } $1 == "LH" { lh += $2 }
+    $1 == "BRF" { bf += $2 } $1 == "BRH" { bh += $2 }
+    END {
+        lp = lf ? 100 * lh / lf : 0; bp = bf ? 100 * bh / bf : 100
+        printf "coverage: src/core lines    %6.2f%% (%d of %d), minimum %s%%\n", lp, lh, lf, lmin
+        printf "coverage: src/core branches %6.2f%% (%d of %d), minimum %s%%\n", bp, bh, bf, bmin
+        printf "coverage: html report %s\n", html
+        bad = 0
+        if (lf == 0) { print "coverage: FAILED: no src/core lines recorded"; bad = 1 }
+        else if (lp < lmin) { printf "coverage: FAILED: line coverage below %s%%\n", lmin; bad = 1 }
+        if (bp < bmin) { printf "coverage: FAILED: branch coverage below %s%%\n", bmin; bad = 1 }
+        exit bad
+    }' "$out/core.info"
+cov_rc=$?
+[ $test_rc -eq 0 ] || { echo "coverage: FAILED: tests failed"; exit 1; }
+[ $cov_rc -eq 0 ] || exit 1
+echo "coverage: ok"
