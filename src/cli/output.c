@@ -22,7 +22,8 @@ int out_dir_usable(const char *dir, char *err, size_t errlen)
     char parent[OUT_PATH_MAX];
     char *slash;
     if (strlen(dir) + 64 >= OUT_PATH_MAX) {
-        snprintf(err, errlen, "output directory path too long: '%s'", dir);
+        snprintf(err, errlen, "output directory path too long (%lu characters): '%.64s...'",
+                 (unsigned long)strlen(dir), dir);
         return -1;
     }
     if (stat(dir, &st) == 0) {
