@@ -54,13 +54,67 @@ echo "cortex-m4: program verify/port/cortex_m4_main.c (L=20 H=8, static workspac
 read -r text data bss _ < <("$size" "$b/cortex_m4.elf" | tail -n 1)
 echo "  flash (text+data) = $((text + data)) bytes, static RAM (data+bss) = $((data + bss)) bytes" \
      "(of which workspace $ws), plus stack"
-# Soft-double and other runtime routines pulled in from libgcc/newlib.
-rt=$("$nm" -S -t d --size-sort "$b/cortex_m4.elf" | awk '$3 ~ /^[tTwW]$/ && $4 ~ /^__(aeabi_[dlu]|[a-z]*df[0-9a-z]*|.*div|.*sqrt)|^sqrt|^mem(set|cpy|move)$/ {
-    s += $2 + 0; n++ } END { printf "%d bytes in %d routines", s, n }')
-echo "  of the flash, runtime routines (soft-double __aeabi_d*, integer division, sqrt, mem*): $rt"
+# Where the flash and RAM go, from the linker map (input sections kept after --gc-sections).
+echo "  by origin (linker map):"
+awk '
+/^Linker script and memory map/ { on = 1; next }
+!on { next }
+/^ \.(text|rodata|data|bss)/ {
+    sec = $1
+    if (NF >= 4) { size = $3; file = $4 }
+    else { if ((getline line) <= 0) next; split(line, f, " "); size = f[2]; file = f[3] }
+    if (file == "") next
+    kind = (sec ~ /^\.(text|rodata)/) ? "flash" : "ram"
+    if (file ~ /libclayfilm\.a/) who = "core (libclayfilm.a)"
+    else if (file ~ /cortex_m4_main/) who = "cortex_m4_main.o"
+    else if (file ~ /libgcc\.a/) who = "libgcc (soft-double, division)"
+    else if (file ~ /libm\.a/) who = "newlib libm (sqrt, fabs)"
+    else if (file ~ /libc/) who = "newlib-nano libc (memcpy, startup)"
+    else who = "startup (crt*)"
+    b[who, kind] += strtonum_hex(size); names[who] = 1
+}
+function strtonum_hex(s,    i, c, v) {
+    v = 0; s = tolower(s); sub(/^0x/, "", s)
+    for (i = 1; i <= length(s); i++) { c = index("0123456789abcdef", substr(s, i, 1)) - 1; v = v * 16 + c }
+    return v
+}
+END { for (w in names) printf "    %-36s flash %6d  ram %6d\n", w, b[w, "flash"], b[w, "ram"] }
+' "$b/cortex_m4.map" | sort
 "$nm" -g --defined-only "$b/libclayfilm.a" | awk 'NF == 3 { print $3 }' | sort -u >"$b/defined.txt"
 "$nm" -u "$b/libclayfilm.a" | awk 'NF { print $NF }' | grep -v ':$' | sort -u >"$b/undefined.txt"
 echo "  the core needs from outside: $(comm -23 "$b/undefined.txt" "$b/defined.txt" | tr '\n' ' ')"
 echo
 echo "cortex-m4: largest stack frames (-fstack-usage, bytes per function):"
 cat "$b"/core/*.su | sort -t$'\t' -k2 -n -r | head -n 5 | sed 's/^/  /'
+# Worst-case stack depth through the core's call graph (-fcallgraph-info=su): the frame of each
+# function plus its deepest callee. libgcc's soft-double routines are leaves with small frames
+# and are counted as 0 here.
+echo "cortex-m4: deepest stack through the core (call graph, core frames only):"
+cat "$b"/core/*.ci | awk '
+    /^node:/ {
+        t = $0; sub(/.*title: "/, "", t); sub(/".*/, "", t)
+        l = $0; by = 0
+        if (match(l, /[0-9]+ bytes/)) by = substr(l, RSTART, RLENGTH) + 0
+        if (!(t in size) || by > 0) size[t] = by
+    }
+    /^edge:/ {
+        a = $0; sub(/.*sourcename: "/, "", a); sub(/".*/, "", a)
+        c = $0; sub(/.*targetname: "/, "", c); sub(/".*/, "", c)
+        if (!((a, c) in seen)) { seen[a, c] = 1; kids[a] = kids[a] " " c }
+    }
+    function deep(n,    k, i, m, d, best, ks) {
+        if (n in memo) return memo[n]
+        if (n in busy) { recursive = recursive " " n; return 0 }
+        busy[n] = 1; m = 0; best = ""
+        k = split(kids[n], ks, " ")
+        for (i = 1; i <= k; i++) { d = deep(ks[i]); if (d > m) { m = d; best = ks[i] } }
+        delete busy[n]; via[n] = best
+        return memo[n] = size[n] + m
+    }
+    function path(n,    p) { p = n; while (via[n] != "") { n = via[n]; p = p " > " n }; gsub(/[^ ]*:/, "", p); return p }
+    END {
+        split("cf_init cf_step cf_run cf_result_get", e, " ")
+        for (i = 1; i <= 4; i++)
+            if (e[i] in size) printf "  %-14s %5d bytes  (%s)\n", e[i], deep(e[i]), path(e[i])
+        if (recursive != "") print "  recursion through:" recursive " (not bounded by this figure)"
+    }'
