@@ -13,7 +13,7 @@ CM4_CC     ?= arm-none-eabi-gcc
 CM4_B       = build/cortex-m4
 CM4_ARCH    = -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16
 CM4_CFLAGS  = $(CM4_ARCH) $(STD) $(FPFLAGS) -ffreestanding -Os -ffunction-sections -fdata-sections \
-              -fstack-usage -Iinclude -Isrc/core
+              -fstack-usage -fcallgraph-info=su -Iinclude -Isrc/core
 CM4_LDFLAGS = $(CM4_ARCH) -Os --specs=nano.specs --specs=nosys.specs -Wl,--gc-sections
 CM4_OBJ     = $(CORE_SRC:src/core/%.c=$(CM4_B)/core/%.o)
 # The ABI twin that qemu-arm (user mode) can run: ARM mode, soft float, newlib + semihosting.
@@ -22,7 +22,7 @@ EABI_CFLAGS = $(EABI_ARCH) $(STD) $(FPFLAGS) -O2 -Iinclude -Isrc/core
 EABI_OBJ    = $(CORE_SRC:src/core/%.c=$(CM4_B)/eabi/core/%.o)
 PORT_SIZES  = 20 8 80 12
 
-$(CM4_B)/core/%.o: src/core/%.c $(wildcard include/*.h src/core/*.h)
+$(CM4_B)/core/%.o: src/core/%.c $(wildcard include/*.h src/core/*.h) mk/port.mk
 	@mkdir -p $(dir $@)
 	$(CM4_CC) $(CM4_CFLAGS) -c $< -o $@
 
@@ -30,7 +30,7 @@ $(CM4_B)/libclayfilm.a: $(CM4_OBJ)
 	@rm -f $@
 	arm-none-eabi-ar rcs $@ $^
 
-$(CM4_B)/eabi/core/%.o: src/core/%.c $(wildcard include/*.h src/core/*.h)
+$(CM4_B)/eabi/core/%.o: src/core/%.c $(wildcard include/*.h src/core/*.h) mk/port.mk
 	@mkdir -p $(dir $@)
 	$(CM4_CC) $(EABI_CFLAGS) -ffreestanding -c $< -o $@
 
