@@ -49,12 +49,25 @@ static const char usage_text[] =
     "  4  output error (cannot write DIR or stdout)\n"
     "On any error nothing is written to DIR and the problem is reported on stderr.\n";
 
+/* The options of `run`. Add a new option in three places: a field here, its name in
+ * value_options (if it takes a value), and its case in parse_args. */
 typedef struct args {
     const char *scene;
     const char *out;
     int have_workspace;
     size_t workspace;
 } args;
+
+/* Options followed by a value: parse_args checks the value is there, apply_sets skips it. */
+static const char *const value_options[] = {"--set", "--out", "--workspace", NULL};
+
+static int takes_value(const char *o)
+{
+    int i;
+    for (i = 0; value_options[i]; i++)
+        if (!strcmp(o, value_options[i])) return 1;
+    return 0;
+}
 
 static int usage_error(const char *fmt, const char *what)
 {
@@ -95,8 +108,7 @@ static int parse_args(int argc, char **argv, args *a)
     if (strcmp(argv[1], "run")) return usage_error("unknown command '%s' (the command is run)", argv[1]);
     for (i = 2; i < argc; i++) {
         const char *o = argv[i];
-        int opt = !strcmp(o, "--set") || !strcmp(o, "--out") || !strcmp(o, "--workspace");
-        if (opt && i + 1 >= argc) return usage_error("%s needs an argument", o);
+        if (takes_value(o) && i + 1 >= argc) return usage_error("%s needs an argument", o);
         if (!strcmp(o, "--set")) {
             const char *kv = argv[++i];
             if (!strchr(kv, '=') || kv[0] == '=')
@@ -129,7 +141,7 @@ static int apply_sets(int argc, char **argv, cf_scene *s)
         const char *kv, *eq;
         size_t klen;
         if (strcmp(argv[i], "--set")) {
-            if (!strcmp(argv[i], "--out") || !strcmp(argv[i], "--workspace")) i++;
+            if (takes_value(argv[i])) i++;
             continue;
         }
         kv = argv[++i];
@@ -181,6 +193,18 @@ done:
     return rc;
 }
 
+/* cf_run, one timestep at a time, so that per-timestep work (progress, checkpoints,
+ * snapshots) can follow each cf_step. Returns the first error of the run. */
+static cf_status run_steps(const args *a, cf_sim *sim)
+{
+    (void)a;
+    while (!cf_done(sim)) {
+        const cf_status st = cf_step(sim);
+        if (st != CF_OK) return st;
+    }
+    return CF_OK;
+}
+
 static int run(const args *a, int argc, char **argv)
 {
     char err[2 * OUT_PATH_MAX + 256];
@@ -227,7 +251,7 @@ static int run(const args *a, int argc, char **argv)
     } else if (st != CF_OK) {
         fprintf(stderr, "clayfilm: %s: cf_init failed: %s\n", a->scene, cf_status_name(st));
         code = EXIT_CF_INPUT;
-    } else if ((st = cf_run(sim)) != CF_OK) {
+    } else if ((st = run_steps(a, sim)) != CF_OK) {
         cf_result r;
         cf_result_get(sim, &r);
         fprintf(stderr, "clayfilm: %s: run failed at timestep %d: %s (max node force %.3e)\n",
