@@ -18,19 +18,13 @@ static int verbose(const cft *t) { return t->verbose || getenv("CFT_VERBOSE") !=
 
 static int same_bits(double a, double b) { return memcmp(&a, &b, sizeof a) == 0; }
 
-typedef struct simbuf {
-    void *mem;
-    cf_sim *sim;
-} simbuf;
-
 /* A sim after drying step 1, set by hand: top-row horizontal springs at d_1. */
 static double g_top = 0.0; /* natural length of the top row; 0 means d_1 */
 
-static cf_sim *make_dried1(simbuf *sb, int L, int H, double dt, cf_criterion crit,
+static cf_sim *make_dried1(cft_sim *sb, int L, int H, double dt, cf_criterion crit,
                            int64_t max_updates)
 {
     cf_scene s;
-    size_t n;
     int i;
     cf_scene_default(&s);
     s.L = L;
@@ -38,12 +32,7 @@ static cf_sim *make_dried1(simbuf *sb, int L, int H, double dt, cf_criterion cri
     s.ftol = FTOL;
     s.criterion = crit;
     s.max_updates = max_updates;
-    sb->sim = 0;
-    sb->mem = 0;
-    if (cf_workspace_bytes(&s, &n) != CF_OK) return 0;
-    sb->mem = malloc(n);
-    if (!sb->mem) return 0;
-    if (cf_init(&s, sb->mem, n, &sb->sim) != CF_OK) { free(sb->mem); sb->mem = 0; return 0; }
+    if (!cft_sim_open(sb, &s)) return 0;
     /* dt in the private copy: the white-box divergence checks use steps that
      * cf_scene_validate refuses (dt^2 * 8 >= 2) */
     sb->sim->sc.dt = dt;
@@ -89,7 +78,7 @@ static double max_force_from_positions(const cf_sim *sim)
  * positions after n updates are those cf_relax left in `done` (bit for bit). */
 static void replay(cft *t, const char *what, const cf_sim *done, int64_t n)
 {
-    simbuf sb;
+    cft_sim sb;
     cf_sim *c = make_dried1(&sb, done->L, done->H, done->sc.dt, done->sc.criterion,
                             done->sc.max_updates);
     const double dt2 = done->sc.dt * done->sc.dt, tol = done->sc.ftol;
@@ -130,7 +119,7 @@ static void replay(cft *t, const char *what, const cf_sim *done, int64_t n)
                      "left (%.17g, %.17g)", what, i, c->x[i], c->y[i], done->x[i], done->y[i]);
             break;
         }
-    free(sb.mem);
+    cft_sim_close(&sb);
 }
 
 /* Relax once with the real cap and record n; relax again from the same state with cap n - 1,
@@ -139,7 +128,7 @@ static void replay(cft *t, const char *what, const cf_sim *done, int64_t n)
 static void check_stop(cft *t, int L, int H, double dt, cf_criterion crit, int64_t *n_out,
                        double *f_out)
 {
-    simbuf a, b;
+    cft_sim a, b;
     cf_sim *s1 = make_dried1(&a, L, H, dt, crit, 20000000), *s2; /* 20x the most needed */
     char what[96];
     cf_status st;
@@ -183,17 +172,17 @@ static void check_stop(cft *t, int L, int H, double dt, cf_criterion crit, int64
               (long long)(n - 1), cf_status_name(st));
     CFT_CHECK(t, s2->last_relax.updates == n - 1, "%s: with cap n - 1 it applied %lld updates",
               what, (long long)s2->last_relax.updates);
-    free(b.mem);
+    cft_sim_close(&b);
     s2 = make_dried1(&b, L, H, dt, crit, n);
     CFT_REQUIRE(t, s2, "cf_init");
     st = cf_relax(s2);
     CFT_CHECK(t, st == CF_OK && s2->last_relax.updates == n, "%s: with cap n = %lld cf_relax "
               "returned %s after %lld updates", what, (long long)n, cf_status_name(st),
               (long long)s2->last_relax.updates);
-    free(b.mem);
+    cft_sim_close(&b);
 
     replay(t, what, s1, n);
-    free(a.mem);
+    cft_sim_close(&a);
 }
 
 static void test_force_criterion_large_step(cft *t)
@@ -256,7 +245,7 @@ static void test_update_cap_is_error(cft *t)
     static const cf_criterion crits[] = {CF_CRIT_FORCE, CF_CRIT_STAGNATION};
     size_t c;
     for (c = 0; c < 2; c++) {
-        simbuf sb;
+        cft_sim sb;
         cf_scene s;
         size_t n;
         cf_sim *sim = make_dried1(&sb, 20, 8, 0.005, crits[c], 10);
@@ -266,7 +255,7 @@ static void test_update_cap_is_error(cft *t)
         CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT, "cf_relax with cap 10: %s", cf_status_name(st));
         CFT_CHECK(t, sim->last_relax.updates == 10, "applied %lld updates",
                   (long long)sim->last_relax.updates);
-        free(sb.mem);
+        cft_sim_close(&sb);
 
         /* through the public API: a whole timestep and a whole run */
         cf_scene_default(&s);
@@ -283,7 +272,7 @@ static void test_update_cap_is_error(cft *t)
         st = cf_run(sim);
         CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT, "cf_run with cap 10 returned %s",
                   cf_status_name(st));
-        free(sb.mem);
+        cft_sim_close(&sb);
     }
 }
 
@@ -331,7 +320,7 @@ static void test_unstable_dt_refused(cft *t)
  * CF_FORCE_LIMIT, never in CF_OK. */
 static void check_diverges(cft *t, double dt)
 {
-    simbuf sb;
+    cft_sim sb;
     cf_sim *sim = make_dried1(&sb, 20, 8, dt, CF_CRIT_FORCE, 1000000);
     cf_status st;
     CFT_REQUIRE(t, sim, "cf_init");
@@ -350,7 +339,7 @@ static void check_diverges(cft *t, double dt)
         printf("    dt %g: cf_relax %s after %lld updates (fmax %.3g, before %.3g)\n", dt,
                cf_status_name(st), (long long)sim->last_relax.updates,
                sim->last_relax.fmax_last, sim->last_relax.fmax_prev);
-    free(sb.mem);
+    cft_sim_close(&sb);
 }
 
 static void test_divergence(cft *t)
@@ -364,7 +353,7 @@ static void test_divergence(cft *t)
  * about 1.5). With a cap that must end in an error, never in CF_OK. */
 static void test_unstable_capped(cft *t)
 {
-    simbuf sb;
+    cft_sim sb;
     cf_sim *sim = make_dried1(&sb, 20, 8, 0.75, CF_CRIT_FORCE, 20000);
     cf_status st;
     CFT_REQUIRE(t, sim, "cf_init");
@@ -373,7 +362,7 @@ static void test_unstable_capped(cft *t)
               (long long)sim->last_relax.updates, sim->last_relax.fmax_last);
     if (verbose(t)) printf("    dt 0.75, force, cap 20000: %s, fmax %.3g\n", cf_status_name(st),
                            sim->last_relax.fmax_last);
-    free(sb.mem);
+    cft_sim_close(&sb);
 }
 
 /* A slipping substrate with a vertical hold beyond the bound (ky = 1e5 at dt = 0.005, forced
@@ -402,7 +391,7 @@ static void test_slip_stiffness_diverges(cft *t)
 /* Just below the limit the same lattice converges: the divergence above is the step's doing. */
 static void test_stable_below_limit(cft *t)
 {
-    simbuf sb;
+    cft_sim sb;
     cf_sim *sim = make_dried1(&sb, 20, 8, 0.49, CF_CRIT_FORCE, 1000000);
     cf_status st;
     CFT_REQUIRE(t, sim, "cf_init");
@@ -413,7 +402,7 @@ static void test_stable_below_limit(cft *t)
               max_force_from_positions(sim));
     if (verbose(t)) printf("    dt 0.49, force, L20 H8: %lld updates\n",
                            (long long)sim->last_relax.updates);
-    free(sb.mem);
+    cft_sim_close(&sb);
 }
 
 void suite_convergence(cft *t)

@@ -365,21 +365,9 @@ static void test_dry_saturation(cft *t)
 
 /* ---- the layer front through cf_drying_apply (white box) ------------------------------- */
 
-typedef struct simbuf {
-    void *mem;
-    cf_sim *sim;
-} simbuf;
-
-static int make_sim(simbuf *sb, const cf_scene *s)
+static int make_sim(cft_sim *sb, const cf_scene *s)
 {
-    size_t n;
-    sb->mem = 0;
-    sb->sim = 0;
-    if (cf_workspace_bytes(s, &n) != CF_OK) return 0;
-    sb->mem = malloc(n);
-    if (!sb->mem) return 0;
-    if (cf_init(s, sb->mem, n, &sb->sim) != CF_OK) { free(sb->mem); sb->mem = 0; return 0; }
-    return 1;
+    return cft_sim_open(sb, s) != NULL;
 }
 
 /* Which layer a spring belongs to, from the spec: layer p = horizontal springs of row p and
@@ -395,7 +383,7 @@ static int layer_of(const cf_sim *sim, int s)
 static void check_front(cft *t, int L, int H, int td, int adhesion_dries, double dry_tol)
 {
     cf_scene sc;
-    simbuf sb;
+    cft_sim sb;
     cf_sim *sim;
     int T, s, sat_step, last_T, sat_seen = 0;
     double *prev;
@@ -445,7 +433,7 @@ static void check_front(cft *t, int L, int H, int td, int adhesion_dries, double
     }
     CFT_CHECK(t, sat_seen, "never saturated");
     free(prev);
-    free(sb.mem);
+    cft_sim_close(&sb);
 }
 
 static void test_front_small(cft *t)

@@ -24,39 +24,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-typedef struct ws {
-    void *mem;
-    cf_sim *sim;
-} ws;
-
 static void scene_of(cf_scene *s, int L, int H)
 {
     cf_scene_default(s);
     s->L = L;
     s->H = H;
-}
-
-static cf_sim *ws_init(ws *w, const cf_scene *s)
-{
-    size_t n = 0;
-    w->sim = 0;
-    w->mem = 0;
-    if (cf_workspace_bytes(s, &n) != CF_OK) return 0;
-    w->mem = malloc(n);
-    if (!w->mem) return 0;
-    if (cf_init(s, w->mem, n, &w->sim) != CF_OK) {
-        free(w->mem);
-        w->mem = 0;
-        w->sim = 0;
-    }
-    return w->sim;
-}
-
-static void ws_free(ws *w)
-{
-    free(w->mem);
-    w->mem = 0;
-    w->sim = 0;
 }
 
 /* Canonical indices (clayfilm.h). */
@@ -96,17 +68,17 @@ static void break_by_hand(cf_sim *sim, int s)
 static void test_undeformed_no_candidate(cft *t)
 {
     cf_scene s;
-    ws w;
+    cft_sim w;
     cf_sim *sim;
     scene_of(&s, 7, 3);
-    sim = ws_init(&w, &s);
+    sim = cft_sim_open(&w, &s);
     CFT_REQUIRE(t, sim, "cf_init failed");
     CFT_CHECK(t, cf_break_candidate(sim) == -1, "undeformed film has candidate %d",
               cf_break_candidate(sim));
     sim->sc.tension_only = 0;
     CFT_CHECK(t, cf_break_candidate(sim) == -1, "undeformed film, |strain|: candidate %d",
               cf_break_candidate(sim));
-    ws_free(&w);
+    cft_sim_close(&w);
 }
 
 /* L = 6, H = 2, S1 = 0.1, S2 = 0.05. Adhesion spring of column 2 stretched by moving the
@@ -117,11 +89,11 @@ static void test_thresholds(cft *t)
 {
     const int L = 6, H = 2;
     cf_scene s;
-    ws w;
+    cft_sim w;
     cf_sim *sim;
     int adh, hor, ver, cand;
     scene_of(&s, L, H);
-    sim = ws_init(&w, &s);
+    sim = cft_sim_open(&w, &s);
     CFT_REQUIRE(t, sim, "cf_init failed");
     adh = v_index(L, H, 2, 0);
     hor = h_index(L, L - 2, H);
@@ -179,7 +151,7 @@ static void test_thresholds(cft *t)
     break_by_hand(sim, hor);
     cand = cf_break_candidate(sim);
     CFT_CHECK(t, cand == -1, "all three broken: candidate %d, want -1", cand);
-    ws_free(&w);
+    cft_sim_close(&w);
 }
 
 /* The threshold is strict: strain exactly S is not a candidate. S1 = S2 = 0.125 and lengths
@@ -188,13 +160,13 @@ static void test_threshold_strict(cft *t)
 {
     const int L = 5, H = 2;
     cf_scene s;
-    ws w;
+    cft_sim w;
     cf_sim *sim;
     int hor, adh, cand;
     scene_of(&s, L, H);
     s.S1 = 0.125;
     s.S2 = 0.125;
-    sim = ws_init(&w, &s);
+    sim = cft_sim_open(&w, &s);
     CFT_REQUIRE(t, sim, "cf_init failed");
     hor = h_index(L, 0, 1);
     adh = v_index(L, H, 4, 0);
@@ -219,7 +191,7 @@ static void test_threshold_strict(cft *t)
     sim->x[node_of(L, 0, 1)] -= 0x1p-40;
     cand = cf_break_candidate(sim);
     CFT_CHECK(t, cand == hor, "strain 0.125 + 2^-40 > S1: candidate %d, want %d", cand, hor);
-    ws_free(&w);
+    cft_sim_close(&w);
 }
 
 /* ---- tension only vs |strain| ---------------------------------------------------------- */
@@ -228,11 +200,11 @@ static void test_tension_only(cft *t)
 {
     const int L = 6, H = 2;
     cf_scene s;
-    ws w;
+    cft_sim w;
     cf_sim *sim;
     int hor, adh, cand;
     scene_of(&s, L, H);
-    sim = ws_init(&w, &s);
+    sim = cft_sim_open(&w, &s);
     CFT_REQUIRE(t, sim, "cf_init failed");
     CFT_REQUIRE(t, sim->sc.tension_only == 1, "default tension_only is not 1");
     hor = h_index(L, L - 2, H);
@@ -267,7 +239,7 @@ static void test_tension_only(cft *t)
     cand = cf_break_candidate(sim);
     CFT_CHECK(t, cand == v_index(L, H, 0, H - 1), "tension_only = 1: candidate %d, want the "
               "stretched vertical %d", cand, v_index(L, H, 0, H - 1));
-    ws_free(&w);
+    cft_sim_close(&w);
 }
 
 /* ---- the maximum, the tolerance, the centre -------------------------------------------- */
@@ -276,11 +248,11 @@ static void test_highest_wins(cft *t)
 {
     const int L = 10, H = 3;
     cf_scene s;
-    ws w;
+    cft_sim w;
     cf_sim *sim;
     int far, mid, ver, adh, cand;
     scene_of(&s, L, H);
-    sim = ws_init(&w, &s);
+    sim = cft_sim_open(&w, &s);
     CFT_REQUIRE(t, sim, "cf_init failed");
     far = h_index(L, 0, 1);   /* farthest from the centre */
     mid = h_index(L, 4, 2);   /* the central spring of row 2 */
@@ -296,7 +268,7 @@ static void test_highest_wins(cft *t)
     set_strain(sim, adh, 0.21);
     cand = cf_break_candidate(sim);
     CFT_CHECK(t, cand == adh, "adhesion raised to 0.21: candidate %d, want %d", cand, adh);
-    ws_free(&w);
+    cft_sim_close(&w);
 }
 
 /* Candidates whose strains differ by less than tie_tol (relative) are tied and the one nearest
@@ -307,11 +279,11 @@ static void test_tie_tolerance(cft *t)
     const int L = 10, H = 2;
     static const double rels[] = {3e-10, 3e-9, 1e-6, 1e-4};
     cf_scene s;
-    ws w;
+    cft_sim w;
     cf_sim *sim;
     int A, B, C, k;
     scene_of(&s, L, H);
-    sim = ws_init(&w, &s);
+    sim = cft_sim_open(&w, &s);
     CFT_REQUIRE(t, sim, "cf_init failed");
     A = h_index(L, 0, 2);
     B = h_index(L, 2, 1);
@@ -362,7 +334,7 @@ static void test_tie_tolerance(cft *t)
     CFT_REQUIRE(t, strain(sim, A) == strain(sim, B), "set-up: equal strains");
     CFT_CHECK(t, cf_break_candidate(sim) == B, "tie_tol 0, bit-equal strains: nearer %d must win, "
               "got %d", B, cf_break_candidate(sim));
-    ws_free(&w);
+    cft_sim_close(&w);
 }
 
 /* Mirror pairs and other exact ties in distance: the lowest canonical index. Even L = 10: the
@@ -370,13 +342,13 @@ static void test_tie_tolerance(cft *t)
 static void test_mirror_pairs(cft *t)
 {
     cf_scene s;
-    ws w;
+    cft_sim w;
     cf_sim *sim;
     int cand, a, b, c;
 
     /* even L */
     scene_of(&s, 10, 3);
-    sim = ws_init(&w, &s);
+    sim = cft_sim_open(&w, &s);
     CFT_REQUIRE(t, sim, "cf_init failed");
     a = h_index(10, 3, 2);
     b = h_index(10, 5, 2);
@@ -402,12 +374,12 @@ static void test_mirror_pairs(cft *t)
     cand = cf_break_candidate(sim);
     CFT_CHECK(t, cand == h_index(10, 4, 1), "central springs of rows 1 and 3 tied: want row 1 %d, "
               "got %d", h_index(10, 4, 1), cand);
-    ws_free(&w);
+    cft_sim_close(&w);
 
     /* even L: vertical springs of columns 4 and 5 and the adhesion spring of column 4 (all at
      * distance 1); the adhesion spring has the lowest index */
     scene_of(&s, 10, 3);
-    sim = ws_init(&w, &s);
+    sim = cft_sim_open(&w, &s);
     CFT_REQUIRE(t, sim, "cf_init failed");
     a = v_index(10, 3, 5, 1);
     b = v_index(10, 3, 4, 1);
@@ -421,11 +393,11 @@ static void test_mirror_pairs(cft *t)
     cand = cf_break_candidate(sim);
     CFT_CHECK(t, cand == c, "adhesion (column 4) tied with verticals: want adhesion %d, got %d", c,
               cand);
-    ws_free(&w);
+    cft_sim_close(&w);
 
     /* odd L = 9: horizontal springs i = 3 and 4 are a mirror pair at distance 1 */
     scene_of(&s, 9, 2);
-    sim = ws_init(&w, &s);
+    sim = cft_sim_open(&w, &s);
     CFT_REQUIRE(t, sim, "cf_init failed");
     a = h_index(9, 3, 1);
     b = h_index(9, 4, 1);
@@ -445,7 +417,7 @@ static void test_mirror_pairs(cft *t)
     cand = cf_break_candidate(sim);
     CFT_CHECK(t, cand == c, "odd L, central column vertical at equal strain: want %d, got %d", c,
               cand);
-    ws_free(&w);
+    cft_sim_close(&w);
 }
 
 /* "Nearest the centre" is measured on the undeformed lattice: translate the sample one spacing
@@ -455,12 +427,12 @@ static void test_undeformed_midpoint(cft *t)
 {
     const int L = 8, H = 2;
     cf_scene s;
-    ws w;
+    cft_sim w;
     cf_sim *sim;
     int a, b, n, cand;
     scene_of(&s, L, H);
     s.S2 = 10.0; /* the tilted adhesion springs (strain sqrt(2) - 1) are no candidates */
-    sim = ws_init(&w, &s);
+    sim = cft_sim_open(&w, &s);
     CFT_REQUIRE(t, sim, "cf_init failed");
     for (n = L; n < sim->nodes; n++) sim->x[n] -= 1.0;
     a = h_index(L, 3, H);
@@ -478,15 +450,15 @@ static void test_undeformed_midpoint(cft *t)
     cand = cf_break_candidate(sim);
     CFT_CHECK(t, cand == a, "tie between undeformed-central %d and currently-central %d: got %d "
               "(the rule uses the undeformed midpoint)", a, b, cand);
-    ws_free(&w);
+    cft_sim_close(&w);
 }
 
 /* ---- real runs ------------------------------------------------------------------------- */
 
 /* Step a fresh run of scene s until the first break (at most max_t timesteps). */
-static cf_sim *run_to_first_break(cft *t, ws *w, const cf_scene *s, int max_t)
+static cf_sim *run_to_first_break(cft *t, cft_sim *w, const cf_scene *s, int max_t)
 {
-    cf_sim *sim = ws_init(w, s);
+    cf_sim *sim = cft_sim_open(w, s);
     if (!sim) {
         CFT_CHECK(t, 0, "cf_init failed");
         return 0;
@@ -495,13 +467,13 @@ static cf_sim *run_to_first_break(cft *t, ws *w, const cf_scene *s, int max_t)
         const cf_status st = cf_step(sim);
         if (st != CF_OK) {
             CFT_CHECK(t, 0, "cf_step at T=%d: %s", sim->T, cf_status_name(st));
-            ws_free(w);
+            cft_sim_close(w);
             return 0;
         }
     }
     if (sim->n_breaks == 0) {
         CFT_CHECK(t, 0, "no break within %d timesteps", max_t);
-        ws_free(w);
+        cft_sim_close(w);
         return 0;
     }
     return sim;
@@ -512,7 +484,7 @@ static cf_sim *run_to_first_break(cft *t, ws *w, const cf_scene *s, int max_t)
 static void first_break_even(cft *t, int L, int H)
 {
     cf_scene s;
-    ws w;
+    cft_sim w;
     cf_sim *sim;
     const cf_break_event *ev;
     int n, s0, row, i;
@@ -541,7 +513,7 @@ static void first_break_even(cft *t, int L, int H)
     if (t->verbose)
         printf("    L=%d H=%d: first break T=%d spring %d = (%d,%d), strain %.17g\n", L, H,
                ev[0].timestep, s0, i, row, ev[0].strain);
-    ws_free(&w);
+    cft_sim_close(&w);
 }
 
 static void test_first_break_even_small(cft *t) { first_break_even(t, 12, 3); }
@@ -554,7 +526,7 @@ static void test_first_break_odd(cft *t)
 {
     const int L = 21, H = 4;
     cf_scene s;
-    ws w;
+    cft_sim w;
     cf_sim *sim;
     int n, s0, left, right, row;
     double eL, eR;
@@ -578,7 +550,7 @@ static void test_first_break_odd(cft *t)
     if (t->verbose)
         printf("    L=21 H=4: T=%d row %d, strains left %.17g right %.17g\n", ev[0].timestep, row,
                eL, eR);
-    ws_free(&w);
+    cft_sim_close(&w);
 
     s.tie_tol = 0.0;
     sim = run_to_first_break(t, &w, &s, 30);
@@ -589,7 +561,7 @@ static void test_first_break_odd(cft *t)
         CFT_CHECK(t, ev[0].spring == want, "tie_tol = 0: want the strictly higher %d, got %d", want,
                   ev[0].spring);
     }
-    ws_free(&w);
+    cft_sim_close(&w);
 }
 
 /* In a symmetric film every break is its own mirror image until the first that is not: that
@@ -597,11 +569,11 @@ static void test_first_break_odd(cft *t)
 static void test_first_asymmetric_break(cft *t)
 {
     cf_scene s;
-    ws w;
+    cft_sim w;
     cf_sim *sim;
     int k = 0, found = 0;
     scene_of(&s, 12, 3);
-    sim = ws_init(&w, &s);
+    sim = cft_sim_open(&w, &s);
     CFT_REQUIRE(t, sim, "cf_init failed");
     while (!found && sim->T < 60 && !sim->done) {
         cf_status st = cf_step(sim);
@@ -624,14 +596,14 @@ static void test_first_asymmetric_break(cft *t)
         }
     }
     CFT_CHECK(t, found, "no asymmetric break within %d timesteps", sim->T);
-    ws_free(&w);
+    cft_sim_close(&w);
 }
 
 /* Break counts per timestep from the history, and the run state after each step. */
 static void run_modes(cft *t, cf_break_mode mode, int steps, int *max_per_step, int *total)
 {
     cf_scene s;
-    ws w;
+    cft_sim w;
     cf_sim *sim;
     int k = 0;
     scene_of(&s, 12, 3);
@@ -639,7 +611,7 @@ static void run_modes(cft *t, cf_break_mode mode, int steps, int *max_per_step, 
     s.breaks = mode;
     *max_per_step = 0;
     *total = 0;
-    sim = ws_init(&w, &s);
+    sim = cft_sim_open(&w, &s);
     CFT_REQUIRE(t, sim, "cf_init failed");
     while (sim->T < steps && !sim->done) {
         int here = 0;
@@ -661,7 +633,7 @@ static void run_modes(cft *t, cf_break_mode mode, int steps, int *max_per_step, 
                       sim->T, cf_break_candidate(sim));
     }
     *total = sim->n_breaks;
-    ws_free(&w);
+    cft_sim_close(&w);
 }
 
 static void test_break_modes(cft *t)

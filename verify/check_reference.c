@@ -163,15 +163,9 @@ static int read_bonds(cft *t, const char *path, const cf_sim *sim, ref_bonds *rb
     return ok;
 }
 
-typedef struct simbuf {
-    void *mem;
-    cf_sim *sim;
-} simbuf;
-
-static cf_sim *make_setup(simbuf *sb, int L, int H, double dt)
+static cf_sim *make_setup(cft_sim *sb, int L, int H, double dt)
 {
     cf_scene s;
-    size_t n;
     int i;
     cf_scene_default(&s);
     s.L = L;
@@ -179,12 +173,7 @@ static cf_sim *make_setup(simbuf *sb, int L, int H, double dt)
     s.dt = dt;
     s.criterion = CF_CRIT_FORCE;
     s.max_updates = 1000000; /* 15x what L = 80 needs: a broken core fails, not hangs */
-    sb->sim = 0;
-    sb->mem = 0;
-    if (cf_workspace_bytes(&s, &n) != CF_OK) return 0;
-    sb->mem = malloc(n);
-    if (!sb->mem) return 0;
-    if (cf_init(&s, sb->mem, n, &sb->sim) != CF_OK) { free(sb->mem); sb->mem = 0; return 0; }
+    if (!cft_sim_open(sb, &s)) return 0;
     for (i = 0; i < L - 1; i++) sb->sim->l0[(H - 1) * (L - 1) + i] = cf_dry_length(s.b, s.r, 1);
     return sb->sim;
 }
@@ -262,7 +251,7 @@ static void test_L20_H8(cft *t)
 {
     ref_pos p;
     ref_bonds rb;
-    simbuf sb, sb2;
+    cft_sim sb, sb2;
     cf_sim *sim = make_setup(&sb, 20, 8, REF_DT), *sim2;
     double diff, e, er, sm, smr, sd;
     int64_t upd = 0, upd2 = 0;
@@ -290,8 +279,8 @@ static void test_L20_H8(cft *t)
         diff = fmax(diff, fmax(fabs(sim->x[n] - sim2->x[n]), fabs(sim->y[n] - sim2->y[n])));
     CFT_CHECK(t, diff < 2.0 * 3.0 * 40.0 * 1e-12, "dt 0.45 and dt 0.3 end %.3g apart", diff);
     if (verbose(t)) printf("    dt 0.45 vs dt 0.3: max |dx| %.3g\n", diff);
-    free(sb2.mem);
-    free(sb.mem);
+    cft_sim_close(&sb2);
+    cft_sim_close(&sb);
     free(p.x);
     free(p.y);
     free(rb.b);
@@ -306,7 +295,7 @@ static void test_L80_H12(cft *t)
 {
     ref_pos p;
     ref_bonds rb;
-    simbuf sb;
+    cft_sim sb;
     cf_sim *sim = make_setup(&sb, 80, 12, REF_DT);
     double diff, e, er, sm, smr, sd;
     int64_t upd = 0;
@@ -319,7 +308,7 @@ static void test_L80_H12(cft *t)
     relax_and_compare(t, sim, &p, 1e-7, 3.0 * 7e-5, &diff, &upd);
     relax_and_compare(t, sim, &p, 1e-10, 3.0 * 700.0 * 1e-10, &diff, &upd);
     compare_bonds(t, sim, &rb, 3.0 * 3.0 * 700.0 * 1e-10, 1e-11, &e, &er, &sm, &smr, &sd);
-    free(sb.mem);
+    cft_sim_close(&sb);
     free(p.x);
     free(p.y);
     free(rb.b);

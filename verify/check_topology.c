@@ -19,41 +19,13 @@
 #include <stdlib.h>
 #include <string.h>
 
-typedef struct ws {
-    void *mem;
-    cf_sim *sim;
-} ws;
-
-static cf_sim *ws_init(ws *w, const cf_scene *s)
-{
-    size_t n = 0;
-    w->sim = 0;
-    w->mem = 0;
-    if (cf_workspace_bytes(s, &n) != CF_OK) return 0;
-    w->mem = malloc(n);
-    if (!w->mem) return 0;
-    if (cf_init(s, w->mem, n, &w->sim) != CF_OK) {
-        free(w->mem);
-        w->mem = 0;
-        w->sim = 0;
-    }
-    return w->sim;
-}
-
-static void ws_free(ws *w)
-{
-    free(w->mem);
-    w->mem = 0;
-    w->sim = 0;
-}
-
-static cf_sim *film(ws *w, int L, int H)
+static cf_sim *film(cft_sim *w, int L, int H)
 {
     cf_scene s;
     cf_scene_default(&s);
     s.L = L;
     s.H = H;
-    return ws_init(w, &s);
+    return cft_sim_open(w, &s);
 }
 
 static int node_of(int L, int i, int j) { return j * L + i; }
@@ -137,17 +109,17 @@ static expect ex(int pieces, int cracked, int peeled, int hcracked, int top, int
 
 static void test_intact(cft *t)
 {
-    ws w;
+    cft_sim w;
     cf_sim *sim = film(&w, 10, 4);
     CFT_REQUIRE(t, sim, "cf_init failed");
     check_topo(t, "intact", sim, ex(1, 0, 0, 0, 0, 0, 0, 0), 0, 0);
-    ws_free(&w);
+    cft_sim_close(&w);
 }
 
 static void test_one_cut(cft *t)
 {
     const double want[1] = {1.25};
-    ws w;
+    cft_sim w;
     cf_sim *sim = film(&w, 10, 4);
     CFT_REQUIRE(t, sim, "cf_init failed");
     cut(sim, 4, 1, 4);
@@ -155,13 +127,13 @@ static void test_one_cut(cft *t)
     /* two pieces of 20 nodes, both on row 1: a crack; one opening 1.25 wide; one cluster in
      * all 4 rows */
     check_topo(t, "one straight cut", sim, ex(2, 1, 0, 0, 1, 1, 1, 1), 1, want);
-    ws_free(&w);
+    cft_sim_close(&w);
 }
 
 static void test_two_cuts(cft *t)
 {
     const double want[2] = {1.25, 1.5};
-    ws w;
+    cft_sim w;
     cf_sim *sim = film(&w, 10, 4);
     CFT_REQUIRE(t, sim, "cf_init failed");
     cut(sim, 2, 1, 4);
@@ -170,14 +142,14 @@ static void test_two_cuts(cft *t)
     open_at(sim, 6, 0.5);
     /* pieces of 12, 16, 12 nodes: 3 pieces, cracks_pieces 3 - 1 = 2 */
     check_topo(t, "two straight cuts", sim, ex(3, 1, 0, 0, 2, 2, 2, 2), 2, want);
-    ws_free(&w);
+    cft_sim_close(&w);
 }
 
 /* A run of two adjacent broken top springs is one opening; its width spans both. */
 static void test_top_run(cft *t)
 {
     const double want[2] = {2.0, 1.0};
-    ws w;
+    cft_sim w;
     cf_sim *sim = film(&w, 10, 4);
     CFT_REQUIRE(t, sim, "cf_init failed");
     brk(sim, h_index(10, 3, 4));
@@ -185,14 +157,14 @@ static void test_top_run(cft *t)
     brk(sim, h_index(10, 7, 4));
     /* only the top row: clusters reach 1 row < ceil(4/2) */
     check_topo(t, "top-row openings", sim, ex(1, 0, 0, 0, 2, 0, 0, 0), 2, want);
-    ws_free(&w);
+    cft_sim_close(&w);
 }
 
 /* A cut through the top half only: an opening at the top, no split. */
 static void test_half_cut(cft *t)
 {
     const double want[1] = {1.5};
-    ws w;
+    cft_sim w;
     cf_sim *sim = film(&w, 10, 4);
     CFT_REQUIRE(t, sim, "cf_init failed");
     cut(sim, 4, 3, 4);
@@ -201,25 +173,25 @@ static void test_half_cut(cft *t)
         for (i = 5; i < 10; i++) sim->x[node_of(10, i, 4)] += 0.5;
     }
     check_topo(t, "cut through rows 3-4 of 4", sim, ex(1, 0, 0, 0, 1, 0, 1, 0), 1, want);
-    ws_free(&w);
+    cft_sim_close(&w);
     /* rows 4 only: reaches 1 < 2 rows */
     sim = film(&w, 10, 4);
     CFT_REQUIRE(t, sim, "cf_init failed");
     cut(sim, 4, 4, 4);
     check_topo(t, "cut through row 4 of 4", sim, ex(1, 0, 0, 0, 1, 0, 0, 0), 0, 0);
-    ws_free(&w);
+    cft_sim_close(&w);
     /* odd H = 3: ceil(3/2) = 2 rows make half */
     sim = film(&w, 10, 3);
     CFT_REQUIRE(t, sim, "cf_init failed");
     cut(sim, 4, 2, 3);
     check_topo(t, "H=3, cut through rows 2-3", sim, ex(1, 0, 0, 0, 1, 0, 1, 0), 0, 0);
-    ws_free(&w);
+    cft_sim_close(&w);
     /* a cut from the bottom through rows 1-3 of 4: no top opening, half yes, through no */
     sim = film(&w, 10, 4);
     CFT_REQUIRE(t, sim, "cf_init failed");
     cut(sim, 4, 1, 3);
     check_topo(t, "cut through rows 1-3 of 4", sim, ex(1, 0, 0, 0, 0, 0, 1, 0), 0, 0);
-    ws_free(&w);
+    cft_sim_close(&w);
 }
 
 /* A staircase crack from the top at column 2 down to the bottom at column 5. On the dual lattice
@@ -240,27 +212,27 @@ static void staircase(cf_sim *sim, int with_all_steps)
 
 static void test_staircase(cft *t)
 {
-    ws w;
+    cft_sim w;
     cf_sim *sim = film(&w, 10, 4);
     CFT_REQUIRE(t, sim, "cf_init failed");
     staircase(sim, 1);
     /* left piece: columns 0..2 of row 4, 0..3 of row 3, 0..4 of row 2, 0..5 of row 1 = 18 nodes;
      * right piece: 22 nodes; one cluster through all rows */
     check_topo(t, "staircase", sim, ex(2, 1, 0, 0, 1, 1, 1, 1), 0, 0);
-    ws_free(&w);
+    cft_sim_close(&w);
     sim = film(&w, 10, 4);
     CFT_REQUIRE(t, sim, "cf_init failed");
     staircase(sim, 0);
     /* the step between rows 2 and 3 is intact: one piece; clusters {rows 4, 3} and {2, 1} */
     check_topo(t, "staircase without the middle step", sim, ex(1, 0, 0, 0, 1, 0, 2, 0), 0, 0);
-    ws_free(&w);
+    cft_sim_close(&w);
 }
 
 /* Broken springs that touch only diagonally across a node are not one cluster; broken springs
  * that meet at a plaquette corner are. */
 static void test_dual_adjacency(cft *t)
 {
-    ws w;
+    cft_sim w;
     cf_sim *sim = film(&w, 10, 2);
     CFT_REQUIRE(t, sim, "cf_init failed");
     /* (3,2)-(4,2) and (4,1)-(5,1): their dual edges are x = 3.5 and x = 4.5, no common vertex */
@@ -271,12 +243,12 @@ static void test_dual_adjacency(cft *t)
     brk(sim, v_index(10, 2, 4, 1));
     check_topo(t, "diagonal pair joined by the vertical between", sim, ex(2, 1, 0, 0, 1, 1, 1, 1),
                0, 0);
-    ws_free(&w);
+    cft_sim_close(&w);
 }
 
 static void test_peeled(cft *t)
 {
-    ws w;
+    cft_sim w;
     int i;
     cf_sim *sim = film(&w, 10, 4);
     CFT_REQUIRE(t, sim, "cf_init failed");
@@ -289,13 +261,13 @@ static void test_peeled(cft *t)
     /* peeled and cracked */
     cut(sim, 4, 1, 4);
     check_topo(t, "peeled and cut", sim, ex(2, 1, 1, 0, 1, 1, 1, 1), 0, 0);
-    ws_free(&w);
+    cft_sim_close(&w);
 }
 
 /* A horizontal cut above row 1: the top rows come off as a piece with no node in row 1. */
 static void test_horizontal_crack(cft *t)
 {
-    ws w;
+    cft_sim w;
     int i;
     cf_sim *sim = film(&w, 10, 4);
     CFT_REQUIRE(t, sim, "cf_init failed");
@@ -303,20 +275,20 @@ static void test_horizontal_crack(cft *t)
     /* two pieces of 20 nodes (>= 8): cracks_pieces counts it; only one piece is on row 1, so no
      * (vertical) crack; broken vertical springs reach no row */
     check_topo(t, "horizontal cut between rows 2 and 3", sim, ex(2, 0, 0, 1, 0, 0, 0, 1), 0, 0);
-    ws_free(&w);
+    cft_sim_close(&w);
     /* a horizontal cut between rows 1 and 2: rows 2..4 come off; row 1 alone stays on the
      * substrate */
     sim = film(&w, 10, 4);
     CFT_REQUIRE(t, sim, "cf_init failed");
     for (i = 0; i < 10; i++) brk(sim, v_index(10, 4, i, 1));
     check_topo(t, "horizontal cut between rows 1 and 2", sim, ex(2, 0, 0, 1, 0, 0, 0, 1), 0, 0);
-    ws_free(&w);
+    cft_sim_close(&w);
     /* a partial horizontal cut does not split */
     sim = film(&w, 10, 4);
     CFT_REQUIRE(t, sim, "cf_init failed");
     for (i = 0; i < 9; i++) brk(sim, v_index(10, 4, i, 1));
     check_topo(t, "9 of 10 verticals 1|2 broken", sim, ex(1, 0, 0, 0, 0, 0, 0, 0), 0, 0);
-    ws_free(&w);
+    cft_sim_close(&w);
     /* a flake: a top corner cut off by a vertical and a horizontal cut */
     sim = film(&w, 10, 4);
     CFT_REQUIRE(t, sim, "cf_init failed");
@@ -324,18 +296,18 @@ static void test_horizontal_crack(cft *t)
     for (i = 0; i < 3; i++) brk(sim, v_index(10, 4, i, 3));
     /* the flake has 3 nodes (< 8) */
     check_topo(t, "top-corner flake", sim, ex(2, 0, 0, 1, 1, 0, 0, 0), 0, 0);
-    ws_free(&w);
+    cft_sim_close(&w);
 }
 
 /* A piece smaller than 2H nodes is a piece but does not count for cracks_pieces. */
 static void test_small_piece(cft *t)
 {
-    ws w;
+    cft_sim w;
     cf_sim *sim = film(&w, 10, 4);
     CFT_REQUIRE(t, sim, "cf_init failed");
     cut(sim, 1, 1, 4); /* columns 0-1: exactly 2H = 8 nodes count */
     check_topo(t, "columns 0-1 cut off (8 nodes)", sim, ex(2, 1, 0, 0, 1, 1, 1, 1), 0, 0);
-    ws_free(&w);
+    cft_sim_close(&w);
     sim = film(&w, 10, 4);
     CFT_REQUIRE(t, sim, "cf_init failed");
     cut(sim, 0, 1, 4); /* column 0 alone: 4 nodes < 8 */
@@ -344,18 +316,18 @@ static void test_small_piece(cft *t)
     check_topo(t, "columns 0 and 1 cut off", sim, ex(3, 1, 0, 0, 1, 2, 2, 0), 0, 0);
     cut(sim, 5, 1, 4); /* pieces 4, 4, 16, 16 */
     check_topo(t, "and a cut at 5", sim, ex(4, 1, 0, 0, 2, 3, 3, 1), 0, 0);
-    ws_free(&w);
+    cft_sim_close(&w);
 }
 
 /* H = 1: one row; a cut through it is through, half and top at once. */
 static void test_single_row(cft *t)
 {
-    ws w;
+    cft_sim w;
     cf_sim *sim = film(&w, 6, 1);
     CFT_REQUIRE(t, sim, "cf_init failed");
     cut(sim, 2, 1, 1);
     check_topo(t, "H=1 cut", sim, ex(2, 1, 0, 0, 1, 1, 1, 1), 0, 0);
-    ws_free(&w);
+    cft_sim_close(&w);
 }
 
 /* ---- outcome logic --------------------------------------------------------------------- */
@@ -367,7 +339,7 @@ static void test_outcome(cft *t)
         {5, 5, CF_OUTCOME_BOTH}, {3, 7, CF_OUTCOME_CRACK}, {7, 3, CF_OUTCOME_PEEL},
         {1, 2, CF_OUTCOME_CRACK}, {2, 1, CF_OUTCOME_PEEL},
     };
-    ws w;
+    cft_sim w;
     int k;
     cf_sim *sim = film(&w, 6, 2);
     CFT_REQUIRE(t, sim, "cf_init failed");
@@ -388,7 +360,7 @@ static void test_outcome(cft *t)
                      !strcmp(cf_outcome_name(CF_OUTCOME_BOTH), "both") &&
                      !strcmp(cf_outcome_name(CF_OUTCOME_NONE), "none"),
               "outcome names");
-    ws_free(&w);
+    cft_sim_close(&w);
 }
 
 /* ---- completion timesteps in real runs ------------------------------------------------- */
@@ -399,8 +371,8 @@ static void test_outcome(cft *t)
 static void completion_run(cft *t, const char *what, cf_scene *s, int steps, int want_crack,
                            int want_peel, int want_hcrack)
 {
-    ws w;
-    cf_sim *sim = ws_init(&w, s);
+    cft_sim w;
+    cf_sim *sim = cft_sim_open(&w, s);
     int first_c = 0, first_p = 0, first_h = 0;
     CFT_REQUIRE(t, sim, "%s: cf_init failed", what);
     while (sim->T < steps && !sim->done) {
@@ -427,7 +399,7 @@ static void completion_run(cft *t, const char *what, cf_scene *s, int steps, int
     if (t->verbose)
         printf("    %s: T=%d t_crack %d t_peel %d t_hcrack %d\n", what, sim->T, sim->t_crack,
                sim->t_peel, sim->t_hcrack);
-    ws_free(&w);
+    cft_sim_close(&w);
 }
 
 static void test_completion_crack(cft *t)
@@ -465,13 +437,13 @@ static void test_completion_hcrack(cft *t)
 static void test_peel_kept(cft *t)
 {
     cf_scene s;
-    ws w;
+    cft_sim w;
     cf_sim *sim;
     int i, first_break = 0;
     cf_scene_default(&s);
     s.L = 12;
     s.H = 3;
-    sim = ws_init(&w, &s);
+    sim = cft_sim_open(&w, &s);
     CFT_REQUIRE(t, sim, "cf_init failed");
     for (i = 0; i < 12; i++) brk(sim, v_index(12, 3, i, 0));
     while (sim->T < 8) {
@@ -484,7 +456,7 @@ static void test_peel_kept(cft *t)
     CFT_CHECK(t, sim->t_peel == first_break, "t_peel %d, want %d (the first timestep that "
               "recorded completion); later breaks at T=%d overwrote it?", sim->t_peel, first_break,
               sim->history[sim->n_breaks - 1].timestep);
-    ws_free(&w);
+    cft_sim_close(&w);
 }
 
 /* Compare cf_crack_widths() with the gaps of the top-row openings in the current positions. */
@@ -514,13 +486,13 @@ static void check_widths_now(cft *t, const char *what, const cf_sim *sim, int T_
 static void test_widths_after_step(cft *t)
 {
     cf_scene s;
-    ws w;
+    cft_sim w;
     cf_sim *sim;
     int c, p, h;
     cf_scene_default(&s);
     s.L = 12;
     s.H = 3;
-    sim = ws_init(&w, &s);
+    sim = cft_sim_open(&w, &s);
     CFT_REQUIRE(t, sim, "cf_init failed");
     cut(sim, 5, 1, 3);
     cf_topology_update(sim, &c, &p, &h);
@@ -531,7 +503,7 @@ static void test_widths_after_step(cft *t)
     CFT_REQUIRE(t, sim->x[node_of(12, 6, 3)] - sim->x[node_of(12, 5, 3)] != 1.0,
                 "set-up: the opening did not move");
     check_widths_now(t, "hand-made cut, after timestep 1", sim, 0);
-    ws_free(&w);
+    cft_sim_close(&w);
 }
 
 /* The widths must describe the current state: after a crack has opened and further timesteps
@@ -540,13 +512,13 @@ static void test_widths_after_step(cft *t)
 static void test_widths_current(cft *t)
 {
     cf_scene s;
-    ws w;
+    cft_sim w;
     cf_sim *sim;
     int nb, T_last = 0;
     cf_scene_default(&s);
     s.L = 12;
     s.H = 3;
-    sim = ws_init(&w, &s);
+    sim = cft_sim_open(&w, &s);
     CFT_REQUIRE(t, sim, "cf_init failed");
     /* run until the first opening exists, then two timesteps past the last break */
     while (sim->T < 40) {
@@ -557,7 +529,7 @@ static void test_widths_current(cft *t)
     }
     CFT_REQUIRE(t, sim->cracks_top > 0, "no top opening by T=%d", sim->T);
     check_widths_now(t, "L12 H3 run", sim, T_last);
-    ws_free(&w);
+    cft_sim_close(&w);
 }
 
 void suite_topology(cft *t)

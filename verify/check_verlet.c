@@ -26,26 +26,15 @@ static double lcg_uniform(uint64_t *s)
     return (double)(*s >> 11) * (1.0 / 9007199254740992.0);
 }
 
-typedef struct simbuf {
-    void *mem;
-    cf_sim *sim;
-} simbuf;
-
-static cf_sim *make_sim(simbuf *sb, int L, int H, double dt)
+static cf_sim *make_sim(cft_sim *sb, int L, int H, double dt)
 {
     cf_scene s;
-    size_t n;
     cf_scene_default(&s);
     s.L = L;
     s.H = H;
     s.dt = dt;
     s.criterion = CF_CRIT_FORCE;
-    sb->sim = 0;
-    sb->mem = 0;
-    if (cf_workspace_bytes(&s, &n) != CF_OK) return 0;
-    sb->mem = malloc(n);
-    if (!sb->mem) return 0;
-    if (cf_init(&s, sb->mem, n, &sb->sim) != CF_OK) { free(sb->mem); sb->mem = 0; return 0; }
+    if (!cft_sim_open(sb, &s)) return 0;
     return sb->sim;
 }
 
@@ -171,7 +160,7 @@ static void check_forces_exact(cft *t, cf_sim *sim, const char *what)
  * written out literally. */
 static void test_forces_L2H1(cft *t)
 {
-    simbuf sb;
+    cft_sim sb;
     cf_sim *sim = make_sim(&sb, 2, 1, 0.005);
     double h_x, h_y, a0x, a0y, a1x, a1y, g;
     CFT_REQUIRE(t, sim, "cf_init");
@@ -205,13 +194,13 @@ static void test_forces_L2H1(cft *t)
                  fabs((sim->fy[2] + sim->fy[3]) + (a0y + a1y)) < 1e-15,
               "sample forces do not balance the substrate reactions");
     check_forces_exact(t, sim, "L2H1");
-    free(sb.mem);
+    cft_sim_close(&sb);
 }
 
 /* L = 3, H = 2: the interior node (1,1) has all four springs; written out literally. */
 static void test_forces_four_springs(cft *t)
 {
-    simbuf sb;
+    cft_sim sb;
     cf_sim *sim = make_sim(&sb, 3, 2, 0.005);
     static const double px[9] = {0.0, 1.0, 2.0, 0.03, 1.08, 1.96, -0.05, 0.97, 2.1};
     static const double py[9] = {0.0, 0.0, 0.0, 0.95, 1.02, 1.01, 2.04, 1.93, 2.0};
@@ -239,7 +228,7 @@ static void test_forces_four_springs(cft *t)
                  !same_bits(gx, rx - (lx - (ux - dx))) || !same_bits(gy, ry - (ly - (uy - dy))),
               "test data does not discriminate summation orders");
     check_forces_exact(t, sim, "L3H2");
-    free(sb.mem);
+    cft_sim_close(&sb);
 }
 
 /* Random perturbed lattices, with broken springs (k = 0): all nodes bit-exact, and within
@@ -247,7 +236,7 @@ static void test_forces_four_springs(cft *t)
 static void check_forces_random(cft *t, int L, int H, uint64_t c)
 {
     {
-        simbuf sb;
+        cft_sim sb;
         cf_sim *sim = make_sim(&sb, L, H, 0.005);
         double *fx, *fy, scale = 0.0;
         char what[64];
@@ -271,7 +260,7 @@ static void check_forces_random(cft *t, int L, int H, uint64_t c)
                       sim->fx[n], sim->fy[n], fx[n], fy[n]);
         free(fx);
         free(fy);
-        free(sb.mem);
+        cft_sim_close(&sb);
     }
 }
 
@@ -295,7 +284,7 @@ static void test_forces_random(cft *t)
  * k = 0 spring is force-free whatever its length). */
 static void test_broken_spring_no_force(cft *t)
 {
-    simbuf sb;
+    cft_sim sb;
     cf_sim *sim = make_sim(&sb, 4, 3, 0.005);
     int s, n;
     double *fx, *fy;
@@ -319,7 +308,7 @@ static void test_broken_spring_no_force(cft *t)
               sim->sfx[s], sim->sfy[s]);
     free(fx);
     free(fy);
-    free(sb.mem);
+    cft_sim_close(&sb);
 }
 
 /* One update x <- x + F dt^2, bit-exact. It goes through cf_relax with max_updates = 1 and a
@@ -332,7 +321,7 @@ static void check_updates(cft *t, int L, int H, double dt, int updates, uint64_t
      * nodes sit at x = 0 exactly, so x + F dt^2 is the product F * dt^2 itself, unrounded by
      * the addition: that pins dt^2 = dt * dt (a perturbed x ~ 1 would hide a last-bit
      * difference of the product, such as (F dt) dt). */
-    simbuf sb;
+    cft_sim sb;
     cf_sim *sim = make_sim(&sb, L, H, dt);
     double *x, *y, *fx, *fy, first2 = 0.0, last2 = 0.0;
     const double dt2 = dt * dt;
@@ -390,7 +379,7 @@ static void check_updates(cft *t, int L, int H, double dt, int updates, uint64_t
     free(y);
     free(fx);
     free(fy);
-    free(sb.mem);
+    cft_sim_close(&sb);
 }
 
 static void test_one_update(cft *t)
@@ -512,7 +501,7 @@ static void test_slip_forces(cft *t)
  * safe bound; a wrong sign, a missing spring or a factor 2 shows as ~1e-2 or more. */
 static void test_force_is_minus_gradient(cft *t)
 {
-    simbuf sb;
+    cft_sim sb;
     cf_sim *sim = make_sim(&sb, 5, 3, 0.005);
     const double h = 1e-5;
     double worst = 0.0, fscale = 0.0;
@@ -542,7 +531,7 @@ static void test_force_is_minus_gradient(cft *t)
     }
     CFT_CHECK(t, fscale > 0.05, "forces too small to test (%g)", fscale);
     if (verbose(t)) printf("    max |F + grad E| = %.3g (max |F| %.3g)\n", worst, fscale);
-    free(sb.mem);
+    cft_sim_close(&sb);
 }
 
 /* Energy descent: the update is gradient descent with step dt^2, and every spring's Hessian
@@ -552,7 +541,7 @@ static void test_force_is_minus_gradient(cft *t)
  * rounding. */
 static int energy_increases(cft *t, double dt, int count, double *e_first, double *e_last)
 {
-    simbuf sb;
+    cft_sim sb;
     cf_sim *sim = make_sim(&sb, 6, 4, 0.005);
     double e, prev;
     int u, up = 0;
@@ -573,7 +562,7 @@ static int energy_increases(cft *t, double dt, int count, double *e_first, doubl
         prev = e;
     }
     *e_last = prev;
-    free(sb.mem);
+    cft_sim_close(&sb);
     return up;
 }
 

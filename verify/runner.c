@@ -114,3 +114,22 @@ int main(int argc, char **argv)
     printf("%d passed, %d failed\n", t.passed, t.failed);
     return t.failed == 0 && t.passed > 0 ? 0 : 1;
 }
+
+cf_sim *cft_sim_open(cft_sim *w, const cf_scene *s)
+{
+    size_t n = 0;
+    w->sim = NULL;
+    w->mem = NULL;
+    if (cf_workspace_bytes(s, &n) != CF_OK) return NULL;
+    w->mem = malloc(n);
+    if (!w->mem) return NULL;
+    if (cf_init(s, w->mem, n, &w->sim) != CF_OK) cft_sim_close(w);
+    return w->sim;
+}
+
+void cft_sim_close(cft_sim *w)
+{
+    free(w->mem);
+    w->mem = NULL;
+    w->sim = NULL;
+}

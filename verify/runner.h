@@ -5,6 +5,8 @@
 
 #include <stdio.h>
 
+#include "clayfilm.h"
+
 typedef enum cft_tier { CFT_QUICK = 0, CFT_FULL = 1 } cft_tier;
 
 typedef struct cft {
@@ -28,6 +30,16 @@ void cft_fail(cft *t, const char *file, int line, const char *fmt, ...);
 /* CFT_REQUIRE: like CFT_CHECK but returns from the test function on failure. */
 #define CFT_REQUIRE(t, cond, ...) \
     do { if (!(cond)) { cft_fail((t), __FILE__, __LINE__, __VA_ARGS__); return; } } while (0)
+
+/* A simulation in a heap workspace of exactly the size cf_workspace_bytes reports, for tests
+ * that need a cf_sim: open returns w->sim, or NULL (w left empty) when the scene is rejected or
+ * cannot be set up; close frees it (and is safe on an empty one). */
+typedef struct cft_sim {
+    void *mem;
+    cf_sim *sim;
+} cft_sim;
+cf_sim *cft_sim_open(cft_sim *w, const cf_scene *s);
+void cft_sim_close(cft_sim *w);
 
 /* The CLI under test: $CFT_CLAYFILM, else the clayfilm beside the running cftest (so the
  * coverage and sanitizer builds test their own CLI), else build/clayfilm. */
