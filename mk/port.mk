@@ -44,6 +44,7 @@ workspace-bytes: $(B)/workspace_bytes
 	$(B)/workspace_bytes $(PORT_SIZES)
 
 cortex-m4: $(CM4_B)/libclayfilm.a $(CM4_B)/eabi/workspace_bytes $(B)/workspace_bytes
+	@sh verify/check_symbols.sh $(CM4_B)/libclayfilm.a arm-none-eabi-nm libgcc
 	@CM4_CC="$(CM4_CC)" CM4_CFLAGS="$(CM4_CFLAGS)" CM4_LDFLAGS="$(CM4_LDFLAGS)" CM4_B="$(CM4_B)" \
 		HOST_WS="$(B)/workspace_bytes" PORT_SIZES="$(PORT_SIZES)" bash verify/cortex_m4.sh
 
