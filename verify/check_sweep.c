@@ -139,7 +139,7 @@ static void test_spec_errors(cft *t)
         {"L = 6\ntd = 5..2\n", ":2: key 'td': bad range"},
         {"L = 6\nS2 = 0.1, -1\n", ":2: key 'S2'"},
         {"L = 6\nL = 7\n", "given twice"},
-        {"L = 6\nH\n", ":2: expected `key = value`"},
+        {"L = 6\nH\n", ":2: 'H': expected 'key = value'"},
         {"L = 6\nS2 = 0.1,,0.2\n", ":2: key 'S2': empty list item"},
         {"dt = 0.15\nslip_ky = 100\nvth = inf, 1e-4\n", "run 1"},
     };
@@ -153,6 +153,18 @@ static void test_spec_errors(cft *t)
         CFT_CHECK(t, rc == EXIT_CF_INPUT, "case %d exited %d", (int)i, rc);
         CFT_CHECK(t, strstr(text, bad[i].needle) != NULL, "case %d: stderr lacks \"%s\": %s",
                   (int)i, bad[i].needle, text);
+    }
+    { /* a NUL byte is an error, as in scene files (the spec shares their line reader) */
+        static const char nul_body[] = "L = 6\nS2 = 0.1\0, 0.2\n";
+        FILE *f = fopen(DIR "/bad.spec", "wb");
+        int rc;
+        CFT_REQUIRE(t, f && fwrite(nul_body, 1, sizeof nul_body - 1, f) == sizeof nul_body - 1,
+                    "cannot write the NUL spec");
+        fclose(f);
+        rc = sh("sweep " DIR "/bad.spec --out " DIR "/out");
+        slurp(DIR "/stderr.txt");
+        CFT_CHECK(t, rc == EXIT_CF_INPUT && strstr(text, ":2: NUL byte"), "NUL spec: rc %d: %s",
+                  rc, text);
     }
 }
 

@@ -270,51 +270,123 @@ int scene_set(cf_scene *s, const char *key, const char *value_text, char *err, s
     return set_by_id(s, id, v, err, errlen);
 }
 
-/* State of one parse: where each key was set, for duplicates and for the final check. */
-typedef struct reader {
-    const char *name;
-    int lineno;
-    int line_of[KEY_COUNT]; /* 0 = not set */
-} reader;
-
-static void reader_init(reader *r, const char *name)
+/* One line of a `key = value` file (no newline, NUL-terminated, modifiable): a comment or blank
+ * line is skipped, anything else must split into a key and a value, which go to fn. */
+static int pair_of_line(const char *name, int lineno, char *line, scene_pair_fn fn, void *ctx,
+                        char *err, size_t errlen)
 {
-    memset(r, 0, sizeof *r);
-    r->name = name ? name : "<scene>";
-}
-
-/* One line (no newline, NUL-terminated, modifiable). */
-static int reader_line(reader *r, char *line, cf_scene *s, char *err, size_t errlen)
-{
-    char problem[SCENE_MAX_LINE + 128];
     char *hash = strchr(line, '#'), *eq, *key, *val;
-    int id;
     if (hash) *hash = '\0';
     line = trim(line);
     if (!*line) return 0;
     eq = strchr(line, '=');
     if (!eq) {
-        msg(err, errlen, "%s:%d: '%s': expected 'key = value'", r->name, r->lineno, line);
+        msg(err, errlen, "%s:%d: '%s': expected 'key = value'", name, lineno, line);
         return -1;
     }
     *eq = '\0';
     key = trim(line);
     val = trim(eq + 1);
     if (!*key) {
-        msg(err, errlen, "%s:%d: no key before '= %s'", r->name, r->lineno, val);
+        msg(err, errlen, "%s:%d: no key before '= %s'", name, lineno, val);
         return -1;
     }
-    id = find_key(key);
+    return fn(ctx, name, lineno, key, val, err, errlen);
+}
+
+int scene_text_pairs(const char *text, const char *name, scene_pair_fn fn, void *ctx, char *err,
+                     size_t errlen)
+{
+    char line[SCENE_MAX_LINE + 1];
+    int lineno = 0;
+    while (*text) {
+        const char *eol = strchr(text, '\n');
+        size_t len = eol ? (size_t)(eol - text) : strlen(text);
+        lineno++;
+        if (len > SCENE_MAX_LINE) {
+            msg(err, errlen, "%s:%d: line longer than %d characters", name, lineno,
+                SCENE_MAX_LINE);
+            return -1;
+        }
+        memcpy(line, text, len);
+        line[len] = '\0';
+        if (pair_of_line(name, lineno, line, fn, ctx, err, errlen)) return -1;
+        text += len;
+        if (*text) text++;
+    }
+    return 0;
+}
+
+int scene_file_pairs(const char *path, scene_pair_fn fn, void *ctx, char *err, size_t errlen)
+{
+    char line[SCENE_MAX_LINE + 1];
+    size_t len = 0;
+    long total = 0;
+    int c, rc = 0, lineno = 1;
+    FILE *f = fopen(path, "rb");
+    if (!f) {
+        msg(err, errlen, "%s: cannot open: %s", path, strerror(errno));
+        return -1;
+    }
+    /* Byte by byte, so a NUL byte or an over-long line is an error rather than a silent cut. */
+    while (rc == 0) {
+        c = getc(f);
+        if (c == EOF) {
+            if (ferror(f)) {
+                msg(err, errlen, "%s: read error: %s", path, strerror(errno));
+                rc = -1;
+            } else if (len > 0) {
+                line[len] = '\0';
+                rc = pair_of_line(path, lineno, line, fn, ctx, err, errlen);
+            }
+            break;
+        }
+        if (++total > SCENE_MAX_FILE_BYTES) {
+            msg(err, errlen, "%s: larger than %ld bytes: not a scene file", path,
+                (long)SCENE_MAX_FILE_BYTES);
+            rc = -1;
+        } else if (c == '\0') {
+            msg(err, errlen, "%s:%d: NUL byte: not a text file", path, lineno);
+            rc = -1;
+        } else if (c == '\n') {
+            line[len] = '\0';
+            rc = pair_of_line(path, lineno, line, fn, ctx, err, errlen);
+            len = 0;
+            lineno++;
+        } else if (len == SCENE_MAX_LINE) {
+            msg(err, errlen, "%s:%d: line longer than %d characters", path, lineno,
+                SCENE_MAX_LINE);
+            rc = -1;
+        } else {
+            line[len++] = (char)c;
+        }
+    }
+    fclose(f);
+    return rc;
+}
+
+/* A scene being read: the scene, and the line that set each key (duplicates, range messages). */
+typedef struct reader {
+    cf_scene *s;
+    int line_of[KEY_COUNT]; /* 0 = not set */
+} reader;
+
+static int scene_pair(void *ctx, const char *name, int lineno, char *key, char *val, char *err,
+                      size_t errlen)
+{
+    char problem[SCENE_MAX_LINE + 128];
+    reader *r = (reader *)ctx;
+    const int id = find_key(key);
     if (id >= 0 && r->line_of[id]) {
-        msg(err, errlen, "%s:%d: key '%s': duplicate key (first set on line %d)", r->name,
-            r->lineno, key, r->line_of[id]);
+        msg(err, errlen, "%s:%d: key '%s': duplicate key (first set on line %d)", name, lineno,
+            key, r->line_of[id]);
         return -1;
     }
-    if (scene_set(s, key, val, problem, sizeof problem)) {
-        msg(err, errlen, "%s:%d: %s", r->name, r->lineno, problem);
+    if (scene_set(r->s, key, val, problem, sizeof problem)) {
+        msg(err, errlen, "%s:%d: %s", name, lineno, problem);
         return -1;
     }
-    r->line_of[id] = r->lineno;
+    r->line_of[id] = lineno;
     return 0;
 }
 
@@ -346,76 +418,21 @@ int scene_check(const cf_scene *s, const char *name, char *err, size_t errlen)
 
 int scene_parse_text(const char *text, const char *name, cf_scene *s, char *err, size_t errlen)
 {
-    char line[SCENE_MAX_LINE + 1];
     reader r;
-    reader_init(&r, name);
-    while (*text) {
-        const char *eol = strchr(text, '\n');
-        size_t len = eol ? (size_t)(eol - text) : strlen(text);
-        r.lineno++;
-        if (len > SCENE_MAX_LINE) {
-            msg(err, errlen, "%s:%d: line longer than %d characters", r.name, r.lineno,
-                SCENE_MAX_LINE);
-            return -1;
-        }
-        memcpy(line, text, len);
-        line[len] = '\0';
-        if (reader_line(&r, line, s, err, errlen)) return -1;
-        text += len;
-        if (*text) text++;
-    }
-    return check_scene(s, r.name, r.line_of, err, errlen);
+    memset(&r, 0, sizeof r);
+    r.s = s;
+    if (!name) name = "<scene>";
+    if (scene_text_pairs(text, name, scene_pair, &r, err, errlen)) return -1;
+    return check_scene(s, name, r.line_of, err, errlen);
 }
 
 int scene_load(const char *path, cf_scene *s, char *err, size_t errlen)
 {
-    char line[SCENE_MAX_LINE + 1];
-    size_t len = 0;
-    long total = 0;
-    int c, rc = 0;
     reader r;
-    FILE *f = fopen(path, "rb");
-    if (!f) {
-        msg(err, errlen, "%s: cannot open: %s", path, strerror(errno));
-        return -1;
-    }
-    reader_init(&r, path);
-    r.lineno = 1;
-    /* Byte by byte, so a NUL byte or an over-long line is an error rather than a silent cut. */
-    while (rc == 0) {
-        c = getc(f);
-        if (c == EOF) {
-            if (ferror(f)) {
-                msg(err, errlen, "%s: read error: %s", path, strerror(errno));
-                rc = -1;
-            } else if (len > 0) {
-                line[len] = '\0';
-                rc = reader_line(&r, line, s, err, errlen);
-            }
-            break;
-        }
-        if (++total > SCENE_MAX_FILE_BYTES) {
-            msg(err, errlen, "%s: larger than %ld bytes: not a scene file", path,
-                (long)SCENE_MAX_FILE_BYTES);
-            rc = -1;
-        } else if (c == '\0') {
-            msg(err, errlen, "%s:%d: NUL byte: not a text file", path, r.lineno);
-            rc = -1;
-        } else if (c == '\n') {
-            line[len] = '\0';
-            rc = reader_line(&r, line, s, err, errlen);
-            len = 0;
-            r.lineno++;
-        } else if (len == SCENE_MAX_LINE) {
-            msg(err, errlen, "%s:%d: line longer than %d characters", path, r.lineno,
-                SCENE_MAX_LINE);
-            rc = -1;
-        } else {
-            line[len++] = (char)c;
-        }
-    }
-    fclose(f);
-    return rc ? rc : check_scene(s, path, r.line_of, err, errlen);
+    memset(&r, 0, sizeof r);
+    r.s = s;
+    if (scene_file_pairs(path, scene_pair, &r, err, errlen)) return -1;
+    return check_scene(s, path, r.line_of, err, errlen);
 }
 
 void scene_write(FILE *f, const cf_scene *s)

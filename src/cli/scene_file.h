@@ -23,6 +23,17 @@ int scene_parse_text(const char *text, const char *name, cf_scene *s, char *err,
 /* scene_parse_text on the contents of a file of at most SCENE_MAX_FILE_BYTES. */
 int scene_load(const char *path, cf_scene *s, char *err, size_t errlen);
 
+/* The line reader of scene files, shared with sweep specs: '#' starts a comment, blank lines are
+ * skipped, every other line must be `key = value` (both trimmed, key not empty); lines are at
+ * most SCENE_MAX_LINE characters, a file at most SCENE_MAX_FILE_BYTES with no NUL byte. fn gets
+ * each pair with its source name and line number and returns 0, or -1 with a message in err
+ * (which then ends the read). Each returns 0, or -1 with err set. */
+typedef int (*scene_pair_fn)(void *ctx, const char *name, int lineno, char *key, char *value,
+                             char *err, size_t errlen);
+int scene_file_pairs(const char *path, scene_pair_fn fn, void *ctx, char *err, size_t errlen);
+int scene_text_pairs(const char *text, const char *name, scene_pair_fn fn, void *ctx, char *err,
+                     size_t errlen);
+
 /* cf_scene_validate with a message "name: key 'K': value V out of range (...)". */
 int scene_check(const cf_scene *s, const char *name, char *err, size_t errlen);
 

@@ -96,74 +96,59 @@ bad:
 
 static int scene_of_run(const sweep *w, long run, cf_scene *s, char *err, size_t errlen);
 
-static int load_spec(sweep *w, const char *path, char *err, size_t errlen)
+/* One `key = list` line of a spec (scene_file_pairs does the lines, comments and limits). */
+static int spec_pair(void *ctx, const char *name, int lineno, char *key, char *val, char *err,
+                     size_t errlen)
 {
-    FILE *f = fopen(path, "r");
-    char line[SCENE_MAX_LINE + 2];
-    int lineno = 0, i;
-    double runs = 1.0;
-    w->spec = path;
-    w->nkeys = 0;
-    if (!f) {
-        snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno));
+    sweep *w = (sweep *)ctx;
+    char where[OUT_PATH_MAX + 32], *item;
+    sweep_key *k;
+    int i;
+    snprintf(where, sizeof where, "%s:%d", name, lineno);
+    for (i = 0; i < w->nkeys; i++)
+        if (!strcmp(w->keys[i].name, key)) {
+            snprintf(err, errlen, "%s: key '%s' given twice (first on line %d)", where, key,
+                     w->keys[i].line);
+            return -1;
+        }
+    if (w->nkeys >= SWEEP_MAX_KEYS || strlen(key) >= SWEEP_MAX_VALUE_LEN) {
+        snprintf(err, errlen, "%s: too many keys or key too long", where);
         return -1;
     }
-    while (fgets(line, sizeof line, f)) {
-        char where[OUT_PATH_MAX + 32], *eq, *key, *val, *item, *hash = strchr(line, '#');
-        sweep_key *k;
-        cf_scene probe;
-        lineno++;
-        snprintf(where, sizeof where, "%s:%d", path, lineno);
-        if (strlen(line) > SCENE_MAX_LINE && line[strlen(line) - 1] != '\n') {
-            snprintf(err, errlen, "%s: line longer than %d characters", where, SCENE_MAX_LINE);
-            goto fail;
-        }
-        if (hash) *hash = 0;
-        key = trim(line);
-        if (!*key) continue;
-        eq = strchr(key, '=');
-        if (!eq) {
-            snprintf(err, errlen, "%s: expected `key = value`", where);
-            goto fail;
-        }
-        *eq = 0;
-        key = trim(key);
-        val = trim(eq + 1);
-        for (i = 0; i < w->nkeys; i++)
-            if (!strcmp(w->keys[i].name, key)) {
-                snprintf(err, errlen, "%s: key '%s' given twice (first on line %d)", where, key,
-                         w->keys[i].line);
-                goto fail;
-            }
-        if (w->nkeys >= SWEEP_MAX_KEYS || strlen(key) >= SWEEP_MAX_VALUE_LEN) {
-            snprintf(err, errlen, "%s: too many keys or key too long", where);
-            goto fail;
-        }
-        k = &w->keys[w->nkeys++];
-        strcpy(k->name, key);
-        k->line = lineno;
-        k->count = 0;
-        if (val[0] == ',' || (*val && val[strlen(val) - 1] == ',') || strstr(val, ",,")) {
-            snprintf(err, errlen, "%s: key '%s': empty list item", where, key);
-            goto fail;
-        }
-        for (item = strtok(val, ","); item; item = strtok(NULL, ","))
-            if (add_item(k, trim(item), err, errlen, where)) goto fail;
-        if (k->count == 0) {
-            snprintf(err, errlen, "%s: key '%s' has no value", where, key);
-            goto fail;
-        }
-        for (i = 0; i < k->count; i++) { /* type and range of every value, with its line */
-            char msg[512];
-            cf_scene_default(&probe);
-            if (scene_set(&probe, key, k->values[i], msg, sizeof msg)) {
-                snprintf(err, errlen, "%s: %s", where, msg);
-                goto fail;
-            }
-        }
-        runs *= k->count;
+    k = &w->keys[w->nkeys++];
+    strcpy(k->name, key);
+    k->line = lineno;
+    k->count = 0;
+    if (val[0] == ',' || (*val && val[strlen(val) - 1] == ',') || strstr(val, ",,")) {
+        snprintf(err, errlen, "%s: key '%s': empty list item", where, key);
+        return -1;
     }
-    fclose(f);
+    for (item = strtok(val, ","); item; item = strtok(NULL, ","))
+        if (add_item(k, trim(item), err, errlen, where)) return -1;
+    if (k->count == 0) {
+        snprintf(err, errlen, "%s: key '%s' has no value", where, key);
+        return -1;
+    }
+    for (i = 0; i < k->count; i++) { /* type and range of every value, with its line */
+        char problem[512];
+        cf_scene probe;
+        cf_scene_default(&probe);
+        if (scene_set(&probe, key, k->values[i], problem, sizeof problem)) {
+            snprintf(err, errlen, "%s: %s", where, problem);
+            return -1;
+        }
+    }
+    return 0;
+}
+
+static int load_spec(sweep *w, const char *path, char *err, size_t errlen)
+{
+    double runs = 1.0;
+    int i;
+    w->spec = path;
+    w->nkeys = 0;
+    if (scene_file_pairs(path, spec_pair, w, err, errlen)) return -1;
+    for (i = 0; i < w->nkeys; i++) runs *= w->keys[i].count;
     if (runs > SWEEP_MAX_RUNS) {
         snprintf(err, errlen, "%s: %.0f runs, more than %d", path, runs, SWEEP_MAX_RUNS);
         return -1;
@@ -171,16 +156,13 @@ static int load_spec(sweep *w, const char *path, char *err, size_t errlen)
     w->runs = (long)runs;
     for (i = 0; i < w->runs; i++) { /* combinations too (dt with slip_ky, b with r) */
         cf_scene s;
-        char msg[1024];
-        if (scene_of_run(w, i, &s, msg, sizeof msg)) {
-            snprintf(err, errlen, "%s: %s", path, msg);
+        char problem[1024];
+        if (scene_of_run(w, i, &s, problem, sizeof problem)) {
+            snprintf(err, errlen, "%s: %s", path, problem);
             return -1;
         }
     }
     return 0;
-fail:
-    fclose(f);
-    return -1;
 }
 
 /* Value index of key i in run `run`: mixed radix, last key fastest. */
