@@ -40,13 +40,18 @@ typedef enum cf_status {
     CF_ERR_DIVERGED,     /* the max node force exceeded CF_FORCE_LIMIT: the step is unstable */
     CF_ERR_UPDATE_LIMIT, /* a relaxation needed more than scene.max_updates updates */
     CF_ERR_STEP_LIMIT,   /* the run needed more than scene.max_steps timesteps */
-    CF_ERR_DONE          /* cf_step() called on a run that has already ended */
+    CF_ERR_DONE,         /* cf_step() called on a run that has already ended */
+    CF_ERR_CKPT_FORMAT,  /* not a clayfilm checkpoint, or another format version */
+    CF_ERR_CKPT_CORRUPT, /* a checkpoint that is truncated or fails its checksum or checks */
+    CF_ERR_CKPT_SCENE    /* a checkpoint of another scene than the one the sim was made from */
 } cf_status;
 
 /* Relaxation termination (spec section 3). */
 typedef enum cf_criterion {
     CF_CRIT_FORCE = 0,     /* (a) max over free nodes of |net force| < ftol */
-    CF_CRIT_STAGNATION = 1 /* (b) |fmax(k) - fmax(k-1)| < ftol between successive updates */
+    CF_CRIT_STAGNATION = 1, /* (b) |fmax(k) - fmax(k-1)| < ftol between successive updates */
+    CF_CRIT_STAGNATION_REL = 2 /* (b) read as a relative change: |fmax(k) - fmax(k-1)| <
+                                * ftol fmax(k-1) (spec section 8, untried reading 1) */
 } cf_criterion;
 
 /* Breaking per timestep (spec section 4). */
@@ -68,9 +73,39 @@ typedef enum cf_slip_rule {
     CF_SLIP_COULOMB = 1 /* pinned while |Fx| <= vth, moves under Fx - sign(Fx) vth otherwise */
 } cf_slip_rule;
 
-/* Relaxation solver. Only the paper's scheme exists so far. */
+/* Drying schedule of the layers (spec section 2; section 8, untried reading 3). */
+typedef enum cf_dry_schedule {
+    CF_DRY_LAG = 0,  /* layer p at step max(0, T - (H - p) td): every started layer shrinks */
+    CF_DRY_FRONT = 1 /* only the front layer shrinks in a timestep: the front sweeps down from the
+                      * top, td timesteps per layer, and starts again at the top (docs/model.md) */
+} cf_dry_schedule;
+
+/* Which nodes slide when slip is on (spec section 5; section 8, untried reading 4). */
+typedef enum cf_slip_site {
+    CF_SLIP_SUBSTRATE = 0, /* the substrate nodes (row 0) slide, held vertically by slip_ky */
+    CF_SLIP_BOTTOM = 1     /* the substrate is fixed; the sample's bottom row (row 1) obeys the
+                            * sliding rule horizontally (moves freely vertically) */
+} cf_slip_site;
+
+/* When peeling completes (spec section 6; section 8, untried reading 6). */
+typedef enum cf_peel_rule {
+    CF_PEEL_ALL = 0, /* no adhesion spring is intact */
+    CF_PEEL_SIDE = 1 /* judged per side of a crack: some piece of the sample that reaches row 1
+                      * has no intact adhesion spring (docs/model.md) */
+} cf_peel_rule;
+
+/* Relaxation solver. */
 typedef enum cf_solver {
-    CF_SOLVER_PAPER = 0 /* x <- x + F dt^2 (the paper's "simplified Verlet"), unit mass */
+    CF_SOLVER_PAPER = 0, /* x <- x + F dt^2 (the paper's "simplified Verlet"), unit mass */
+    CF_SOLVER_FLOW = 1,  /* the same flow x' = F by steps x <- x + F m dt^2, m up to flow_m,
+                            shrunk towards 1 where the criterion is predicted to stop; its
+                            `updates` count steps, i.e. force evaluations (relax_flow.c) */
+    CF_SOLVER_FIRE = 2,  /* FIRE (Bitzek et al. 2006), criterion force only, no slip; `updates`
+                            count force evaluations (relax_fire.c) */
+    CF_SOLVER_CG = 3,    /* nonlinear conjugate gradient, Polak-Ribiere+, secant line search;
+                            criterion force only, no slip; `updates` as fire (relax_cg.c) */
+    CF_SOLVER_FLOW2 = 4  /* flow with second-order steps of m paper updates (two force
+                            evaluations each; relax_flow.c); `updates` count evaluations */
 } cf_solver;
 
 /* What completed first. */
@@ -120,6 +155,20 @@ typedef struct cf_scene {
     int max_steps;           /* timestep cap; reaching it is CF_ERR_STEP_LIMIT, >= 1 (100000) */
     int64_t max_updates;     /* update cap per relaxation; CF_ERR_UPDATE_LIMIT, >= 1 (1e9) */
     cf_solver solver;        /* relaxation solver (paper) */
+    /* Readings of spec section 8 that were untried (docs/calibration.md); defaults = before. */
+    int64_t fixed_updates;   /* 0: relax until the criterion holds; N >= 1: every relaxation
+                                applies exactly N updates, criterion ignored, [0, 1e9] (0) */
+    cf_dry_schedule dry_schedule; /* drying schedule (lag) */
+    cf_slip_site slip_site;  /* which row slides when slip is on (substrate) */
+    cf_peel_rule peel_rule;  /* when peeling completes (all) */
+    int flow_m;              /* solver flow: largest step, in paper updates, 1..1000000, with
+                                flow_m dt^2 bound <= 1 for stagnation (every mode decays
+                                monotonically) and < 2 for force (stable); bound = 8, or
+                                2 + slip_ky with slip if larger (100) */
+    double substrate_k;      /* springs joining neighbouring substrate nodes (spec section 8,
+                                untried reading 5): stiffness, natural length 1, never dry or
+                                break; they act only while the substrate slides (vth finite,
+                                slip_site = substrate); 0 = none, [0, 1e6] (0) */
 } cf_scene;
 
 /* One broken spring, in the order they broke. */
@@ -221,6 +270,19 @@ double cf_dry_length(double b, double r, int n); /* d_n = exp(b (r^-n - 1) / ln 
 double cf_dry_min(double b, double r);            /* d_min = exp(-b / ln r) */
 /* The first n with d_n - d_min < tol (the saturation step of one layer); at most 10^7. */
 int cf_dry_saturation_step(double b, double r, double tol);
+
+/* Checkpoints: the complete state of a run as portable bytes (little-endian, field by field,
+ * IEEE bits of doubles), so a run can be stopped and continued, on this host or another, with
+ * the same future bit for bit. The bytes carry a magic, CF_CHECKPOINT_VERSION, their length,
+ * every scene field and an FNV-1a 64 checksum. Restore into a sim fresh from cf_init() with the
+ * same scene:  cf_init(&s, mem, n, &sim);  st = cf_checkpoint_restore(sim, buf, len);
+ * CF_ERR_CKPT_FORMAT (magic or version), CF_ERR_CKPT_CORRUPT (truncated, checksum, a value out
+ * of range) and CF_ERR_CKPT_SCENE (scene differs) are detected before anything is loaded. */
+#define CF_CHECKPOINT_VERSION 1
+cf_status cf_checkpoint_bytes(const cf_sim *sim, size_t *bytes); /* exact size of a save */
+/* Write the state into buf (at least cf_checkpoint_bytes); *written = bytes used. */
+cf_status cf_checkpoint_save(const cf_sim *sim, void *buf, size_t bytes, size_t *written);
+cf_status cf_checkpoint_restore(cf_sim *sim, const void *buf, size_t bytes);
 
 /* Names for printing (static strings). */
 const char *cf_status_name(cf_status st);

@@ -16,15 +16,20 @@ enum kind { K_INT, K_I64, K_DBL, K_DBL_INF, K_BOOL, K_ENUM };
 enum key_id {
     KEY_L, KEY_H, KEY_S1, KEY_S2, KEY_TD, KEY_B, KEY_R, KEY_DRY_TOL, KEY_DT, KEY_FTOL,
     KEY_CRITERION, KEY_BREAKS, KEY_ADHESION_DRIES, KEY_TENSION_ONLY, KEY_TIE_TOL, KEY_VTH,
-    KEY_SLIP_KY, KEY_SLIP_RULE, KEY_STOP, KEY_MAX_STEPS, KEY_MAX_UPDATES, KEY_SOLVER, KEY_COUNT
+    KEY_SLIP_KY, KEY_SLIP_RULE, KEY_STOP, KEY_MAX_STEPS, KEY_MAX_UPDATES, KEY_SOLVER,
+    KEY_FIXED_UPDATES, KEY_DRY_SCHEDULE, KEY_SLIP_SITE, KEY_PEEL_RULE, KEY_FLOW_M,
+    KEY_SUBSTRATE_K, KEY_COUNT
 };
 
 /* Enum spellings, indexed by the enum value (the header's enums count from 0). */
-static const char *const crit_names[] = {"force", "stagnation", NULL};
+static const char *const crit_names[] = {"force", "stagnation", "stagnation_rel", NULL};
 static const char *const break_names[] = {"one", "until_stable", NULL};
 static const char *const slip_names[] = {"gate", "coulomb", NULL};
 static const char *const stop_names[] = {"dried", "first", "both", NULL};
-static const char *const solver_names[] = {"paper", NULL};
+static const char *const solver_names[] = {"paper", "flow", "fire", "cg", "flow2", NULL};
+static const char *const schedule_names[] = {"lag", "front", NULL};
+static const char *const site_names[] = {"substrate", "bottom", NULL};
+static const char *const peel_names[] = {"all", "side", NULL};
 
 typedef struct key_def {
     const char *name;
@@ -40,6 +45,9 @@ static const key_def keys[KEY_COUNT] = {
     {"tension_only", K_BOOL, NULL}, {"tie_tol", K_DBL, NULL}, {"vth", K_DBL_INF, NULL},
     {"slip_ky", K_DBL, NULL}, {"slip_rule", K_ENUM, slip_names}, {"stop", K_ENUM, stop_names},
     {"max_steps", K_INT, NULL}, {"max_updates", K_I64, NULL}, {"solver", K_ENUM, solver_names},
+    {"fixed_updates", K_I64, NULL}, {"dry_schedule", K_ENUM, schedule_names},
+    {"slip_site", K_ENUM, site_names}, {"peel_rule", K_ENUM, peel_names},
+    {"flow_m", K_INT, NULL}, {"substrate_k", K_DBL, NULL},
 };
 
 /* A parsed value: integers (ints, bools, enums) in i, doubles in d. */
@@ -84,6 +92,12 @@ static void put(cf_scene *s, int id, value v)
     case KEY_STOP: s->stop = (cf_stop)v.i; break;
     case KEY_MAX_STEPS: s->max_steps = (int)v.i; break;
     case KEY_MAX_UPDATES: s->max_updates = (int64_t)v.i; break;
+    case KEY_FIXED_UPDATES: s->fixed_updates = (int64_t)v.i; break;
+    case KEY_DRY_SCHEDULE: s->dry_schedule = (cf_dry_schedule)v.i; break;
+    case KEY_SLIP_SITE: s->slip_site = (cf_slip_site)v.i; break;
+    case KEY_PEEL_RULE: s->peel_rule = (cf_peel_rule)v.i; break;
+    case KEY_FLOW_M: s->flow_m = (int)v.i; break;
+    case KEY_SUBSTRATE_K: s->substrate_k = v.d; break;
     default: s->solver = (cf_solver)v.i; break;
     }
 }
@@ -115,6 +129,12 @@ static value get(const cf_scene *s, int id)
     case KEY_STOP: v.i = s->stop; break;
     case KEY_MAX_STEPS: v.i = s->max_steps; break;
     case KEY_MAX_UPDATES: v.i = s->max_updates; break;
+    case KEY_FIXED_UPDATES: v.i = s->fixed_updates; break;
+    case KEY_DRY_SCHEDULE: v.i = s->dry_schedule; break;
+    case KEY_SLIP_SITE: v.i = s->slip_site; break;
+    case KEY_PEEL_RULE: v.i = s->peel_rule; break;
+    case KEY_FLOW_M: v.i = s->flow_m; break;
+    case KEY_SUBSTRATE_K: v.d = s->substrate_k; break;
     default: v.i = s->solver; break;
     }
     return v;
@@ -319,15 +339,24 @@ int scene_text_pairs(const char *text, const char *name, scene_pair_fn fn, void 
 
 int scene_file_pairs(const char *path, scene_pair_fn fn, void *ctx, char *err, size_t errlen)
 {
-    char line[SCENE_MAX_LINE + 1];
-    size_t len = 0;
-    long total = 0;
-    int c, rc = 0, lineno = 1;
+    int rc;
     FILE *f = fopen(path, "rb");
     if (!f) {
         msg(err, errlen, "%s: cannot open: %s", path, strerror(errno));
         return -1;
     }
+    rc = scene_stream_pairs(f, path, fn, ctx, err, errlen);
+    fclose(f);
+    return rc;
+}
+
+int scene_stream_pairs(FILE *f, const char *path, scene_pair_fn fn, void *ctx, char *err,
+                       size_t errlen)
+{
+    char line[SCENE_MAX_LINE + 1];
+    size_t len = 0;
+    long total = 0;
+    int c, rc = 0, lineno = 1;
     /* Byte by byte, so a NUL byte or an over-long line is an error rather than a silent cut. */
     while (rc == 0) {
         c = getc(f);
@@ -361,7 +390,6 @@ int scene_file_pairs(const char *path, scene_pair_fn fn, void *ctx, char *err, s
             line[len++] = (char)c;
         }
     }
-    fclose(f);
     return rc;
 }
 
@@ -433,6 +461,15 @@ int scene_load(const char *path, cf_scene *s, char *err, size_t errlen)
     r.s = s;
     if (scene_file_pairs(path, scene_pair, &r, err, errlen)) return -1;
     return check_scene(s, path, r.line_of, err, errlen);
+}
+
+int scene_read(FILE *f, const char *name, cf_scene *s, char *err, size_t errlen)
+{
+    reader r;
+    memset(&r, 0, sizeof r);
+    r.s = s;
+    if (scene_stream_pairs(f, name, scene_pair, &r, err, errlen)) return -1;
+    return check_scene(s, name, r.line_of, err, errlen);
 }
 
 void scene_write(FILE *f, const cf_scene *s)

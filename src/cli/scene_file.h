@@ -23,6 +23,10 @@ int scene_parse_text(const char *text, const char *name, cf_scene *s, char *err,
 /* scene_parse_text on the contents of a file of at most SCENE_MAX_FILE_BYTES. */
 int scene_load(const char *path, cf_scene *s, char *err, size_t errlen);
 
+/* scene_load on an open stream (messages name it `name`): the same reader, for callers that
+ * hold the bytes in memory (fuzz/fuzz_scene.c reads them through fmemopen). */
+int scene_read(FILE *f, const char *name, cf_scene *s, char *err, size_t errlen);
+
 /* The line reader of scene files, shared with sweep specs: '#' starts a comment, blank lines are
  * skipped, every other line must be `key = value` (both trimmed, key not empty); lines are at
  * most SCENE_MAX_LINE characters, a file at most SCENE_MAX_FILE_BYTES with no NUL byte. fn gets
@@ -31,6 +35,8 @@ int scene_load(const char *path, cf_scene *s, char *err, size_t errlen);
 typedef int (*scene_pair_fn)(void *ctx, const char *name, int lineno, char *key, char *value,
                              char *err, size_t errlen);
 int scene_file_pairs(const char *path, scene_pair_fn fn, void *ctx, char *err, size_t errlen);
+int scene_stream_pairs(FILE *f, const char *name, scene_pair_fn fn, void *ctx, char *err,
+                       size_t errlen);
 int scene_text_pairs(const char *text, const char *name, scene_pair_fn fn, void *ctx, char *err,
                      size_t errlen);
 

@@ -31,12 +31,33 @@ int cf_dry_saturation_step(double b, double r, double tol)
     return n;
 }
 
-/* Drying step of layer p (1..H) at timestep T: the top layer is at T, each layer below lags
- * t_d timesteps; layer 0 (the adhesion springs, when they dry) lags once more. */
-static int layer_step(const cf_sim *sim, int p, int T)
+/* Drying step of layer p (1..H) at timestep T, lag schedule: the top layer is at T, each layer
+ * below lags t_d timesteps; layer 0 (the adhesion springs, when they dry) lags once more. */
+static int lag_step(const cf_sim *sim, int p, int T)
 {
     int64_t n = (int64_t)T - (int64_t)(sim->H - p) * sim->sc.td;
     return n > 0 ? (int)n : 0;
+}
+
+/* Front schedule (spec section 8, untried reading 3): only the front layer shrinks in a
+ * timestep. The front is at the top layer for timesteps 1..td, one layer lower for the next td,
+ * and so on down to the lowest drying layer; then it starts again at the top. A sweep takes
+ * C = (H - lowest + 1) td timesteps and gives every layer td drying steps, so after T timesteps
+ * layer p (q = H - p layers below the top) is at step (T / C) td + clamp(T mod C - q td, 0, td).
+ * A layer's step never decreases, and every layer reaches saturation. */
+static int front_step(const cf_sim *sim, int p, int T, int lowest)
+{
+    const int64_t td = sim->sc.td, q = sim->H - p, cycle = (int64_t)(sim->H - lowest + 1) * td;
+    int64_t in = (int64_t)T % cycle - q * td;
+    in = in < 0 ? 0 : in > td ? td : in;
+    return (int)(((int64_t)T / cycle) * td + in);
+}
+
+static int layer_step(const cf_sim *sim, int p, int T)
+{
+    const int lowest = sim->sc.adhesion_dries ? 0 : 1;
+    return sim->sc.dry_schedule == CF_DRY_FRONT ? front_step(sim, p, T, lowest)
+                                                : lag_step(sim, p, T);
 }
 
 int cf_drying_apply(cf_sim *sim, int T, int *saturated)

@@ -10,12 +10,21 @@
 
 typedef struct layout {
     uint64_t sim, x, y, fx, fy, sfx, sfy, l0, k, history, widths, parent, scratch, broken, total;
+    uint64_t aux, aux_stride; /* solver scratch last: 0 bytes for paper and flow */
 } layout;
 
 static uint64_t round_up(uint64_t n) { return (n + (CF_ALIGN - 1)) & ~(uint64_t)(CF_ALIGN - 1); }
 
+int cf_solver_aux_arrays(const cf_scene *s)
+{
+    if (s->solver == CF_SOLVER_FIRE) return 2; /* velocities vx, vy */
+    if (s->solver == CF_SOLVER_CG) return 6;   /* direction, line-search origin, old force */
+    if (s->solver == CF_SOLVER_FLOW2) return 4; /* the step's start and its force */
+    return 0;
+}
+
 /* Offsets of every array from the aligned base; all sizes fit in 64 bits for L, H <= 4096. */
-static void plan(int L, int H, layout *p)
+static void plan(int L, int H, int aux, layout *p)
 {
     const uint64_t nodes = (uint64_t)(H + 1) * (uint64_t)L;
     const uint64_t springs = (uint64_t)H * (uint64_t)(L - 1) + (uint64_t)H * (uint64_t)L;
@@ -36,6 +45,8 @@ static void plan(int L, int H, layout *p)
     TAKE(parent, nuf * sizeof(int));
     TAKE(scratch, 2 * nuf * sizeof(int));
     TAKE(broken, springs);
+    p->aux_stride = round_up(nodes * sizeof(double));
+    TAKE(aux, (uint64_t)aux * p->aux_stride);
 #undef TAKE
     p->total = at + CF_ALIGN; /* slack to align an arbitrary base */
 }
@@ -48,10 +59,18 @@ cf_status cf_workspace_bytes(const cf_scene *s, size_t *bytes)
     *bytes = 0;
     st = cf_scene_validate(s, 0, 0);
     if (st != CF_OK) return st;
-    plan(s->L, s->H, &p);
+    plan(s->L, s->H, cf_solver_aux_arrays(s), &p);
     if (p.total > (uint64_t)SIZE_MAX) return CF_ERR_RANGE; /* too big for a 32-bit target */
     *bytes = (size_t)p.total;
     return CF_OK;
+}
+
+/* The struct sits at offset 0 of the aligned base (plan), so the base is the struct's address. */
+double *cf_solver_aux(cf_sim *sim, int a)
+{
+    layout p;
+    plan(sim->L, sim->H, cf_solver_aux_arrays(&sim->sc), &p);
+    return (double *)(void *)((unsigned char *)sim + p.aux + (uint64_t)a * p.aux_stride);
 }
 
 cf_status cf_init(const cf_scene *s, void *mem, size_t bytes, cf_sim **out)
@@ -68,7 +87,7 @@ cf_status cf_init(const cf_scene *s, void *mem, size_t bytes, cf_sim **out)
     st = cf_workspace_bytes(s, &need);
     if (st != CF_OK) return st;
     if (bytes < need) return CF_ERR_WORKSPACE;
-    plan(s->L, s->H, &p);
+    plan(s->L, s->H, cf_solver_aux_arrays(s), &p);
     base = (unsigned char *)mem;
     base += (CF_ALIGN - (uintptr_t)base % CF_ALIGN) % CF_ALIGN;
 
@@ -79,7 +98,8 @@ cf_status cf_init(const cf_scene *s, void *mem, size_t bytes, cf_sim **out)
     sim->nodes = (s->H + 1) * s->L;
     sim->n_horizontal = s->H * (s->L - 1);
     sim->springs = sim->n_horizontal + s->H * s->L;
-    sim->slip = s->vth <= DBL_MAX;
+    sim->slip = s->vth <= DBL_MAX && s->slip_site == CF_SLIP_SUBSTRATE;
+    sim->slip_bottom = s->vth <= DBL_MAX && s->slip_site == CF_SLIP_BOTTOM;
     sim->x = (double *)(void *)(base + p.x);
     sim->y = (double *)(void *)(base + p.y);
     sim->fx = (double *)(void *)(base + p.fx);

@@ -365,24 +365,75 @@ static void all_sums(cf_sim *sim, fmax_acc *a)
     sums_edges(sim, chunked, a);
 }
 
+/* Force on substrate node i from the substrate springs (substrate_k > 0 only), added to *gx,
+ * *gy as ((right - left)), each spring c d with c = (k (|d| - 1)) / |d| as in the sample. */
+static void substrate_springs(const cf_sim *sim, int i, double *gx, double *gy)
+{
+    const double ks = sim->sc.substrate_k, *x = sim->x, *y = sim->y;
+    double rx = 0.0, ry = 0.0, lx = 0.0, ly = 0.0;
+    if (i < sim->L - 1) {
+        const double dx = x[i + 1] - x[i], dy = y[i + 1] - y[i], len = SQRT(dx * dx + dy * dy);
+        const double c = (ks * (len - 1.0)) / len;
+        rx = c * dx;
+        ry = c * dy;
+    }
+    if (i > 0) {
+        const double dx = x[i] - x[i - 1], dy = y[i] - y[i - 1], len = SQRT(dx * dx + dy * dy);
+        const double c = (ks * (len - 1.0)) / len;
+        lx = c * dx;
+        ly = c * dy;
+    }
+    *gx = *gx + (rx - lx);
+    *gy = *gy + (ry - ly);
+}
+
 /* Substrate nodes with slip: the adhesion spring pulls, a harmonic spring of stiffness slip_ky
- * holds y near 0, and x moves only while |Fx| exceeds vth (gate: under the full Fx; Coulomb:
- * under Fx - sign(Fx) vth). Their effective force counts towards fmax. */
+ * holds y near 0, substrate springs (substrate_k > 0) join neighbours, and x moves only while
+ * |Fx| exceeds vth (gate: under the full Fx; Coulomb: under Fx - sign(Fx) vth). Their effective
+ * force counts towards fmax. */
 static void slip_sums(cf_sim *sim, fmax_acc *a)
 {
     const int L = sim->L, nh = sim->n_horizontal;
     const double vth = sim->sc.vth, ky = sim->sc.slip_ky;
-    const int coulomb = sim->sc.slip_rule == CF_SLIP_COULOMB;
+    const int coulomb = sim->sc.slip_rule == CF_SLIP_COULOMB, springs = sim->sc.substrate_k > 0.0;
     int i;
     for (i = 0; i < L; i++) {
         double gx = sim->sfx[nh + i];
-        const double gy = sim->sfy[nh + i] - ky * sim->y[i];
+        double gy = sim->sfy[nh + i] - ky * sim->y[i];
+        if (springs) substrate_springs(sim, i, &gx, &gy);
         if (FABS(gx) <= vth) gx = 0.0;
         else if (coulomb) gx = gx > 0.0 ? gx - vth : gx + vth;
         sim->fx[i] = gx;
         sim->fy[i] = gy;
         note_f2(a, gx * gx + gy * gy);
     }
+}
+
+/* Slip on the sample's bottom row instead of the substrate (slip_site = bottom): the substrate
+ * nodes stay fixed; a row-1 node is pinned horizontally while |Fx| <= vth and slides under Fx
+ * (gate) or Fx - sign(Fx) vth (Coulomb) otherwise; vertically it moves as any sample node.
+ * Only this option takes this scalar path, so the chunked sums stay as they are. Returns the
+ * max f2 over rows 1..H with the gated forces, or their sum when that is not finite (as
+ * fmax_of: the caller reports NaN or divergence the same way). */
+static double bottom_slip(cf_sim *sim)
+{
+    const int L = sim->L;
+    const double vth = sim->sc.vth;
+    const int coulomb = sim->sc.slip_rule == CF_SLIP_COULOMB;
+    double fmax2 = 0.0, acc = 0.0;
+    int n;
+    for (n = L; n < 2 * L; n++) {
+        double gx = sim->fx[n];
+        if (FABS(gx) <= vth) gx = 0.0;
+        else if (coulomb) gx = gx > 0.0 ? gx - vth : gx + vth;
+        sim->fx[n] = gx;
+    }
+    for (n = L; n < sim->nodes; n++) {
+        const double f2 = sim->fx[n] * sim->fx[n] + sim->fy[n] * sim->fy[n];
+        fmax2 = f2 > fmax2 ? f2 : fmax2;
+        acc += f2;
+    }
+    return acc - acc == 0.0 ? fmax2 : acc;
 }
 
 /* What the scalar loop returned. It kept fmax2 = max of f2 (NaN-blind) and acc = sum of f2 over
@@ -420,6 +471,7 @@ double cf_forces(cf_sim *sim)
     a.m1 = a.z1 = 0.0;
     all_springs(sim);
     all_sums(sim, &a);
+    if (sim->slip_bottom) return bottom_slip(sim);
     if (sim->slip) slip_sums(sim, &a);
     return fmax_of(sim, &a);
 }
@@ -462,13 +514,20 @@ static cf_status check_force(double f2)
 /* Relax until the criterion holds. fmax(k) is the max node force after k updates.
  *   force:      stop at the first k with fmax(k) < ftol;
  *   stagnation: stop at the first k >= 1 with |fmax(k) - fmax(k-1)| < ftol, or at fmax(k) < ftol
- *               (a state at rest is relaxed under either reading).
+ *               (a state at rest is relaxed under either reading);
+ *   stagnation_rel: the same with |fmax(k) - fmax(k-1)| < ftol fmax(k-1) (a relative change);
+ *   fixed_updates = N >= 1: stop at k = N whatever the criterion (an error still stops it).
  * No update is applied at the stopping k. */
 cf_status cf_relax(cf_sim *sim)
 {
+    if (sim->sc.solver == CF_SOLVER_FLOW || sim->sc.solver == CF_SOLVER_FLOW2)
+        return cf_relax_flow(sim); /* relax_flow.c */
+    if (sim->sc.solver == CF_SOLVER_FIRE) return cf_relax_fire(sim); /* relax_fire.c */
+    if (sim->sc.solver == CF_SOLVER_CG) return cf_relax_cg(sim);     /* relax_cg.c */
     const double dt2 = sim->sc.dt * sim->sc.dt, tol = sim->sc.ftol;
-    const int stagnation = sim->sc.criterion == CF_CRIT_STAGNATION;
-    const int64_t cap = sim->sc.max_updates;
+    const int stagnation = sim->sc.criterion != CF_CRIT_FORCE;
+    const int relative = sim->sc.criterion == CF_CRIT_STAGNATION_REL;
+    const int64_t cap = sim->sc.max_updates, fixed = sim->sc.fixed_updates;
     double f2 = cf_forces(sim), f, prev;
     int64_t n = 0;
     cf_status st = check_force(f2);
@@ -476,8 +535,12 @@ cf_status cf_relax(cf_sim *sim)
     prev = f;
     sim->last_relax.fmax_first = f;
     while (st == CF_OK) {
-        if (f < tol) break;
-        if (stagnation && n > 0 && FABS(f - prev) < tol) break;
+        if (fixed > 0) {
+            if (n >= fixed) break;
+        } else {
+            if (f < tol) break;
+            if (stagnation && n > 0 && FABS(f - prev) < (relative ? tol * prev : tol)) break;
+        }
         if (n >= cap) { st = CF_ERR_UPDATE_LIMIT; break; }
         update_positions(sim, dt2);
         n++;

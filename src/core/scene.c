@@ -30,6 +30,12 @@ void cf_scene_default(cf_scene *s)
     s->max_steps = 100000;
     s->max_updates = 1000000000;
     s->solver = CF_SOLVER_PAPER;
+    s->fixed_updates = 0;
+    s->dry_schedule = CF_DRY_LAG;
+    s->slip_site = CF_SLIP_SUBSTRATE;
+    s->peel_rule = CF_PEEL_ALL;
+    s->substrate_k = 0.0;
+    s->flow_m = 100;
 }
 
 /* Gershgorin bound on the stiffness matrix's largest eigenvalue: a sample node has at most four
@@ -39,7 +45,8 @@ void cf_scene_default(cf_scene *s)
  * (the stagnation criterion stops on any two equal successive force maxima). */
 static double stiffness_bound(const cf_scene *s)
 {
-    const double slip = s->vth <= DBL_MAX ? 2.0 + s->slip_ky : 0.0;
+    /* substrate springs: two more per node, each adding at most 2 substrate_k to the row sum */
+    const double slip = s->vth <= DBL_MAX ? (2.0 + s->slip_ky) + 4.0 * s->substrate_k : 0.0;
     return slip > 8.0 ? slip : 8.0;
 }
 
@@ -74,11 +81,13 @@ cf_status cf_scene_validate(const cf_scene *s, const char **field, const char **
         REJECT("r", "a number in (1, 100] with b / ln r <= 7 (d_min = exp(-b / ln r) >= 1e-3)");
     if (!(s->dry_tol > 0.0 && s->dry_tol < 1.0)) REJECT("dry_tol", "a number in (0, 1)");
     if (!(s->dt > 0.0 && s->dt * s->dt * stiffness_bound(s) < 2.0))
-        REJECT("dt", "a number in (0, 0.5), and dt^2 (2 + slip_ky) < 2 with slip: larger steps "
+        REJECT("dt", "a number in (0, 0.5), and dt^2 (2 + slip_ky + 4 substrate_k) < 2 with slip: "
+                     "larger steps "
                      "make x <- x + F dt^2 unstable");
     if (!(s->ftol > 0.0 && s->ftol < 1.0)) REJECT("ftol", "a number in (0, 1)");
-    if (s->criterion != CF_CRIT_FORCE && s->criterion != CF_CRIT_STAGNATION)
-        REJECT("criterion", "force or stagnation");
+    if (s->criterion != CF_CRIT_FORCE && s->criterion != CF_CRIT_STAGNATION &&
+        s->criterion != CF_CRIT_STAGNATION_REL)
+        REJECT("criterion", "force, stagnation or stagnation_rel");
     if (s->breaks != CF_BREAK_ONE && s->breaks != CF_BREAK_UNTIL_STABLE)
         REJECT("breaks", "one or until_stable");
     if (s->adhesion_dries != 0 && s->adhesion_dries != 1) REJECT("adhesion_dries", "0 or 1");
@@ -93,7 +102,44 @@ cf_status cf_scene_validate(const cf_scene *s, const char **field, const char **
     if (s->max_steps < 1 || s->max_steps > 100000000)
         REJECT("max_steps", "an integer in [1, 100000000]");
     if (s->max_updates < 1) REJECT("max_updates", "an integer >= 1");
-    if (s->solver != CF_SOLVER_PAPER) REJECT("solver", "paper");
+    if (s->solver != CF_SOLVER_PAPER && s->solver != CF_SOLVER_FLOW &&
+        s->solver != CF_SOLVER_FIRE && s->solver != CF_SOLVER_CG &&
+        s->solver != CF_SOLVER_FLOW2)
+        REJECT("solver", "paper, flow, fire, cg or flow2");
+    /* fire and cg minimise: they have no stagnation reading (their force maxima do not follow
+     * the paper's trajectory) and no slip gate (FIRE's inertia would carry a pinned node on, a
+     * line search needs F to be a gradient). Reported on the other key, so that a scene file
+     * may set `solver` before `criterion`. */
+    if (s->solver == CF_SOLVER_FIRE || s->solver == CF_SOLVER_CG) {
+        if (s->criterion != CF_CRIT_FORCE)
+            REJECT("criterion", "force with solver fire or cg (they minimise: no stagnation "
+                                "reading)");
+        if (s->fixed_updates != 0) REJECT("fixed_updates", "0 with solver fire or cg");
+        if (s->vth <= DBL_MAX) REJECT("vth", "inf (no slip) with solver fire or cg");
+    }
+    if (s->fixed_updates < 0 || s->fixed_updates > 1000000000)
+        REJECT("fixed_updates", "an integer in [0, 1000000000] (0: relax by the criterion)");
+    if (s->dry_schedule != CF_DRY_LAG && s->dry_schedule != CF_DRY_FRONT)
+        REJECT("dry_schedule", "lag or front");
+    if (s->slip_site != CF_SLIP_SUBSTRATE && s->slip_site != CF_SLIP_BOTTOM)
+        REJECT("slip_site", "substrate or bottom");
+    if (s->peel_rule != CF_PEEL_ALL && s->peel_rule != CF_PEEL_SIDE)
+        REJECT("peel_rule", "all or side");
+    if (!(s->substrate_k >= 0.0 && s->substrate_k <= 1e6))
+        REJECT("substrate_k", "a number in [0, 1e6] (0: no substrate springs)");
+    if (s->flow_m < 1 || s->flow_m > 1000000) REJECT("flow_m", "an integer in [1, 1000000]");
+    if (s->solver == CF_SOLVER_FLOW || s->solver == CF_SOLVER_FLOW2) {
+        /* Stagnation compares force maxima of successive steps, which means what it means for
+         * the paper's scheme only while every mode decays monotonically: h bound <= 1. */
+        const double h = (double)s->flow_m * s->dt * s->dt * stiffness_bound(s);
+        if (s->criterion == CF_CRIT_FORCE ? !(h < 2.0) : !(h <= 1.0))
+            REJECT("flow_m", "an integer in [1, 1000000] with flow_m dt^2 bound <= 1 (criterion "
+                             "stagnation) or < 2 (force); bound = 8, or 2 + slip_ky if larger");
+        if (s->criterion == CF_CRIT_STAGNATION_REL || s->fixed_updates != 0 ||
+            s->slip_site != CF_SLIP_SUBSTRATE)
+            REJECT("solver", "paper, or flow with criterion force or stagnation, "
+                             "fixed_updates = 0 and slip_site = substrate");
+    }
     return CF_OK;
 }
 
@@ -109,6 +155,9 @@ const char *cf_status_name(cf_status st)
     case CF_ERR_UPDATE_LIMIT: return "relaxation update limit reached";
     case CF_ERR_STEP_LIMIT: return "timestep limit reached";
     case CF_ERR_DONE: return "run already ended";
+    case CF_ERR_CKPT_FORMAT: return "not a checkpoint of this format version";
+    case CF_ERR_CKPT_CORRUPT: return "checkpoint truncated or corrupted";
+    case CF_ERR_CKPT_SCENE: return "checkpoint of another scene";
     }
     return "unknown status";
 }

@@ -48,6 +48,9 @@ struct cf_sim {
 
     /* Derived results of the current state (refreshed by cf_topology_update). */
     int pieces, cracks_top, cracks_through, cracks_half, cracks_pieces, n_widths;
+
+    int slip_bottom;   /* 1 when vth is finite and slip_site = bottom: the substrate is fixed
+                        * and row 1 obeys the sliding rule horizontally (relax_paper.c) */
 };
 
 /* Geometry helpers: spring index <-> nodes. */
@@ -65,6 +68,16 @@ int cf_drying_apply(cf_sim *sim, int T, int *saturated);
 double cf_forces(cf_sim *sim);
 /* Relax with the scene's solver and criterion; fills sim->last_relax. */
 cf_status cf_relax(cf_sim *sim);
+/* relax_flow.c: cf_relax for solver flow (cf_relax dispatches to it). */
+cf_status cf_relax_flow(cf_sim *sim);
+/* relax_fire.c, relax_cg.c: cf_relax for solvers fire and cg (scratch: cf_solver_aux). */
+cf_status cf_relax_fire(cf_sim *sim);
+cf_status cf_relax_cg(cf_sim *sim);
+/* lattice.c: node arrays of solver scratch a scene's solver needs (0 for paper and flow, so
+ * their workspace is what it was), and array a of them (`nodes` doubles, 16-byte aligned; found
+ * from the layout, not kept in cf_sim, whose size is part of every workspace). */
+int cf_solver_aux_arrays(const cf_scene *s);
+double *cf_solver_aux(cf_sim *sim, int a);
 
 /* fracture.c: the spring that breaks next, or -1 when no spring exceeds its threshold. */
 int cf_break_candidate(const cf_sim *sim);

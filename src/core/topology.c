@@ -28,8 +28,10 @@ static void unite(int *parent, int a, int b)
     else if (b < a) parent[a] = b;
 }
 
-/* Pieces of the sample (rows 1..H) through intact horizontal and vertical springs. */
-static void sample_pieces(cf_sim *sim, int *cracked, int *hcracked)
+/* Pieces of the sample (rows 1..H) through intact horizontal and vertical springs. bottom[root]
+ * has bit 1 when the piece has a node in row 1, bit 2 when an intact adhesion spring holds one
+ * of them; *detached = some piece with a node in row 1 is held by none (peel_rule = side). */
+static void sample_pieces(cf_sim *sim, int *cracked, int *hcracked, int *detached)
 {
     const int L = sim->L, H = sim->H, nh = sim->n_horizontal;
     int *parent = sim->parent, *size = sim->scratch, *bottom = sim->scratch + sim->nodes;
@@ -37,6 +39,7 @@ static void sample_pieces(cf_sim *sim, int *cracked, int *hcracked)
     sim->pieces = 0;
     sim->cracks_pieces = 0;
     *hcracked = 0;
+    *detached = 0;
     for (n = L; n < sim->nodes; n++) parent[n] = n, size[n] = 0, bottom[n] = 0;
     for (j = 1; j <= H; j++)
         for (i = 0; i < L - 1; i++)
@@ -47,13 +50,14 @@ static void sample_pieces(cf_sim *sim, int *cracked, int *hcracked)
     for (n = L; n < sim->nodes; n++) {
         const int root = find(parent, n);
         size[root]++;
-        if (n < 2 * L) bottom[root] = 1;
+        if (n < 2 * L) bottom[root] |= sim->broken[nh + n - L] ? 1 : 3;
     }
     for (n = L; n < sim->nodes; n++) {
         if (parent[n] != n) continue;
         sim->pieces++;
         if (bottom[n]) bottom_pieces++;
         else *hcracked = 1;
+        if (bottom[n] == 1) *detached = 1;
         if (size[n] >= 2 * H) sim->cracks_pieces++;
     }
     if (sim->cracks_pieces > 0) sim->cracks_pieces--;
@@ -108,12 +112,20 @@ static void broken_clusters(cf_sim *sim)
     }
 }
 
+/* Peeling: no adhesion spring intact (peel_rule = all), or, judged per side of a crack
+ * (peel_rule = side), some piece of the sample that reaches row 1 is held by no intact adhesion
+ * spring: before any crack this is the same as `all`; after one, a side that has lifted off
+ * counts although the other side still holds. */
 void cf_topology_update(cf_sim *sim, int *cracked, int *peeled, int *hcracked)
 {
-    int i;
-    sample_pieces(sim, cracked, hcracked);
+    int i, detached;
+    sample_pieces(sim, cracked, hcracked, &detached);
     cf_top_openings(sim);
     broken_clusters(sim);
+    if (sim->sc.peel_rule == CF_PEEL_SIDE) {
+        *peeled = detached;
+        return;
+    }
     *peeled = 1;
     for (i = 0; i < sim->L; i++)
         if (!sim->broken[sim->n_horizontal + i]) { *peeled = 0; break; }

@@ -1,0 +1,195 @@
+/* relax_flow.c - solver flow: the paper's relaxation (relax_paper.c) in larger steps.
+ *
+ * The paper's update x <- x + F dt^2 is forward Euler, with step h0 = dt^2, of the overdamped
+ * flow x' = F(x). This solver integrates the same flow with steps h = m h0, m = 1..flow_m, and
+ * stops where the paper's scheme would:
+ *  - criterion stagnation: the paper stops at the first update with |fmax(k) - fmax(k-1)| < ftol.
+ *    After a step of m updates' worth, d = (fmax(k) - fmax(k-1)) / m estimates that per-update
+ *    change, and the solver stops when |d| < ftol (for m = 1 the paper's own test, bit for bit).
+ *    Since a long step could jump past the first such update, m is chosen from a prediction:
+ *    d of the last two steps gives its rate of change r per update; the distance in updates to
+ *    |d| = ftol is extrapolated linearly, and the next step covers at most half of it (down to
+ *    m = 1, exact paper updates, for the last few). Where |d| is not shrinking, m doubles, up to
+ *    flow_m. d decays roughly exponentially, so the linear (secant) extrapolation reaches the
+ *    tolerance early: it errs towards small steps.
+ *  - criterion force: fmax < ftol does not depend on the step; m doubles up to flow_m (Euler at
+ *    a fixed large stable step).
+ * The first step of every relaxation is m = 1, so a relaxation that the paper's scheme stops
+ * after one update (as it does late in a run) is the paper's, bit for bit; with flow_m = 1 every
+ * step is, and the whole run is the paper scheme's (verify/check_solvers.c checks the hash).
+ * Steps are taken only where cf_scene_validate allows them: flow_m dt^2 times the stiffness
+ * bound <= 1 for stagnation (every mode decays without oscillating, so successive maxima compare
+ * as they do under the paper's scheme), < 2 for force (stable).
+ * Slip: cf_forces applies the gate (a substrate node moves only while |Fx| > vth) at the start
+ * of each step, as the paper's scheme does at each update.
+ * `updates` counts steps, i.e. force evaluations after the first, not paper updates.
+ *
+ * Solver flow2: the same, but a step of m > 1 updates is second order (Heun-like):
+ *   x1 = x + h F(x),  x <- x + h ((1 - c) F(x) + c F(x1)),  h = m dt^2,  c = (m - 1) / (2 m),
+ * two force evaluations, both counted in `updates`. For the linearised flow x' = -A x, m paper
+ * updates multiply by (1 - h0 A)^m = 1 - m h0 A + m (m - 1)/2 h0^2 A^2 - ..., and this step by
+ * 1 - h A + c h^2 A^2: the same to second order in h0 A (c m^2 = m (m - 1)/2), so the error
+ * against the paper's end point falls from O(m) to O(m^2 h0) per unit flow time. A step of m = 1
+ * is the paper's update, bit for bit, as in flow. Its amplification g(z) = 1 - z + c z^2 of a
+ * mode with z = h lambda lies in [0, 1) for z <= 1 and in (-1, 1) for z < 2 (c <= 1/2, and
+ * c >= 1/4 for m >= 2), so flow's bounds on flow_m hold unchanged.
+ * With the trajectory that close, the stopping update dominates the error: where a step of
+ * m > 1 meets the stagnation test (the prediction above missed the stop), flow2 goes back to the
+ * step's start and takes single paper updates until the paper's own test fires (at most m more
+ * evaluations, plus one to recompute the forces there, all counted). */
+#include "sim.h"
+
+#include <math.h>
+
+#if defined(__GNUC__)
+#define SQRT __builtin_sqrt /* inlined IEEE sqrt/fabs under -ffreestanding (see relax_paper.c) */
+#define FABS __builtin_fabs
+#else
+#define SQRT sqrt
+#define FABS fabs
+#endif
+
+static cf_status check_force(double f2)
+{
+    if (f2 != f2) return CF_ERR_NAN;
+    if (f2 > CF_FORCE_LIMIT * CF_FORCE_LIMIT) return CF_ERR_DIVERGED;
+    return CF_OK;
+}
+
+/* x <- x + F h for every node that can move (rows 1..H, and row 0 with slip): the expression of
+ * the paper's update_positions, so that h = 1.0 * dt^2 gives its bits. */
+static void move(cf_sim *sim, double h)
+{
+    const int first = sim->slip ? 0 : sim->L, count = sim->nodes - first;
+    double *restrict x = sim->x + first, *restrict y = sim->y + first;
+    const double *restrict fx = sim->fx + first, *restrict fy = sim->fy + first;
+    int n;
+    for (n = 0; n < count; n++) {
+        x[n] = x[n] + fx[n] * h;
+        y[n] = y[n] + fy[n] * h;
+    }
+}
+
+/* flow2: one second-order step of h = m dt^2 (m > 1), from the forces at the current positions
+ * (in fx, fy). Scratch: cf_solver_aux arrays 0-3 hold the start positions and forces. */
+static cf_status move2(cf_sim *sim, double h, double c)
+{
+    const int first = sim->slip ? 0 : sim->L, count = sim->nodes - first;
+    double *restrict x = sim->x + first, *restrict y = sim->y + first;
+    const double *restrict fx = sim->fx + first, *restrict fy = sim->fy + first;
+    double *restrict x0 = cf_solver_aux(sim, 0) + first;
+    double *restrict y0 = cf_solver_aux(sim, 1) + first;
+    double *restrict gx = cf_solver_aux(sim, 2) + first;
+    double *restrict gy = cf_solver_aux(sim, 3) + first;
+    const double a = 1.0 - c;
+    cf_status st;
+    int n;
+    for (n = 0; n < count; n++) {
+        x0[n] = x[n];
+        y0[n] = y[n];
+        gx[n] = fx[n];
+        gy[n] = fy[n];
+        x[n] = x[n] + fx[n] * h;
+        y[n] = y[n] + fy[n] * h;
+    }
+    st = check_force(cf_forces(sim));
+    if (st != CF_OK) return st;
+    for (n = 0; n < count; n++) {
+        x[n] = x0[n] + h * (a * gx[n] + c * fx[n]);
+        y[n] = y0[n] + h * (a * gy[n] + c * fy[n]);
+    }
+    return CF_OK;
+}
+
+/* flow2: back to the start of the last step (saved by move2). */
+static void restore(cf_sim *sim)
+{
+    const int first = sim->slip ? 0 : sim->L, count = sim->nodes - first;
+    double *restrict x = sim->x + first, *restrict y = sim->y + first;
+    const double *restrict x0 = cf_solver_aux(sim, 0) + first;
+    const double *restrict y0 = cf_solver_aux(sim, 1) + first;
+    int n;
+    for (n = 0; n < count; n++) {
+        x[n] = x0[n];
+        y[n] = y0[n];
+    }
+}
+
+/* The next step, in paper updates. d, d_prev: per-update change of fmax over the last two
+ * steps (m_last, m_prev updates long; d_prev valid when have_prev). */
+static int64_t next_m(int stagnation, int64_t mmax, double tol, double d, int64_t m_last,
+                      double d_prev, int64_t m_prev, int have_prev)
+{
+    const int64_t grow = 2 * m_last < mmax ? 2 * m_last : mmax;
+    double r, u;
+    if (!stagnation || !have_prev) return grow;
+    /* d is the average over the last step, i.e. at its midpoint: the midpoints are
+     * (m_last + m_prev) / 2 updates apart, and now is m_last / 2 past the last one. */
+    r = (d - d_prev) / (0.5 * (double)(m_last + m_prev));
+    if (!(d * r < 0.0)) return grow; /* |d| not shrinking: no stop ahead on this trend */
+    u = (FABS(d) - tol) / FABS(r) - 0.5 * (double)m_last;
+    if (u < 2.0) return 1;
+    u *= 0.5;
+    return u >= (double)grow ? grow : (int64_t)u;
+}
+
+cf_status cf_relax_flow(cf_sim *sim)
+{
+    const double dt2 = sim->sc.dt * sim->sc.dt, tol = sim->sc.ftol;
+    const int stagnation = sim->sc.criterion == CF_CRIT_STAGNATION;
+    const int second = sim->sc.solver == CF_SOLVER_FLOW2;
+    const int64_t cap = sim->sc.max_updates;
+    int64_t mcap = sim->sc.flow_m; /* flow2: 1 once the stop is being refined */
+    double f2 = cf_forces(sim), f, prev, d = 0.0, d_prev = 0.0;
+    int64_t n = 0, m = 1, m_prev = 1;
+    int have_prev = 0;
+    cf_status st = check_force(f2);
+    f = SQRT(f2);
+    prev = f;
+    sim->last_relax.fmax_first = f;
+    while (st == CF_OK) {
+        if (f < tol) break;
+        /* m = 1: the paper's |fmax(k) - fmax(k-1)| < ftol exactly (tol * 1.0 == tol) */
+        if (stagnation && n > 0 &&
+            (FABS(f - prev) < tol * (double)m ||
+             (second && m > 1 && have_prev && d * d_prev < 0.0))) {
+            if (!(second && m > 1)) break;
+            /* flow2: the paper's stop lies inside this step of m updates (the prediction
+             * missed it): back to the step's start, then single updates to find it */
+            restore(sim);
+            n++;
+            f2 = cf_forces(sim);
+            st = check_force(f2);
+            f = SQRT(f2);
+            if (st != CF_OK) break;
+            mcap = 1;
+            m = 1;
+        }
+        if (n >= cap) { st = CF_ERR_UPDATE_LIMIT; break; }
+        if (n > 0) {
+            const int64_t m_next = next_m(stagnation, mcap, tol, d, m, d_prev, m_prev, have_prev);
+            d_prev = d;
+            have_prev = 1;
+            m_prev = m;
+            m = m_next;
+        }
+        if (second && m > 1) {
+            st = move2(sim, (double)m * dt2, (double)(m - 1) / (double)(2 * m));
+            n++; /* the predictor's evaluation */
+            if (st != CF_OK) break;
+        } else
+            move(sim, (double)m * dt2);
+        n++;
+        prev = f;
+        f2 = cf_forces(sim);
+        st = check_force(f2);
+        f = SQRT(f2);
+        d = (f - prev) / (double)m;
+    }
+    sim->last_relax.updates = n;
+    sim->last_relax.fmax_prev = prev;
+    sim->last_relax.fmax_last = f;
+    sim->updates += n;
+    sim->fmax = f;
+    return st;
+}
