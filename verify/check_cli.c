@@ -250,8 +250,8 @@ static void test_good_run(cft *t)
               "events.csv header: %.60s", ev_a);
     CFT_CHECK(t, data_rows(ev_a) == breaks, "events.csv has %d rows, summary says %d breaks",
               data_rows(ev_a), breaks);
-    CFT_CHECK(t, out_extra(dir) == 3,
-              "--out should hold keep.txt, events.csv, summary.txt, final.svg only");
+    CFT_CHECK(t, out_extra(dir) == 7, /* the files of run_files.h; check_figures.c reads them */
+              "--out should hold keep.txt and the 7 files of src/cli/run_files.h only");
 
     /* summary.txt = the stdout summary, then a scene dump that reads back to the scene run. */
     slurp(dir, "out/summary.txt", buf, sizeof buf);
@@ -273,7 +273,7 @@ static void test_good_run(cft *t)
     CFT_CHECK(t, !strcmp(out_a, out_b), "stdout differs between runs:\n%s\n---\n%s", out_a, out_b);
     slurp(dir, "out/events.csv", buf, sizeof buf);
     CFT_CHECK(t, !strcmp(ev_a, buf), "events.csv differs between runs");
-    CFT_CHECK(t, out_extra(dir) == 3, "stray files after the second run");
+    CFT_CHECK(t, out_extra(dir) == 7, "stray files after the second run");
 }
 
 /* --set applies in order on top of the file, and the dump records the result. */

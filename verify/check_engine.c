@@ -236,7 +236,7 @@ static void test_validate_ranges(cft *t)
         {"dry_tol", 4, 1, {0, 1, -1e-9, nan}, {0.5}},
         {"dt", 5, 2, {0, -1, 0.5, 10.5, nan}, {0.49, 1e-6}},
         {"ftol", 4, 1, {0, 1, -1, nan}, {0.999}},
-        {"criterion", 2, 2, {2, -1}, {0, 1}},
+        {"criterion", 2, 3, {3, -1}, {0, 1, 2}},
         {"breaks", 2, 2, {2, -1}, {0, 1}},
         {"adhesion_dries", 2, 2, {2, -1}, {0, 1}},
         {"tension_only", 2, 2, {2, -1}, {0, 1}},
@@ -247,7 +247,7 @@ static void test_validate_ranges(cft *t)
         {"stop", 2, 3, {3, -1}, {0, 1, 2}},
         {"max_steps", 3, 2, {0, -1, 100000001}, {1, 100000000}},
         {"max_updates", 2, 1, {0, -1}, {1}},
-        {"solver", 2, 1, {1, -1}, {0}},
+        {"solver", 2, 2, {5, -1}, {0, 1}}, /* 2-4: fire, cg, flow2 (criterion force / flow_m rules) */
     };
     int c, k;
     for (c = 0; c < (int)(sizeof cases / sizeof cases[0]); c++) {

@@ -178,17 +178,16 @@ static void test_final_svg(cft *t)
                       "--out " DIR "/run") == 0, "run failed");
     CFT_REQUIRE(t, slurp(DIR "/run/final.svg") > 0, "no final.svg");
     CFT_CHECK(t, !strncmp(text, "<?xml", 5) && strstr(text, "</svg>\n"), "not a whole SVG");
-    CFT_CHECK(t, strstr(text, "class=\"substrate\"") && strstr(text, "class=\"springs\"") &&
+    CFT_CHECK(t, strstr(text, "class=\"substrate\"") && strstr(text, "class=\"spring\"") &&
                      strstr(text, "class=\"broken\"") && strstr(text, "class=\"slip\""),
               "groups missing");
     for (p = text; (p = strstr(p, "<circle")) != NULL; p++) circles++;
     for (p = text; (p = strstr(p, "<g ")) != NULL; p++) open_g++;
     for (p = text; (p = strstr(p, "</g>")) != NULL; p++) close_g++;
     CFT_CHECK(t, circles == 12 * 3, "%d node circles, want 36 (L=12, H=3)", circles);
-    CFT_CHECK(t, open_g == close_g && open_g == 4, "%d <g> and %d </g>", open_g, close_g);
-    p = strstr(text, "class=\"broken\"");
-    CFT_CHECK(t, p && strstr(p, "<line") && strstr(p, "<line") < strstr(p, "</g>"),
-              "a cracked film with no broken-spring marks");
+    CFT_CHECK(t, open_g == close_g, "%d <g> and %d </g>", open_g, close_g);
+    CFT_CHECK(t, strstr(text, "<line class=\"broken\"") != NULL,
+              "a cracked film with no broken-spring marks"); /* counts: check_figures.c */
 }
 
 /* A row counts only for the scene it came from; a failed run is a failure, also on resume. */

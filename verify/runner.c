@@ -111,6 +111,10 @@ int main(int argc, char **argv)
     suite_cli(&t);
     suite_golden(&t);
     suite_sweep(&t);
+    suite_solvers(&t);
+    suite_readings(&t);
+    suite_checkpoint(&t);
+    suite_figures(&t);
     printf("%d passed, %d failed\n", t.passed, t.failed);
     return t.failed == 0 && t.passed > 0 ? 0 : 1;
 }

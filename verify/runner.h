@@ -60,5 +60,9 @@ void suite_scene(cft *t);
 void suite_cli(cft *t);
 void suite_golden(cft *t);
 void suite_sweep(cft *t);
+void suite_solvers(cft *t);
+void suite_readings(cft *t);
+void suite_checkpoint(cft *t);
+void suite_figures(cft *t);
 
 #endif

@@ -7,18 +7,28 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "checkpoint.h"
 #include "clayfilm.h"
 #include "exit_codes.h"
+#include "figure_snapshots.h"
+#include "figure_strip.h"
+#include "json.h"
 #include "output.h"
+#include "progress.h"
 #include "report.h"
+#include "run_files.h"
 #include "scene_file.h"
 #include "svg.h"
 #include "sweep.h"
 
 static const char usage_text[] =
     "usage: clayfilm run SCENE [--set KEY=VALUE ...] [--out DIR] [--workspace BYTES]\n"
+    "                  [--checkpoint FILE [--checkpoint-every N]]\n"
+    "                  [--snapshots T1,T2,...] [--json] [--progress]\n"
+    "       clayfilm run --resume FILE [SCENE [--set ...]] [--out DIR] [--checkpoint ...]\n"
     "       clayfilm sweep SPEC --out DIR [-j N | --list | --slurm | --only K]\n"
     "       clayfilm merge SPEC --out DIR\n"
+    "       clayfilm strip OUT.svg RUNDIR...\n"
     "       clayfilm --help | --version\n"
     "\n"
     "Runs the spring-network model of a drying clay film on the scene file SCENE\n"
@@ -28,18 +38,36 @@ static const char usage_text[] =
     "  --set KEY=VALUE    override one scene key after SCENE is read; repeatable,\n"
     "                     applied in order; the result is validated again\n"
     "  --out DIR          also write DIR/summary.txt (the summary and the exact scene),\n"
-    "                     DIR/events.csv (one row per broken spring) and DIR/final.svg\n"
-    "                     (a picture of the final state); DIR is created\n"
-    "                     if missing; old files are replaced only by a complete run\n"
+    "                     DIR/summary.json (the summary as JSON), DIR/events.csv (one row\n"
+    "                     per broken spring), DIR/nodes.csv and DIR/springs.csv (the final\n"
+    "                     positions and spring states), DIR/final.lammpstrj (a LAMMPS dump\n"
+    "                     for OVITO) and DIR/final.svg (a picture of the final state); DIR\n"
+    "                     is created if missing; old files are replaced only by a complete run\n"
+    "  --snapshots T,...  with --out: also DIR/step_T.svg, the film after timestep T (0 = before\n"
+    "                     the first), for each T the run reaches; at most 64 timesteps\n"
+    "  --json             print the summary on stdout as one JSON object instead\n"
+    "  --progress         a progress line on stderr (timestep, updates, breaks, elapsed) once\n"
+    "                     a run takes over a second; the default when stderr is a terminal\n"
     "  --workspace BYTES  hand cf_init exactly BYTES of workspace instead of the size\n"
     "                     cf_workspace_bytes reports (to test the too-small error)\n"
+    "  --checkpoint FILE  every N timesteps (--checkpoint-every N, default 100) and at the\n"
+    "                     end, save the whole run state and the scene to FILE (written to a\n"
+    "                     temporary file, fsync'ed and renamed: a killed run leaves the\n"
+    "                     previous checkpoint intact); a failed write stops the run (exit 4)\n"
+    "  --resume FILE      continue the run saved in FILE: same future, same final hash and\n"
+    "                     outputs as a run never stopped. The scene comes from FILE; a SCENE\n"
+    "                     given too must be the same scene (else exit 2). Checkpoints go on\n"
+    "                     into FILE at its interval unless --checkpoint says otherwise.\n"
+    "                     A truncated, corrupted, other-version or other-scene FILE: exit 2\n"
     "  --help             this text;  --version  the version\n"
     "\n"
     "sweep: SPEC is a scene file whose values may be lists (`S2 = 0.04, 0.05`) or integer\n"
     "ranges (`td = 1..80`, `1..80:5`); run K of the grid writes DIR/runs/K.csv (a finished\n"
     "run is skipped). -j N runs N at a time here; --list prints one command per run for GNU\n"
     "parallel; --slurm prints a SLURM job-array script; --only K runs one. merge writes\n"
-    "DIR/results.csv, DIR/phase.txt and DIR/phase.svg (outcome against the last swept key).\n"
+    "DIR/results.csv, DIR/phase.txt and DIR/phase.svg (outcome against the last swept key)\n"
+    "and DIR/times.svg (t_crack and t_peel against the last swept key).\n"
+    "strip: the final films of runs written by `run --out RUNDIR`, stacked in one picture.\n"
     "\n"
     "exit codes:\n"
     "  0  success\n"
@@ -56,10 +84,17 @@ typedef struct args {
     const char *out;
     int have_workspace;
     size_t workspace;
+    const char *checkpoint, *resume; /* checkpoint.c */
+    long checkpoint_every;
+    const char *snapshots; /* --snapshots T1,T2,...: figure_snapshots.c fills *snaps */
+    snap_set *snaps;
+    int progress, json;    /* --progress, --json */
 } args;
 
 /* Options followed by a value: parse_args checks the value is there, apply_sets skips it. */
-static const char *const value_options[] = {"--set", "--out", "--workspace", NULL};
+static const char *const value_options[] = {"--set", "--out", "--workspace", "--checkpoint",
+                                            "--checkpoint-every", "--resume", "--snapshots",
+                                            NULL};
 
 static int takes_value(const char *o)
 {
@@ -121,6 +156,26 @@ static int parse_args(int argc, char **argv, args *a)
             if (parse_size(argv[++i], &a->workspace))
                 return usage_error("--workspace '%s': expected a number of bytes", argv[i]);
             a->have_workspace = 1;
+        } else if (!strcmp(o, "--checkpoint") || !strcmp(o, "--resume")) {
+            const char **dst = o[2] == 'c' ? &a->checkpoint : &a->resume;
+            if (*dst) return usage_error("%s given twice", o);
+            *dst = argv[++i];
+            if (!**dst) return usage_error("%s needs a file name", o);
+        } else if (!strcmp(o, "--checkpoint-every")) {
+            size_t n;
+            if (parse_size(argv[++i], &n) || n < 1 || n > 100000000)
+                return usage_error("--checkpoint-every '%s': expected 1..100000000 timesteps",
+                                   argv[i]);
+            a->checkpoint_every = (long)n;
+        } else if (!strcmp(o, "--snapshots")) {
+            a->snapshots = argv[++i];
+            if (snap_parse(NULL, a->snapshots))
+                return usage_error("--snapshots '%s': expected timesteps T1,T2,... (at most 64, "
+                                   "each in 0..100000000)", a->snapshots);
+        } else if (!strcmp(o, "--progress")) {
+            a->progress = 1;
+        } else if (!strcmp(o, "--json")) {
+            a->json = 1;
         } else if (o[0] == '-' && o[1]) {
             return usage_error("unknown option '%s'", o);
         } else if (a->scene) {
@@ -129,7 +184,14 @@ static int parse_args(int argc, char **argv, args *a)
             a->scene = o;
         }
     }
-    if (!a->scene) return usage_error("%s", "run needs a scene file");
+    if (!a->scene && !a->resume) return usage_error("%s", "run needs a scene file");
+    if (!a->scene && a->resume)
+        for (i = 2; i < argc; i++)
+            if (!strcmp(argv[i], "--set"))
+                return usage_error("%s", "--set with --resume needs a SCENE to apply it to");
+    if (a->snapshots && !a->out) return usage_error("%s", "--snapshots needs --out DIR");
+    if (a->checkpoint_every && !a->checkpoint && !a->resume)
+        return usage_error("%s", "--checkpoint-every needs --checkpoint FILE");
     return 0;
 }
 
@@ -158,50 +220,24 @@ static int apply_sets(int argc, char **argv, cf_scene *s)
     return 0;
 }
 
-/* Both files are complete on disk before either replaces an old one. */
-static int write_outputs(const char *dir, const char *scene_path, const cf_scene *s,
-                         const cf_sim *sim, char *err, size_t errlen)
-{
-    out_file ev, sum, pic;
-    int rc = -1;
-    memset(&ev, 0, sizeof ev);
-    memset(&sum, 0, sizeof sum);
-    memset(&pic, 0, sizeof pic);
-    if (out_mkdir(dir, err, errlen) || out_open(&ev, dir, "events.csv", err, errlen)) goto done;
-    if (report_events(ev.f, sim, s->L)) {
-        snprintf(err, errlen, "cannot write the break history to '%s'", ev.tmp);
-        goto done;
-    }
-    if (out_finish(&ev, err, errlen) || out_open(&sum, dir, "summary.txt", err, errlen)) goto done;
-    report_summary(sum.f, scene_path, sim);
-    fprintf(sum.f, "\n# The exact scene of this run (a valid scene file):\n");
-    scene_write(sum.f, s);
-    if (out_finish(&sum, err, errlen) || out_open(&pic, dir, "final.svg", err, errlen)) goto done;
-    if (svg_write_state(pic.f, sim, scene_path)) {
-        snprintf(err, errlen, "cannot write the picture to '%s'", pic.tmp);
-        goto done;
-    }
-    if (out_finish(&pic, err, errlen)) goto done;
-    if (out_commit(&ev, dir, err, errlen) || out_commit(&sum, dir, err, errlen) ||
-        out_commit(&pic, dir, err, errlen))
-        goto done;
-    rc = 0;
-done:
-    out_abort(&ev);
-    out_abort(&sum);
-    out_abort(&pic);
-    return rc;
-}
-
 /* cf_run, one timestep at a time, so that per-timestep work (progress, checkpoints,
  * snapshots) can follow each cf_step. Returns the first error of the run. */
-static cf_status run_steps(const args *a, cf_sim *sim)
+static cf_status run_steps(const args *a, const ckpt_plan *ck, cf_sim *sim)
 {
-    (void)a;
+    progress prog;
+    progress_begin(&prog, a->progress);
+    snap_take(a->snaps, sim, ck->scene_path); /* --snapshots 0: the film before timestep 1 */
     while (!cf_done(sim)) {
         const cf_status st = cf_step(sim);
-        if (st != CF_OK) return st;
+        if (st != CF_OK) {
+            progress_end(&prog, sim);
+            return st;
+        }
+        ckpt_after_step(ck, sim); /* exits 4 if the checkpoint cannot be written */
+        snap_take(a->snaps, sim, ck->scene_path);
+        progress_step(&prog, sim);
     }
+    progress_end(&prog, sim);
     return CF_OK;
 }
 
@@ -214,26 +250,42 @@ static int run(const args *a, int argc, char **argv)
     size_t need = 0, bytes;
     void *mem;
     int code = EXIT_CF_OK;
+    ckpt_file resume; /* --resume: the scene, its path and the saved state */
+    ckpt_plan ck;
+    const char *scene_path = a->scene;
 
+    err[0] = '\0';
     cf_scene_default(&s);
-    if (scene_load(a->scene, &s, err, sizeof err)) {
+    memset(&resume, 0, sizeof resume);
+    if (a->resume && ckpt_read(a->resume, &resume, err, sizeof err)) {
         fprintf(stderr, "clayfilm: %s\n", err);
         return EXIT_CF_INPUT;
     }
-    if (apply_sets(argc, argv, &s)) return EXIT_CF_INPUT;
-    if (scene_check(&s, "scene after --set", err, sizeof err)) {
-        fprintf(stderr, "clayfilm: %s\n", err);
+    if (a->resume && !a->scene) {
+        s = resume.scene;
+        scene_path = resume.scene_path;
+    } else if (scene_load(a->scene, &s, err, sizeof err) || apply_sets(argc, argv, &s) ||
+               scene_check(&s, "scene after --set", err, sizeof err)) {
+        if (err[0]) fprintf(stderr, "clayfilm: %s\n", err); /* apply_sets printed its own */
+        ckpt_free(&resume);
         return EXIT_CF_INPUT;
     }
+    ck.path = a->checkpoint ? a->checkpoint : a->resume;
+    ck.every = a->checkpoint_every ? a->checkpoint_every : a->resume && !a->checkpoint
+                                                               ? resume.every : 100;
+    ck.scene_path = scene_path;
+    ck.scene = &s;
     st = cf_workspace_bytes(&s, &need);
     if (st != CF_OK) {
-        fprintf(stderr, "clayfilm: %s: cannot size the workspace: %s\n", a->scene,
+        fprintf(stderr, "clayfilm: %s: cannot size the workspace: %s\n", scene_path,
                 cf_status_name(st));
+        ckpt_free(&resume);
         return EXIT_CF_INPUT;
     }
     /* Check the output directory before a run that may take hours, not after it. */
     if (a->out && out_dir_usable(a->out, err, sizeof err)) {
         fprintf(stderr, "clayfilm: %s\n", err);
+        ckpt_free(&resume);
         return EXIT_CF_OUTPUT;
     }
     bytes = a->have_workspace ? a->workspace : need;
@@ -241,6 +293,7 @@ static int run(const args *a, int argc, char **argv)
     if (!mem) {
         fprintf(stderr, "clayfilm: cannot allocate a workspace of %lu bytes\n",
                 (unsigned long)bytes);
+        ckpt_free(&resume);
         return EXIT_CF_INPUT;
     }
     st = cf_init(&s, mem, bytes, &sim);
@@ -249,21 +302,26 @@ static int run(const args *a, int argc, char **argv)
                 (unsigned long)bytes, (unsigned long)need);
         code = EXIT_CF_INPUT;
     } else if (st != CF_OK) {
-        fprintf(stderr, "clayfilm: %s: cf_init failed: %s\n", a->scene, cf_status_name(st));
+        fprintf(stderr, "clayfilm: %s: cf_init failed: %s\n", scene_path, cf_status_name(st));
         code = EXIT_CF_INPUT;
-    } else if ((st = run_steps(a, sim)) != CF_OK) {
+    } else if (a->resume && ckpt_restore(a->resume, sim, &resume, err, sizeof err)) {
+        fprintf(stderr, "clayfilm: %s\n", err);
+        code = EXIT_CF_INPUT;
+    } else if ((st = run_steps(a, &ck, sim)) != CF_OK) {
         cf_result r;
         cf_result_get(sim, &r);
         fprintf(stderr, "clayfilm: %s: run failed at timestep %d: %s (max node force %.3e)\n",
-                a->scene, r.steps, cf_status_name(st), r.fmax);
+                scene_path, r.steps, cf_status_name(st), r.fmax);
         code = EXIT_CF_NUMERIC;
-    } else if (a->out && write_outputs(a->out, a->scene, &s, sim, err, sizeof err)) {
+    } else if (a->out && run_files_write(a->out, scene_path, &s, sim, a->snaps, err, sizeof err)) {
         fprintf(stderr, "clayfilm: %s\n", err);
         code = EXIT_CF_OUTPUT;
-    } else if (report_summary(stdout, a->scene, sim) || fflush(stdout)) {
+    } else if ((a->json ? json_write_summary(stdout, scene_path, sim)
+                        : report_summary(stdout, scene_path, sim)) || fflush(stdout)) {
         fprintf(stderr, "clayfilm: cannot write the summary to stdout\n");
         code = EXIT_CF_OUTPUT;
     }
+    ckpt_free(&resume);
     free(mem);
     return code;
 }
@@ -271,11 +329,18 @@ static int run(const args *a, int argc, char **argv)
 int main(int argc, char **argv)
 {
     args a;
+    snap_set snaps; /* the --snapshots copies, filled during the run */
     int rc;
     if (argc >= 2 && (!strcmp(argv[1], "sweep") || !strcmp(argv[1], "merge")))
         return sweep_main(argc, argv);
+    if (argc >= 2 && !strcmp(argv[1], "strip")) return strip_main(argc, argv);
     rc = parse_args(argc, argv, &a);
     if (rc < 0) return fflush(stdout) ? EXIT_CF_OUTPUT : EXIT_CF_OK;
     if (rc > 0) return rc;
-    return run(&a, argc, argv);
+    memset(&snaps, 0, sizeof snaps);
+    if (a.snapshots) snap_parse(&snaps, a.snapshots); /* checked by parse_args */
+    a.snaps = &snaps;
+    rc = run(&a, argc, argv);
+    snap_free(&snaps);
+    return rc;
 }

@@ -16,6 +16,7 @@
 
 #include "clayfilm.h"
 #include "exit_codes.h"
+#include "figure_times.h"
 #include "output.h"
 #include "scene_file.h"
 #include "svg.h"
@@ -385,7 +386,8 @@ static void write_phase_svg(FILE *f, const sweep *w, const char *letters, long c
     int i;
     fprintf(f, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" "
                "width=\"%.0f\" height=\"%.0f\" font-family=\"sans-serif\" font-size=\"10\">\n",
-            left + cw * (double)cols + 20.0, top + ch * (double)rows + 60.0);
+            left + cw * (double)cols + 20.0 > 520.0 ? left + cw * (double)cols + 20.0 : 520.0,
+            top + ch * (double)rows + 60.0); /* at least the legend line's width */
     fprintf(f, "<title>phase table of ");
     svg_escape(f, w->spec);
     fprintf(f, "</title>\n<rect width=\"100%%\" height=\"100%%\" fill=\"white\"/>\n"
@@ -488,9 +490,10 @@ static int merge(const sweep *w, const char *dir)
     if (out_finish(&pic, err, sizeof err) || out_commit(&res, dir, err, sizeof err) ||
         out_commit(&ph, dir, err, sizeof err) || out_commit(&pic, dir, err, sizeof err))
         goto io_error;
+    if (times_write(dir, err, sizeof err)) goto io_error; /* times.svg, from results.csv */
     free(letters);
     fprintf(stderr, "clayfilm merge: %ld runs, %ld missing, %ld failed; wrote %s/results.csv and "
-            "%s/phase.txt and phase.svg\n", w->runs, missing, errors, dir, dir);
+            "%s/phase.txt, phase.svg and times.svg\n", w->runs, missing, errors, dir, dir);
     return missing || errors ? EXIT_CF_NUMERIC : EXIT_CF_OK;
 io_error:
     fprintf(stderr, "clayfilm merge: %s\n", err);

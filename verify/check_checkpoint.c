@@ -1,0 +1,496 @@
+/* check_checkpoint.c - suite_checkpoint: a run saved at any timestep and restored elsewhere has
+ * the same future bit for bit; every damaged or foreign checkpoint is rejected before anything
+ * is loaded; and (full tier) a CLI run killed with SIGKILL at random moments and resumed ends
+ * with the same hash, summary and events.csv as a run never stopped, while the checkpoint on
+ * disk is at every moment a complete, valid one. Scratch space: build/test-tmp/ckpt-*. */
+#define _POSIX_C_SOURCE 200809L
+#include <signal.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "checkpoint.h"
+#include "exit_codes.h"
+#include "runner.h"
+#include "scene_file.h"
+#include "sim.h"
+
+#define TMP "build/test-tmp"
+#define BIG (1 << 20)
+
+static unsigned char ua[BIG], ub[BIG]; /* core bytes */
+static char buf_a[BIG], buf_b[BIG];    /* CLI files */
+
+static int load(const char *path, cf_scene *s)
+{
+    char err[512];
+    cf_scene_default(s);
+    return scene_load(path, s, err, sizeof err);
+}
+
+static int run_to_end(cf_sim *sim)
+{
+    while (!cf_done(sim))
+        if (cf_step(sim) != CF_OK) return -1;
+    return 0;
+}
+
+/* Same break history, field by field (the events.csv of both runs would be the same bytes). */
+static int same_history(const cf_sim *a, const cf_sim *b)
+{
+    int na, nb, i;
+    const cf_break_event *ea = cf_breaks(a, &na), *eb = cf_breaks(b, &nb);
+    if (na != nb) return 0;
+    for (i = 0; i < na; i++)
+        if (ea[i].timestep != eb[i].timestep || ea[i].spring != eb[i].spring ||
+            memcmp(&ea[i].strain, &eb[i].strain, sizeof(double)) ||
+            ea[i].updates != eb[i].updates)
+            return 0;
+    return 1;
+}
+
+static size_t save(cft *t, const cf_sim *sim, unsigned char *out)
+{
+    size_t n = 0, w = 0;
+    CFT_CHECK(t, cf_checkpoint_bytes(sim, &n) == CF_OK && n <= BIG, "checkpoint size %lu",
+              (unsigned long)n);
+    if (n > BIG) return 0;
+    CFT_CHECK(t, cf_checkpoint_save(sim, out, n, &w) == CF_OK && w == n, "save failed");
+    return w;
+}
+
+/* One run, saved at each timestep of stops[]; each save restored into another workspace and
+ * finished there: the same result and history as the straight run, and restore-then-save gives
+ * the same bytes. */
+static void roundtrip_of(cft *t, const char *path, const cf_scene *scene, const int *stops,
+                         int nstops)
+{
+    cf_scene s = *scene;
+    cft_sim w0, w1, w2;
+    cf_result r0, r2;
+    int k, T = 0;
+    CFT_REQUIRE(t, cft_sim_open(&w0, &s) != NULL, "init");
+    CFT_REQUIRE(t, run_to_end(w0.sim) == 0, "%s: straight run failed", path);
+    cf_result_get(w0.sim, &r0);
+    CFT_REQUIRE(t, cft_sim_open(&w1, &s) != NULL, "init");
+    for (k = 0; k < nstops; k++) {
+        size_t n, n2;
+        while (T < stops[k] && !cf_done(w1.sim) && cf_step(w1.sim) == CF_OK) T++;
+        n = save(t, w1.sim, ua);
+        CFT_REQUIRE(t, cft_sim_open(&w2, &s) != NULL, "init");
+        CFT_CHECK(t, cf_checkpoint_restore(w2.sim, ua, n) == CF_OK, "%s: restore at %d", path, T);
+        n2 = save(t, w2.sim, ub);
+        CFT_CHECK(t, n2 == n && !memcmp(ua, ub, n), "%s: re-save at %d differs", path, T);
+        CFT_CHECK(t, run_to_end(w2.sim) == 0, "%s: resumed run failed", path);
+        cf_result_get(w2.sim, &r2);
+        CFT_CHECK(t, r2.hash == r0.hash && r2.steps == r0.steps && r2.updates == r0.updates &&
+                         r2.outcome == r0.outcome && r2.t_crack == r0.t_crack &&
+                         r2.t_peel == r0.t_peel && r2.t_hcrack == r0.t_hcrack &&
+                         r2.pieces == r0.pieces && r2.cracks_top == r0.cracks_top &&
+                         !memcmp(&r2.fmax, &r0.fmax, sizeof(double)),
+                  "%s: stopped at %d: hash %016llx, straight %016llx", path, T,
+                  (unsigned long long)r2.hash, (unsigned long long)r0.hash);
+        CFT_CHECK(t, same_history(w0.sim, w2.sim), "%s: stopped at %d: break history differs",
+                  path, T);
+        cft_sim_close(&w2);
+    }
+    cft_sim_close(&w1);
+    cft_sim_close(&w0);
+}
+
+static void roundtrip_scene(cft *t, const char *path, const int *stops, int nstops)
+{
+    cf_scene s;
+    CFT_REQUIRE(t, load(path, &s) == 0, "cannot load %s", path);
+    roundtrip_of(t, path, &s, stops, nstops);
+}
+
+static void test_roundtrip(cft *t)
+{
+    static const int stops[] = {0, 1, 7, 21, 1000000};
+    roundtrip_scene(t, "golden/small_peel_first.scene", stops, 5);
+}
+
+/* More readings (slip, until_stable, stagnation) and stops late in 159-timestep runs. */
+static void test_roundtrip_more(cft *t)
+{
+    static const int stops[] = {3, 40, 120, 158, 1000000};
+    roundtrip_scene(t, "golden/small_force.scene", stops, 5);
+    roundtrip_scene(t, "golden/small_slip.scene", stops, 5);
+    roundtrip_scene(t, "golden/small_until_stable.scene", stops, 5);
+    roundtrip_scene(t, "golden/small_stagnation.scene", stops, 5);
+    roundtrip_scene(t, "golden/small_options.scene", stops, 3);
+}
+
+/* Saved between a break and the relaxation after it: with r = 100 the natural lengths stop
+ * changing (in floating point) after about 10 timesteps, yet springs go on breaking one per
+ * timestep, so the next timestep relaxes only because the saved `dirty` flag says so. */
+static void test_roundtrip_dirty(cft *t)
+{
+    static const int stops[] = {14, 18};
+    cf_scene s;
+    CFT_REQUIRE(t, load("scenes/small.scene", &s) == 0, "load");
+    s.b = 10.0;
+    s.r = 100.0;
+    s.dry_tol = 1e-300;
+    roundtrip_of(t, "small b=10 r=100", &s, stops, 2);
+}
+
+static uint64_t fnv(const unsigned char *p, size_t n)
+{
+    uint64_t h = 0xcbf29ce484222325ull;
+    size_t i;
+    for (i = 0; i < n; i++) h = (h ^ p[i]) * 0x100000001b3ull;
+    return h;
+}
+
+/* Put a valid trailer back after an edit, to reach the checks behind the checksum. */
+static void reseal(unsigned char *b, size_t n)
+{
+    uint64_t h = fnv(b, n - 8);
+    int i;
+    for (i = 0; i < 8; i++) b[n - 8 + i] = (unsigned char)(h >> (8 * i));
+}
+
+static cf_status restore_into(const cf_scene *s, const unsigned char *b, size_t n)
+{
+    cft_sim w;
+    cf_status st;
+    if (!cft_sim_open(&w, s)) return CF_ERR_ARG;
+    st = cf_checkpoint_restore(w.sim, b, n);
+    cft_sim_close(&w);
+    return st;
+}
+
+/* Every flipped byte, every truncation, another version, another scene, and checksum-valid
+ * nonsense counts: each rejected with its code, never a crash (ASan builds check the last). */
+static void test_rejects(cft *t)
+{
+    cf_scene s, other;
+    cft_sim w;
+    size_t n, i;
+    int flips_bad = 0, cuts_bad = 0, T;
+    CFT_REQUIRE(t, load("golden/small_force.scene", &s) == 0, "load");
+    CFT_REQUIRE(t, cft_sim_open(&w, &s) != NULL, "init");
+    for (T = 0; T < 40; T++) cf_step(w.sim);
+    n = save(t, w.sim, ua);
+    CFT_REQUIRE(t, n > 0 && w.sim->n_breaks > 0, "no breaks by timestep 40");
+    cft_sim_close(&w);
+    CFT_REQUIRE(t, restore_into(&s, ua, n) == CF_OK, "the intact checkpoint is rejected");
+    for (i = 0; i < n; i++) {
+        cf_status st;
+        memcpy(ub, ua, n);
+        ub[i] ^= 0x10;
+        st = restore_into(&s, ub, n);
+        if (st != (i < 8 ? CF_ERR_CKPT_FORMAT : CF_ERR_CKPT_CORRUPT)) flips_bad++;
+    }
+    CFT_CHECK(t, flips_bad == 0, "%d of %lu flipped bytes not rejected as they should be",
+              flips_bad, (unsigned long)n);
+    for (i = 0; i < n; i++)
+        if (restore_into(&s, ua, i) != CF_ERR_CKPT_CORRUPT) cuts_bad++;
+    CFT_CHECK(t, cuts_bad == 0, "%d truncations not rejected as corrupt", cuts_bad);
+    memcpy(ub, ua, n);
+    ub[4] = CF_CHECKPOINT_VERSION + 1;
+    reseal(ub, n);
+    CFT_CHECK(t, restore_into(&s, ub, n) == CF_ERR_CKPT_FORMAT, "another version accepted");
+    other = s;
+    other.S1 = s.S1 * (1.0 + 1e-15);
+    CFT_CHECK(t, restore_into(&other, ua, n) == CF_ERR_CKPT_SCENE, "another S1 accepted");
+    other = s;
+    other.stop = s.stop == CF_STOP_DRIED ? CF_STOP_FIRST : CF_STOP_DRIED;
+    CFT_CHECK(t, restore_into(&other, ua, n) == CF_ERR_CKPT_SCENE, "another stop accepted");
+    other = s;
+    other.L = s.L + 1;
+    CFT_CHECK(t, restore_into(&other, ua, n) == CF_ERR_CKPT_SCENE, "another L accepted");
+    /* Checksum-valid nonsense: 0x7fffffff written over every 4 bytes must never crash (ASan
+     * builds check that); over n_breaks (found after L, H, T) it must be refused. */
+    {
+        unsigned char key[12];
+        const uint32_t v[3] = {(uint32_t)s.L, (uint32_t)s.H, 40u};
+        size_t at, nb = 0;
+        for (i = 0; i < 12; i++) key[i] = (unsigned char)(v[i / 4] >> (8 * (i % 4)));
+        for (at = 16; at + 4 <= n - 8; at++) {
+            memcpy(ub, ua, n);
+            ub[at] = 0xff, ub[at + 1] = 0xff, ub[at + 2] = 0xff, ub[at + 3] = 0x7f;
+            reseal(ub, n);
+            (void)restore_into(&s, ub, n);
+            if (!nb && at + 12 <= n && !memcmp(ua + at, key, 12)) nb = at + 12 + 8;
+        }
+        CFT_REQUIRE(t, nb > 0, "L, H, T not found in the checkpoint");
+        memcpy(ub, ua, n);
+        ub[nb] = 0xff, ub[nb + 1] = 0xff, ub[nb + 2] = 0xff, ub[nb + 3] = 0x7f;
+        reseal(ub, n);
+        CFT_CHECK(t, restore_into(&s, ub, n) == CF_ERR_CKPT_CORRUPT,
+                  "n_breaks = 2^31-1 accepted");
+    }
+}
+
+/* A field added to cf_scene or struct cf_sim must reach src/core/checkpoint.c: trip when the
+ * sizes recorded with the current field lists change (LP64 x86-64/aarch64 only). */
+static void test_tripwire(cft *t)
+{
+#if defined(__LP64__) && (defined(__x86_64__) || defined(__aarch64__))
+    CFT_CHECK(t, sizeof(cf_scene) == 184, "sizeof(cf_scene) = %lu, was 184: add the new field "
+              "to src/core/checkpoint.c (scene_fields), raise CF_CHECKPOINT_VERSION if the bytes "
+              "change, then update this number", (unsigned long)sizeof(cf_scene));
+    CFT_CHECK(t, sizeof(struct cf_sim) == 448, "sizeof(struct cf_sim) = %lu, was 448: a run-state "
+              "field must go into src/core/checkpoint.c (run_fields), then update this number",
+              (unsigned long)sizeof(struct cf_sim));
+#else
+    (void)t;
+#endif
+}
+
+/* ---- the CLI ---------------------------------------------------------------------------- */
+
+static int sh(const char *fmt, const char *a, const char *b)
+{
+    char cmd[2048];
+    int rc;
+    snprintf(cmd, sizeof cmd, fmt, cft_clayfilm(), a, b);
+    rc = system(cmd);
+    return rc != -1 && WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+static long slurp(const char *path, char *b, size_t cap)
+{
+    size_t n;
+    FILE *f = fopen(path, "rb");
+    b[0] = '\0';
+    if (!f) return -1;
+    n = fread(b, 1, cap - 1, f);
+    fclose(f);
+    b[n] = '\0';
+    return (long)n;
+}
+
+static int spit(const char *path, const char *b, size_t n)
+{
+    FILE *f = fopen(path, "wb");
+    if (!f) return -1;
+    if (fwrite(b, 1, n, f) != n) n = 0;
+    return fclose(f) == 0 && n ? 0 : -1;
+}
+
+static void dir_for(const char *name, char *dir, size_t n)
+{
+    char cmd[600];
+    mkdir("build", 0777);
+    mkdir(TMP, 0777);
+    snprintf(dir, n, "%s/%s", TMP, name);
+    snprintf(cmd, sizeof cmd, "rm -rf '%s' && mkdir -p '%s'", dir, dir);
+    if (system(cmd) != 0) dir[0] = '\0';
+}
+
+/* `run --resume BAD` exits 2 with the message; nothing on stdout, no --out files. */
+static void expect_rejected(cft *t, const char *dir, const char *file, const char *extra,
+                            const char *needle)
+{
+    char args[1024], path[600];
+    int rc;
+    snprintf(args, sizeof args, "--resume %s %s --out %s/out-bad", file, extra, dir);
+    rc = sh("%s run %s >%s/so.txt 2>&1", args, dir);
+    snprintf(path, sizeof path, "%s/so.txt", dir);
+    slurp(path, buf_b, sizeof buf_b);
+    CFT_CHECK(t, rc == EXIT_CF_INPUT, "resume %s %s: exit %d, want %d", file, extra, rc,
+              EXIT_CF_INPUT);
+    CFT_CHECK(t, strstr(buf_b, needle) != NULL, "resume %s: output lacks \"%s\": %s", file, needle,
+              buf_b);
+    snprintf(path, sizeof path, "%s/out-bad", dir);
+    CFT_CHECK(t, access(path, F_OK) != 0, "resume %s: --out was created", file);
+}
+
+static void test_cli_rejects(cft *t)
+{
+    char dir[256], ck[300], bad[320];
+    long n;
+    char *p;
+    dir_for("ckpt-cli", dir, sizeof dir);
+    CFT_REQUIRE(t, dir[0], "scratch dir");
+    snprintf(ck, sizeof ck, "%s/run.ckpt", dir);
+    snprintf(bad, sizeof bad, "%s/bad.ckpt", dir);
+    CFT_REQUIRE(t, sh("%s run scenes/small.scene --checkpoint %s --checkpoint-every 1 "
+                      ">%s/so.txt 2>&1", ck, dir) == 0, "checkpointed run failed");
+    n = slurp(ck, buf_a, sizeof buf_a);
+    CFT_REQUIRE(t, n > 100 && !strncmp(buf_a, "clayfilm checkpoint 1\n", 22), "checkpoint file");
+    CFT_CHECK(t, sh("%s run --resume %s >%s/so.txt 2>&1", ck, dir) == 0, "resume of a good one");
+    /* a flipped byte in the scene text, one in the state, the last one */
+    memcpy(buf_b, buf_a, (size_t)n);
+    p = strstr(buf_b, "S1 = ");
+    CFT_REQUIRE(t, p != NULL, "no S1 in the checkpoint");
+    p[5] ^= 1;
+    spit(bad, buf_b, (size_t)n);
+    expect_rejected(t, dir, bad, "", "corrupted checkpoint (checksum mismatch)");
+    memcpy(buf_b, buf_a, (size_t)n);
+    buf_b[n - 200] ^= 0x40;
+    spit(bad, buf_b, (size_t)n);
+    expect_rejected(t, dir, bad, "", "checksum mismatch");
+    spit(bad, buf_a, (size_t)n - 300);
+    expect_rejected(t, dir, bad, "", "truncated");
+    spit(bad, buf_a, 10);
+    expect_rejected(t, dir, bad, "", "not a clayfilm checkpoint");
+    memcpy(buf_b, buf_a, (size_t)n);
+    buf_b[20] = '7'; /* "clayfilm checkpoint 7" */
+    spit(bad, buf_b, (size_t)n);
+    expect_rejected(t, dir, bad, "", "format version 7");
+    expect_rejected(t, dir, ck, "golden/small_force.scene", "another scene");
+    expect_rejected(t, dir, ck, "scenes/small.scene --set S2=0.051", "another scene");
+    snprintf(bad, sizeof bad, "%s/none.ckpt", dir);
+    expect_rejected(t, dir, bad, "", "cannot open checkpoint");
+    /* the same scene given explicitly is fine */
+    CFT_CHECK(t, sh("%s run --resume %s scenes/small.scene >%s/so.txt 2>&1", ck, dir) == 0,
+              "resume with its own scene");
+}
+
+/* ---- SIGKILL (full tier) ---------------------------------------------------------------- */
+
+static double now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* The timestep a checkpoint holds (-1: unreadable or invalid), through the CLI's reader. */
+static int checkpoint_step(const char *ck)
+{
+    char err[1024];
+    ckpt_file f;
+    cft_sim w;
+    int T = -1;
+    if (ckpt_read(ck, &f, err, sizeof err)) return -1;
+    if (cft_sim_open(&w, &f.scene)) {
+        if (cf_checkpoint_restore(w.sim, f.state, f.state_bytes) == CF_OK) T = w.sim->T;
+        cft_sim_close(&w);
+    }
+    ckpt_free(&f);
+    return T;
+}
+
+static void pause_s(double s)
+{
+    struct timespec ts;
+    ts.tv_sec = (time_t)s;
+    ts.tv_nsec = (long)((s - (double)ts.tv_sec) * 1e9);
+    nanosleep(&ts, NULL);
+}
+
+/* Start `clayfilm run SCENE --checkpoint CK --checkpoint-every 1 --out OUT` and SIGKILL it:
+ * after `delay` seconds, or (target > 0) as soon as the checkpoint on disk holds timestep
+ * target or later. 1 if it was killed, 0 if it had finished first, -1 on a system error. */
+static int run_and_kill(const char *scene, const char *ck, const char *out, double delay,
+                        int target)
+{
+    int status, waited = 0;
+    pid_t pid;
+    fflush(stdout); /* else the child's stdout buffer repeats what the parent printed */
+    pid = fork();
+    if (pid < 0) return -1;
+    if (pid == 0) {
+        if (!freopen("/dev/null", "wb", stdout) || !freopen("/dev/null", "wb", stderr)) _exit(126);
+        execl(cft_clayfilm(), cft_clayfilm(), "run", scene, "--checkpoint", ck,
+              "--checkpoint-every", "1", "--out", out, (char *)NULL);
+        _exit(127);
+    }
+    if (target <= 0) pause_s(delay);
+    else
+        while (waitpid(pid, &status, WNOHANG) == 0) {
+            if (checkpoint_step(ck) >= target) break;
+            pause_s(0.001);
+        }
+    if (kill(pid, SIGKILL) != 0) waited = 1; /* already reaped by the WNOHANG poll */
+    if (!waited && waitpid(pid, &status, 0) != pid) return -1;
+    return WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL;
+}
+
+static int file_equals(const char *path, const char *want)
+{
+    slurp(path, buf_b, sizeof buf_b);
+    return !strcmp(buf_b, want);
+}
+
+/* 3 kills at random timesteps (watching the checkpoint), 3 at random moments (many land while
+ * a checkpoint is being written: every timestep writes and fsyncs one). After each: the
+ * checkpoint is absent or valid, the --out files are the old ones or complete ones, and the
+ * resumed run's summary, events.csv and picture equal the straight run's, byte for byte. */
+static void test_sigkill(cft *t)
+{
+    static const char *const scene = "golden/small_force.scene";
+    static const char *const files[] = {"summary.txt", "events.csv", "final.svg"};
+    char dir[256], ck[300], out[400], a[600], list[200] = "", sa[700], sb[700];
+    double t0, full;
+    unsigned seed = (unsigned)time(NULL);
+    int k, f, killed = 0, steps_total;
+    dir_for("ckpt-kill", dir, sizeof dir);
+    CFT_REQUIRE(t, dir[0], "scratch dir");
+    t0 = now();
+    CFT_REQUIRE(t, sh("%s run %s --out %s/straight >/dev/null 2>&1", scene, dir) == 0,
+                "straight run failed");
+    full = now() - t0;
+    snprintf(sa, sizeof sa, "%s/straight/summary.txt", dir);
+    slurp(sa, buf_a, sizeof buf_a);
+    CFT_REQUIRE(t, strstr(buf_a, "steps: ") != NULL, "straight summary");
+    steps_total = atoi(strstr(buf_a, "steps: ") + 7);
+    srand(seed);
+    printf("  sigkill: seed %u, straight run %.2f s, %d timesteps\n", seed, full, steps_total);
+    snprintf(ck, sizeof ck, "%s/run.ckpt", dir);
+    snprintf(out, sizeof out, "%s/out", dir);
+    mkdir(out, 0777);
+    for (k = 0; k < 6; k++) {
+        const int target = k < 3 ? 1 + rand() % (steps_total - 1) : 0;
+        const double delay = 0.05 + 1.5 * full * (double)rand() / (double)RAND_MAX;
+        char one[32];
+        int r, T;
+        remove(ck);
+        for (f = 0; f < 3; f++) { /* an earlier good run's files, which a kill must not touch */
+            snprintf(sb, sizeof sb, "%s/%s", out, files[f]);
+            spit(sb, "OLD\n", 4);
+        }
+        r = run_and_kill(scene, ck, out, delay, target);
+        CFT_REQUIRE(t, r >= 0, "fork/wait failed");
+        killed += r;
+        T = access(ck, F_OK) == 0 ? checkpoint_step(ck) : 0;
+        CFT_CHECK(t, T >= 0, "kill %d: the checkpoint left is not valid", k);
+        for (f = 0; f < 3; f++) {
+            snprintf(sa, sizeof sa, "%s/straight/%s", dir, files[f]);
+            snprintf(sb, sizeof sb, "%s/%s", out, files[f]);
+            slurp(sa, buf_a, sizeof buf_a);
+            CFT_CHECK(t, file_equals(sb, "OLD\n") || file_equals(sb, buf_a),
+                      "kill %d: --out/%s is neither the old file nor the complete new one", k,
+                      files[f]);
+        }
+        snprintf(a, sizeof a, "%s/resumed%d", dir, k);
+        if (T > 0) CFT_CHECK(t, sh("%s run --resume %s --out %s >/dev/null 2>&1", ck, a) == 0,
+                             "resume after kill %d failed", k);
+        else CFT_CHECK(t, sh("%s run %s --out %s >/dev/null 2>&1", scene, a) == 0, "rerun");
+        for (f = 0; f < 3; f++) {
+            snprintf(sa, sizeof sa, "%s/straight/%s", dir, files[f]);
+            snprintf(sb, sizeof sb, "%s/%s", a, files[f]);
+            slurp(sa, buf_a, sizeof buf_a);
+            CFT_CHECK(t, buf_a[0] && file_equals(sb, buf_a),
+                      "kill %d (%s), checkpoint at timestep %d, resumed: %s differs", k,
+                      target ? "by timestep" : "by time", T, files[f]);
+        }
+        snprintf(one, sizeof one, " %d%s", T, r ? "" : "(finished)");
+        strncat(list, one, sizeof list - strlen(list) - 1);
+    }
+    printf("  sigkill: %d of 6 runs killed; resumed from timesteps%s\n", killed, list);
+    CFT_CHECK(t, killed >= 4, "only %d of 6 runs were killed mid-run", killed);
+}
+
+void suite_checkpoint(cft *t)
+{
+    cft_run(t, "checkpoint/roundtrip", CFT_QUICK, test_roundtrip);
+    cft_run(t, "checkpoint/roundtrip_dirty", CFT_FULL, test_roundtrip_dirty);
+    cft_run(t, "checkpoint/roundtrip_more", CFT_FULL, test_roundtrip_more);
+    cft_run(t, "checkpoint/rejects", CFT_QUICK, test_rejects);
+    cft_run(t, "checkpoint/tripwire", CFT_QUICK, test_tripwire);
+    cft_run(t, "checkpoint/cli_rejects", CFT_QUICK, test_cli_rejects);
+    cft_run(t, "checkpoint/sigkill", CFT_FULL, test_sigkill);
+}

@@ -1,0 +1,375 @@
+/* check_figures.c - suite "figures": the pictures and data files of `run --out` (run_files.h),
+ * `strip`, merge's times.svg and phase.svg, --json and --progress, through the real CLI. Every
+ * SVG must be well-formed XML (xml_check.h) and hold exactly the marks its data says: one
+ * "broken" tick per broken spring, one "spring" line per intact one, one "slip" line per
+ * displaced substrate node, one point per completion time. Scratch: build/test-tmp/figures. */
+#define _POSIX_C_SOURCE 200809L
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <time.h>
+
+#include "exit_codes.h"
+#include "json_check.h"
+#include "runner.h"
+#include "scene_file.h"
+#include "xml_check.h"
+
+#define DIR "build/test-tmp/figures"
+#define BIG (1 << 20)
+
+static char text[BIG], other[BIG], json_text[BIG];
+
+static void fresh(void)
+{
+    mkdir("build", 0777);
+    mkdir("build/test-tmp", 0777);
+    (void)system("rm -rf " DIR);
+    mkdir(DIR, 0777);
+}
+
+/* clayfilm ARGS with stdout/stderr to DIR/stdout.txt, DIR/stderr.txt; its exit code. */
+static int cli(const char *args)
+{
+    char cmd[2048];
+    int rc;
+    snprintf(cmd, sizeof cmd, "%s %s </dev/null >" DIR "/stdout.txt 2>" DIR "/stderr.txt",
+             cft_clayfilm(), args);
+    rc = system(cmd);
+    return rc != -1 && WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+static long slurp_to(const char *path, char *b)
+{
+    FILE *f = fopen(path, "rb");
+    size_t n;
+    b[0] = '\0';
+    if (!f) return -1;
+    n = fread(b, 1, BIG - 1, f);
+    b[n] = '\0';
+    fclose(f);
+    return (long)n;
+}
+
+static long slurp(const char *path) { return slurp_to(path, text); }
+
+static int lines(const char *s)
+{
+    int n = 0;
+    for (; *s; s++) n += *s == '\n';
+    return n;
+}
+
+/* The SVG at path is well-formed; its text is left in `text`. */
+static int svg_ok(cft *t, const char *path)
+{
+    char err[256];
+    if (slurp(path) <= 0) {
+        CFT_CHECK(t, 0, "%s: missing or empty", path);
+        return 0;
+    }
+    if (xml_well_formed(text, err, sizeof err)) {
+        CFT_CHECK(t, 0, "%s: not well-formed XML: %s", path, err);
+        return 0;
+    }
+    CFT_CHECK(t, strstr(text, "<svg xmlns=\"http://www.w3.org/2000/svg\"") != NULL, "%s: no svg root", path);
+    return 1;
+}
+
+static void test_xml_checker(cft *t)
+{
+    static const char *const good[] = {
+        "<a/>", "<?xml version=\"1.0\"?>\n<a b='1' c=\"&amp;&#60;&#x3c;\"><!-- x --><b>t &lt;</b></a>\n"};
+    static const char *const bad[] = {
+        "", "<a>", "<a></b>", "<a/><b/>", "<a b=1/>", "<a b=\"1\" b=\"2\"/>", "<a>&nbsp;</a>",
+        "<a>x & y</a>", "<a b=\"<\"/>", "text<a/>", "<a><b></a></b>", "<a b=\"1\"c=\"2\"/>",
+        "<!DOCTYPE a><a/>", "<a><!-- x </a>"};
+    char err[256];
+    size_t i;
+    for (i = 0; i < sizeof good / sizeof good[0]; i++)
+        CFT_CHECK(t, xml_well_formed(good[i], err, sizeof err) == 0, "rejected %s: %s", good[i], err);
+    for (i = 0; i < sizeof bad / sizeof bad[0]; i++)
+        CFT_CHECK(t, xml_well_formed(bad[i], err, sizeof err) != 0, "accepted '%s'", bad[i]);
+    CFT_CHECK(t, xml_count("<g><line class=\"x\"/><line  class=\"y\"/><circle class=\"x\"/></g>",
+                           "line", "x") == 1, "xml_count by tag and class");
+    CFT_CHECK(t, xml_count("<g><line class=\"x\"/><circle class=\"x\"/></g>", NULL, "x") == 2,
+              "xml_count by class");
+}
+
+static void test_json_checker(cft *t)
+{
+    static const char *const bad[] = {"", "[]", "{", "{\"a\":}", "{\"a\":1,}", "{\"a\":01}",
+                                      "{\"a\":\"\\q\"}", "{\"a\":1} x", "{a:1}", "{\"a\":.5}"};
+    json_doc d;
+    char err[256], s[64];
+    double v;
+    size_t i;
+    CFT_REQUIRE(t, json_parse("{\"a\": [1, -2.5e-3, {\"b\": null}], \"s\": \"x\\\"\\n\\u0041\", "
+                              "\"n\": 0.1}", &d, err, sizeof err) == 0, "%s", err);
+    CFT_CHECK(t, d.count == 3 && json_number(&d, "n", &v) == 0 && v == 0.1, "number member");
+    CFT_CHECK(t, json_string(&d, "s", s, sizeof s) == 0 && !strcmp(s, "x\"\nA"), "string: %s", s);
+    for (i = 0; i < sizeof bad / sizeof bad[0]; i++)
+        CFT_CHECK(t, json_parse(bad[i], &d, err, sizeof err) != 0, "accepted '%s'", bad[i]);
+}
+
+/* Count data rows of CSV text whose column `col` (0-based) equals `want`. */
+static int csv_count(const char *csv, int col, const char *want)
+{
+    const char *p = strchr(csv, '\n');
+    int n = 0;
+    while (p && p[1]) {
+        const char *f = p + 1;
+        int c;
+        for (c = 0; c < col && f; c++) {
+            f = strchr(f, ',');
+            if (f) f++;
+        }
+        if (f && !strncmp(f, want, strlen(want)) && (f[strlen(want)] == ',' || f[strlen(want)] == '\n'))
+            n++;
+        p = strchr(p + 1, '\n');
+    }
+    return n;
+}
+
+/* One run of the small scene with snapshots: every file, every picture, every count. */
+static void test_run_files(cft *t)
+{
+    char err[256], path[256], outcome[64], scene_text[BIG / 16];
+    static const int snaps[] = {0, 3, 5};
+    json_doc d;
+    double v;
+    int breaks, springs, nodes, i;
+    const char *p;
+    cf_scene s;
+    fresh();
+    CFT_REQUIRE(t, cli("run scenes/small.scene --out " DIR "/out --snapshots 5,0,3,5 --json") == 0,
+                "run failed");
+    CFT_CHECK(t, slurp(DIR "/stderr.txt") == 0, "stderr of a non-tty run is not empty: %s", text);
+    /* --json: stdout is one JSON object, the same as summary.json, and agrees with summary.txt */
+    slurp_to(DIR "/stdout.txt", json_text); /* d points into json_text */
+    CFT_REQUIRE(t, json_parse(json_text, &d, err, sizeof err) == 0, "stdout JSON: %s\n%s", err,
+                json_text);
+    slurp_to(DIR "/out/summary.json", other);
+    CFT_CHECK(t, !strcmp(json_text, other), "summary.json differs from --json stdout");
+    CFT_REQUIRE(t, json_number(&d, "breaks", &v) == 0, "no breaks number");
+    breaks = (int)v;
+    CFT_CHECK(t, json_string(&d, "outcome", outcome, sizeof outcome) == 0 &&
+                     json_string(&d, "scene", path, sizeof path) == 0 &&
+                     !strcmp(path, "scenes/small.scene"), "outcome/scene strings");
+    slurp(DIR "/out/summary.txt");
+    snprintf(path, sizeof path, "\nbreaks: %d\n", breaks);
+    CFT_CHECK(t, strstr(text, path) != NULL, "summary.txt disagrees with the JSON breaks");
+    snprintf(path, sizeof path, "\noutcome: %s\n", outcome);
+    CFT_CHECK(t, strstr(text, path) != NULL, "summary.txt disagrees with the JSON outcome");
+    CFT_CHECK(t, json_number(&d, "updates", &v) == 0 && (p = strstr(text, "\nupdates: ")) &&
+                     v == strtod(p + 10, NULL), "updates: JSON and summary.txt differ");
+    /* nodes.csv and springs.csv: headers, row counts, broken springs = breaks = events.csv */
+    cf_scene_default(&s);
+    CFT_REQUIRE(t, scene_load("scenes/small.scene", &s, err, sizeof err) == 0, "%s", err);
+    nodes = (s.H + 1) * s.L;
+    springs = s.H * (s.L - 1) + s.H * s.L;
+    slurp(DIR "/out/nodes.csv");
+    CFT_CHECK(t, !strncmp(text, "index,row,column,x,y\n", 21) && lines(text) == nodes + 1,
+              "nodes.csv: %d lines for %d nodes", lines(text), nodes);
+    slurp(DIR "/out/springs.csv");
+    CFT_CHECK(t, !strncmp(text, "index,kind,a,b,natural,length,strain,broken,break_timestep\n", 59) &&
+                     lines(text) == springs + 1, "springs.csv: %d lines for %d springs",
+              lines(text), springs);
+    CFT_CHECK(t, csv_count(text, 7, "1") == breaks, "springs.csv: %d broken, summary %d",
+              csv_count(text, 7, "1"), breaks);
+    CFT_CHECK(t, csv_count(text, 1, "a") == s.L, "springs.csv: adhesion springs");
+    slurp_to(DIR "/out/events.csv", other);
+    for (p = strchr(other, '\n'); p && p[1]; p = strchr(p + 1, '\n')) {
+        int step, spring;
+        const char *row = text; /* springs.csv line spring + 2 starts after newline spring + 1 */
+        if (sscanf(p + 1, "%d,%*c,%d", &step, &spring) != 2) continue;
+        for (i = 0; i <= spring && row; i++) row = strchr(row + 1, '\n');
+        int idx = -1, a, b, broken = 0, when = 0;
+        char kind;
+        double nat, len, strain;
+        CFT_CHECK(t, row && sscanf(row + 1, "%d,%c,%d,%d,%lf,%lf,%lf,%d,%d", &idx, &kind, &a, &b, &nat,
+                                   &len, &strain, &broken, &when) == 9 && idx == spring &&
+                         broken == 1 && when == step,
+                  "events.csv: spring %d broke at %d; springs.csv row: %d broken %d at %d", spring,
+                  step, idx, broken, when);
+    }
+    /* %.17g: nodes.csv reads back to the very doubles of the same run done here */
+    {
+        cft_sim w;
+        cf_sim *sim = cft_sim_open(&w, &s);
+        int n = 0, same = 0;
+        CFT_REQUIRE(t, sim && cf_run(sim) == CF_OK, "in-process run failed");
+        slurp(DIR "/out/nodes.csv");
+        for (p = strchr(text, '\n'); p && p[1] && n < nodes; p = strchr(p + 1, '\n'), n++) {
+            double x, y;
+            int idx, row, col;
+            if (sscanf(p + 1, "%d,%d,%d,%lf,%lf", &idx, &row, &col, &x, &y) == 5 && idx == n &&
+                row == n / s.L && col == n % s.L && x == cf_positions_x(sim)[n] &&
+                y == cf_positions_y(sim)[n])
+                same++;
+        }
+        CFT_CHECK(t, same == nodes, "nodes.csv: %d of %d positions read back exactly", same, nodes);
+        cft_sim_close(&w);
+    }
+    slurp(DIR "/out/final.lammpstrj");
+    snprintf(path, sizeof path, "ITEM: NUMBER OF ATOMS\n%d\nITEM: BOX BOUNDS ff ff ff\n", nodes);
+    CFT_CHECK(t, !strncmp(text, "ITEM: TIMESTEP\n", 15) && strstr(text, path) &&
+                     strstr(text, "ITEM: ATOMS id type x y z\n") && lines(text) == 9 + nodes,
+              "final.lammpstrj: %.200s", text);
+    /* final.svg: one tick per broken spring, one line per intact one, no slip (vth = inf) */
+    if (svg_ok(t, DIR "/out/final.svg")) {
+        CFT_CHECK(t, xml_count(text, "line", "broken") == breaks, "final.svg: %d broken marks, %d breaks",
+                  xml_count(text, "line", "broken"), breaks);
+        CFT_CHECK(t, xml_count(text, "line", "spring") == springs - breaks, "final.svg: intact springs");
+        CFT_CHECK(t, xml_count(text, "line", "slip") == 0, "final.svg: slip marks without slip");
+        CFT_CHECK(t, xml_count(text, "circle", "node") == nodes - s.L, "final.svg: nodes");
+        CFT_CHECK(t, xml_count(text, "g", "legend") == 1 && strstr(text, "spring strain"), "legend");
+    }
+    /* step_T.svg: the breaks of timesteps 1..T only */
+    slurp_to(DIR "/out/events.csv", other);
+    for (i = 0; i < 3; i++) {
+        int want = 0, k;
+        for (p = strchr(other, '\n'); p && p[1]; p = strchr(p + 1, '\n'))
+            if (atoi(p + 1) <= snaps[i]) want++;
+        snprintf(path, sizeof path, DIR "/out/step_%d.svg", snaps[i]);
+        if (!svg_ok(t, path)) continue;
+        k = xml_count(text, "line", "broken");
+        CFT_CHECK(t, k == want, "%s: %d broken marks, events.csv says %d by then", path, k, want);
+        snprintf(scene_text, sizeof scene_text, "timestep %d, %d broken springs", snaps[i], want);
+        CFT_CHECK(t, strstr(text, scene_text) != NULL, "%s: caption lacks '%s'", path, scene_text);
+    }
+    CFT_CHECK(t, slurp(DIR "/out/step_1.svg") < 0, "a snapshot nobody asked for");
+}
+
+/* With slip on, the substrate nodes that moved get one slip line each. */
+static void test_slip_marks(cft *t)
+{
+    int moved = 0, n = 0;
+    const char *p;
+    fresh();
+    CFT_REQUIRE(t, cli("run scenes/small.scene --set vth=1e-4 --set stop=first --out " DIR "/out") == 0,
+                "slip run failed");
+    slurp(DIR "/out/nodes.csv");
+    for (p = strchr(text, '\n'); p && p[1]; p = strchr(p + 1, '\n')) {
+        int idx, row, col;
+        double x, y;
+        if (sscanf(p + 1, "%d,%d,%d,%lf,%lf", &idx, &row, &col, &x, &y) == 5 && row == 0) {
+            moved += x != (double)col || y != 0.0;
+            n++;
+        }
+    }
+    CFT_CHECK(t, n == 12 && moved > 0, "slip run: %d of %d substrate nodes moved", moved, n);
+    if (svg_ok(t, DIR "/out/final.svg")) {
+        CFT_CHECK(t, xml_count(text, "line", "slip") == moved, "%d slip marks, %d nodes moved",
+                  xml_count(text, "line", "slip"), moved);
+        CFT_CHECK(t, strstr(text, "largest substrate slip") != NULL, "no slip caption");
+    }
+}
+
+/* strip: two finished runs in one picture; bad arguments fail with the documented codes. */
+static void test_strip(cft *t)
+{
+    int b2 = 0, b3 = 0;
+    const char *p;
+    fresh();
+    CFT_REQUIRE(t, cli("run scenes/small.scene --set H=2 --set stop=first --out " DIR "/h2") == 0 &&
+                       cli("run scenes/small.scene --set stop=first --out " DIR "/h3") == 0,
+                "runs failed");
+    slurp(DIR "/h2/summary.txt");
+    if ((p = strstr(text, "\nbreaks: "))) b2 = atoi(p + 9);
+    slurp(DIR "/h3/summary.txt");
+    if ((p = strstr(text, "\nbreaks: "))) b3 = atoi(p + 9);
+    CFT_REQUIRE(t, cli("strip " DIR "/strip.svg " DIR "/h2 " DIR "/h3") == 0, "strip failed");
+    if (svg_ok(t, DIR "/strip.svg")) {
+        CFT_CHECK(t, xml_count(text, "g", "film") == 2, "strip: %d panels", xml_count(text, "g", "film"));
+        CFT_CHECK(t, xml_count(text, "line", "broken") == b2 + b3, "strip: %d marks, %d + %d breaks",
+                  xml_count(text, "line", "broken"), b2, b3);
+        CFT_CHECK(t, strstr(text, "H = 2,") && strstr(text, "H = 3,"), "strip captions");
+        CFT_CHECK(t, xml_count(text, "g", "legend") == 1, "strip: one legend");
+    }
+    CFT_CHECK(t, cli("strip " DIR "/x.svg") == EXIT_CF_USAGE, "strip without runs");
+    CFT_CHECK(t, cli("strip " DIR "/x.svg " DIR "/nothere") == EXIT_CF_INPUT &&
+                     slurp(DIR "/stderr.txt") > 0 && strstr(text, DIR "/nothere"),
+              "strip of a missing run: %s", text);
+    CFT_CHECK(t, slurp(DIR "/x.svg") < 0, "a failed strip wrote its picture");
+    CFT_CHECK(t, cli("strip /nonexistent-dir/x.svg " DIR "/h2") == EXIT_CF_OUTPUT, "strip to a bad path");
+}
+
+/* merge of a tiny sweep: phase.svg has a cell per run, times.svg a point per completion. */
+static void test_sweep_figures(cft *t)
+{
+    FILE *f;
+    int tc = 0, tp = 0;
+    const char *p;
+    fresh();
+    f = fopen(DIR "/grid.spec", "w");
+    CFT_REQUIRE(t, f != NULL, "cannot write the spec");
+    fputs("L = 6\nH = 2\nstop = both\nS2 = 0.01, 0.05\ntd = 1..3\n", f);
+    fclose(f);
+    CFT_REQUIRE(t, cli("sweep " DIR "/grid.spec --out " DIR "/out -j 2") == 0 &&
+                       cli("merge " DIR "/grid.spec --out " DIR "/out") == 0, "sweep + merge failed");
+    slurp(DIR "/out/results.csv");
+    for (p = strchr(text, '\n'); p && p[1]; p = strchr(p + 1, '\n')) {
+        int run, tcr, tpe;
+        double s2;
+        char td[16];
+        if (sscanf(p + 1, "%d,%lf,%15[^,],ok,%*[a-z],%d,%d", &run, &s2, td, &tcr, &tpe) == 5) {
+            tc += tcr > 0;
+            tp += tpe > 0;
+        }
+    }
+    CFT_CHECK(t, tc + tp > 0, "the sweep completed nothing: %s", text);
+    if (svg_ok(t, DIR "/out/times.svg")) {
+        CFT_CHECK(t, xml_count(text, "circle", "tc") == tc && xml_count(text, "rect", "tp") == tp,
+                  "times.svg: %d/%d points, results.csv %d/%d", xml_count(text, "circle", "tc"),
+                  xml_count(text, "rect", "tp"), tc, tp);
+        CFT_CHECK(t, strstr(text, ">td<") && strstr(text, "S2 = 0.01") && strstr(text, "S2 = 0.05"),
+                  "times.svg: axis or legend labels");
+    }
+    if (svg_ok(t, DIR "/out/phase.svg"))
+        CFT_CHECK(t, xml_count(text, "rect", "cell-c") + xml_count(text, "rect", "cell-p") +
+                             xml_count(text, "rect", "cell-b") + xml_count(text, "rect", "cell-n") == 6,
+                  "phase.svg: not one cell per run");
+}
+
+/* The progress line appears with --progress on a run over a second, and never otherwise. */
+static void test_progress(cft *t)
+{
+    struct timespec t0, t1;
+    double took;
+    fresh(); /* without --progress (and no tty) stderr stays empty: test_run_files checks it */
+    clock_gettime(CLOCK_MONOTONIC, &t0);
+    CFT_REQUIRE(t, cli("run scenes/small.scene --set H=5 --set L=16 --progress") == 0, "run failed");
+    clock_gettime(CLOCK_MONOTONIC, &t1);
+    took = (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec);
+    slurp(DIR "/stderr.txt");
+    if (took > 1.5) /* the line only appears after a second: a very fast machine shows none */
+        CFT_CHECK(t, strstr(text, "\rtimestep ") && strstr(text, " updates, ") &&
+                         strstr(text, " breaks, ") && text[strlen(text) - 1] == '\n',
+                  "--progress line after %.1f s: '%s'", took, text);
+    else
+        CFT_CHECK(t, text[0] == '\0' || strstr(text, "\rtimestep "), "stderr: %s", text);
+    slurp_to(DIR "/stdout.txt", other);
+    CFT_CHECK(t, !strncmp(other, "scene: ", 7), "--progress changed stdout");
+    CFT_CHECK(t, cli("run scenes/small.scene --snapshots 1,x --out " DIR "/o") == EXIT_CF_USAGE &&
+                     slurp(DIR "/stderr.txt") > 0 && strstr(text, "--snapshots '1,x'"),
+              "bad --snapshots: %s", text);
+    CFT_CHECK(t, cli("run scenes/small.scene --snapshots -1 --out " DIR "/o") == EXIT_CF_USAGE,
+              "--snapshots -1");
+    CFT_CHECK(t, cli("run scenes/small.scene --snapshots 1") == EXIT_CF_USAGE &&
+                     slurp(DIR "/stderr.txt") > 0 && strstr(text, "needs --out"),
+              "--snapshots without --out: %s", text);
+}
+
+void suite_figures(cft *t)
+{
+    cft_run(t, "figures/xml_checker", CFT_QUICK, test_xml_checker);
+    cft_run(t, "figures/json_checker", CFT_QUICK, test_json_checker);
+    cft_run(t, "figures/run_files_and_snapshots", CFT_QUICK, test_run_files);
+    cft_run(t, "figures/slip_marks", CFT_QUICK, test_slip_marks);
+    cft_run(t, "figures/strip", CFT_QUICK, test_strip);
+    cft_run(t, "figures/sweep_times_and_phase", CFT_QUICK, test_sweep_figures);
+    cft_run(t, "figures/progress_and_options", CFT_QUICK, test_progress);
+}
