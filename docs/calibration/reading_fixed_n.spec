@@ -1,0 +1,14 @@
+# reading_fixed_n - reading 2 on the coarse slip-table grid at two more N (fixed_updates = 20000,
+# 50000) around the N = 30000 of reading_fixed.spec: is its near-match robust in N?
+L = 20
+H = 8
+S1 = 0.1
+criterion = stagnation
+breaks = until_stable
+slip_rule = gate
+slip_ky = 1
+stop = first
+fixed_updates = 20000, 50000
+vth = 1e-4, inf
+S2 = 0.04, 0.05, 0.06, 0.07
+td = 1, 5, 20, 40, 80

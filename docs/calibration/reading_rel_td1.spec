@@ -1,0 +1,14 @@
+# reading_rel_td1 - the t_d = 1 cross-over in S2 under reading 1 (criterion = stagnation_rel,
+# ftol = 1e-5), the grid of golden/sweeps/s2_crossover_td1.spec.
+L = 20
+H = 8
+S1 = 0.1
+breaks = until_stable
+slip_rule = gate
+slip_ky = 1
+stop = first
+criterion = stagnation_rel
+ftol = 1e-5
+td = 1
+vth = 1e-4, inf
+S2 = 0.02, 0.025, 0.03, 0.035, 0.04, 0.045, 0.05, 0.055, 0.06, 0.065, 0.07, 0.075, 0.08
