@@ -141,7 +141,8 @@ typedef struct cf_scene {
     double r;                /* drying ratio r, (1, 100], with b / ln r <= 7 (1.1) */
     double dry_tol;          /* a layer is saturated when d_n - d_min < dry_tol, (0, 1) (1e-7) */
     double dt;               /* relaxation step; positions move by F dt^2, (0, 0.5) and, with
-                                slip, dt^2 (2 + slip_ky) < 2: the stability bound (0.005) */
+                                slip, dt^2 (2 + slip_ky + 4 substrate_k) < 2: the stability
+                                bound (0.005) */
     double ftol;             /* force tolerance of both criteria, (0, 1) (1e-7) */
     cf_criterion criterion;  /* termination reading of spec section 3 (stagnation) */
     cf_break_mode breaks;    /* one break per timestep or until stable (one) */
@@ -163,12 +164,14 @@ typedef struct cf_scene {
     cf_peel_rule peel_rule;  /* when peeling completes (all) */
     int flow_m;              /* solver flow: largest step, in paper updates, 1..1000000, with
                                 flow_m dt^2 bound <= 1 for stagnation (every mode decays
-                                monotonically) and < 2 for force (stable); bound = 8, or
-                                2 + slip_ky with slip if larger (100) */
+                                monotonically) and < 2 for force (stable); bound =
+                                max(8, 2 + slip_ky + 4 substrate_k) with slip on the
+                                substrate, else 8 (100) */
     double substrate_k;      /* springs joining neighbouring substrate nodes (spec section 8,
                                 untried reading 5): stiffness, natural length 1, never dry or
-                                break; they act only while the substrate slides (vth finite,
-                                slip_site = substrate); 0 = none, [0, 1e6] (0) */
+                                break; they act only while the substrate slides, so
+                                substrate_k > 0 requires vth finite and slip_site =
+                                substrate; 0 = none, [0, 1e6] (0) */
 } cf_scene;
 
 /* One broken spring, in the order they broke. */
@@ -276,8 +279,11 @@ int cf_dry_saturation_step(double b, double r, double tol);
  * the same future bit for bit. The bytes carry a magic, CF_CHECKPOINT_VERSION, their length,
  * every scene field and an FNV-1a 64 checksum. Restore into a sim fresh from cf_init() with the
  * same scene:  cf_init(&s, mem, n, &sim);  st = cf_checkpoint_restore(sim, buf, len);
- * CF_ERR_CKPT_FORMAT (magic or version), CF_ERR_CKPT_CORRUPT (truncated, checksum, a value out
- * of range) and CF_ERR_CKPT_SCENE (scene differs) are detected before anything is loaded. */
+ * CF_ERR_CKPT_FORMAT (magic or version), CF_ERR_CKPT_CORRUPT (truncated or checksum) and
+ * CF_ERR_CKPT_SCENE (scene differs) are detected before anything is loaded. A value out of range
+ * inside intact bytes (a count, a spring index, a flag; only a faulty writer makes one) is found
+ * while loading: the restore returns CF_ERR_CKPT_CORRUPT and leaves the sim half loaded and
+ * unusable (its error is set, so cf_step returns CF_ERR_CKPT_CORRUPT); cf_init it again. */
 #define CF_CHECKPOINT_VERSION 1
 cf_status cf_checkpoint_bytes(const cf_sim *sim, size_t *bytes); /* exact size of a save */
 /* Write the state into buf (at least cf_checkpoint_bytes); *written = bytes used. */

@@ -20,34 +20,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-typedef struct ws {
-    void *mem;
-    cf_sim *sim;
-} ws;
-
-static cf_sim *ws_init(ws *w, const cf_scene *s)
-{
-    size_t n = 0;
-    w->sim = 0;
-    w->mem = 0;
-    if (cf_workspace_bytes(s, &n) != CF_OK) return 0;
-    w->mem = malloc(n);
-    if (!w->mem) return 0;
-    if (cf_init(s, w->mem, n, &w->sim) != CF_OK) {
-        free(w->mem);
-        w->mem = 0;
-        w->sim = 0;
-    }
-    return w->sim;
-}
-
-static void ws_free(ws *w)
-{
-    free(w->mem);
-    w->mem = 0;
-    w->sim = 0;
-}
-
 /* L = 12, H = 3: the engine suite's small scene; its first relaxation is about 1e5 updates. */
 static void small(cf_scene *s)
 {
@@ -59,8 +31,8 @@ static void small(cf_scene *s)
 /* Updates of the first relaxation (T = 1) of scene s, and its status; -1 if no workspace. */
 static int64_t first_relax(const cf_scene *s, cf_status *st, cf_relax_record *rec)
 {
-    ws w;
-    cf_sim *sim = ws_init(&w, s);
+    cft_sim w;
+    cf_sim *sim = cft_sim_open(&w, s);
     int saturated;
     int64_t n;
     if (!sim) return -1;
@@ -69,7 +41,7 @@ static int64_t first_relax(const cf_scene *s, cf_status *st, cf_relax_record *re
     *st = cf_relax(sim);
     *rec = sim->last_relax;
     n = sim->last_relax.updates;
-    ws_free(&w);
+    cft_sim_close(&w);
     return n;
 }
 
@@ -112,7 +84,7 @@ static void test_fixed_updates(cft *t)
     cf_scene s;
     cf_status st;
     cf_relax_record rec;
-    ws w;
+    cft_sim w;
     cf_sim *sim;
     int i;
     small(&s);
@@ -127,7 +99,7 @@ static void test_fixed_updates(cft *t)
     s.fixed_updates = 2000;
     s.breaks = CF_BREAK_UNTIL_STABLE;
     s.max_steps = 12;
-    sim = ws_init(&w, &s);
+    sim = cft_sim_open(&w, &s);
     CFT_REQUIRE(t, sim != 0, "no workspace");
     for (i = 0; i < 12; i++) {
         const int64_t before = sim->updates;
@@ -139,7 +111,7 @@ static void test_fixed_updates(cft *t)
                   sim->n_breaks - nb);
         if (cf_done(sim)) break;
     }
-    ws_free(&w);
+    cft_sim_close(&w);
 }
 
 /* ---- dry_schedule = front ----------------------------------------------------------------- */
@@ -167,13 +139,13 @@ static void test_front_schedule(cft *t)
         {1, 0, 0}, {2, 0, 0}, {2, 1, 0}, {2, 2, 0}, {2, 2, 1}, {2, 2, 2},
         {3, 2, 2}, {4, 2, 2}, {4, 3, 2}, {4, 4, 2}, {4, 4, 3}, {4, 4, 4}};
     cf_scene s;
-    ws w;
+    cft_sim w;
     cf_sim *sim;
     int T, p, sat;
     small(&s);
     s.td = 2;
     s.dry_schedule = CF_DRY_FRONT;
-    sim = ws_init(&w, &s);
+    sim = cft_sim_open(&w, &s);
     CFT_REQUIRE(t, sim != 0, "no workspace");
     for (T = 1; T <= 12; T++) {
         int changed = cf_drying_apply(sim, T, &sat), i, ok = 1;
@@ -208,30 +180,30 @@ static void test_front_schedule(cft *t)
               "T=%d: saturated %d with layers at %d %d %d", T, sat, layer_length_step(sim, 3),
               layer_length_step(sim, 2), layer_length_step(sim, 1));
     /* the lag schedule (default) at the same T differs: every started layer shrinks */
-    ws_free(&w);
+    cft_sim_close(&w);
     small(&s);
     s.td = 2;
-    sim = ws_init(&w, &s);
+    sim = cft_sim_open(&w, &s);
     CFT_REQUIRE(t, sim != 0, "no workspace");
     cf_drying_apply(sim, 8, &sat);
     CFT_CHECK(t, layer_length_step(sim, 3) == 8 && layer_length_step(sim, 2) == 6 &&
                      layer_length_step(sim, 1) == 4,
               "lag schedule at T=8: %d %d %d", layer_length_step(sim, 3),
               layer_length_step(sim, 2), layer_length_step(sim, 1));
-    ws_free(&w);
+    cft_sim_close(&w);
 }
 
 /* With adhesion_dries the adhesion springs are one more layer at the end of the sweep. */
 static void test_front_with_adhesion(cft *t)
 {
     cf_scene s;
-    ws w;
+    cft_sim w;
     cf_sim *sim;
     int sat, nh;
     small(&s);
     s.dry_schedule = CF_DRY_FRONT;
     s.adhesion_dries = 1;
-    sim = ws_init(&w, &s);
+    sim = cft_sim_open(&w, &s);
     CFT_REQUIRE(t, sim != 0, "no workspace");
     nh = sim->n_horizontal;
     cf_drying_apply(sim, 3, &sat); /* td = 1: layers 3, 2, 1 have one step, adhesion none */
@@ -243,7 +215,7 @@ static void test_front_with_adhesion(cft *t)
               layer_length_step(sim, 3));
     cf_drying_apply(sim, 5, &sat);
     CFT_CHECK(t, layer_length_step(sim, 3) == 2, "T=5: top at %d", layer_length_step(sim, 3));
-    ws_free(&w);
+    cft_sim_close(&w);
 }
 
 /* ---- slip_site = bottom ------------------------------------------------------------------- */
@@ -251,14 +223,14 @@ static void test_front_with_adhesion(cft *t)
 static void test_bottom_slip(cft *t)
 {
     cf_scene s;
-    ws w;
+    cft_sim w;
     cf_sim *sim;
     int i, T, fixed_sub = 1, pinned = 1, moved = 0, gated = 1;
     double f2;
     small(&s);
     s.vth = 1e3; /* finite, but no force reaches it: row 1 must never move horizontally */
     s.slip_site = CF_SLIP_BOTTOM;
-    sim = ws_init(&w, &s);
+    sim = cft_sim_open(&w, &s);
     CFT_REQUIRE(t, sim != 0, "no workspace");
     CFT_CHECK(t, sim->slip == 0 && sim->slip_bottom == 1, "slip %d slip_bottom %d", sim->slip,
               sim->slip_bottom);
@@ -271,12 +243,12 @@ static void test_bottom_slip(cft *t)
     CFT_CHECK(t, fixed_sub, "a substrate node moved");
     CFT_CHECK(t, pinned, "a bottom-row node moved horizontally under |Fx| <= vth");
     CFT_CHECK(t, moved, "no bottom-row node moved vertically");
-    ws_free(&w);
+    cft_sim_close(&w);
 
     /* vth = 1e-4: row 1 slides where |Fx| > vth; forces of pinned nodes are zeroed, and the
      * returned fmax is that of the gated forces */
     s.vth = 1e-4;
-    sim = ws_init(&w, &s);
+    sim = cft_sim_open(&w, &s);
     CFT_REQUIRE(t, sim != 0, "no workspace");
     for (T = 0; T < 4; T++) CFT_REQUIRE(t, cf_step(sim) == CF_OK, "step %d", T + 1);
     moved = 0;
@@ -294,17 +266,17 @@ static void test_bottom_slip(cft *t)
         CFT_CHECK(t, f2 == m, "fmax2 %g is not that of the gated forces %g", f2, m);
         CFT_CHECK(t, gated, "a bottom-row force within vth was not zeroed");
     }
-    ws_free(&w);
+    cft_sim_close(&w);
 
     /* substrate slip (the default site) differs: the substrate moves */
     s.slip_site = CF_SLIP_SUBSTRATE;
-    sim = ws_init(&w, &s);
+    sim = cft_sim_open(&w, &s);
     CFT_REQUIRE(t, sim != 0, "no workspace");
     for (T = 0; T < 4; T++) CFT_REQUIRE(t, cf_step(sim) == CF_OK, "step %d", T + 1);
     moved = 0;
     for (i = 0; i < sim->L; i++) moved |= sim->x[i] != (double)i;
     CFT_CHECK(t, moved, "substrate slip: no substrate node moved");
-    ws_free(&w);
+    cft_sim_close(&w);
 }
 
 /* ---- peel_rule = side --------------------------------------------------------------------- */
@@ -318,14 +290,14 @@ static void brk(cf_sim *sim, int s)
 static void test_peel_side(cft *t)
 {
     cf_scene s;
-    ws w;
+    cft_sim w;
     cf_sim *sim;
     int c, p, h, i, j, rule;
     for (rule = 0; rule < 2; rule++) {
         const int side = rule == 1;
         small(&s);
         s.peel_rule = side ? CF_PEEL_SIDE : CF_PEEL_ALL;
-        sim = ws_init(&w, &s);
+        sim = cft_sim_open(&w, &s);
         CFT_REQUIRE(t, sim != 0, "no workspace");
         /* no crack, every adhesion spring but the rightmost broken: not peeled by either rule */
         for (i = 0; i < sim->L - 1; i++) brk(sim, sim->n_horizontal + i);
@@ -342,17 +314,17 @@ static void test_peel_side(cft *t)
         brk(sim, sim->n_horizontal + sim->L - 1);
         cf_topology_update(sim, &c, &p, &h);
         CFT_CHECK(t, p == 1, "%s: all adhesion broken, peeled %d", side ? "side" : "all", p);
-        ws_free(&w);
+        cft_sim_close(&w);
     }
     /* a piece above a horizontal crack has no node in row 1: it is not a lifted side */
     small(&s);
     s.peel_rule = CF_PEEL_SIDE;
-    sim = ws_init(&w, &s);
+    sim = cft_sim_open(&w, &s);
     CFT_REQUIRE(t, sim != 0, "no workspace");
     for (i = 0; i < sim->L; i++) brk(sim, sim->n_horizontal + 2 * sim->L + i); /* rows 2-3 */
     cf_topology_update(sim, &c, &p, &h);
     CFT_CHECK(t, h && !p && !c, "horizontal crack: hcracked %d peeled %d cracked %d", h, p, c);
-    ws_free(&w);
+    cft_sim_close(&w);
 }
 
 /* ---- substrate_k ------------------------------------------------------------------------ */
@@ -365,14 +337,14 @@ static void test_peel_side(cft *t)
 static void test_substrate_springs(cft *t)
 {
     cf_scene s;
-    ws w0, w2;
+    cft_sim w0, w2;
     cf_sim *a, *b;
     int T, differ = 0, i;
     small(&s);
     s.vth = 0.0;
-    a = ws_init(&w0, &s);
+    a = cft_sim_open(&w0, &s);
     s.substrate_k = 2.0;
-    b = ws_init(&w2, &s);
+    b = cft_sim_open(&w2, &s);
     CFT_REQUIRE(t, a && b, "no workspace");
     a->x[5] += 0.1;
     b->x[5] += 0.1;
@@ -389,20 +361,20 @@ static void test_substrate_springs(cft *t)
         CFT_CHECK(t, a->fx[4] == 0.0 && a->fx[6] == 0.0 && b->fx[4] > 0.0 && b->fx[6] > 0.0,
                   "neighbours: without %g %g, with %g %g", a->fx[4], a->fx[6], b->fx[4], b->fx[6]);
     }
-    ws_free(&w0);
-    ws_free(&w2);
+    cft_sim_close(&w0);
+    cft_sim_close(&w2);
     small(&s);
     s.vth = 1e-4;
-    a = ws_init(&w0, &s);
+    a = cft_sim_open(&w0, &s);
     s.substrate_k = 1.0;
-    b = ws_init(&w2, &s);
+    b = cft_sim_open(&w2, &s);
     CFT_REQUIRE(t, a && b, "no workspace");
     for (T = 0; T < 3; T++)
         CFT_REQUIRE(t, cf_step(a) == CF_OK && cf_step(b) == CF_OK, "step %d", T + 1);
     for (i = 0; i < a->L; i++) differ |= a->x[i] != b->x[i];
     CFT_CHECK(t, differ, "substrate_k = 1 changed no substrate position");
-    ws_free(&w0);
-    ws_free(&w2);
+    cft_sim_close(&w0);
+    cft_sim_close(&w2);
     /* the stability bound grows with the springs */
     small(&s);
     s.vth = 1e-4;
@@ -413,8 +385,20 @@ static void test_substrate_springs(cft *t)
         s.substrate_k = 2.0;
         CFT_CHECK(t, cf_scene_validate(&s, &field, &why) == CF_ERR_RANGE && !strcmp(field, "dt"),
                   "dt 0.45 with substrate_k 2: field '%s'", field ? field : "");
-        s.substrate_k = -1.0;
+        /* the springs act only on a sliding substrate: anywhere else they are refused, on the
+         * key that makes them idle (so that a scene file may name substrate_k first) */
         s.dt = 0.005;
+        s.substrate_k = 1.0;
+        s.slip_site = CF_SLIP_BOTTOM;
+        CFT_CHECK(t, cf_scene_validate(&s, &field, &why) == CF_ERR_RANGE &&
+                         !strcmp(field, "slip_site"),
+                  "substrate_k 1 with slip_site bottom: field '%s'", field ? field : "");
+        s.slip_site = CF_SLIP_SUBSTRATE;
+        s.vth = HUGE_VAL;
+        CFT_CHECK(t, cf_scene_validate(&s, &field, &why) == CF_ERR_RANGE && !strcmp(field, "vth"),
+                  "substrate_k 1 without slip: field '%s'", field ? field : "");
+        s.vth = 1e-4;
+        s.substrate_k = -1.0;
         CFT_CHECK(t, cf_scene_validate(&s, &field, &why) == CF_ERR_RANGE &&
                          !strcmp(field, "substrate_k"),
                   "substrate_k -1: field '%s'", field ? field : "");

@@ -15,7 +15,7 @@
  * at a minimum (and not a maximum) along d.
  * Step cap: no node moves by more than DMAX = 0.1 lattice spacings in one line search (LAMMPS's
  * dmax 0.1): a long step across a floppy film could reach another basin (spec section 8).
- * The first trial step is the last accepted one (or 1, the first time), capped.
+ * The first trial step is the last search's final step (or 1, the first time), capped.
  * Stops at the first evaluation with fmax < ftol. Sums over nodes in canonical order
  * (bit-reproducible). `updates` counts force evaluations after the first. A line search that
  * has not converged after LS_MAX evaluations takes its last point and restarts with d = F. */
@@ -23,24 +23,9 @@
 
 #include <math.h>
 
-#if defined(__GNUC__)
-#define SQRT __builtin_sqrt /* inlined IEEE sqrt/fabs under -ffreestanding (see relax_paper.c) */
-#define FABS __builtin_fabs
-#else
-#define SQRT sqrt
-#define FABS fabs
-#endif
-
 #define ETA 0.1
 #define DMAX 0.1
 #define LS_MAX 20
-
-static cf_status check_force(double f2)
-{
-    if (f2 != f2) return CF_ERR_NAN;
-    if (f2 > CF_FORCE_LIMIT * CF_FORCE_LIMIT) return CF_ERR_DIVERGED;
-    return CF_OK;
-}
 
 /* Vectors over the free nodes (rows 1..H, no slip), split in x and y arrays. */
 static double dot(int count, const double *ax, const double *ay, const double *bx,
@@ -98,7 +83,7 @@ cf_status cf_relax_cg(cf_sim *sim)
     double f2 = cf_forces(sim), f, prev, t_last = 1.0;
     int64_t n = 0;
     int i;
-    cf_status st = check_force(f2);
+    cf_status st = cf_check_force(f2);
     f = SQRT(f2);
     prev = f;
     sim->last_relax.fmax_first = f;
@@ -109,6 +94,7 @@ cf_status cf_relax_cg(cf_sim *sim)
     while (st == CF_OK && !(f < tol)) {
         double s0 = dot(count, fx, fy, dx, dy), tmax, t, lo = 0.0, slo, hi = 0.0, shi = 0.0;
         double pa = 0.0, ps = 0.0, beta, gg;
+        double t_eval = 0.0; /* the last step evaluated: a failed search ends there */
         int ls, bracketed = 0, accepted = 0;
         if (!(s0 > 0.0)) { /* not downhill: restart along F */
             for (i = 0; i < count; i++) {
@@ -133,9 +119,10 @@ cf_status cf_relax_cg(cf_sim *sim)
                 y[i] = oy[i] + t * dy[i];
             }
             n++;
+            t_eval = t;
             prev = f;
             f2 = cf_forces(sim);
-            st = check_force(f2);
+            st = cf_check_force(f2);
             f = SQRT(f2);
             if (st != CF_OK) break;
             s = dot(count, fx, fy, dx, dy);
@@ -156,7 +143,7 @@ cf_status cf_relax_cg(cf_sim *sim)
             t = next_step(lo, slo, bracketed, hi, shi, pa, ps, tmax);
         }
         if (st != CF_OK) break;
-        t_last = t;
+        t_last = t_eval; /* = t when accepted */
         /* PR+ from the old force g to the new F; a failed line search restarts along F */
         gg = dot(count, gx, gy, gx, gy);
         beta = accepted ? (dot(count, fx, fy, fx, fy) - dot(count, fx, fy, gx, gy)) / gg : 0.0;

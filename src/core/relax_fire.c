@@ -21,12 +21,6 @@
 
 #include <math.h>
 
-#if defined(__GNUC__)
-#define SQRT __builtin_sqrt /* inlined IEEE sqrt under -ffreestanding (see relax_paper.c) */
-#else
-#define SQRT sqrt
-#endif
-
 #define N_MIN 5
 #define F_INC 1.1
 #define F_DEC 0.5
@@ -35,13 +29,6 @@
 #define DT_START 0.05
 #define DT_MAX (10.0 * DT_START)
 #define DT_MIN (0.02 * DT_START)
-
-static cf_status check_force(double f2)
-{
-    if (f2 != f2) return CF_ERR_NAN;
-    if (f2 > CF_FORCE_LIMIT * CF_FORCE_LIMIT) return CF_ERR_DIVERGED;
-    return CF_OK;
-}
 
 cf_status cf_relax_fire(cf_sim *sim)
 {
@@ -55,7 +42,7 @@ cf_status cf_relax_fire(cf_sim *sim)
     double f2 = cf_forces(sim), f, prev, dt = DT_START, alpha = ALPHA_START;
     int64_t n = 0;
     int i, since_uphill = 0;
-    cf_status st = check_force(f2);
+    cf_status st = cf_check_force(f2);
     f = SQRT(f2);
     prev = f;
     sim->last_relax.fmax_first = f;
@@ -100,7 +87,7 @@ cf_status cf_relax_fire(cf_sim *sim)
         n++;
         prev = f;
         f2 = cf_forces(sim);
-        st = check_force(f2);
+        st = cf_check_force(f2);
         f = SQRT(f2);
     }
     sim->last_relax.updates = n;

@@ -34,27 +34,15 @@
  * mode with z = h lambda lies in [0, 1) for z <= 1 and in (-1, 1) for z < 2 (c <= 1/2, and
  * c >= 1/4 for m >= 2), so flow's bounds on flow_m hold unchanged.
  * With the trajectory that close, the stopping update dominates the error: where a step of
- * m > 1 meets the stagnation test (the prediction above missed the stop), flow2 goes back to the
- * step's start and takes single paper updates until the paper's own test fires (at most m more
+ * m > 1 meets the stagnation test (the prediction above missed the stop), or where the per-update
+ * change d of the max force changes sign between two steps (fmax turned from falling to rising or
+ * back: |d| passed through zero inside the step, so the paper's |fmax(k) - fmax(k-1)| < ftol may
+ * have fired there although neither end of the step shows it), flow2 goes back to the step's
+ * start and takes single paper updates until the paper's own test fires (at most m more
  * evaluations, plus one to recompute the forces there, all counted). */
 #include "sim.h"
 
 #include <math.h>
-
-#if defined(__GNUC__)
-#define SQRT __builtin_sqrt /* inlined IEEE sqrt/fabs under -ffreestanding (see relax_paper.c) */
-#define FABS __builtin_fabs
-#else
-#define SQRT sqrt
-#define FABS fabs
-#endif
-
-static cf_status check_force(double f2)
-{
-    if (f2 != f2) return CF_ERR_NAN;
-    if (f2 > CF_FORCE_LIMIT * CF_FORCE_LIMIT) return CF_ERR_DIVERGED;
-    return CF_OK;
-}
 
 /* x <- x + F h for every node that can move (rows 1..H, and row 0 with slip): the expression of
  * the paper's update_positions, so that h = 1.0 * dt^2 gives its bits. */
@@ -92,7 +80,7 @@ static cf_status move2(cf_sim *sim, double h, double c)
         x[n] = x[n] + fx[n] * h;
         y[n] = y[n] + fy[n] * h;
     }
-    st = check_force(cf_forces(sim));
+    st = cf_check_force(cf_forces(sim));
     if (st != CF_OK) return st;
     for (n = 0; n < count; n++) {
         x[n] = x0[n] + h * (a * gx[n] + c * fx[n]);
@@ -143,7 +131,7 @@ cf_status cf_relax_flow(cf_sim *sim)
     double f2 = cf_forces(sim), f, prev, d = 0.0, d_prev = 0.0;
     int64_t n = 0, m = 1, m_prev = 1;
     int have_prev = 0;
-    cf_status st = check_force(f2);
+    cf_status st = cf_check_force(f2);
     f = SQRT(f2);
     prev = f;
     sim->last_relax.fmax_first = f;
@@ -159,7 +147,7 @@ cf_status cf_relax_flow(cf_sim *sim)
             restore(sim);
             n++;
             f2 = cf_forces(sim);
-            st = check_force(f2);
+            st = cf_check_force(f2);
             f = SQRT(f2);
             if (st != CF_OK) break;
             mcap = 1;
@@ -182,7 +170,7 @@ cf_status cf_relax_flow(cf_sim *sim)
         n++;
         prev = f;
         f2 = cf_forces(sim);
-        st = check_force(f2);
+        st = cf_check_force(f2);
         f = SQRT(f2);
         d = (f - prev) / (double)m;
     }

@@ -31,17 +31,6 @@
 
 #include <math.h>
 
-/* The core is built -ffreestanding, which turns off the compiler's builtins: sqrt and fabs
- * would be calls into libm (one per spring and update), and a call cannot be vectorised. The
- * builtins are the same IEEE-754 operations (sqrt correctly rounded, fabs a sign-bit clear),
- * inlined as instructions where the target has them and calls to libm where it has not. */
-#if defined(__GNUC__)
-#define SQRT __builtin_sqrt
-#define FABS __builtin_fabs
-#else
-#define SQRT sqrt
-#define FABS fabs
-#endif
 
 #define W 8       /* lanes per chunk: one AVX-512 vector, two AVX2, four SSE2 or NEON */
 #if W != 8
@@ -504,7 +493,9 @@ static void update_positions(cf_sim *sim, double dt2)
     }
 }
 
-static cf_status check_force(double f2)
+/* A max node force squared that is NaN (or from an infinite force) or beyond CF_FORCE_LIMIT is
+ * a fault of the relaxation, never a state to go on from. Shared by every solver. */
+cf_status cf_check_force(double f2)
 {
     if (f2 != f2) return CF_ERR_NAN;
     if (f2 > CF_FORCE_LIMIT * CF_FORCE_LIMIT) return CF_ERR_DIVERGED;
@@ -530,7 +521,7 @@ cf_status cf_relax(cf_sim *sim)
     const int64_t cap = sim->sc.max_updates, fixed = sim->sc.fixed_updates;
     double f2 = cf_forces(sim), f, prev;
     int64_t n = 0;
-    cf_status st = check_force(f2);
+    cf_status st = cf_check_force(f2);
     f = SQRT(f2);
     prev = f;
     sim->last_relax.fmax_first = f;
@@ -546,7 +537,7 @@ cf_status cf_relax(cf_sim *sim)
         n++;
         prev = f;
         f2 = cf_forces(sim);
-        st = check_force(f2);
+        st = cf_check_force(f2);
         f = SQRT(f2);
     }
     sim->last_relax.updates = n;

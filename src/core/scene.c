@@ -45,8 +45,10 @@ void cf_scene_default(cf_scene *s)
  * (the stagnation criterion stops on any two equal successive force maxima). */
 static double stiffness_bound(const cf_scene *s)
 {
-    /* substrate springs: two more per node, each adding at most 2 substrate_k to the row sum */
-    const double slip = s->vth <= DBL_MAX ? (2.0 + s->slip_ky) + 4.0 * s->substrate_k : 0.0;
+    /* substrate springs (only on a sliding substrate): two more per substrate node, each
+     * adding at most 2 substrate_k to the row sum */
+    const double springs = s->slip_site == CF_SLIP_SUBSTRATE ? 4.0 * s->substrate_k : 0.0;
+    const double slip = s->vth <= DBL_MAX ? (2.0 + s->slip_ky) + springs : 0.0;
     return slip > 8.0 ? slip : 8.0;
 }
 
@@ -81,9 +83,8 @@ cf_status cf_scene_validate(const cf_scene *s, const char **field, const char **
         REJECT("r", "a number in (1, 100] with b / ln r <= 7 (d_min = exp(-b / ln r) >= 1e-3)");
     if (!(s->dry_tol > 0.0 && s->dry_tol < 1.0)) REJECT("dry_tol", "a number in (0, 1)");
     if (!(s->dt > 0.0 && s->dt * s->dt * stiffness_bound(s) < 2.0))
-        REJECT("dt", "a number in (0, 0.5), and dt^2 (2 + slip_ky + 4 substrate_k) < 2 with slip: "
-                     "larger steps "
-                     "make x <- x + F dt^2 unstable");
+        REJECT("dt", "a number in (0, 0.5), and dt^2 (2 + slip_ky + 4 substrate_k) < 2 with slip "
+                     "on the substrate: larger steps make x <- x + F dt^2 unstable");
     if (!(s->ftol > 0.0 && s->ftol < 1.0)) REJECT("ftol", "a number in (0, 1)");
     if (s->criterion != CF_CRIT_FORCE && s->criterion != CF_CRIT_STAGNATION &&
         s->criterion != CF_CRIT_STAGNATION_REL)
@@ -127,6 +128,15 @@ cf_status cf_scene_validate(const cf_scene *s, const char **field, const char **
         REJECT("peel_rule", "all or side");
     if (!(s->substrate_k >= 0.0 && s->substrate_k <= 1e6))
         REJECT("substrate_k", "a number in [0, 1e6] (0: no substrate springs)");
+    /* The substrate springs join substrate nodes, which move only when the substrate slides:
+     * anywhere else they would be silently ignored. Blamed on the other key, so that a scene
+     * file may set substrate_k before vth or slip_site. */
+    if (s->substrate_k > 0.0 && !(s->vth <= DBL_MAX))
+        REJECT("vth", "a finite number >= 0 when substrate_k > 0 (substrate springs act only "
+                      "while the substrate slides)");
+    if (s->substrate_k > 0.0 && s->slip_site != CF_SLIP_SUBSTRATE)
+        REJECT("slip_site", "substrate when substrate_k > 0 (the springs join the substrate "
+                            "nodes, which do not move with slip_site = bottom)");
     if (s->flow_m < 1 || s->flow_m > 1000000) REJECT("flow_m", "an integer in [1, 1000000]");
     if (s->solver == CF_SOLVER_FLOW || s->solver == CF_SOLVER_FLOW2) {
         /* Stagnation compares force maxima of successive steps, which means what it means for
@@ -134,7 +144,8 @@ cf_status cf_scene_validate(const cf_scene *s, const char **field, const char **
         const double h = (double)s->flow_m * s->dt * s->dt * stiffness_bound(s);
         if (s->criterion == CF_CRIT_FORCE ? !(h < 2.0) : !(h <= 1.0))
             REJECT("flow_m", "an integer in [1, 1000000] with flow_m dt^2 bound <= 1 (criterion "
-                             "stagnation) or < 2 (force); bound = 8, or 2 + slip_ky if larger");
+                             "stagnation) or < 2 (force); bound = max(8, 2 + slip_ky + 4 substrate_k) with slip "
+                             "on the substrate, else 8");
         if (s->criterion == CF_CRIT_STAGNATION_REL || s->fixed_updates != 0 ||
             s->slip_site != CF_SLIP_SUBSTRATE)
             REJECT("solver", "paper, or flow with criterion force or stagnation, "

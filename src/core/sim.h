@@ -53,6 +53,19 @@ struct cf_sim {
                         * and row 1 obeys the sliding rule horizontally (relax_paper.c) */
 };
 
+/* The core is built -ffreestanding, which turns off the compiler's builtins: sqrt and fabs
+ * would be calls into libm (one per spring and update), and a call cannot be vectorised. The
+ * builtins are the same IEEE-754 operations (sqrt correctly rounded, fabs a sign-bit clear),
+ * inlined as instructions where the target has them and calls to libm where it has not. */
+#if defined(__GNUC__)
+#define SQRT __builtin_sqrt
+#define FABS __builtin_fabs
+#else
+#include <math.h>
+#define SQRT sqrt
+#define FABS fabs
+#endif
+
 /* Geometry helpers: spring index <-> nodes. */
 void cf_spring_nodes(const cf_sim *sim, int s, int *a, int *b);
 cf_spring_kind cf_spring_kind_of(const cf_sim *sim, int s);
@@ -66,6 +79,8 @@ int cf_drying_apply(cf_sim *sim, int T, int *saturated);
 /* relax_paper.c: forces at the current positions into fx, fy (and sfx, sfy); returns the max
  * node force squared over the nodes that can move. */
 double cf_forces(cf_sim *sim);
+/* CF_OK, or CF_ERR_NAN / CF_ERR_DIVERGED for a max node force squared (every solver). */
+cf_status cf_check_force(double f2);
 /* Relax with the scene's solver and criterion; fills sim->last_relax. */
 cf_status cf_relax(cf_sim *sim);
 /* relax_flow.c: cf_relax for solver flow (cf_relax dispatches to it). */
