@@ -13,21 +13,11 @@
 #include "scene_file.h"
 #include "sim.h" /* white-box: positions, break history, the relaxation record */
 
-typedef struct run {
-    cf_sim *sim;
-    void *mem;
-} run;
+typedef cft_sim run;
 
-static int start(run *r, const cf_scene *s)
-{
-    size_t bytes;
-    r->mem = 0;
-    if (cf_workspace_bytes(s, &bytes) != CF_OK) return -1;
-    r->mem = malloc(bytes);
-    return r->mem && cf_init(s, r->mem, bytes, &r->sim) == CF_OK ? 0 : -1;
-}
+static int start(run *r, const cf_scene *s) { return cft_sim_open(r, s) ? 0 : -1; }
 
-static void stop(run *r) { free(r->mem); }
+static void stop(run *r) { cft_sim_close(r); }
 
 static int verbose(const cft *t) { return t->verbose || getenv("CFT_VERBOSE") != 0; }
 
@@ -217,6 +207,98 @@ static void test_golden_quick_set(cft *t)
     int i;
     for (i = 0; i < (int)(sizeof names / sizeof names[0]); i++)
         check_golden(t, names[i], 100, 1e-3, 50);
+}
+
+/* The paper's crack-count films (golden/paper_L80_H*.scene, hours of paper-scheme CPU in CI)
+ * through flow_m = 100: every count, time and the break total must equal the paper scheme's
+ * golden output (golden/paper_L80_H*.expected, made by `make golden-update`), and the crack
+ * widths agree within 2e-3 spacings (flow's positions are within ~4e-4 of the paper's). */
+static const char *expected_value(const char *text, const char *key, char *buf, size_t n)
+{
+    const size_t klen = strlen(key);
+    const char *p = text;
+    while (p && *p) {
+        if (!strncmp(p, key, klen) && p[klen] == ':' && p[klen + 1] == ' ') {
+            size_t i = 0;
+            p += klen + 2;
+            while (p[i] && p[i] != '\n' && i + 1 < n) {
+                buf[i] = p[i];
+                i++;
+            }
+            buf[i] = '\0';
+            return buf;
+        }
+        p = strchr(p, '\n');
+        if (p) p++;
+    }
+    return NULL;
+}
+
+static void test_paper_l80(cft *t)
+{
+    static const char *const names[] = {"paper_L80_H4", "paper_L80_H8", "paper_L80_H12"};
+    static const char *const keys[] = {"outcome", "t_crack", "t_peel", "t_hcrack", "breaks",
+                                       "pieces", "cracks_top", "cracks_through", "cracks_half",
+                                       "cracks_pieces"};
+    int i, k;
+    for (i = 0; i < 3; i++) {
+        char path[256], text[4096], want[1024], got[64];
+        const double *w;
+        cf_scene s;
+        cf_result r;
+        run a;
+        FILE *f;
+        size_t len;
+        int n, ok = 1;
+        snprintf(path, sizeof path, "golden/%s.expected", names[i]);
+        f = fopen(path, "r");
+        CFT_REQUIRE(t, f != NULL, "cannot read %s", path);
+        len = fread(text, 1, sizeof text - 1, f);
+        fclose(f);
+        text[len] = '\0';
+        CFT_REQUIRE(t, load(names[i], &s) == 0, "cannot load %s", names[i]);
+        s.solver = CF_SOLVER_FLOW;
+        s.flow_m = 100;
+        CFT_REQUIRE(t, start(&a, &s) == 0, "init");
+        CFT_REQUIRE(t, cf_run(a.sim) == CF_OK, "%s: flow run failed", names[i]);
+        cf_result_get(a.sim, &r);
+        for (k = 0; k < (int)(sizeof keys / sizeof keys[0]); k++) {
+            const int v[] = {0, r.t_crack, r.t_peel, r.t_hcrack, r.breaks, r.pieces,
+                             r.cracks_top, r.cracks_through, r.cracks_half, r.cracks_pieces};
+            if (k == 0) snprintf(got, sizeof got, "%s", cf_outcome_name(r.outcome));
+            else snprintf(got, sizeof got, "%d", v[k]);
+            if (!expected_value(text, keys[k], want, sizeof want) || strcmp(want, got)) {
+                cft_fail(t, __FILE__, __LINE__, "%s flow:100: %s %s, the paper scheme's %s",
+                         names[i], keys[k], got, expected_value(text, keys[k], want, sizeof want)
+                                                     ? want : "(missing)");
+                ok = 0;
+            }
+        }
+        w = cf_crack_widths(a.sim, &n);
+        if (expected_value(text, "widths", want, sizeof want)) {
+            char *p = want, *end;
+            int j;
+            for (j = 0; j < n; j++, p = end) {
+                const double e = strtod(p, &end);
+                if (end == p || fabs(e - w[j]) > 2e-3) {
+                    cft_fail(t, __FILE__, __LINE__, "%s flow:100: width %d is %.6f, paper %s",
+                             names[i], j, w[j], end == p ? "(missing)" : "differs by > 2e-3");
+                    ok = 0;
+                    break;
+                }
+            }
+            if (j == n) {
+                strtod(p, &end);
+                CFT_CHECK(t, end == p, "%s: the paper has more widths than flow's %d", names[i], n);
+            }
+        } else {
+            CFT_CHECK(t, n == 0, "%s: flow has %d widths, the paper none", names[i], n);
+        }
+        if (verbose(t) && ok)
+            printf("    %s flow:100: %d top openings, %d breaks: the paper scheme's\n", names[i],
+                   r.cracks_top, r.breaks);
+        stop(&a);
+    }
 }
 
 /* What flow cannot take is a range error naming the field: a step beyond the monotone-decay
@@ -550,6 +632,7 @@ void suite_solvers(cft *t)
     cft_run(t, "solvers/flow_golden_small_history", CFT_FULL, test_golden_small);
     cft_run(t, "solvers/flow_golden_quick_set_history", CFT_FULL, test_golden_quick_set);
     cft_run(t, "solvers/flow_force_criterion", CFT_FULL, test_force_criterion);
+    cft_run(t, "solvers/flow_paper_L80_counts", CFT_FULL, test_paper_l80);
     cft_run(t, "solvers/flow2_second_order", CFT_QUICK, test_flow2_second_order);
     cft_run(t, "solvers/flow2_golden_small_history", CFT_FULL, test_flow2_golden_small);
     cft_run(t, "solvers/fire_cg_rejects", CFT_QUICK, test_fire_cg_rejects);
