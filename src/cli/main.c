@@ -44,7 +44,10 @@ static const char usage_text[] =
     "                     for OVITO) and DIR/final.svg (a picture of the final state); DIR\n"
     "                     is created if missing; old files are replaced only by a complete run\n"
     "  --snapshots T,...  with --out: also DIR/step_T.svg, the film after timestep T (0 = before\n"
-    "                     the first), for each T the run reaches; at most 64 timesteps\n"
+    "                     the first), for each T the run reaches; at most 64 timesteps. With\n"
+    "                     --resume, every T must be at or after the checkpoint's timestep\n"
+    "                     (else exit 2): the copies live in memory only, so a resumed run\n"
+    "                     cannot draw the film before its checkpoint\n"
     "  --json             print the summary on stdout as one JSON object instead\n"
     "  --progress         a progress line on stderr (timestep, updates, breaks, elapsed) once\n"
     "                     a run takes over a second; the default when stderr is a terminal\n"
@@ -55,7 +58,8 @@ static const char usage_text[] =
     "                     temporary file, fsync'ed and renamed: a killed run leaves the\n"
     "                     previous checkpoint intact); a failed write stops the run (exit 4)\n"
     "  --resume FILE      continue the run saved in FILE: same future, same final hash and\n"
-    "                     outputs as a run never stopped. The scene comes from FILE; a SCENE\n"
+    "                     outputs as a run never stopped (except step_T.svg for T before the\n"
+    "                     checkpoint, see --snapshots). The scene comes from FILE; a SCENE\n"
     "                     given too must be the same scene (else exit 2). Checkpoints go on\n"
     "                     into FILE at its interval unless --checkpoint says otherwise.\n"
     "                     A truncated, corrupted, other-version or other-scene FILE: exit 2\n"
@@ -241,6 +245,27 @@ static cf_status run_steps(const args *a, const ckpt_plan *ck, cf_sim *sim)
     return CF_OK;
 }
 
+/* --resume: the snapshot copies live only in memory, so those before the checkpoint's timestep
+ * were lost with the run that took them. 0 if every asked timestep is at or after it; else -1,
+ * with a message naming them. */
+static int snaps_before_resume(const snap_set *snaps, const cf_sim *sim, const char *file)
+{
+    cf_result r;
+    char list[64 * 12] = "";
+    int i;
+    if (!snaps || !snaps->count) return 0;
+    cf_result_get(sim, &r);
+    if (snaps->steps[0] >= r.steps) return 0; /* steps are increasing */
+    for (i = 0; i < snaps->count && snaps->steps[i] < r.steps; i++)
+        sprintf(list + strlen(list), "%s%d", i ? ", " : "", snaps->steps[i]);
+    fprintf(stderr, "clayfilm: --snapshots: %s %s %s before timestep %d, where the checkpoint "
+            "%s resumes; a resumed run cannot draw the film before its checkpoint (snapshots "
+            "are kept in memory only): ask for timesteps from %d on, or rerun the scene from "
+            "the start\n", i > 1 ? "timesteps" : "timestep", list, i > 1 ? "are" : "is",
+            r.steps, file, r.steps);
+    return -1;
+}
+
 static int run(const args *a, int argc, char **argv)
 {
     char err[2 * OUT_PATH_MAX + 256];
@@ -306,6 +331,8 @@ static int run(const args *a, int argc, char **argv)
         code = EXIT_CF_INPUT;
     } else if (a->resume && ckpt_restore(a->resume, sim, &resume, err, sizeof err)) {
         fprintf(stderr, "clayfilm: %s\n", err);
+        code = EXIT_CF_INPUT;
+    } else if (a->resume && snaps_before_resume(a->snaps, sim, a->resume)) {
         code = EXIT_CF_INPUT;
     } else if ((st = run_steps(a, &ck, sim)) != CF_OK) {
         cf_result r;

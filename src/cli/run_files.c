@@ -77,9 +77,14 @@ int run_files_write(const char *dir, const char *scene_path, const cf_scene *s, 
         char name[64];
         int bad;
         const int i = k - FIXED_FILES;
-        if (i >= 0 && !snaps->taken[i]) {
-            fprintf(stderr, "clayfilm: --snapshots: the run ended at timestep %d, before timestep "
-                    "%d: no step_%d.svg\n", final.step, snaps->steps[i], snaps->steps[i]);
+        if (i >= 0 && !snaps->taken[i]) { /* main.c refuses timesteps before a --resume */
+            if (snaps->steps[i] > final.step)
+                fprintf(stderr, "clayfilm: --snapshots: the run ended at timestep %d, before "
+                        "reaching timestep %d: no step_%d.svg\n", final.step, snaps->steps[i],
+                        snaps->steps[i]);
+            else
+                fprintf(stderr, "clayfilm: --snapshots: timestep %d was not recorded in this "
+                        "run: no step_%d.svg\n", snaps->steps[i], snaps->steps[i]);
             continue;
         }
         if (i < 0) snprintf(name, sizeof name, "%s", fixed_name[k]);

@@ -15,7 +15,8 @@
 #include "figure_snapshots.h"
 
 /* snaps may be NULL. Returns 0, or -1 with a message in err (nothing replaced). A snapshot
- * timestep the run did not reach is reported on stderr and skipped. */
+ * timestep the run did not reach (it ended before) is reported on stderr and skipped; main.c
+ * refuses, before the run, timesteps before the checkpoint of a --resume. */
 int run_files_write(const char *dir, const char *scene_path, const cf_scene *s, const cf_sim *sim,
                     const snap_set *snaps, char *err, size_t errlen);
 
