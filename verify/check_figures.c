@@ -268,6 +268,48 @@ static void test_slip_marks(cft *t)
     }
 }
 
+/* In b, at the start of line `line` (1-based) past `commas` commas (-1: at the end of the
+ * line), insert `ins` or, with overwrite, put its first character over the one there. */
+static void edit_row(char *b, int line, int commas, const char *ins, int overwrite)
+{
+    char *p = b;
+    int i;
+    for (i = 1; i < line && p; i++) if ((p = strchr(p, '\n')) != NULL) p++;
+    if (!p) return;
+    if (commas < 0) p = strchr(p, '\n');
+    else for (i = 0; i < commas && p; i++) if ((p = strchr(p, ',')) != NULL) p++;
+    if (!p) return;
+    if (overwrite) *p = ins[0];
+    else {
+        memmove(p + strlen(ins), p, strlen(p) + 1);
+        memcpy(p, ins, strlen(ins));
+    }
+}
+
+/* strip of a copy of run DIR/h2 whose FILE has one edit (edit_row): exit 2, a message with
+ * needle, no picture. */
+static void strip_rejects(cft *t, const char *file, int line, int commas, const char *ins,
+                          int overwrite, const char *needle)
+{
+    char path[256];
+    FILE *f;
+    (void)system("rm -rf " DIR "/bad && mkdir " DIR "/bad && cp " DIR "/h2/nodes.csv " DIR
+                 "/h2/springs.csv " DIR "/h2/summary.txt " DIR "/bad/");
+    snprintf(path, sizeof path, DIR "/h2/%s", file);
+    slurp_to(path, other);
+    edit_row(other, line, commas, ins, overwrite);
+    snprintf(path, sizeof path, DIR "/bad/%s", file);
+    if ((f = fopen(path, "wb")) != NULL) {
+        fputs(other, f);
+        fclose(f);
+    }
+    CFT_CHECK(t, cli("strip " DIR "/bad.svg " DIR "/bad") == EXIT_CF_INPUT &&
+                     slurp(DIR "/stderr.txt") > 0 && strstr(text, needle),
+              "strip of %s edited at line %d (%.20s): want exit 2 and '%s', got: %s", file, line,
+              ins, needle, text);
+    CFT_CHECK(t, slurp(DIR "/bad.svg") < 0, "a failed strip wrote its picture");
+}
+
 /* strip: two finished runs in one picture; bad arguments fail with the documented codes. */
 static void test_strip(cft *t)
 {
@@ -295,6 +337,72 @@ static void test_strip(cft *t)
               "strip of a missing run: %s", text);
     CFT_CHECK(t, slurp(DIR "/x.svg") < 0, "a failed strip wrote its picture");
     CFT_CHECK(t, cli("strip /nonexistent-dir/x.svg " DIR "/h2") == EXIT_CF_OUTPUT, "strip to a bad path");
+    /* malformed rows: trailing garbage, broken not 0/1, an over-long line (a valid row padded
+     * with leading zeros: it must not be split into two rows) */
+    {
+        static char zeros[1500];
+        memset(zeros, '0', sizeof zeros - 1);
+        strip_rejects(t, "nodes.csv", 2, -1, "junk", 0, DIR "/bad/nodes.csv:2: malformed row");
+        strip_rejects(t, "nodes.csv", 3, -1, ",0", 0, DIR "/bad/nodes.csv:3: malformed row");
+        strip_rejects(t, "springs.csv", 2, -1, ",7", 0, DIR "/bad/springs.csv:2: malformed row");
+        strip_rejects(t, "springs.csv", 4, -1, " x", 0, DIR "/bad/springs.csv:4: malformed row");
+        strip_rejects(t, "springs.csv", 2, 7, "2", 1, DIR "/bad/springs.csv:2: malformed row");
+        strip_rejects(t, "springs.csv", 3, 7, "1", 0, DIR "/bad/springs.csv:3: malformed row");
+        strip_rejects(t, "nodes.csv", 3, 3, zeros, 0,
+                      DIR "/bad/nodes.csv:3: line longer than 1022 characters");
+        strip_rejects(t, "springs.csv", 3, 4, zeros, 0,
+                      DIR "/bad/springs.csv:3: line longer than 1022 characters");
+        strip_rejects(t, "nodes.csv", 2, 0, "x", 1, DIR "/bad/nodes.csv:2: malformed row");
+        /* the untouched copy is accepted: the edits are what is rejected */
+        (void)system("cp " DIR "/h2/nodes.csv " DIR "/h2/springs.csv " DIR "/bad/");
+        CFT_CHECK(t, cli("strip " DIR "/bad.svg " DIR "/bad") == 0, "strip of the unedited copy");
+    }
+}
+
+/* 1 if s is well-formed UTF-8 (RFC 3629), written independently of json.c. */
+static int utf8_valid(const char *s)
+{
+    const unsigned char *p = (const unsigned char *)s;
+    while (*p) {
+        unsigned long cp;
+        int n, i;
+        if (*p < 0x80) { p++; continue; }
+        n = (*p & 0xe0) == 0xc0 ? 2 : (*p & 0xf0) == 0xe0 ? 3 : (*p & 0xf8) == 0xf0 ? 4 : 0;
+        if (!n) return 0;
+        cp = *p & (0x7fu >> n);
+        for (i = 1; i < n; i++) {
+            if ((p[i] & 0xc0) != 0x80) return 0;
+            cp = cp << 6 | (p[i] & 0x3fu);
+        }
+        if ((n == 2 && cp < 0x80) || (n == 3 && cp < 0x800) || (n == 4 && cp < 0x10000) ||
+            cp > 0x10ffff || (cp >= 0xd800 && cp <= 0xdfff))
+            return 0;
+        p += n;
+    }
+    return 1;
+}
+
+/* A scene path that is not UTF-8 (0xff, a cut 3-byte sequence) gives valid JSON: the valid
+ * bytes pass through (the e-acute), each invalid byte becomes \ufffd. */
+static void test_json_path_bytes(cft *t)
+{
+    static const char path[] = DIR "/caf\xc3\xa9-\xff-\xe2\x82.scene";
+    char err[256], cmd[512];
+    const char *raw;
+    size_t len;
+    json_doc d;
+    fresh();
+    snprintf(cmd, sizeof cmd, "cp scenes/small.scene '%s'", path);
+    CFT_REQUIRE(t, system(cmd) == 0, "cannot create %s", path);
+    snprintf(cmd, sizeof cmd, "run '%s' --set stop=first --json", path);
+    CFT_REQUIRE(t, cli(cmd) == 0, "run of the scene with a non-UTF-8 name failed");
+    slurp_to(DIR "/stdout.txt", json_text);
+    CFT_REQUIRE(t, json_parse(json_text, &d, err, sizeof err) == 0, "JSON: %s\n%s", err, json_text);
+    CFT_CHECK(t, utf8_valid(json_text), "the JSON is not UTF-8: %s", json_text);
+    CFT_CHECK(t, json_raw(&d, "scene", &raw, &len) == 0 &&
+                     len == strlen("\"" DIR "/caf\xc3\xa9-\\ufffd-\\ufffd\\ufffd.scene\"") &&
+                     !strncmp(raw, "\"" DIR "/caf\xc3\xa9-\\ufffd-\\ufffd\\ufffd.scene\"", len),
+              "scene member: %.200s", json_text);
 }
 
 /* merge of a tiny sweep: phase.svg has a cell per run, times.svg a point per completion. */
@@ -370,6 +478,7 @@ void suite_figures(cft *t)
     cft_run(t, "figures/run_files_and_snapshots", CFT_QUICK, test_run_files);
     cft_run(t, "figures/slip_marks", CFT_QUICK, test_slip_marks);
     cft_run(t, "figures/strip", CFT_QUICK, test_strip);
+    cft_run(t, "figures/json_path_bytes", CFT_QUICK, test_json_path_bytes);
     cft_run(t, "figures/sweep_times_and_phase", CFT_QUICK, test_sweep_figures);
     cft_run(t, "figures/progress_and_options", CFT_QUICK, test_progress);
 }

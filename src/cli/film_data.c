@@ -70,29 +70,61 @@ int film_from_sim(film_data *f, const cf_sim *sim, const char *label)
 /* Rows of a CSV file with a fixed header, read with a callback per data line. */
 typedef int (*row_fn)(film_data *f, const char *line, long lineno);
 
+#define CSV_LINE 1024 /* longest line, its newline included, of nodes.csv and springs.csv */
+
+/* One line of in into line[CSV_LINE]: 1, 0 at the end of the file, or -1 (a message naming path
+ * and lineno in err) when the line does not fit: it is never split into two rows. */
+static int csv_line(FILE *in, char *line, const char *path, long lineno, char *err, size_t errlen)
+{
+    size_t n;
+    if (!fgets(line, CSV_LINE, in)) return 0;
+    n = strlen(line);
+    if (n + 1 == CSV_LINE && line[n - 1] != '\n') {
+        snprintf(err, errlen, "%s:%ld: line longer than %d characters", path, lineno, CSV_LINE - 2);
+        return -1;
+    }
+    return 1;
+}
+
+/* The row's fields ended at line + used: only the end of the line may follow. */
+static int row_end(const char *line, int used)
+{
+    return used > 0 && (!strcmp(line + used, "\n") || !line[used]);
+}
+
 static int read_csv(film_data *f, const char *dir, const char *name, const char *header, row_fn fn,
                     char *err, size_t errlen)
 {
-    char path[4096], line[1024];
+    char path[4096], line[CSV_LINE];
     long lineno = 1;
+    int got;
     FILE *in;
     snprintf(path, sizeof path, "%s/%s", dir, name);
     if (!(in = fopen(path, "r"))) {
         snprintf(err, errlen, "%s: cannot open (did `clayfilm run --out %s` finish?)", path, dir);
         return -1;
     }
-    if (!fgets(line, sizeof line, in) || strcmp(line, header)) {
+    if ((got = csv_line(in, line, path, 1, err, errlen)) < 0) {
+        fclose(in);
+        return -1;
+    }
+    if (!got || strcmp(line, header)) {
         snprintf(err, errlen, "%s:1: expected the header %.*s", path, (int)strlen(header) - 1, header);
         fclose(in);
         return -1;
     }
-    while (fgets(line, sizeof line, in)) {
+    while ((got = csv_line(in, line, path, lineno + 1, err, errlen)) > 0) {
         lineno++;
         if (fn(f, line, lineno)) {
-            snprintf(err, errlen, "%s:%ld: malformed row", path, lineno);
+            snprintf(err, errlen, "%s:%ld: malformed row (expected %.*s)", path, lineno,
+                     (int)strlen(header) - 1, header);
             fclose(in);
             return -1;
         }
+    }
+    if (got < 0) {
+        fclose(in);
+        return -1;
     }
     fclose(in);
     return 0;
@@ -103,7 +135,9 @@ static int node_row(film_data *f, const char *line, long lineno)
 {
     int idx, row, col, used = 0;
     double x, y;
-    if (sscanf(line, "%d,%d,%d,%lf,%lf%n", &idx, &row, &col, &x, &y, &used) != 5) return -1;
+    if (sscanf(line, "%d,%d,%d,%lf,%lf%n", &idx, &row, &col, &x, &y, &used) != 5 ||
+        !row_end(line, used))
+        return -1;
     if (idx != lineno - 2 || idx >= f->nodes || row < 0 || col < 0 || col >= f->L ||
         idx != row * f->L + col)
         return -1;
@@ -116,11 +150,12 @@ static int spring_row(film_data *f, const char *line, long lineno)
 {
     film_spring *s;
     char kind;
-    int idx;
+    int idx, used = 0;
     if (lineno - 2 >= f->springs) return -1;
     s = &f->sp[lineno - 2];
-    if (sscanf(line, "%d,%c,%d,%d,%lf,%lf,%lf,%d,%d", &idx, &kind, &s->a, &s->b, &s->natural,
-               &s->length, &s->strain, &s->broken, &s->break_step) != 9)
+    if (sscanf(line, "%d,%c,%d,%d,%lf,%lf,%lf,%d,%d%n", &idx, &kind, &s->a, &s->b, &s->natural,
+               &s->length, &s->strain, &s->broken, &s->break_step, &used) != 9 ||
+        !row_end(line, used) || (s->broken != 0 && s->broken != 1) || s->break_step < 0)
         return -1;
     s->kind = kind == 'h' ? CF_SPRING_HORIZONTAL : kind == 'v' ? CF_SPRING_VERTICAL
             : kind == 'a' ? CF_SPRING_ADHESION : -1;
@@ -131,15 +166,18 @@ static int spring_row(film_data *f, const char *line, long lineno)
     return 0;
 }
 
-/* Count the data rows of DIR/NAME, and for nodes.csv the largest row and column. */
-static long count_rows(const char *dir, const char *name, int *max_row, int *max_col)
+/* Count the data rows of DIR/NAME, and for nodes.csv the largest row and column. -1 if the
+ * file cannot be opened, -2 (message in err) if a line is too long. */
+static long count_rows(const char *dir, const char *name, int *max_row, int *max_col, char *err,
+                       size_t errlen)
 {
-    char path[4096], line[1024];
+    char path[4096], line[CSV_LINE];
     long n = 0;
+    int got;
     FILE *in;
     snprintf(path, sizeof path, "%s/%s", dir, name);
     if (!(in = fopen(path, "r"))) return -1;
-    while (fgets(line, sizeof line, in)) {
+    while ((got = csv_line(in, line, path, n + 1, err, errlen)) > 0) {
         int idx, row, col;
         if (n++ && max_row && sscanf(line, "%d,%d,%d", &idx, &row, &col) == 3) {
             if (row > *max_row) *max_row = row;
@@ -147,7 +185,7 @@ static long count_rows(const char *dir, const char *name, int *max_row, int *max
         }
     }
     fclose(in);
-    return n - 1;
+    return got < 0 ? -2 : n - 1;
 }
 
 /* Caption: DIR, then the outcome and completion times from DIR/summary.txt when present (the
@@ -179,8 +217,9 @@ int film_load_dir(film_data *f, const char *dir, char *err, size_t errlen)
     int max_row = -1, max_col = -1, k;
     long nodes, springs;
     memset(f, 0, sizeof *f);
-    nodes = count_rows(dir, "nodes.csv", &max_row, &max_col);
-    springs = count_rows(dir, "springs.csv", NULL, NULL);
+    nodes = count_rows(dir, "nodes.csv", &max_row, &max_col, err, errlen);
+    springs = nodes == -2 ? -2 : count_rows(dir, "springs.csv", NULL, NULL, err, errlen);
+    if (nodes == -2 || springs == -2) return -1; /* a line too long: err names it */
     if (nodes < 0 || springs < 0) {
         snprintf(err, errlen, "%s: no nodes.csv or springs.csv (written by `clayfilm run --out`)", dir);
         return -1;
