@@ -1,12 +1,14 @@
 /* check_checkpoint.c - suite_checkpoint: a run saved at any timestep and restored elsewhere has
  * the same future bit for bit; every damaged or foreign checkpoint is rejected before anything
- * is loaded; and (full tier) a CLI run killed with SIGKILL at random moments and resumed ends
- * with the same hash, summary and events.csv as a run never stopped, while the checkpoint on
- * disk is at every moment a complete, valid one. Scratch space: build/test-tmp/ckpt-*. */
+ * is loaded; --resume refuses --snapshots before the checkpoint; and (full tier) a CLI run
+ * killed with SIGKILL at chosen timesteps and at random moments and resumed writes the same
+ * --out files, byte for byte, as a run never stopped, while the checkpoint on disk is at every
+ * moment a complete, valid one (seed: CFT_SEED, else a fixed one). Scratch: build/test-tmp/ckpt-*. */
 #define _POSIX_C_SOURCE 200809L
 #include <signal.h>
 #include <stdint.h>
 #include <stdio.h>
+#include <dirent.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -117,15 +119,17 @@ static void test_roundtrip(cft *t)
     roundtrip_scene(t, "golden/small_peel_first.scene", stops, 5);
 }
 
-/* More readings (slip, until_stable, stagnation) and stops late in 159-timestep runs. */
+/* More readings (force, slip, until_stable, stagnation, options) and stops late in 159-timestep
+ * runs. Each stop resumes and runs to the end, so two stops a scene (the early stops are
+ * test_roundtrip's): the coverage build took 131 s with five. */
 static void test_roundtrip_more(cft *t)
 {
-    static const int stops[] = {3, 40, 120, 158, 1000000};
-    roundtrip_scene(t, "golden/small_force.scene", stops, 5);
-    roundtrip_scene(t, "golden/small_slip.scene", stops, 5);
-    roundtrip_scene(t, "golden/small_until_stable.scene", stops, 5);
-    roundtrip_scene(t, "golden/small_stagnation.scene", stops, 5);
-    roundtrip_scene(t, "golden/small_options.scene", stops, 3);
+    static const int stops[] = {40, 158};
+    roundtrip_scene(t, "golden/small_force.scene", stops, 2);
+    roundtrip_scene(t, "golden/small_slip.scene", stops, 2);
+    roundtrip_scene(t, "golden/small_until_stable.scene", stops, 2);
+    roundtrip_scene(t, "golden/small_stagnation.scene", stops, 2);
+    roundtrip_scene(t, "golden/small_options.scene", stops + 1, 1);
 }
 
 /* Saved between a break and the relaxation after it: with r = 100 the natural lengths stop
@@ -348,6 +352,88 @@ static void test_cli_rejects(cft *t)
               "resume with its own scene");
 }
 
+static int checkpoint_step(const char *ck);
+
+/* Every regular file of directory a (the names are put in names[], count returned, at most
+ * max): the files a run wrote into --out. -1 if a cannot be read. */
+static int dir_files(const char *a, char names[][64], int max)
+{
+    DIR *d = opendir(a);
+    struct dirent *e;
+    int n = 0;
+    if (!d) return -1;
+    while ((e = readdir(d)) != NULL)
+        if (e->d_name[0] != '.' && n < max && strlen(e->d_name) < 64) strcpy(names[n++], e->d_name);
+    closedir(d);
+    return n;
+}
+
+/* Directories a and b hold the same files with the same bytes; which differs in why[]. */
+static int same_dir(const char *a, const char *b, char *why, size_t n)
+{
+    char names[32][64], other[32][64], pa[600], pb[600];
+    const int na = dir_files(a, names, 32), nb = dir_files(b, other, 32);
+    int i;
+    long la, lb;
+    if (na <= 0 || na != nb) {
+        snprintf(why, n, "%d files in %s, %d in %s", na, a, nb, b);
+        return 0;
+    }
+    for (i = 0; i < na; i++) {
+        snprintf(pa, sizeof pa, "%.300s/%.63s", a, names[i]);
+        snprintf(pb, sizeof pb, "%.300s/%.63s", b, names[i]);
+        la = slurp(pa, buf_a, sizeof buf_a);
+        lb = slurp(pb, buf_b, sizeof buf_b);
+        if (la < 0 || la != lb || memcmp(buf_a, buf_b, (size_t)la)) {
+            snprintf(why, n, "%.63s differs (%ld bytes, %ld in %.300s)", names[i], lb, la, a);
+            return 0;
+        }
+    }
+    return 1;
+}
+
+/* --resume with --snapshots: a timestep before the checkpoint's is refused (exit 2, before the
+ * run: nothing written), later ones are drawn as in a run never stopped, and a timestep past
+ * the end is reported as such. The checkpoint is saved in-process at timestep 20. */
+static void test_resume_snapshots(cft *t)
+{
+    char dir[256], ck[300], cmd[1200], path[600], err[1024], why[800];
+    cf_scene s;
+    cft_sim w;
+    int k, rc;
+    dir_for("ckpt-snap", dir, sizeof dir);
+    CFT_REQUIRE(t, dir[0], "scratch dir");
+    snprintf(ck, sizeof ck, "%s/t20.ckpt", dir);
+    CFT_REQUIRE(t, load("scenes/small.scene", &s) == 0, "scene");
+    CFT_REQUIRE(t, cft_sim_open(&w, &s) != NULL, "init");
+    for (k = 0; k < 20 && !cf_done(w.sim); k++) CFT_REQUIRE(t, cf_step(w.sim) == CF_OK, "step");
+    CFT_REQUIRE(t, k == 20 && ckpt_write(ck, "scenes/small.scene", 100, &s, w.sim, err, sizeof err) == 0,
+                "checkpoint at 20: %s", err);
+    cft_sim_close(&w);
+    expect_rejected(t, dir, ck, "--snapshots 0,2,5", "timesteps 0, 2, 5 are before timestep 20");
+    expect_rejected(t, dir, ck, "--snapshots 19,20,30", "timestep 19 is before timestep 20");
+    CFT_CHECK(t, checkpoint_step(ck) == 20, "a refused resume changed the checkpoint");
+    rc = sh("%s run scenes/small.scene --out %s/straight --snapshots 20,30,5000 >/dev/null "
+            "2>%s/straight.err", dir, dir);
+    CFT_REQUIRE(t, rc == 0, "straight run with snapshots: exit %d", rc);
+    snprintf(cmd, sizeof cmd, "%s/resumed --snapshots 20,30,5000 >/dev/null 2>%s/resumed.err", dir,
+             dir);
+    rc = sh("%s run --resume %s --out %s", ck, cmd);
+    CFT_REQUIRE(t, rc == 0, "resume with --snapshots 20,30,5000: exit %d", rc);
+    snprintf(path, sizeof path, "%s/straight", dir);
+    snprintf(cmd, sizeof cmd, "%s/resumed", dir);
+    CFT_CHECK(t, same_dir(path, cmd, why, sizeof why), "resumed --out vs straight: %s", why);
+    snprintf(path, sizeof path, "%s/resumed/step_20.svg", dir);
+    CFT_CHECK(t, access(path, F_OK) == 0, "no step_20.svg (the checkpoint's own timestep)");
+    snprintf(path, sizeof path, "%s/resumed.err", dir);
+    slurp(path, buf_b, sizeof buf_b);
+    CFT_CHECK(t, strstr(buf_b, "the run ended at timestep 159, before reaching timestep 5000: "
+                               "no step_5000.svg") != NULL, "past-the-end message: %s", buf_b);
+    /* the checkpoint at the end (timestep 159): any earlier snapshot is refused */
+    CFT_REQUIRE(t, sh("%s run --resume %s >/dev/null 2>%s/end.err", ck, dir) == 0, "resume to end");
+    expect_rejected(t, dir, ck, "--snapshots 0,2,5", "before timestep 159, where the checkpoint");
+}
+
 /* ---- SIGKILL (full tier) ---------------------------------------------------------------- */
 
 static double now(void)
@@ -415,18 +501,21 @@ static int file_equals(const char *path, const char *want)
     return !strcmp(buf_b, want);
 }
 
-/* 3 kills at random timesteps (watching the checkpoint), 3 at random moments (many land while
- * a checkpoint is being written: every timestep writes and fsyncs one). After each: the
- * checkpoint is absent or valid, the --out files are the old ones or complete ones, and the
- * resumed run's summary, events.csv and picture equal the straight run's, byte for byte. */
+/* 3 kills as soon as the checkpoint reaches a timestep drawn in the first third of the run (these
+ * must all land: two thirds of the run are still to go), and 3 after a random delay (extra cases: many
+ * land while a checkpoint is being written, some after the run ended; not counted). After each:
+ * the checkpoint is absent or valid, every --out file is the old one or the complete new one,
+ * and the resumed run writes the very files of the straight run, byte for byte. The draws come
+ * from CFT_SEED when set (to replay a failure), else from a fixed seed. */
 static void test_sigkill(cft *t)
 {
     static const char *const scene = "golden/small_force.scene";
-    static const char *const files[] = {"summary.txt", "events.csv", "final.svg"};
-    char dir[256], ck[300], out[400], a[600], list[200] = "", sa[700], sb[700];
+    char dir[256], ck[300], out[400], a[600], list[200] = "", sa[700], sb[700], why[800];
+    char files[32][64];
     double t0, full;
-    unsigned seed = (unsigned)time(NULL);
-    int k, f, killed = 0, steps_total;
+    const char *env = getenv("CFT_SEED");
+    const unsigned seed = env && *env ? (unsigned)strtoul(env, NULL, 10) : 20261213u;
+    int k, f, nfiles, killed = 0, killed_by_step = 0, steps_total;
     dir_for("ckpt-kill", dir, sizeof dir);
     CFT_REQUIRE(t, dir[0], "scratch dir");
     t0 = now();
@@ -437,51 +526,62 @@ static void test_sigkill(cft *t)
     slurp(sa, buf_a, sizeof buf_a);
     CFT_REQUIRE(t, strstr(buf_a, "steps: ") != NULL, "straight summary");
     steps_total = atoi(strstr(buf_a, "steps: ") + 7);
+    CFT_REQUIRE(t, steps_total >= 4, "straight run of %d timesteps", steps_total);
+    snprintf(sa, sizeof sa, "%s/straight", dir);
+    nfiles = dir_files(sa, files, 32);
+    CFT_REQUIRE(t, nfiles >= 7, "the straight run wrote %d files", nfiles);
     srand(seed);
-    printf("  sigkill: seed %u, straight run %.2f s, %d timesteps\n", seed, full, steps_total);
+    printf("  sigkill: seed %u (CFT_SEED), straight run %.2f s, %d timesteps, %d files\n", seed,
+           full, steps_total, nfiles);
     snprintf(ck, sizeof ck, "%s/run.ckpt", dir);
     snprintf(out, sizeof out, "%s/out", dir);
     mkdir(out, 0777);
     for (k = 0; k < 6; k++) {
-        const int target = k < 3 ? 1 + rand() % (steps_total - 1) : 0;
+        const int target = k < 3 ? 1 + rand() % (steps_total / 3) : 0;
         const double delay = 0.05 + 1.5 * full * (double)rand() / (double)RAND_MAX;
         char one[32];
         int r, T;
         remove(ck);
-        for (f = 0; f < 3; f++) { /* an earlier good run's files, which a kill must not touch */
-            snprintf(sb, sizeof sb, "%s/%s", out, files[f]);
+        for (f = 0; f < nfiles; f++) { /* an earlier good run's files, which a kill must not touch */
+            snprintf(sb, sizeof sb, "%.400s/%.63s", out, files[f]);
             spit(sb, "OLD\n", 4);
         }
         r = run_and_kill(scene, ck, out, delay, target);
         CFT_REQUIRE(t, r >= 0, "fork/wait failed");
         killed += r;
+        if (target) {
+            killed_by_step += r;
+            CFT_CHECK(t, r == 1, "seed %u: kill %d: the run ended before its checkpoint reached "
+                      "timestep %d of %d", seed, k, target, steps_total);
+        }
         T = access(ck, F_OK) == 0 ? checkpoint_step(ck) : 0;
-        CFT_CHECK(t, T >= 0, "kill %d: the checkpoint left is not valid", k);
-        for (f = 0; f < 3; f++) {
-            snprintf(sa, sizeof sa, "%s/straight/%s", dir, files[f]);
-            snprintf(sb, sizeof sb, "%s/%s", out, files[f]);
+        CFT_CHECK(t, T >= 0, "seed %u: kill %d: the checkpoint left is not valid", seed, k);
+        CFT_CHECK(t, T >= target, "seed %u: kill %d: checkpoint at %d, killed at %d", seed, k, T,
+                  target);
+        for (f = 0; f < nfiles; f++) {
+            snprintf(sa, sizeof sa, "%.256s/straight/%.63s", dir, files[f]);
+            snprintf(sb, sizeof sb, "%.400s/%.63s", out, files[f]);
             slurp(sa, buf_a, sizeof buf_a);
             CFT_CHECK(t, file_equals(sb, "OLD\n") || file_equals(sb, buf_a),
-                      "kill %d: --out/%s is neither the old file nor the complete new one", k,
-                      files[f]);
+                      "seed %u: kill %d: --out/%s is neither the old file nor the complete new one",
+                      seed, k, files[f]);
         }
         snprintf(a, sizeof a, "%s/resumed%d", dir, k);
         if (T > 0) CFT_CHECK(t, sh("%s run --resume %s --out %s >/dev/null 2>&1", ck, a) == 0,
-                             "resume after kill %d failed", k);
+                             "seed %u: resume after kill %d failed", seed, k);
         else CFT_CHECK(t, sh("%s run %s --out %s >/dev/null 2>&1", scene, a) == 0, "rerun");
-        for (f = 0; f < 3; f++) {
-            snprintf(sa, sizeof sa, "%s/straight/%s", dir, files[f]);
-            snprintf(sb, sizeof sb, "%s/%s", a, files[f]);
-            slurp(sa, buf_a, sizeof buf_a);
-            CFT_CHECK(t, buf_a[0] && file_equals(sb, buf_a),
-                      "kill %d (%s), checkpoint at timestep %d, resumed: %s differs", k,
-                      target ? "by timestep" : "by time", T, files[f]);
-        }
-        snprintf(one, sizeof one, " %d%s", T, r ? "" : "(finished)");
+        snprintf(sa, sizeof sa, "%s/straight", dir);
+        CFT_CHECK(t, same_dir(sa, a, why, sizeof why),
+                  "seed %u: kill %d (%s), checkpoint at timestep %d, resumed: %s", seed, k,
+                  target ? "by timestep" : "by time", T, why);
+        if (target) snprintf(one, sizeof one, " %d(at %d)%s", T, target, r ? "" : "(finished)");
+        else snprintf(one, sizeof one, " %d%s", T, r ? "" : "(finished)");
         strncat(list, one, sizeof list - strlen(list) - 1);
     }
-    printf("  sigkill: %d of 6 runs killed; resumed from timesteps%s\n", killed, list);
-    CFT_CHECK(t, killed >= 4, "only %d of 6 runs were killed mid-run", killed);
+    printf("  sigkill: %d of 3 runs killed at their timestep, %d of 3 by time; resumed from "
+           "timesteps%s\n", killed_by_step, killed - killed_by_step, list);
+    CFT_CHECK(t, killed_by_step == 3, "seed %u: only %d of the 3 runs were killed at their timestep",
+              seed, killed_by_step);
 }
 
 void suite_checkpoint(cft *t)
@@ -492,5 +592,6 @@ void suite_checkpoint(cft *t)
     cft_run(t, "checkpoint/rejects", CFT_QUICK, test_rejects);
     cft_run(t, "checkpoint/tripwire", CFT_QUICK, test_tripwire);
     cft_run(t, "checkpoint/cli_rejects", CFT_QUICK, test_cli_rejects);
+    cft_run(t, "checkpoint/resume_snapshots", CFT_QUICK, test_resume_snapshots);
     cft_run(t, "checkpoint/sigkill", CFT_FULL, test_sigkill);
 }
