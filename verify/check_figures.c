@@ -403,6 +403,14 @@ static void test_json_path_bytes(cft *t)
                      len == strlen("\"" DIR "/caf\xc3\xa9-\\ufffd-\\ufffd\\ufffd.scene\"") &&
                      !strncmp(raw, "\"" DIR "/caf\xc3\xa9-\\ufffd-\\ufffd\\ufffd.scene\"", len),
               "scene member: %.200s", json_text);
+    /* the SVG captions carry the same path: XML must be UTF-8 too */
+    snprintf(cmd, sizeof cmd, "run '%s' --set stop=first --out " DIR "/bytes", path);
+    CFT_REQUIRE(t, cli(cmd) == 0, "run --out of the scene with a non-UTF-8 name failed");
+    CFT_REQUIRE(t, slurp(DIR "/bytes/final.svg") > 0, "no final.svg");
+    CFT_CHECK(t, xml_well_formed(text, err, sizeof err) == 0, "final.svg: %s", err);
+    CFT_CHECK(t, utf8_valid(text), "final.svg is not UTF-8");
+    CFT_CHECK(t, strstr(text, "caf\xc3\xa9-&#xFFFD;-&#xFFFD;&#xFFFD;.scene") != NULL,
+              "final.svg caption does not show the path with U+FFFD for the invalid bytes");
 }
 
 /* merge of a tiny sweep: phase.svg has a cell per run, times.svg a point per completion. */

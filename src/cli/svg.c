@@ -4,6 +4,8 @@
 
 #include <math.h>
 
+#include "utf8.h"
+
 #define MARGIN 16.0
 #define CAPTION 30.0      /* caption band above each panel */
 #define BAND 14.0         /* substrate band below row 0 */
@@ -61,12 +63,23 @@ void svg_strain_colour(double e, int *r, int *g, int *b)
 
 void svg_escape(FILE *f, const char *s)
 {
-    for (; s && *s; s++) {
-        if (*s == '<') fputs("&lt;", f);
-        else if (*s == '>') fputs("&gt;", f);
-        else if (*s == '&') fputs("&amp;", f);
-        else if (*s == '"') fputs("&quot;", f);
-        else fputc(*s, f);
+    const unsigned char *p = (const unsigned char *)s;
+    while (p && *p) {
+        const unsigned char c = *p;
+        if (c >= 0x80) { /* XML must be valid UTF-8: any other byte becomes U+FFFD */
+            const int n = utf8_length(p);
+            if (n) fwrite(p, 1, (size_t)n, f);
+            else fputs("&#xFFFD;", f);
+            p += n ? n : 1;
+            continue;
+        }
+        if (c == '<') fputs("&lt;", f);
+        else if (c == '>') fputs("&gt;", f);
+        else if (c == '&') fputs("&amp;", f);
+        else if (c == '"') fputs("&quot;", f);
+        else if (c < 0x20 && c != '\t' && c != '\n') fputs("&#xFFFD;", f); /* not XML chars */
+        else fputc(c, f);
+        p++;
     }
 }
 
