@@ -44,20 +44,6 @@
 
 #include <math.h>
 
-/* x <- x + F h for every node that can move (rows 1..H, and row 0 with slip): the expression of
- * the paper's update_positions, so that h = 1.0 * dt^2 gives its bits. */
-static void move(cf_sim *sim, double h)
-{
-    const int first = sim->slip ? 0 : sim->L, count = sim->nodes - first;
-    double *restrict x = sim->x + first, *restrict y = sim->y + first;
-    const double *restrict fx = sim->fx + first, *restrict fy = sim->fy + first;
-    int n;
-    for (n = 0; n < count; n++) {
-        x[n] = x[n] + fx[n] * h;
-        y[n] = y[n] + fy[n] * h;
-    }
-}
-
 /* flow2: one second-order step of h = m dt^2 (m > 1), from the forces at the current positions
  * (in fx, fy). Scratch: cf_solver_aux arrays 0-3 hold the start positions and forces. */
 static cf_status move2(cf_sim *sim, double h, double c)
@@ -166,7 +152,7 @@ cf_status cf_relax_flow(cf_sim *sim)
             n++; /* the predictor's evaluation */
             if (st != CF_OK) break;
         } else
-            move(sim, (double)m * dt2);
+            cf_update_positions(sim, (double)m * dt2);
         n++;
         prev = f;
         f2 = cf_forces(sim);

@@ -480,7 +480,7 @@ static void move_chunk(double dt2, double *restrict x, double *restrict y,
 
 /* x <- x + F dt^2 for every node that can move: rows 1..H, and row 0 too with slip. A move is
  * not idempotent, so the chunks do not overlap: the last few nodes are moved one by one. */
-static void update_positions(cf_sim *sim, double dt2)
+void cf_update_positions(cf_sim *sim, double dt2)
 {
     const int first = sim->slip ? 0 : sim->L, count = sim->nodes - first;
     double *x = sim->x + first, *y = sim->y + first;
@@ -533,7 +533,7 @@ cf_status cf_relax(cf_sim *sim)
             if (stagnation && n > 0 && FABS(f - prev) < (relative ? tol * prev : tol)) break;
         }
         if (n >= cap) { st = CF_ERR_UPDATE_LIMIT; break; }
-        update_positions(sim, dt2);
+        cf_update_positions(sim, dt2);
         n++;
         prev = f;
         f2 = cf_forces(sim);

@@ -79,6 +79,9 @@ int cf_drying_apply(cf_sim *sim, int T, int *saturated);
 /* relax_paper.c: forces at the current positions into fx, fy (and sfx, sfy); returns the max
  * node force squared over the nodes that can move. */
 double cf_forces(cf_sim *sim);
+/* relax_paper.c: x <- x + F h for every node that can move (rows 1..H, and row 0 with slip),
+ * the paper's update with h = dt^2 (flow takes it with h = m dt^2: the same bits for m = 1). */
+void cf_update_positions(cf_sim *sim, double h);
 /* CF_OK, or CF_ERR_NAN / CF_ERR_DIVERGED for a max node force squared (every solver). */
 cf_status cf_check_force(double f2);
 /* Relax with the scene's solver and criterion; fills sim->last_relax. */
@@ -90,7 +93,9 @@ cf_status cf_relax_fire(cf_sim *sim);
 cf_status cf_relax_cg(cf_sim *sim);
 /* lattice.c: node arrays of solver scratch a scene's solver needs (0 for paper and flow, so
  * their workspace is what it was), and array a of them (`nodes` doubles, 16-byte aligned; found
- * from the layout, not kept in cf_sim, whose size is part of every workspace). */
+ * from the layout, not kept in cf_sim, whose size is part of every workspace). cf_solver_aux
+ * recomputes the layout (a few dozen operations): take the pointers once per step or
+ * relaxation, not per node. */
 int cf_solver_aux_arrays(const cf_scene *s);
 double *cf_solver_aux(cf_sim *sim, int a);
 
