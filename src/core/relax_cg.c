@@ -155,10 +155,6 @@ cf_status cf_relax_cg(cf_sim *sim)
             gy[i] = fy[i];
         }
     }
-    sim->last_relax.updates = n;
-    sim->last_relax.fmax_prev = prev;
-    sim->last_relax.fmax_last = f;
-    sim->updates += n;
-    sim->fmax = f;
+    cf_relax_end(sim, n, prev, f);
     return st;
 }

@@ -90,10 +90,6 @@ cf_status cf_relax_fire(cf_sim *sim)
         st = cf_check_force(f2);
         f = SQRT(f2);
     }
-    sim->last_relax.updates = n;
-    sim->last_relax.fmax_prev = prev;
-    sim->last_relax.fmax_last = f;
-    sim->updates += n;
-    sim->fmax = f;
+    cf_relax_end(sim, n, prev, f);
     return st;
 }

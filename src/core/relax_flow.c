@@ -160,10 +160,6 @@ cf_status cf_relax_flow(cf_sim *sim)
         f = SQRT(f2);
         d = (f - prev) / (double)m;
     }
-    sim->last_relax.updates = n;
-    sim->last_relax.fmax_prev = prev;
-    sim->last_relax.fmax_last = f;
-    sim->updates += n;
-    sim->fmax = f;
+    cf_relax_end(sim, n, prev, f);
     return st;
 }

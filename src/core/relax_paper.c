@@ -493,6 +493,17 @@ void cf_update_positions(cf_sim *sim, double dt2)
     }
 }
 
+/* The end of every solver's relaxation: its record (n updates or evaluations, the last two
+ * force maxima), the run's update count and the max force it left. */
+void cf_relax_end(cf_sim *sim, int64_t n, double prev, double f)
+{
+    sim->last_relax.updates = n;
+    sim->last_relax.fmax_prev = prev;
+    sim->last_relax.fmax_last = f;
+    sim->updates += n;
+    sim->fmax = f;
+}
+
 /* A max node force squared that is NaN (or from an infinite force) or beyond CF_FORCE_LIMIT is
  * a fault of the relaxation, never a state to go on from. Shared by every solver. */
 cf_status cf_check_force(double f2)
@@ -540,10 +551,6 @@ cf_status cf_relax(cf_sim *sim)
         st = cf_check_force(f2);
         f = SQRT(f2);
     }
-    sim->last_relax.updates = n;
-    sim->last_relax.fmax_prev = prev;
-    sim->last_relax.fmax_last = f;
-    sim->updates += n;
-    sim->fmax = f;
+    cf_relax_end(sim, n, prev, f);
     return st;
 }
