@@ -2,7 +2,18 @@
 #ifndef CF_BENCH_H
 #define CF_BENCH_H
 
+#include <time.h>
+
 #include "sim.h"
+
+/* CPU time of this process in seconds (CLOCK_PROCESS_CPUTIME_ID: a loaded machine's other jobs
+ * do not count). Each program defines _POSIX_C_SOURCE before its first include. */
+static inline double bench_cpu_seconds(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
 
 /* bench_bound.c, compiled with the flags of the build being measured: q[i] = b[i] / sqrt(a[i]). */
 void bench_bound_loop(int n, const double *restrict a, const double *restrict b, double *restrict q);

@@ -4,6 +4,7 @@
  * as the kernel (the division waits for its square root; springs are independent). mk/bench.mk
  * compiles this file with the flags of the build being measured, so the bound and the kernel
  * use the same instruction set; BOUND_NAME renames the function for a second variant. */
+#define _POSIX_C_SOURCE 199309L /* bench.h: clock_gettime */
 #include "bench.h"
 
 #include <math.h>

@@ -6,6 +6,7 @@
  * past what cf_scene_validate accepts), small and not so small L and H.
  * Compares the return value of cf_forces, every force array, and after a short cf_relax also the
  * positions, the status and the relaxation record. Exit status 1 on the first difference. */
+#define _POSIX_C_SOURCE 199309L /* bench.h: clock_gettime */
 #include "bench.h"
 
 #include <math.h>

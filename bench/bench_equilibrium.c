@@ -10,20 +10,13 @@
  * Prints per config: CPU time, updates (force evaluations less one), max |position difference|
  * from the first config's end point and from the LAMMPS one (when its file exists). */
 #define _POSIX_C_SOURCE 199309L
-#include "sim.h"
+#include "bench.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
-
-static double cpu_now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 /* LAMMPS positions (i,j,x,y rows) into x, y in canonical order; -1 when there is no file. */
 static int load_reference(int L, int H, double *x, double *y)
@@ -123,9 +116,9 @@ int main(int argc, char **argv)
         }
         mem = malloc(bytes);
         if (!mem || cf_init(&s, mem, bytes, &sim) != CF_OK) return 2;
-        t0 = cpu_now();
+        t0 = bench_cpu_seconds();
         st = cf_step(sim);
-        t1 = cpu_now();
+        t1 = bench_cpu_seconds();
         if (!have_first) {
             memcpy(fx0, sim->x, sizeof(double) * (size_t)nodes);
             memcpy(fy0, sim->y, sizeof(double) * (size_t)nodes);

@@ -41,13 +41,6 @@ static const bench_case cases[] = {
 
 #define MAX_REPS 101
 
-static double cpu_seconds(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 static int cmp_double(const void *a, const void *b)
 {
     const double x = *(const double *)a, y = *(const double *)b;
@@ -87,12 +80,12 @@ static int run_case(const bench_case *c, int reps)
     if (!mem || !snap || cf_init(&s, mem, bytes, &sim) != CF_OK) return 1;
 
     /* the state to time from, made by the kernel under test */
-    t0 = cpu_seconds();
+    t0 = bench_cpu_seconds();
     if (c->steps == 0) st = cf_run(sim);
     else for (T = 0, st = CF_OK; T < c->steps && st == CF_OK; T++) st = cf_step(sim);
     made = cf_state_hash(sim);
     printf("%s: state made in %.2f s CPU (%lld updates), hash %016llx", c->name,
-           cpu_seconds() - t0, (long long)sim->updates, (unsigned long long)made);
+           bench_cpu_seconds() - t0, (long long)sim->updates, (unsigned long long)made);
     if (st != CF_OK) { printf(" FAILED: %s\n", cf_status_name(st)); return 1; }
     if (c->made_hash && made != c->made_hash) {
         printf(" MISMATCH: the original code gives %016llx\n", (unsigned long long)c->made_hash);
@@ -118,24 +111,24 @@ static int run_case(const bench_case *c, int reps)
     }
 
     for (r = 0; r < reps; r++) {
-        t0 = cpu_seconds();
+        t0 = bench_cpu_seconds();
         for (u = 0; u < c->updates; u++) bench_bound_loop(n, a, b, q);
-        t_bound[r] = cpu_seconds() - t0;
-        t0 = cpu_seconds();
+        t_bound[r] = bench_cpu_seconds() - t0;
+        t0 = bench_cpu_seconds();
         for (u = 0; u < c->updates; u++) bench_bound_sse2(n, a, b, q);
-        t_sse2[r] = cpu_seconds() - t0;
+        t_sse2[r] = bench_cpu_seconds() - t0;
         memcpy(mem, snap, bytes);
-        t0 = cpu_seconds();
+        t0 = bench_cpu_seconds();
         st = cf_relax(sim);
-        t_new[r] = cpu_seconds() - t0;
+        t_new[r] = bench_cpu_seconds() - t0;
         if (st != CF_ERR_UPDATE_LIMIT || sim->last_relax.updates != c->updates) bad = 1;
         if (r > 0 && cf_state_hash(sim) != h_new) bad = 1;
         h_new = cf_state_hash(sim);
 
         memcpy(mem, snap, bytes);
-        t0 = cpu_seconds();
+        t0 = bench_cpu_seconds();
         st = ref_relax(sim);
-        t_ref[r] = cpu_seconds() - t0;
+        t_ref[r] = bench_cpu_seconds() - t0;
         if (st != CF_ERR_UPDATE_LIMIT) bad = 1;
         h_ref = cf_state_hash(sim);
     }

@@ -12,7 +12,7 @@
  * startup and file reading excluded), measured in the same run of this program.
  * Usage: bench_lammps SCENE [KEY=VALUE ...] [--ftol F] [--dir DIR] [--lmp PATH] [--reps N] */
 #define _POSIX_C_SOURCE 200809L
-#include "sim.h"
+#include "bench.h"
 #include "scene_file.h"
 
 #include <math.h>
@@ -22,13 +22,6 @@
 #include <time.h>
 
 #define MAX_TYPES 64
-
-static double cpu_now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 static int write_inputs(const cf_sim *sim, const char *dir, double ftol)
 {
@@ -154,15 +147,7 @@ int main(int argc, char **argv)
                 return 2;
             }
         } else {
-            char key[64];
-            const char *eq = strchr(argv[i], '=');
-            if (!eq || (size_t)(eq - argv[i]) >= sizeof key) {
-                fprintf(stderr, "bad %s\n", argv[i]);
-                return 2;
-            }
-            memcpy(key, argv[i], (size_t)(eq - argv[i]));
-            key[eq - argv[i]] = '\0';
-            if (scene_set(&s, key, eq + 1, err, sizeof err)) {
+            if (scene_set_pair(&s, argv[i], err, sizeof err)) {
                 fprintf(stderr, "%s\n", err);
                 return 2;
             }
@@ -194,12 +179,12 @@ int main(int argc, char **argv)
             fprintf(stderr, "cannot write %s\n", dir);
             return 2;
         }
-        t0 = cpu_now();
+        t0 = bench_cpu_seconds();
         if (cf_relax(sim) != CF_OK) {
             fprintf(stderr, "cf_relax failed\n");
             return 1;
         }
-        ours[r] = cpu_now() - t0;
+        ours[r] = bench_cpu_seconds() - t0;
         ev_ours = sim->last_relax.updates + 1;
         snprintf(cmd, sizeof cmd, "cd '%s' && '%s' -in in.film -log lmp.log -screen none", dir,
                  lmp);

@@ -13,7 +13,7 @@
  *                                          | fire | cg (criterion force scenes only)
  * --steps N stops every run after N timesteps (for scenes whose full paper run is too slow). */
 #define _POSIX_C_SOURCE 199309L
-#include "sim.h"
+#include "bench.h"
 #include "scene_file.h"
 
 #include <math.h>
@@ -36,13 +36,6 @@ typedef struct config {
     double dx, dstrain; /* max over the compared timesteps */
     cf_status st;
 } config;
-
-static double cpu_now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 static int cmp_double(const void *a, const void *b)
 {
@@ -75,9 +68,9 @@ static int running(const config *c, int steps)
 
 static void step_timed(config *c, double *acc)
 {
-    const double t0 = cpu_now();
+    const double t0 = bench_cpu_seconds();
     c->st = cf_step(c->sim);
-    *acc += cpu_now() - t0;
+    *acc += bench_cpu_seconds() - t0;
 }
 
 static int same_history(const cf_sim *a, const cf_sim *b)
@@ -172,15 +165,7 @@ int main(int argc, char **argv)
                 return 2;
             }
         } else {
-            char key[64];
-            const char *eq = strchr(argv[i], '=');
-            if (!eq || (size_t)(eq - argv[i]) >= sizeof key) {
-                fprintf(stderr, "bad %s\n", argv[i]);
-                return 2;
-            }
-            memcpy(key, argv[i], (size_t)(eq - argv[i]));
-            key[eq - argv[i]] = '\0';
-            if (scene_set(&base, key, eq + 1, err, sizeof err)) {
+            if (scene_set_pair(&base, argv[i], err, sizeof err)) {
                 fprintf(stderr, "%s\n", err);
                 return 2;
             }

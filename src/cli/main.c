@@ -201,22 +201,16 @@ static int parse_args(int argc, char **argv, args *a)
 
 static int apply_sets(int argc, char **argv, cf_scene *s)
 {
-    char key[SCENE_MAX_LINE + 1], err[2 * OUT_PATH_MAX + 256];
+    char err[2 * OUT_PATH_MAX + 256];
     int i;
     for (i = 2; i + 1 < argc; i++) {
-        const char *kv, *eq;
-        size_t klen;
+        const char *kv;
         if (strcmp(argv[i], "--set")) {
             if (takes_value(argv[i])) i++;
             continue;
         }
         kv = argv[++i];
-        eq = strchr(kv, '=');
-        klen = (size_t)(eq - kv);
-        if (klen > SCENE_MAX_LINE) klen = SCENE_MAX_LINE;
-        memcpy(key, kv, klen);
-        key[klen] = '\0';
-        if (scene_set(s, key, eq + 1, err, sizeof err)) {
+        if (scene_set_pair(s, kv, err, sizeof err)) {
             fprintf(stderr, "clayfilm: --set %s: %s\n", kv, err);
             return -1;
         }

@@ -290,6 +290,22 @@ int scene_set(cf_scene *s, const char *key, const char *value_text, char *err, s
     return set_by_id(s, id, v, err, errlen);
 }
 
+int scene_set_pair(cf_scene *s, const char *kv, char *err, size_t errlen)
+{
+    char key[SCENE_MAX_LINE + 1];
+    const char *eq = strchr(kv, '=');
+    size_t klen;
+    if (!eq || eq == kv) {
+        msg(err, errlen, "'%s': expected KEY=VALUE", kv);
+        return -1;
+    }
+    klen = (size_t)(eq - kv);
+    if (klen > SCENE_MAX_LINE) klen = SCENE_MAX_LINE; /* too long for any key: scene_set says so */
+    memcpy(key, kv, klen);
+    key[klen] = '\0';
+    return scene_set(s, key, eq + 1, err, errlen);
+}
+
 /* One line of a `key = value` file (no newline, NUL-terminated, modifiable): a comment or blank
  * line is skipped, anything else must split into a key and a value, which go to fn. */
 static int pair_of_line(const char *name, int lineno, char *line, scene_pair_fn fn, void *ctx,

@@ -15,6 +15,10 @@
 /* Set one field from text, checking type then range. err gets "key 'K': <problem>". */
 int scene_set(cf_scene *s, const char *key, const char *value, char *err, size_t errlen);
 
+/* scene_set on one `KEY=VALUE` argument (as --set takes it); err as scene_set's, or "'TEXT':
+ * expected KEY=VALUE" when there is no '=' or no key. */
+int scene_set_pair(cf_scene *s, const char *kv, char *err, size_t errlen);
+
 /* Apply the lines of text on top of *s (which should come from cf_scene_default()), then
  * validate the whole scene. name is used in messages ("name:LINE: key 'K': ..."). Each key may
  * appear once. On error *s may be partly changed. */
