@@ -26,7 +26,11 @@ prereq:
 
 $(B)/obj/%.o: %.c $(wildcard include/*.h src/core/*.h src/cli/*.h verify/*.h)
 	@mkdir -p $(dir $@)
-	$(CC) $(ALLCFLAGS) -Isrc/core -Isrc/cli -c $< -o $@
+	$(CC) $(ALLCFLAGS) $(TEST_DEFS) -Isrc/core -Isrc/cli -c $< -o $@
+
+# The tests write their scratch files under their own build directory (verify/runner.h), so
+# that builds in different directories can run their tests at the same time.
+$(TEST_OBJ): TEST_DEFS = -DCFT_TMP='"$(B)/test-tmp"'
 
 # The core is freestanding: compile it with -ffreestanding too.
 $(B)/obj/src/core/%.o: src/core/%.c $(wildcard include/*.h src/core/*.h)

@@ -3,7 +3,7 @@
  * is loaded; --resume refuses --snapshots before the checkpoint; and (full tier) a CLI run
  * killed with SIGKILL at chosen timesteps and at random moments and resumed writes the same
  * --out files, byte for byte, as a run never stopped, while the checkpoint on disk is at every
- * moment a complete, valid one (seed: CFT_SEED, else a fixed one). Scratch: build/test-tmp/ckpt-*. */
+ * moment a complete, valid one (seed: CFT_SEED, else a fixed one). Scratch: CFT_TMP/ckpt-*. */
 #define _POSIX_C_SOURCE 200809L
 #include <signal.h>
 #include <stdint.h>
@@ -23,7 +23,7 @@
 #include "scene_file.h"
 #include "sim.h"
 
-#define TMP "build/test-tmp"
+#define TMP CFT_TMP
 #define BIG (1 << 20)
 
 static unsigned char ua[BIG], ub[BIG]; /* core bytes */

@@ -1,6 +1,6 @@
 /* check_cli.c - suite_cli: build/clayfilm end to end, run from the repository root. Every error
  * class must exit with its documented code, say what is wrong on stderr and leave --out alone;
- * a good run must write complete files and repeat byte for byte. Scratch space: build/test-tmp. */
+ * a good run must write complete files and repeat byte for byte. Scratch space: CFT_TMP (runner.h). */
 #define _POSIX_C_SOURCE 200809L
 #include <dirent.h>
 #include <stdio.h>
@@ -14,7 +14,7 @@
 #include "runner.h"
 #include "scene_file.h"
 
-#define TMP_ROOT "build/test-tmp"
+#define TMP_ROOT CFT_TMP
 #define BIG 65536
 
 static char out_a[BIG], out_b[BIG], buf[BIG];
@@ -36,7 +36,7 @@ static void clean_dir(const char *dir)
     closedir(d);
 }
 
-/* A fresh build/test-tmp/NAME with an out/ directory holding the sentinel keep.txt. */
+/* A fresh CFT_TMP/NAME with an out/ directory holding the sentinel keep.txt. */
 static void fresh(const char *name, char *dir, size_t n)
 {
     char path[1024];
@@ -136,11 +136,11 @@ static void test_usage_errors(cft *t)
     CFT_CHECK(t, run_cli(dir, "") == EXIT_CF_USAGE, "no arguments");
     CFT_CHECK(t, run_cli(dir, "run") == EXIT_CF_USAGE, "run without a scene");
     CFT_CHECK(t, run_cli(dir, "frobnicate x") == EXIT_CF_USAGE, "unknown command");
-    expect_failure(t, dir, "run scenes/small.scene --bogus --out build/test-tmp/cli-usage/out",
+    expect_failure(t, dir, "run scenes/small.scene --bogus --out " CFT_TMP "/cli-usage/out",
                    EXIT_CF_USAGE, "--bogus", NULL);
-    expect_failure(t, dir, "run scenes/small.scene --set L --out build/test-tmp/cli-usage/out",
+    expect_failure(t, dir, "run scenes/small.scene --set L --out " CFT_TMP "/cli-usage/out",
                    EXIT_CF_USAGE, "KEY=VALUE", NULL);
-    expect_failure(t, dir, "run scenes/small.scene --workspace -5 --out build/test-tmp/cli-usage/out",
+    expect_failure(t, dir, "run scenes/small.scene --workspace -5 --out " CFT_TMP "/cli-usage/out",
                    EXIT_CF_USAGE, "--workspace", NULL);
 }
 
@@ -148,11 +148,11 @@ static void test_bad_values(cft *t)
 {
     char dir[256];
     fresh("cli-values", dir, sizeof dir);
-    expect_failure(t, dir, "run scenes/small.scene --set L=abc --out build/test-tmp/cli-values/out",
+    expect_failure(t, dir, "run scenes/small.scene --set L=abc --out " CFT_TMP "/cli-values/out",
                    EXIT_CF_INPUT, "--set L=abc", "'abc' is not an integer");
-    expect_failure(t, dir, "run scenes/small.scene --set S2=-1 --out build/test-tmp/cli-values/out",
+    expect_failure(t, dir, "run scenes/small.scene --set S2=-1 --out " CFT_TMP "/cli-values/out",
                    EXIT_CF_INPUT, "--set S2=-1", "out of range");
-    expect_failure(t, dir, "run build/test-tmp/cli-values/none.scene --out build/test-tmp/cli-values/out",
+    expect_failure(t, dir, "run " CFT_TMP "/cli-values/none.scene --out " CFT_TMP "/cli-values/out",
                    EXIT_CF_INPUT, "none.scene", "cannot open");
 }
 
@@ -166,7 +166,7 @@ static void test_unknown_key_file(cft *t)
     CFT_REQUIRE(t, f != NULL, "cannot write %s", path);
     fputs("L = 12\nH = 3\nwibble = 1\n", f);
     fclose(f);
-    expect_failure(t, dir, "run build/test-tmp/cli-unknown/bad.scene --out build/test-tmp/cli-unknown/out",
+    expect_failure(t, dir, "run " CFT_TMP "/cli-unknown/bad.scene --out " CFT_TMP "/cli-unknown/out",
                    EXIT_CF_INPUT, "bad.scene:3: key 'wibble'", "unknown key");
 }
 
@@ -180,7 +180,7 @@ static void test_workspace(cft *t)
     CFT_REQUIRE(t, scene_load("scenes/small.scene", &s, err, sizeof err) == 0, "%s", err);
     CFT_REQUIRE(t, cf_workspace_bytes(&s, &need) == CF_OK, "cf_workspace_bytes failed");
     snprintf(need_text, sizeof need_text, "needs %lu", (unsigned long)need);
-    expect_failure(t, dir, "run scenes/small.scene --workspace 100 --out build/test-tmp/cli-workspace/out",
+    expect_failure(t, dir, "run scenes/small.scene --workspace 100 --out " CFT_TMP "/cli-workspace/out",
                    EXIT_CF_INPUT, "too small", need_text);
 }
 
@@ -196,12 +196,12 @@ static void test_numeric_keeps_old(cft *t)
     fputs("OLD\n", f);
     fclose(f);
     CFT_CHECK(t, run_cli(dir, "run scenes/small.scene --set max_steps=1 --out "
-                              "build/test-tmp/cli-numeric/out") == EXIT_CF_NUMERIC,
+                              CFT_TMP "/cli-numeric/out") == EXIT_CF_NUMERIC,
               "max_steps=1 did not exit %d", EXIT_CF_NUMERIC);
     slurp(dir, "stderr.txt", buf, sizeof buf);
     CFT_CHECK(t, strstr(buf, "timestep limit"), "stderr: %s", buf);
     CFT_CHECK(t, run_cli(dir, "run scenes/small.scene --set max_updates=1 --out "
-                              "build/test-tmp/cli-numeric/out") == EXIT_CF_NUMERIC,
+                              CFT_TMP "/cli-numeric/out") == EXIT_CF_NUMERIC,
               "max_updates=1 did not exit %d", EXIT_CF_NUMERIC);
     slurp(dir, "out/events.csv", buf, sizeof buf);
     CFT_CHECK(t, !strcmp(buf, "OLD\n"), "a failed run replaced events.csv: %s", buf);
@@ -212,10 +212,10 @@ static void test_output_errors(cft *t)
 {
     char dir[256];
     fresh("cli-output", dir, sizeof dir);
-    expect_failure(t, dir, "run scenes/small.scene --out build/test-tmp/cli-output/out/keep.txt",
+    expect_failure(t, dir, "run scenes/small.scene --out " CFT_TMP "/cli-output/out/keep.txt",
                    EXIT_CF_OUTPUT, "not a directory", NULL);
-    expect_failure(t, dir, "run scenes/small.scene --out build/test-tmp/cli-output/no/such",
-                   EXIT_CF_OUTPUT, "build/test-tmp/cli-output/no", NULL);
+    expect_failure(t, dir, "run scenes/small.scene --out " CFT_TMP "/cli-output/no/such",
+                   EXIT_CF_OUTPUT, CFT_TMP "/cli-output/no", NULL);
 }
 
 /* Lines of s that begin a CSV data row (everything after the header). */
@@ -234,7 +234,7 @@ static void test_good_run(cft *t)
     cf_scene want, got;
     int breaks = -1;
     fresh("cli-good", dir, sizeof dir);
-    CFT_REQUIRE(t, run_cli(dir, "run scenes/small.scene --out build/test-tmp/cli-good/out") == 0,
+    CFT_REQUIRE(t, run_cli(dir, "run scenes/small.scene --out " CFT_TMP "/cli-good/out") == 0,
                 "good run failed: %s", (slurp(dir, "stderr.txt", buf, sizeof buf), buf));
     slurp(dir, "stdout.txt", out_a, sizeof out_a);
     CFT_CHECK(t, !strncmp(out_a, "scene: scenes/small.scene\nstatus: ok\n", 37), "stdout: %s",
@@ -267,7 +267,7 @@ static void test_good_run(cft *t)
                      got.max_updates == want.max_updates, "scene dump differs from the scene");
 
     /* Again, into the same directory: identical bytes, and still no stray files. */
-    CFT_REQUIRE(t, run_cli(dir, "run scenes/small.scene --out build/test-tmp/cli-good/out") == 0,
+    CFT_REQUIRE(t, run_cli(dir, "run scenes/small.scene --out " CFT_TMP "/cli-good/out") == 0,
                 "second run failed");
     slurp(dir, "stdout.txt", out_b, sizeof out_b);
     CFT_CHECK(t, !strcmp(out_a, out_b), "stdout differs between runs:\n%s\n---\n%s", out_a, out_b);
@@ -282,7 +282,7 @@ static void test_set_applies(cft *t)
     char dir[256];
     fresh("cli-set", dir, sizeof dir);
     CFT_REQUIRE(t, run_cli(dir, "run scenes/small.scene --set stop=first --set S2=1 --set S2=0.07 "
-                                "--out build/test-tmp/cli-set/out") == 0,
+                                "--out " CFT_TMP "/cli-set/out") == 0,
                 "run with --set failed: %s", (slurp(dir, "stderr.txt", buf, sizeof buf), buf));
     slurp(dir, "out/summary.txt", buf, sizeof buf);
     CFT_CHECK(t, strstr(buf, "\nstop = first\n") && strstr(buf, "\nS2 = 0.070000000000000007\n"),

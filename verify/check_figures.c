@@ -2,7 +2,7 @@
  * `strip`, merge's times.svg and phase.svg, --json and --progress, through the real CLI. Every
  * SVG must be well-formed XML (xml_check.h) and hold exactly the marks its data says: one
  * "broken" tick per broken spring, one "spring" line per intact one, one "slip" line per
- * displaced substrate node, one point per completion time. Scratch: build/test-tmp/figures. */
+ * displaced substrate node, one point per completion time. Scratch: CFT_TMP/figures. */
 #define _POSIX_C_SOURCE 200809L
 #include <stdio.h>
 #include <stdlib.h>
@@ -17,7 +17,7 @@
 #include "scene_file.h"
 #include "xml_check.h"
 
-#define DIR "build/test-tmp/figures"
+#define DIR CFT_TMP "/figures"
 #define BIG (1 << 20)
 
 static char text[BIG], other[BIG], json_text[BIG];
@@ -25,7 +25,7 @@ static char text[BIG], other[BIG], json_text[BIG];
 static void fresh(void)
 {
     mkdir("build", 0777);
-    mkdir("build/test-tmp", 0777);
+    mkdir(CFT_TMP, 0777);
     (void)system("rm -rf " DIR);
     mkdir(DIR, 0777);
 }

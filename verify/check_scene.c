@@ -1,8 +1,10 @@
 /* check_scene.c - suite_scene: the scene file parser and writer (src/cli/scene_file.c). Each
  * error class must fail AND name the line and the key, since that is what a user acts on. */
+#define _POSIX_C_SOURCE 200809L /* mkdir */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "runner.h"
 #include "scene_file.h"
@@ -216,21 +218,22 @@ static void test_load_errors(cft *t)
     cf_scene_default(&s);
     CFT_CHECK(t, scene_load("build/no/such.scene", &s, err, sizeof err) != 0, "missing file");
     CFT_CHECK(t, strstr(err, "build/no/such.scene") != NULL, "message: %s", err);
-    f = fopen("build/scene-test-big.scene", "wb");
-    CFT_REQUIRE(t, f != NULL, "cannot create build/scene-test-big.scene");
+    mkdir(CFT_TMP, 0777);
+    f = fopen(CFT_TMP "/scene-test-big.scene", "wb");
+    CFT_REQUIRE(t, f != NULL, "cannot create " CFT_TMP "/scene-test-big.scene");
     for (i = 0; i <= SCENE_MAX_FILE_BYTES / 16; i++) fputs("# padding......\n", f);
     fclose(f);
-    CFT_CHECK(t, scene_load("build/scene-test-big.scene", &s, err, sizeof err) != 0,
+    CFT_CHECK(t, scene_load(CFT_TMP "/scene-test-big.scene", &s, err, sizeof err) != 0,
               "file over the size limit accepted");
     CFT_CHECK(t, strstr(err, "larger than"), "message: %s", err);
-    remove("build/scene-test-big.scene");
-    f = fopen("build/scene-test-err.scene", "wb");
-    CFT_REQUIRE(t, f != NULL, "cannot create build/scene-test-err.scene");
+    remove(CFT_TMP "/scene-test-big.scene");
+    f = fopen(CFT_TMP "/scene-test-err.scene", "wb");
+    CFT_REQUIRE(t, f != NULL, "cannot create " CFT_TMP "/scene-test-err.scene");
     fputs("L = 20\n\nS2 = -1\n", f);
     fclose(f);
-    CFT_CHECK(t, scene_load("build/scene-test-err.scene", &s, err, sizeof err) != 0, "S2=-1");
-    CFT_CHECK(t, strstr(err, "build/scene-test-err.scene:3: key 'S2'"), "message: %s", err);
-    remove("build/scene-test-err.scene");
+    CFT_CHECK(t, scene_load(CFT_TMP "/scene-test-err.scene", &s, err, sizeof err) != 0, "S2=-1");
+    CFT_CHECK(t, strstr(err, CFT_TMP "/scene-test-err.scene:3: key 'S2'"), "message: %s", err);
+    remove(CFT_TMP "/scene-test-err.scene");
 }
 
 void suite_scene(cft *t)

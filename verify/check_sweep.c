@@ -11,7 +11,7 @@
 #include "exit_codes.h"
 #include "runner.h"
 
-#define DIR "build/test-tmp/sweep"
+#define DIR CFT_TMP "/sweep"
 #define BIG 16384
 
 static char text[BIG];
@@ -57,7 +57,7 @@ static void write_file(const char *path, const char *body)
 static void fresh(void)
 {
     mkdir("build", 0777);
-    mkdir("build/test-tmp", 0777);
+    mkdir(CFT_TMP, 0777);
     (void)system("rm -rf " DIR);
     mkdir(DIR, 0777);
 }

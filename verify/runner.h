@@ -48,6 +48,13 @@ const char *cft_clayfilm(void);
 /* Paths of the repository's data, relative to the working directory (the repository root). */
 #define CFT_SHARED_DIR "../shared"
 
+/* Scratch directory of the tests that write files. The Makefile sets it to $(B)/test-tmp, so
+ * that builds in different directories (coverage, sanitizers) can run their tests side by side
+ * without writing the same files. */
+#ifndef CFT_TMP
+#define CFT_TMP "build/test-tmp"
+#endif
+
 /* The suites; each registers its tests with cft_run(). One file per suite in verify/. */
 void suite_drying(cft *t);
 void suite_verlet(cft *t);
