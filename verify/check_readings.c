@@ -35,6 +35,8 @@ static int64_t first_relax(const cf_scene *s, cf_status *st, cf_relax_record *re
     cf_sim *sim = cft_sim_open(&w, s);
     int saturated;
     int64_t n;
+    *st = CF_ERR_WORKSPACE; /* (gcc -O3 cannot see that the callers test the -1 first) */
+    memset(rec, 0, sizeof *rec);
     if (!sim) return -1;
     sim->T = 1;
     cf_drying_apply(sim, 1, &saturated);

@@ -571,7 +571,7 @@ static void test_energy_descent(cft *t)
     static const double dts[] = {0.005, 0.1, 0.3, 0.49}; /* dt^2 up to 0.2401 < 0.25 */
     size_t i;
     for (i = 0; i < sizeof dts / sizeof dts[0]; i++) {
-        double e0, e1;
+        double e0 = 0.0, e1 = 0.0; /* set by energy_increases (gcc -O3 cannot see it) */
         const int up = energy_increases(t, dts[i], 1500, &e0, &e1);
         CFT_CHECK(t, up == 0, "dt = %g: energy increased in %d of 1500 updates", dts[i], up);
         CFT_CHECK(t, e1 < e0, "dt = %g: energy did not decrease (%.6g -> %.6g)", dts[i], e0, e1);
@@ -580,7 +580,7 @@ static void test_energy_descent(cft *t)
     /* control: above the limit of this lattice (its largest Hessian eigenvalue is about 3.7,
      * so dt^2 = 0.64 > 2/3.7) the same check must see the energy go up */
     {
-        double e0, e1;
+        double e0 = 0.0, e1 = 0.0; /* set by energy_increases (gcc -O3 cannot see it) */
         const int up = energy_increases(t, 0.8, 1500, &e0, &e1);
         CFT_CHECK(t, up > 0, "dt = 0.8: energy never increased: the descent check has no teeth");
         if (verbose(t)) printf("    control dt 0.8: energy increased in %d updates\n", up);

@@ -159,7 +159,7 @@ for row in "${builds[@]}"; do
     printf 'repro: build [%d/%d] %-12s ... ' "$nb" "${#builds[@]}" "$n"
     t0=$(now)
     if ! $MAKE --no-print-directory -C "$root" B="$bdir" CC="$cc" OPT="$opt" CFLAGS="$cfl" \
-            LDFLAGS="$ldf" AR="$ar" "$bdir/clayfilm" >"$bdir/build.log" 2>&1; then
+            LDFLAGS="$ldf" AR="$ar" "$bdir/clayfilm" "$bdir/cftest" >"$bdir/build.log" 2>&1; then
         echo "FAILED (see $bdir/build.log):"
         grep -E 'error:|Error [0-9]|undefined reference' "$bdir/build.log" | sort -u | head -n 8 | sed 's/^/    /'
         note[$n]="build failed"
