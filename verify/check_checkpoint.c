@@ -350,6 +350,25 @@ static void test_cli_rejects(cft *t)
     /* the same scene given explicitly is fine */
     CFT_CHECK(t, sh("%s run --resume %s scenes/small.scene >%s/so.txt 2>&1", ck, dir) == 0,
               "resume with its own scene");
+    /* a checkpoint that cannot be written stops the run with EXIT_CF_OUTPUT at the first
+     * checkpoint timestep, says so, and writes no --out (a run without its protection would
+     * go on for hours) */
+    {
+        char args[1024], path[600];
+        int rc;
+        snprintf(args, sizeof args, "scenes/small.scene --checkpoint %s/no/such/run.ckpt "
+                 "--checkpoint-every 3 --out %s/out-nock", dir, dir);
+        rc = sh("%s run %s >%s/so.txt 2>&1", args, dir);
+        CFT_CHECK(t, rc == EXIT_CF_OUTPUT, "unwritable checkpoint: exit %d, want %d", rc,
+                  EXIT_CF_OUTPUT);
+        snprintf(path, sizeof path, "%s/so.txt", dir);
+        slurp(path, buf_b, sizeof buf_b);
+        CFT_CHECK(t, strstr(buf_b, "checkpoint at timestep 3: cannot create") != NULL,
+                  "unwritable checkpoint: message: %s", buf_b);
+        CFT_CHECK(t, strstr(buf_b, "hash:") == NULL, "unwritable checkpoint: a summary: %s", buf_b);
+        snprintf(path, sizeof path, "%s/out-nock", dir);
+        CFT_CHECK(t, access(path, F_OK) != 0, "unwritable checkpoint: --out was created");
+    }
 }
 
 static int checkpoint_step(const char *ck);

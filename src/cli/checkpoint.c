@@ -320,16 +320,14 @@ int ckpt_restore(const char *path, cf_sim *sim, const ckpt_file *f, char *err, s
     return -1;
 }
 
-void ckpt_after_step(const ckpt_plan *p, const cf_sim *sim)
+int ckpt_after_step(const ckpt_plan *p, const cf_sim *sim, char *err, size_t errlen)
 {
-    char err[2 * OUT_PATH_MAX + 256];
+    char why[2 * OUT_PATH_MAX + 256];
     cf_result r;
-    if (!p->path || !p->path[0] || p->every <= 0) return;
+    if (!p->path || !p->path[0] || p->every <= 0) return 0;
     cf_result_get(sim, &r);
-    if (r.steps % p->every != 0 && !cf_done(sim)) return;
-    if (ckpt_write(p->path, p->scene_path, p->every, p->scene, sim, err, sizeof err) == 0) return;
-    /* Going on would run for hours without the protection asked for. No output file is open
-     * during the run loop and the previous checkpoint is intact, so exiting loses nothing. */
-    fprintf(stderr, "clayfilm: checkpoint at timestep %d: %s\n", r.steps, err);
-    exit(EXIT_CF_OUTPUT);
+    if (r.steps % p->every != 0 && !cf_done(sim)) return 0;
+    if (ckpt_write(p->path, p->scene_path, p->every, p->scene, sim, why, sizeof why) == 0) return 0;
+    snprintf(err, errlen, "checkpoint at timestep %d: %s", r.steps, why);
+    return -1;
 }

@@ -47,14 +47,14 @@ void ckpt_free(ckpt_file *f);
 int ckpt_restore(const char *path, cf_sim *sim, const ckpt_file *f, char *err, size_t errlen);
 
 /* The per-timestep hook of the run loop, after a cf_step that returned CF_OK: every `every`
- * timesteps and when the run has ended, write the checkpoint; if that fails, say so on stderr
- * and exit with EXIT_CF_OUTPUT. A NULL or empty path or every <= 0 disables it. */
+ * timesteps and when the run has ended, write the checkpoint; 0, or -1 if that failed, with the
+ * message in err. A NULL or empty path or every <= 0 disables it. */
 typedef struct ckpt_plan {
     const char *path;
     long every;
     const char *scene_path;
     const cf_scene *scene;
 } ckpt_plan;
-void ckpt_after_step(const ckpt_plan *p, const cf_sim *sim);
+int ckpt_after_step(const ckpt_plan *p, const cf_sim *sim, char *err, size_t errlen);
 
 #endif

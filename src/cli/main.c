@@ -219,24 +219,37 @@ static int apply_sets(int argc, char **argv, cf_scene *s)
 }
 
 /* cf_run, one timestep at a time, so that per-timestep work (progress, checkpoints,
- * snapshots) can follow each cf_step. Returns the first error of the run. */
-static cf_status run_steps(const args *a, const ckpt_plan *ck, cf_sim *sim)
+ * snapshots) can follow each cf_step. Returns EXIT_CF_OK, or the exit code of the first fault
+ * after saying what it was: a numerical fault of the run (EXIT_CF_NUMERIC), or a checkpoint
+ * that could not be written (EXIT_CF_OUTPUT: going on would run for hours without the
+ * protection asked for; the previous checkpoint is intact and no output file is open yet). */
+static int run_steps(const args *a, const ckpt_plan *ck, cf_sim *sim)
 {
+    char err[2 * OUT_PATH_MAX + 256];
     progress prog;
+    int code = EXIT_CF_OK;
     progress_begin(&prog, a->progress);
     snap_take(a->snaps, sim, ck->scene_path); /* --snapshots 0: the film before timestep 1 */
     while (!cf_done(sim)) {
         const cf_status st = cf_step(sim);
         if (st != CF_OK) {
+            cf_result r;
+            cf_result_get(sim, &r);
             progress_end(&prog, sim);
-            return st;
+            fprintf(stderr, "clayfilm: %s: run failed at timestep %d: %s (max node force %.3e)\n",
+                    ck->scene_path, r.steps, cf_status_name(st), r.fmax);
+            return EXIT_CF_NUMERIC;
         }
-        ckpt_after_step(ck, sim); /* exits 4 if the checkpoint cannot be written */
+        if (ckpt_after_step(ck, sim, err, sizeof err)) {
+            code = EXIT_CF_OUTPUT;
+            break;
+        }
         snap_take(a->snaps, sim, ck->scene_path);
         progress_step(&prog, sim);
     }
     progress_end(&prog, sim);
-    return CF_OK;
+    if (code != EXIT_CF_OK) fprintf(stderr, "clayfilm: %s\n", err);
+    return code;
 }
 
 /* --resume: the snapshot copies live only in memory, so those before the checkpoint's timestep
@@ -328,12 +341,8 @@ static int run(const args *a, int argc, char **argv)
         code = EXIT_CF_INPUT;
     } else if (a->resume && snaps_before_resume(a->snaps, sim, a->resume)) {
         code = EXIT_CF_INPUT;
-    } else if ((st = run_steps(a, &ck, sim)) != CF_OK) {
-        cf_result r;
-        cf_result_get(sim, &r);
-        fprintf(stderr, "clayfilm: %s: run failed at timestep %d: %s (max node force %.3e)\n",
-                scene_path, r.steps, cf_status_name(st), r.fmax);
-        code = EXIT_CF_NUMERIC;
+    } else if ((code = run_steps(a, &ck, sim)) != EXIT_CF_OK) {
+        /* run_steps said what went wrong */
     } else if (a->out && run_files_write(a->out, scene_path, &s, sim, a->snaps, err, sizeof err)) {
         fprintf(stderr, "clayfilm: %s\n", err);
         code = EXIT_CF_OUTPUT;
