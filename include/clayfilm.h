@@ -162,11 +162,13 @@ typedef struct cf_scene {
     cf_dry_schedule dry_schedule; /* drying schedule (lag) */
     cf_slip_site slip_site;  /* which row slides when slip is on (substrate) */
     cf_peel_rule peel_rule;  /* when peeling completes (all) */
-    int flow_m;              /* solver flow: largest step, in paper updates, 1..1000000, with
-                                flow_m dt^2 bound <= 1 for stagnation (every mode decays
-                                monotonically) and < 2 for force (stable); bound =
-                                max(8, 2 + slip_ky + 4 substrate_k) with slip on the
-                                substrate, else 8 (100) */
+    int flow_m;              /* solvers flow, flow2: largest step, in paper updates,
+                                1..1000000, with flow_m dt^2 bound <= 1 for stagnation,
+                                stagnation_rel or fixed_updates > 0 (every mode decays
+                                monotonically) and < 2 for force alone (stable); bound =
+                                max(8, 2 + slip_ky + 4 substrate_k) with slip (vth finite),
+                                else 8 (100). Every criterion, fixed_updates and slip_site
+                                are taken (relax_flow.c) */
     double substrate_k;      /* springs joining neighbouring substrate nodes (spec section 8,
                                 untried reading 5): stiffness, natural length 1, never dry or
                                 break; they act only while the substrate slides, so

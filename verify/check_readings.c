@@ -407,6 +407,328 @@ static void test_substrate_springs(cft *t)
     }
 }
 
+/* ---- solvers flow and flow2 with the readings ----------------------------------------------- */
+
+/* The three readings that change the relaxation, on the small film: each is the small scene with
+ * one key changed (vth = 1e-4 for slip on the bottom row; fixed_updates = 3000 with
+ * break-and-relax, so that relaxations after a break are fixed too). */
+enum { RD_REL, RD_FIXED, RD_BOTTOM, RD_N };
+static const char *const rd_name[RD_N] = {"stagnation_rel", "fixed_updates", "slip_site=bottom"};
+
+static void reading_scene(cf_scene *s, int r)
+{
+    small(s);
+    if (r == RD_REL) {
+        s->criterion = CF_CRIT_STAGNATION_REL;
+        s->ftol = 1e-5; /* the calibration's (docs/calibration.md) */
+    } else if (r == RD_FIXED) {
+        s->fixed_updates = 3000;
+        s->breaks = CF_BREAK_UNTIL_STABLE;
+    } else {
+        s->vth = 1e-4;
+        s->slip_site = CF_SLIP_BOTTOM;
+    }
+}
+
+typedef struct run_out {
+    cf_status st;
+    uint64_t hash;
+    cf_outcome outcome;
+    int steps, n_breaks;
+    int64_t updates;
+    cf_break_event history[64]; /* the first 64 breaks (the small film has 40-50) */
+} run_out;
+
+/* A whole run of scene s (cf_run); 0 if no workspace. */
+static int whole_run(const cf_scene *s, run_out *o)
+{
+    cft_sim w;
+    cf_sim *sim = cft_sim_open(&w, s);
+    cf_result r;
+    int i;
+    if (!sim) return 0;
+    o->st = cf_run(sim);
+    cf_result_get(sim, &r);
+    o->hash = cf_state_hash(sim);
+    o->outcome = r.outcome;
+    o->steps = sim->T;
+    o->n_breaks = sim->n_breaks;
+    o->updates = sim->updates;
+    for (i = 0; i < sim->n_breaks && i < 64; i++) o->history[i] = sim->history[i];
+    cft_sim_close(&w);
+    return 1;
+}
+
+/* Same breaks (timestep and spring, in order) and as many timesteps. */
+static int same_breaks(const run_out *a, const run_out *b)
+{
+    int i;
+    if (a->n_breaks != b->n_breaks || a->steps != b->steps) return 0;
+    for (i = 0; i < a->n_breaks && i < 64; i++)
+        if (a->history[i].timestep != b->history[i].timestep ||
+            a->history[i].spring != b->history[i].spring)
+            return 0;
+    return 1;
+}
+
+/* flow and flow2 with flow_m = 1 take only single paper updates: every reading's whole run must
+ * be the paper scheme's bit for bit (same hash, same update count). flow_m = 10 and 100 (flow)
+ * and 200 (flow2): the paper's break history and outcome on these scenes (measured to hold,
+ * docs/performance.md "flow with the other readings"), with at least 5x fewer evaluations. */
+static void flow_readings(cft *t, cf_stop stop)
+{
+    static const struct { cf_solver solver; int m; } cfg[] = {
+        {CF_SOLVER_FLOW, 1}, {CF_SOLVER_FLOW2, 1}, {CF_SOLVER_FLOW, 10},
+        {CF_SOLVER_FLOW, 100}, {CF_SOLVER_FLOW2, 200}};
+    int r, c;
+    for (r = 0; r < RD_N; r++) {
+        cf_scene s, f;
+        run_out paper, flow;
+        reading_scene(&s, r);
+        s.stop = stop;
+        CFT_REQUIRE(t, whole_run(&s, &paper) && paper.st == CF_OK && paper.n_breaks > 0,
+                    "%s: paper run %s, %d breaks", rd_name[r], cf_status_name(paper.st),
+                    paper.n_breaks);
+        for (c = 0; c < (int)(sizeof cfg / sizeof cfg[0]); c++) {
+            const char *sv = cfg[c].solver == CF_SOLVER_FLOW ? "flow" : "flow2";
+            f = s;
+            f.solver = cfg[c].solver;
+            f.flow_m = cfg[c].m;
+            CFT_REQUIRE(t, whole_run(&f, &flow), "%s: %s:%d refused", rd_name[r], sv, cfg[c].m);
+            CFT_CHECK(t, flow.st == CF_OK, "%s %s:%d: %s", rd_name[r], sv, cfg[c].m,
+                      cf_status_name(flow.st));
+            if (cfg[c].m == 1) {
+                CFT_CHECK(t, flow.hash == paper.hash && flow.updates == paper.updates,
+                          "%s %s:1: hash %016llx updates %lld, the paper's %016llx %lld",
+                          rd_name[r], sv, (unsigned long long)flow.hash, (long long)flow.updates,
+                          (unsigned long long)paper.hash, (long long)paper.updates);
+                continue;
+            }
+            CFT_CHECK(t, flow.outcome == paper.outcome && same_breaks(&flow, &paper),
+                      "%s %s:%d: outcome %s, %d breaks in %d steps; the paper's %s, %d in %d",
+                      rd_name[r], sv, cfg[c].m, cf_outcome_name(flow.outcome), flow.n_breaks,
+                      flow.steps, cf_outcome_name(paper.outcome), paper.n_breaks, paper.steps);
+            CFT_CHECK(t, 5 * flow.updates < paper.updates, "%s %s:%d: %lld evaluations, paper %lld",
+                      rd_name[r], sv, cfg[c].m, (long long)flow.updates, (long long)paper.updates);
+            if (getenv("CFT_VERBOSE"))
+                printf("    %s %s:%d: %lld evaluations (paper %lld), same breaks\n", rd_name[r],
+                       sv, cfg[c].m, (long long)flow.updates, (long long)paper.updates);
+        }
+    }
+}
+
+/* Quick: to the first completion (the small film cracks at T = 5-9); full: to the dried state
+ * (about 160 timesteps, 40-50 breaks). */
+static void test_flow_readings(cft *t) { flow_readings(t, CF_STOP_FIRST); }
+static void test_flow_readings_dried(cft *t) { flow_readings(t, CF_STOP_DRIED); }
+
+/* One relaxation, T = 1 of scene s, into *sim kept open in w (for the positions). */
+static cf_sim *relax_t1(cft_sim *w, const cf_scene *s, cf_status *st)
+{
+    cf_sim *sim = cft_sim_open(w, s);
+    int saturated;
+    if (!sim) return 0;
+    sim->T = 1;
+    cf_drying_apply(sim, 1, &saturated);
+    *st = cf_relax(sim);
+    return sim;
+}
+
+static double max_dx(const cf_sim *a, const cf_sim *b)
+{
+    double m = 0.0;
+    int n;
+    for (n = 0; n < a->nodes; n++) {
+        const double d = fmax(fabs(a->x[n] - b->x[n]), fabs(a->y[n] - b->y[n]));
+        m = d > m ? d : m;
+    }
+    return m;
+}
+
+/* Where one relaxation ends. fixed_updates = 777: flow's steps must add up to exactly 777 paper
+ * updates: at flow_m = 100 the end point is within 2e-6 of the paper's (the Euler error; measured
+ * 1.0e-7), far closer than the paper's own after 770 or 784 updates (7 updates move it by about
+ * 2e-5), and the last step is a single update (fmax_prev is the paper's one update before the
+ * end, within 1e-6 relative). stagnation_rel: the stop is predicted, not overshot: at flow_m = 100
+ * the end point is within 5e-5 of the paper's (measured 3.7e-5; the absolute reading's stop with
+ * the same ftol would be 1e-2 away). */
+static void test_flow_relaxation_end(cft *t)
+{
+    cf_scene s, f;
+    cft_sim wp, wf, wq;
+    cf_sim *p, *q, *fl;
+    cf_status sp = CF_OK, sf = CF_OK, sq = CF_OK;
+    double dx, dq;
+    small(&s);
+    s.fixed_updates = 777;
+    f = s;
+    f.solver = CF_SOLVER_FLOW;
+    f.flow_m = 100;
+    p = relax_t1(&wp, &s, &sp);
+    fl = relax_t1(&wf, &f, &sf);
+    s.fixed_updates = 770;
+    q = relax_t1(&wq, &s, &sq);
+    CFT_REQUIRE(t, p && fl && q && sp == CF_OK && sf == CF_OK && sq == CF_OK, "fixed: runs");
+    dx = max_dx(p, fl);
+    dq = max_dx(p, q);
+    CFT_CHECK(t, dx < 2e-6 && 5.0 * dx < dq, "fixed 777 at flow_m 100: dx %g (770 updates: %g)",
+              dx, dq);
+    CFT_CHECK(t, fl->last_relax.updates < 40 && fl->last_relax.updates > 7,
+              "fixed 777 at flow_m 100: %lld steps", (long long)fl->last_relax.updates);
+    { /* the last step is one update: its change of fmax is the paper's last one */
+        const double dp = p->last_relax.fmax_last - p->last_relax.fmax_prev;
+        const double df = fl->last_relax.fmax_last - fl->last_relax.fmax_prev;
+        CFT_CHECK(t, fabs(df - dp) < 0.1 * fabs(dp),
+                  "fixed 777: the last step changed fmax by %g, the paper's last update by %g",
+                  df, dp);
+    }
+    if (getenv("CFT_VERBOSE"))
+        printf("    fixed 777 flow:100: %lld steps, dx %.3g (paper 770 against 777: %.3g)\n",
+               (long long)fl->last_relax.updates, dx, dq);
+    cft_sim_close(&wp);
+    cft_sim_close(&wf);
+    cft_sim_close(&wq);
+
+    small(&s);
+    s.criterion = CF_CRIT_STAGNATION_REL;
+    s.ftol = 1e-5;
+    f = s;
+    f.solver = CF_SOLVER_FLOW;
+    f.flow_m = 100;
+    p = relax_t1(&wp, &s, &sp);
+    fl = relax_t1(&wf, &f, &sf);
+    CFT_REQUIRE(t, p && fl && sp == CF_OK && sf == CF_OK, "rel: runs");
+    dx = max_dx(p, fl);
+    CFT_CHECK(t, dx < 5e-5, "stagnation_rel at flow_m 100: dx %g", dx);
+    if (getenv("CFT_VERBOSE"))
+        printf("    rel flow:100: %lld steps (paper %lld updates), dx %.3g\n",
+               (long long)fl->last_relax.updates, (long long)p->last_relax.updates, dx);
+    cft_sim_close(&wp);
+    cft_sim_close(&wf);
+}
+
+/* flow2 and the gate with slip_site = bottom. A row-1 node that holds the max force while pinned
+ * (Fx zeroed, a large Fy from its adhesion spring) makes fmax jump by about vth^2 / (2 fmax) in
+ * the one update at which it starts to slide (often to be pinned again at the next), and the
+ * paper's stagnation test can stop there (relax_flow.c, gate_switch). The scene: the L = 20 slip
+ * table's S2 = 0.04, t_d = 5 run with slip on the bottom row, brought to T = 25 by flow2 itself;
+ * then T = 26 (a cascade of five adhesion breaks) by hand from the same state in two copies,
+ * paper and flow2:200, breaking the paper's candidate in both. The paper stops its relaxations
+ * at such jumps (after the second break, 38564 updates, at a node that slides for one update):
+ * each flow2 relaxation must end within 1e-4 of the paper's (measured 3.8e-5 max; without the
+ * switch check flow2 steps past the stop and ends 4e-2 away), in at least 20x fewer
+ * evaluations (measured 86x: long steps resume after each switch). */
+static void test_flow2_gate_stop(cft *t)
+{
+    cf_scene s;
+    cft_sim wa, wb;
+    cf_sim *a, *b;
+    int T, k, sat;
+    int64_t ea = 0, eb = 0;
+    double worst = 0.0;
+    cf_scene_default(&s);
+    s.S1 = 0.1;
+    s.S2 = 0.04;
+    s.td = 5;
+    s.breaks = CF_BREAK_UNTIL_STABLE;
+    s.vth = 1e-4;
+    s.slip_site = CF_SLIP_BOTTOM;
+    s.solver = CF_SOLVER_FLOW2;
+    s.flow_m = 200;
+    a = cft_sim_open(&wa, &s);
+    b = cft_sim_open(&wb, &s);
+    CFT_REQUIRE(t, a && b, "no workspace");
+    for (T = 1; T < 26; T++)
+        CFT_REQUIRE(t, cf_step(a) == CF_OK && cf_step(b) == CF_OK, "step %d", T);
+    a->sc.solver = CF_SOLVER_PAPER; /* flow2's workspace serves the paper scheme too */
+    a->T = b->T = 26;
+    cf_drying_apply(a, 26, &sat);
+    cf_drying_apply(b, 26, &sat);
+    for (k = 0; k < 10; k++) {
+        int c;
+        CFT_REQUIRE(t, cf_relax(a) == CF_OK && cf_relax(b) == CF_OK, "relaxation %d", k);
+        worst = fmax(worst, max_dx(a, b));
+        ea += a->last_relax.updates;
+        eb += b->last_relax.updates;
+        c = cf_break_candidate(a);
+        if (c < 0) break;
+        cf_break_spring(a, c);
+        cf_break_spring(b, c);
+    }
+    CFT_CHECK(t, k >= 3, "only %d relaxations at T = 26 (the scene changed?)", k + 1);
+    CFT_CHECK(t, worst < 1e-4, "flow2:200 ended a relaxation %g from the paper's", worst);
+    /* and long steps resume after each switch: at least 20x fewer evaluations */
+    CFT_CHECK(t, 20 * eb < ea, "flow2:200: %lld evaluations, the paper %lld", (long long)eb,
+              (long long)ea);
+    if (getenv("CFT_VERBOSE"))
+        printf("    T = 26: %d relaxations, max dx %.3g, evaluations %lld (paper %lld)\n", k + 1,
+               worst, (long long)eb, (long long)ea);
+    cft_sim_close(&wa);
+    cft_sim_close(&wb);
+    /* The other slip settings flow2 treats apart: the gate on the substrate (the same switch
+     * check) and Coulomb on the bottom row (no jump, no check); the small film to its first
+     * completion: the paper's breaks and outcome at flow2:200 (measured). */
+    {
+        static const int rule[2] = {CF_SLIP_GATE, CF_SLIP_COULOMB};
+        static const int site[2] = {CF_SLIP_SUBSTRATE, CF_SLIP_BOTTOM};
+        for (k = 0; k < 2; k++) {
+            cf_scene f;
+            run_out p, q;
+            small(&s);
+            s.stop = CF_STOP_FIRST;
+            s.vth = 1e-4;
+            s.slip_rule = (cf_slip_rule)rule[k];
+            s.slip_site = (cf_slip_site)site[k];
+            f = s;
+            f.solver = CF_SOLVER_FLOW2;
+            f.flow_m = 200;
+            CFT_REQUIRE(t, whole_run(&s, &p) && whole_run(&f, &q), "slip case %d: no run", k);
+            CFT_CHECK(t, p.st == CF_OK && q.st == CF_OK && p.outcome == q.outcome &&
+                             same_breaks(&p, &q) && 5 * q.updates < p.updates,
+                      "slip case %d: flow2:200 %s, %d breaks, %lld evaluations; the paper's %s, "
+                      "%d, %lld", k, cf_outcome_name(q.outcome), q.n_breaks,
+                      (long long)q.updates, cf_outcome_name(p.outcome), p.n_breaks,
+                      (long long)p.updates);
+        }
+    }
+}
+
+/* The step bound with the readings: monotone decay (flow_m dt^2 8 <= 1: 5000 at dt = 0.005) for
+ * stagnation_rel and for fixed_updates, also under criterion force (only force alone may go to
+ * stability, < 2), and for slip on the bottom row (stagnation). Refusals name flow_m and the
+ * bound; the readings themselves are accepted by flow and flow2 (no reading is refused). */
+static void test_flow_readings_bounds(cft *t)
+{
+    cf_scene s;
+    const char *field = 0, *why = 0;
+    int sv;
+    for (sv = 0; sv < 2; sv++) {
+        const cf_solver solver = sv ? CF_SOLVER_FLOW2 : CF_SOLVER_FLOW;
+        int r;
+        for (r = 0; r < RD_N; r++) {
+            reading_scene(&s, r);
+            s.solver = solver;
+            s.flow_m = 5000;
+            CFT_CHECK(t, cf_scene_validate(&s, &field, &why) == CF_OK, "%s %d: %s", rd_name[r],
+                      sv, why);
+            s.flow_m = 5001;
+            CFT_CHECK(t, cf_scene_validate(&s, &field, &why) == CF_ERR_RANGE &&
+                             !strcmp(field, "flow_m") && strstr(why, "<= 1") &&
+                             strstr(why, "stagnation_rel") && strstr(why, "fixed_updates"),
+                      "%s %d at 5001: field '%s', '%s'", rd_name[r], sv, field, why);
+        }
+        small(&s);
+        s.solver = solver;
+        s.criterion = CF_CRIT_FORCE;
+        s.flow_m = 5001; /* stable: force alone may go there */
+        CFT_CHECK(t, cf_scene_validate(&s, &field, &why) == CF_OK, "force 5001: %s", why);
+        s.fixed_updates = 100; /* but not with a fixed count */
+        CFT_CHECK(t, cf_scene_validate(&s, &field, &why) == CF_ERR_RANGE &&
+                         !strcmp(field, "flow_m"),
+                  "force + fixed_updates at 5001 accepted (field '%s')", field);
+    }
+}
+
 /* ---- scene keys --------------------------------------------------------------------------- */
 
 static void test_keys(cft *t)
@@ -464,4 +786,9 @@ void suite_readings(cft *t)
     cft_run(t, "readings/bottom_slip", CFT_QUICK, test_bottom_slip);
     cft_run(t, "readings/peel_side", CFT_QUICK, test_peel_side);
     cft_run(t, "readings/substrate_springs", CFT_QUICK, test_substrate_springs);
+    cft_run(t, "readings/flow_readings", CFT_QUICK, test_flow_readings);
+    cft_run(t, "readings/flow_readings_dried", CFT_FULL, test_flow_readings_dried);
+    cft_run(t, "readings/flow_relaxation_end", CFT_QUICK, test_flow_relaxation_end);
+    cft_run(t, "readings/flow_readings_bounds", CFT_QUICK, test_flow_readings_bounds);
+    cft_run(t, "readings/flow2_gate_stop", CFT_QUICK, test_flow2_gate_stop);
 }

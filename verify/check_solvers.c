@@ -331,19 +331,27 @@ static void test_rejects(cft *t)
     s.flow_m = 0;
     CFT_CHECK(t, cf_scene_validate(&s, &field, 0) == CF_ERR_RANGE && !strcmp(field, "flow_m"),
               "flow_m = 0 accepted");
+    /* the other readings are flow's too (scene.c), with the monotone-decay bound on flow_m
+     * for stagnation_rel and fixed_updates, as for stagnation */
     cf_scene_default(&s);
     s.solver = CF_SOLVER_FLOW;
     s.criterion = CF_CRIT_STAGNATION_REL;
-    CFT_CHECK(t, cf_scene_validate(&s, &field, 0) == CF_ERR_RANGE && !strcmp(field, "solver"),
-              "flow with stagnation_rel accepted");
-    s.criterion = CF_CRIT_STAGNATION;
+    CFT_CHECK(t, cf_scene_validate(&s, 0, 0) == CF_OK, "flow with stagnation_rel rejected");
+    s.flow_m = 5001;
+    CFT_CHECK(t, cf_scene_validate(&s, &field, 0) == CF_ERR_RANGE && !strcmp(field, "flow_m"),
+              "stagnation_rel, flow_m = 5001 accepted");
+    s.flow_m = 100;
+    s.criterion = CF_CRIT_FORCE;
     s.fixed_updates = 10;
-    CFT_CHECK(t, cf_scene_validate(&s, &field, 0) == CF_ERR_RANGE && !strcmp(field, "solver"),
-              "flow with fixed_updates accepted");
+    CFT_CHECK(t, cf_scene_validate(&s, 0, 0) == CF_OK, "flow with fixed_updates rejected");
+    s.flow_m = 5001;
+    CFT_CHECK(t, cf_scene_validate(&s, &field, 0) == CF_ERR_RANGE && !strcmp(field, "flow_m"),
+              "fixed_updates, flow_m = 5001 accepted");
+    s.flow_m = 100;
+    s.criterion = CF_CRIT_STAGNATION;
     s.fixed_updates = 0;
     s.slip_site = CF_SLIP_BOTTOM;
-    CFT_CHECK(t, cf_scene_validate(&s, &field, 0) == CF_ERR_RANGE && !strcmp(field, "solver"),
-              "flow with slip_site = bottom accepted");
+    CFT_CHECK(t, cf_scene_validate(&s, 0, 0) == CF_OK, "flow with slip_site = bottom rejected");
     /* through the scene file: line and key in the message */
     cf_scene_default(&s);
     CFT_CHECK(t,

@@ -139,17 +139,18 @@ cf_status cf_scene_validate(const cf_scene *s, const char **field, const char **
                             "nodes, which do not move with slip_site = bottom)");
     if (s->flow_m < 1 || s->flow_m > 1000000) REJECT("flow_m", "an integer in [1, 1000000]");
     if (s->solver == CF_SOLVER_FLOW || s->solver == CF_SOLVER_FLOW2) {
-        /* Stagnation compares force maxima of successive steps, which means what it means for
-         * the paper's scheme only while every mode decays monotonically: h bound <= 1. */
+        /* Stagnation (absolute or relative) compares force maxima of successive steps, which
+         * means what it means for the paper's scheme only while every mode decays
+         * monotonically: h bound <= 1. The same for fixed_updates, whose end state should have
+         * every mode of the paper's sign. Only criterion force alone needs no more than
+         * stability. Every reading (criterion, fixed_updates, slip_site) is taken by flow and
+         * flow2 alike (relax_flow.c says how each matches the paper's scheme). */
         const double h = (double)s->flow_m * s->dt * s->dt * stiffness_bound(s);
-        if (s->criterion == CF_CRIT_FORCE ? !(h < 2.0) : !(h <= 1.0))
+        if (s->criterion == CF_CRIT_FORCE && s->fixed_updates == 0 ? !(h < 2.0) : !(h <= 1.0))
             REJECT("flow_m", "an integer in [1, 1000000] with flow_m dt^2 bound <= 1 (criterion "
-                             "stagnation) or < 2 (force); bound = max(8, 2 + slip_ky + 4 substrate_k) with slip "
-                             "on the substrate, else 8");
-        if (s->criterion == CF_CRIT_STAGNATION_REL || s->fixed_updates != 0 ||
-            s->slip_site != CF_SLIP_SUBSTRATE)
-            REJECT("solver", "paper, or flow with criterion force or stagnation, "
-                             "fixed_updates = 0 and slip_site = substrate");
+                             "stagnation or stagnation_rel, or fixed_updates > 0) or < 2 "
+                             "(criterion force, fixed_updates = 0); bound = max(8, 2 + slip_ky "
+                             "+ 4 substrate_k) with slip (vth finite), else 8");
     }
     return CF_OK;
 }
