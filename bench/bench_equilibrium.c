@@ -5,7 +5,7 @@
  * substrate fixed, which is the reference's setup; nothing breaks at T = 1.
  * Usage: bench_equilibrium L H [--ftol F] [--csv FILE] CONFIG ...
  *   CONFIG: paper (dt = 0.005, the reference for "dx paper"; slow: 2.3e7 updates at L=20 H=8)
- *           | flow:M (solver flow, flow_m = M) | flow2:M | fire | cg
+ *           | flow:M (solver flow, flow_m = M) | flow2:M | fire | cg | newton
  *           | dt:X (the paper's scheme at dt = X)
  * Prints per config: CPU time, updates (force evaluations less one), max |position difference|
  * from the first config's end point and from the LAMMPS one (when its file exists). */
@@ -60,7 +60,7 @@ int main(int argc, char **argv)
     if (argc < 4) {
         fprintf(stderr,
                 "usage: bench_equilibrium L H [--ftol F] [--csv FILE] "
-                "paper|flow:M|flow2:M|fire|cg|dt:X ...\n");
+                "paper|flow:M|flow2:M|fire|cg|newton|dt:X ...\n");
         return 2;
     }
     L = atoi(argv[1]);
@@ -104,6 +104,8 @@ int main(int argc, char **argv)
             s.solver = CF_SOLVER_FIRE;
         else if (!strcmp(argv[i], "cg"))
             s.solver = CF_SOLVER_CG;
+        else if (!strcmp(argv[i], "newton"))
+            s.solver = CF_SOLVER_NEWTON;
         else if (!strncmp(argv[i], "dt:", 3))
             s.dt = strtod(argv[i] + 3, 0);
         else if (strcmp(argv[i], "paper")) {

@@ -10,7 +10,7 @@
  * Usage: bench_solvers [--reps N] [--steps N] [--csv FILE] [--name NAME] SCENE [KEY=VALUE ...]
  *                      -- CONFIG ...       CONFIG: paper | flow:M (solver flow, flow_m = M)
  *                                          | flow2:M (solver flow2: second-order steps)
- *                                          | fire | cg (criterion force scenes only)
+ *                                          | fire | cg | newton (criterion force only)
  * --steps N stops every run after N timesteps (for scenes whose full paper run is too slow). */
 #define _POSIX_C_SOURCE 199309L
 #include "bench.h"
@@ -133,6 +133,8 @@ static int parse_config(config *c, const cf_scene *base, const char *text)
         s.solver = CF_SOLVER_FIRE;
     else if (!strcmp(text, "cg"))
         s.solver = CF_SOLVER_CG;
+    else if (!strcmp(text, "newton"))
+        s.solver = CF_SOLVER_NEWTON;
     else
         return -1;
     if (cf_scene_validate(&s, 0, 0) != CF_OK) return -1;
@@ -174,7 +176,7 @@ int main(int argc, char **argv)
     if (!scene || i >= argc || reps < 1 || reps > MAX_REPS) {
         fprintf(stderr,
                 "usage: bench_solvers [--reps N<=15] [--steps N] [--csv FILE] [--name NAME] "
-                "SCENE [KEY=VALUE ...] -- paper|flow:M|flow2:M|fire|cg ...\n");
+                "SCENE [KEY=VALUE ...] -- paper|flow:M|flow2:M|fire|cg|newton ...\n");
         return 2;
     }
     if (parse_config(&cfg[0], &base, "paper")) {

@@ -104,8 +104,11 @@ typedef enum cf_solver {
                             count force evaluations (relax_fire.c) */
     CF_SOLVER_CG = 3,    /* nonlinear conjugate gradient, Polak-Ribiere+, secant line search;
                             criterion force only, no slip; `updates` as fire (relax_cg.c) */
-    CF_SOLVER_FLOW2 = 4  /* flow with second-order steps of m paper updates (two force
+    CF_SOLVER_FLOW2 = 4, /* flow with second-order steps of m paper updates (two force
                             evaluations each; relax_flow.c); `updates` count evaluations */
+    CF_SOLVER_NEWTON = 5 /* Newton with the projected (per-spring semi-definite) Hessian plus
+                            a Levenberg shift, banded Cholesky, steps of at most 0.1 spacing;
+                            criterion force only, no slip; `updates` as fire (relax_newton.c) */
 } cf_solver;
 
 /* What completed first. */

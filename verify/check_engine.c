@@ -247,7 +247,7 @@ static void test_validate_ranges(cft *t)
         {"stop", 2, 3, {3, -1}, {0, 1, 2}},
         {"max_steps", 3, 2, {0, -1, 100000001}, {1, 100000000}},
         {"max_updates", 2, 1, {0, -1}, {1}},
-        {"solver", 2, 2, {5, -1}, {0, 1}}, /* 2-4: fire, cg, flow2 (criterion force / flow_m rules) */
+        {"solver", 2, 2, {6, -1}, {0, 1}}, /* 2-5: fire, cg, flow2, newton (criterion force / flow_m rules) */
     };
     int c, k;
     for (c = 0; c < (int)(sizeof cases / sizeof cases[0]); c++) {

@@ -582,7 +582,7 @@ static void test_fire_cg_rejects(cft *t)
         cf_scene_default(&s);
         s.solver = solvers[i]; /* default criterion: stagnation */
         CFT_CHECK(t, cf_scene_validate(&s, &field, &why) == CF_ERR_RANGE &&
-                         !strcmp(field, "criterion") && strstr(why, "solver fire or cg"),
+                         !strcmp(field, "criterion") && strstr(why, "solver fire, cg or newton"),
                   "solver %d with stagnation accepted", (int)solvers[i]);
         s.criterion = CF_CRIT_FORCE;
         CFT_CHECK(t, cf_scene_validate(&s, 0, 0) == CF_OK, "solver %d, force rejected",
@@ -611,7 +611,7 @@ static void test_fire_cg_rejects(cft *t)
     }
     cf_scene_default(&s);
     CFT_CHECK(t, scene_parse_text("solver = fire\n", "t.scene", &s, err, sizeof err) != 0 &&
-                     strstr(err, "criterion") && strstr(err, "solver fire or cg"),
+                     strstr(err, "criterion") && strstr(err, "solver fire, cg or newton"),
               "scene file with solver = fire, stagnation: '%s'", err);
     cf_scene_default(&s);
     CFT_CHECK(t, scene_parse_text("solver = cg\ncriterion = force\n", "t.scene", &s, err,
@@ -631,6 +631,237 @@ static void test_fire_cg_rejects(cft *t)
               "cg workspace %zu, want paper's %zu + 6 * 1440", bytes, paper);
 }
 
+
+/* ---- newton (relax_newton.c): projected-Hessian Newton, criterion force only ---------------- */
+
+/* Timestep 1 of the default scene (L = 20, H = 8): newton reaches ftol, in few evaluations, and
+ * ends where flow at its largest stable step ends (the paper scheme's end point to 2e-8,
+ * docs/performance.md). At ftol 1e-11: within 1e-9 (measured 1.1e-10; fire 4.2e-10, cg 3.5e-10),
+ * at most 40 evaluations (measured 24). At ftol 1e-7, where the soft modes are not converged and
+ * the direction of approach shows: within 2e-6 of flow's end point (measured 8.7e-7; fire
+ * 2.7e-6, cg 3.5e-6: newton's steps are backward-Euler steps of the paper's flow). A Hessian
+ * without the projection, or with a wrong band index, fails the evaluation bound. */
+static void test_newton_equilibrium(cft *t)
+{
+    static const double tols[] = {1e-11, 1e-7}, bounds[] = {1e-9, 2e-6};
+    static const int64_t max_evals[] = {40, 30};
+    const int nodes = 9 * 20;
+    int k;
+    for (k = 0; k < 2; k++) {
+        double *fx = 0, *fy = 0, *nx = 0, *ny = 0, f_flow = 0.0, f = 1.0, dx;
+        const int64_t ef = equilibrium(CF_SOLVER_FLOW, 9999, tols[k], &fx, &fy, &f_flow);
+        const int64_t en = equilibrium(CF_SOLVER_NEWTON, 100, tols[k], &nx, &ny, &f);
+        if (ef < 0 || en < 0) {
+            CFT_CHECK(t, 0, "ftol %.0e: relaxation failed (flow %lld, newton %lld)", tols[k],
+                      (long long)ef, (long long)en);
+        } else {
+            dx = max_diff(nodes, nx, ny, fx, fy);
+            if (verbose(t))
+                printf("    newton ftol %.0e: %lld evaluations (flow:9999 %lld), fmax %.2e, dx "
+                       "from flow %.3e\n",
+                       tols[k], (long long)en, (long long)ef, f, dx);
+            CFT_CHECK(t, f < tols[k], "newton: fmax %.3e not below ftol %.0e", f, tols[k]);
+            CFT_CHECK(t, dx < bounds[k], "newton, ftol %.0e: end point %.3e from flow's (want < "
+                                         "%.0e)", tols[k], dx, bounds[k]);
+            CFT_CHECK(t, en <= max_evals[k], "newton, ftol %.0e: %lld evaluations, want <= %lld",
+                      tols[k], (long long)en, (long long)max_evals[k]);
+        }
+        free(fx);
+        free(fy);
+        free(nx);
+        free(ny);
+    }
+}
+
+/* Whole run of golden/small_force: the paper scheme's break history spring for spring (fire and
+ * cg differ at T = 10 and 11), every relaxation ending below ftol, a pinned hash (the same with
+ * gcc -O0, -O2, -O3 -march=native, clang -O2, aarch64 gcc: docs/performance.md) and at most 2500 evaluations (measured 1767; fire 32992,
+ * cg 14197). With the shift floor MU_MIN at 5e-3 instead of 1e-2 the history differs at T = 24
+ * (a near-tie: 41 for 36), so this test also guards the floor. */
+static void test_newton_small_force(cft *t)
+{
+    static const int times[] = {9, 10, 11, 12, 13, 17, 24};
+    static const int springs[] = {33, 44, 34, 43, 35, 42, 36}; /* the paper scheme's */
+    cf_scene s;
+    run r;
+    cf_result res;
+    cf_status st = CF_OK;
+    int i, ok, below = 1;
+    CFT_REQUIRE(t, load("small_force", &s) == 0, "cannot load small_force");
+    s.solver = CF_SOLVER_NEWTON;
+    CFT_REQUIRE(t, start(&r, &s) == 0, "init");
+    while (st == CF_OK && !cf_done(r.sim)) {
+        st = cf_step(r.sim);
+        if (st == CF_OK && !(r.sim->fmax < s.ftol)) below = 0;
+    }
+    CFT_CHECK(t, st == CF_OK, "newton: run failed: %s", cf_status_name(st));
+    CFT_CHECK(t, below, "newton: a relaxation returned CF_OK with fmax >= ftol");
+    cf_result_get(r.sim, &res);
+    if (verbose(t)) printf("    newton: hash %016llx, %lld evaluations, %d breaks\n",
+                           (unsigned long long)res.hash, (long long)res.updates, res.breaks);
+    CFT_CHECK(t, res.hash == 0x8ed479d482be0d2bull, "newton: hash %016llx, pinned %016llx",
+              (unsigned long long)res.hash, 0x8ed479d482be0d2bull);
+    CFT_CHECK(t, res.updates <= 2500, "newton: %lld evaluations, want <= 2500",
+              (long long)res.updates);
+    ok = r.sim->n_breaks == 7 && r.sim->T == 159;
+    for (i = 0; ok && i < 7; i++)
+        ok = r.sim->history[i].timestep == times[i] && r.sim->history[i].spring == springs[i];
+    CFT_CHECK(t, ok, "newton: %d breaks, %d timesteps: not the paper's springs 33, 44, 34, 43, "
+                     "35, 42, 36 at T = 9, 10, 11, 12, 13, 17, 24 in 159 timesteps",
+              r.sim->n_breaks, r.sim->T);
+    stop(&r);
+}
+
+/* What newton cannot take (stagnation, slip, fixed_updates: on those keys, also from a scene
+ * file), an evaluation cap (CF_ERR_UPDATE_LIMIT after exactly the cap), a NaN, the workspace (the
+ * band: 4 + ceil(2 H L (2 min(L, H) + 2) / nodes) node arrays, 36 at L = 20 H = 8), and a Hessian
+ * no shift makes positive (white-box: a spring of stiffness -1e13, whose force is still zero at
+ * T = 1, so only the factorization sees it: CF_ERR_DIVERGED after 0 evaluations), and one that a
+ * moderate shift does (k = -1: the factorization fails at mu = 1, newton raises mu and goes on,
+ * and the energy, unbounded below, ends the relaxation with an error, never CF_OK). */
+static void test_newton_rejects(cft *t)
+{
+    cf_scene s;
+    const char *field, *why;
+    char err[512];
+    size_t paper, bytes;
+    run r;
+    cf_status st;
+    cf_scene_default(&s);
+    s.solver = CF_SOLVER_NEWTON; /* default criterion: stagnation */
+    CFT_CHECK(t, cf_scene_validate(&s, &field, &why) == CF_ERR_RANGE &&
+                     !strcmp(field, "criterion") && strstr(why, "solver fire, cg or newton"),
+              "newton with stagnation accepted");
+    s.criterion = CF_CRIT_STAGNATION_REL;
+    CFT_CHECK(t, cf_scene_validate(&s, &field, 0) == CF_ERR_RANGE && !strcmp(field, "criterion"),
+              "newton with stagnation_rel accepted");
+    s.criterion = CF_CRIT_FORCE;
+    CFT_CHECK(t, cf_scene_validate(&s, 0, 0) == CF_OK, "newton, force rejected");
+    s.vth = 1e-4;
+    CFT_CHECK(t, cf_scene_validate(&s, &field, &why) == CF_ERR_RANGE && !strcmp(field, "vth") &&
+                     strstr(why, "no slip"),
+              "newton with slip accepted");
+    s.slip_site = CF_SLIP_BOTTOM;
+    CFT_CHECK(t, cf_scene_validate(&s, &field, 0) == CF_ERR_RANGE && !strcmp(field, "vth"),
+              "newton with slip on the bottom row accepted");
+    s.vth = HUGE_VAL;
+    s.slip_site = CF_SLIP_SUBSTRATE;
+    s.fixed_updates = 5;
+    CFT_CHECK(t, cf_scene_validate(&s, &field, 0) == CF_ERR_RANGE &&
+                     !strcmp(field, "fixed_updates"),
+              "newton with fixed_updates accepted");
+    s.fixed_updates = 0;
+    s.max_updates = 5; /* T = 1 needs 15 */
+    CFT_REQUIRE(t, start(&r, &s) == 0, "init");
+    st = cf_step(r.sim);
+    CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT && r.sim->last_relax.updates == 5,
+              "newton: evaluation cap 5 gave %s after %lld", cf_status_name(st),
+              (long long)r.sim->last_relax.updates);
+    stop(&r);
+    s.max_updates = 1000000000;
+    CFT_REQUIRE(t, start(&r, &s) == 0, "init");
+    r.sim->x[s.L + 3] = strtod("nan", 0); /* white-box: a NaN position in row 1 */
+    CFT_CHECK(t, cf_step(r.sim) == CF_ERR_NAN, "newton: NaN position not CF_ERR_NAN");
+    stop(&r);
+    CFT_REQUIRE(t, start(&r, &s) == 0, "init");
+    r.sim->k[r.sim->n_horizontal + 2 * s.L + 5] = -1e13; /* white-box: vertical, row 2 to 3 */
+    st = cf_step(r.sim);
+    CFT_CHECK(t, st == CF_ERR_DIVERGED && r.sim->last_relax.updates == 0,
+              "newton, k = -1e13: %s after %lld evaluations, want diverged after 0",
+              cf_status_name(st), (long long)r.sim->last_relax.updates);
+    stop(&r);
+    s.max_updates = 2000;
+    CFT_REQUIRE(t, start(&r, &s) == 0, "init");
+    r.sim->k[r.sim->n_horizontal + 2 * s.L + 5] = -1.0;
+    st = cf_step(r.sim);
+    CFT_CHECK(t, st != CF_OK && st != CF_ERR_DONE, "newton, k = -1: %s, want an error",
+              cf_status_name(st));
+    stop(&r);
+    cf_scene_default(&s);
+    CFT_CHECK(t, scene_parse_text("solver = newton\n", "t.scene", &s, err, sizeof err) != 0 &&
+                     strstr(err, "criterion") && strstr(err, "solver fire, cg or newton"),
+              "scene file with solver = newton, stagnation: '%s'", err);
+    cf_scene_default(&s);
+    CFT_CHECK(t, scene_parse_text("solver = newton\ncriterion = force\nvth = 1e-4\n", "t.scene", &s,
+                                  err, sizeof err) != 0 && strstr(err, "vth") &&
+                     strstr(err, "newton"),
+              "scene file with solver = newton and slip: '%s'", err);
+    cf_scene_default(&s);
+    CFT_CHECK(t, scene_parse_text("solver = newton\ncriterion = force\n", "t.scene", &s, err,
+                                  sizeof err) == 0 && s.solver == CF_SOLVER_NEWTON,
+              "solver = newton, criterion = force: '%s'", err);
+    s.solver = CF_SOLVER_PAPER;
+    CFT_REQUIRE(t, cf_workspace_bytes(&s, &paper) == CF_OK, "workspace");
+    s.solver = CF_SOLVER_NEWTON;
+    CFT_CHECK(t, cf_newton_aux_arrays(20, 8) == 36 && cf_newton_aux_arrays(80, 12) == 4 + 48 &&
+                     cf_newton_aux_arrays(8, 20) == 39,
+              "newton arrays %d (L20 H8), %d (L80 H12), %d (L8 H20): want 36, 52, 39",
+              cf_newton_aux_arrays(20, 8), cf_newton_aux_arrays(80, 12),
+              cf_newton_aux_arrays(8, 20));
+    CFT_CHECK(t, cf_workspace_bytes(&s, &bytes) == CF_OK && bytes == paper + 36 * 1440,
+              "newton workspace %zu, want paper's %zu + 36 * 1440", bytes, paper);
+}
+
+
+/* A film taller than wide (L = 4, H = 6) numbers its unknowns row by row (the band is then
+ * 2 L + 1 wide, not 2 H + 1): T = 1 at ftol 1e-11 within 1e-9 of flow:9999's end point. */
+static void test_newton_tall_film(cft *t)
+{
+    cf_scene s;
+    run a, b;
+    double dx;
+    cf_scene_default(&s);
+    s.L = 4;
+    s.H = 6;
+    s.criterion = CF_CRIT_FORCE;
+    s.ftol = 1e-11;
+    s.solver = CF_SOLVER_FLOW;
+    s.flow_m = 9999;
+    CFT_REQUIRE(t, start(&a, &s) == 0, "init");
+    s.solver = CF_SOLVER_NEWTON;
+    CFT_REQUIRE(t, start(&b, &s) == 0, "init");
+    CFT_REQUIRE(t, cf_step(a.sim) == CF_OK && cf_step(b.sim) == CF_OK, "step failed");
+    dx = max_dx(a.sim, b.sim);
+    if (verbose(t))
+        printf("    L4 H6: newton %lld evaluations, flow:9999 %lld, dx %.3e\n",
+               (long long)b.sim->last_relax.updates, (long long)a.sim->last_relax.updates, dx);
+    CFT_CHECK(t, b.sim->fmax < 1e-11 && dx < 1e-9 && b.sim->last_relax.updates <= 40,
+              "L4 H6: fmax %.2e, dx %.3e from flow, %lld evaluations (want < 1e-11, < 1e-9, <= 40)",
+              b.sim->fmax, dx, (long long)b.sim->last_relax.updates);
+    stop(&a);
+    stop(&b);
+}
+
+/* Whole run of the L = 20, H = 8 golden film under criterion force at dt = 0.2 (bench-solvers'
+ * L20H8_force): the paper scheme's 14 breaks, spring for spring (taken from a paper-scheme run,
+ * 10 s; fire differs from T = 12, CG keeps them; docs/performance.md), in at most 30000
+ * evaluations (measured 24754; paper 29647817). */
+static void test_newton_l20h8_force(cft *t)
+{
+    static const int times[] = {11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 25, 32};
+    static const int springs[] = {152, 171, 2, 4, 6, 170, 169, 168, 167, 166, 12, 25, 159, 153};
+    cf_scene s;
+    run r;
+    int i, ok;
+    CFT_REQUIRE(t, load("l20h8_dried", &s) == 0, "cannot load l20h8_dried");
+    s.criterion = CF_CRIT_FORCE;
+    s.dt = 0.2;
+    s.solver = CF_SOLVER_NEWTON;
+    CFT_REQUIRE(t, start(&r, &s) == 0, "init");
+    CFT_CHECK(t, cf_run(r.sim) == CF_OK, "newton: run failed");
+    if (verbose(t))
+        printf("    L20H8 force newton: %lld evaluations, %d breaks, %d timesteps\n",
+               (long long)r.sim->updates, r.sim->n_breaks, r.sim->T);
+    ok = r.sim->n_breaks == 14 && r.sim->T == 164;
+    for (i = 0; ok && i < 14; i++)
+        ok = r.sim->history[i].timestep == times[i] && r.sim->history[i].spring == springs[i];
+    CFT_CHECK(t, ok, "newton: %d breaks in %d timesteps, not the paper scheme's 14 in 164",
+              r.sim->n_breaks, r.sim->T);
+    CFT_CHECK(t, r.sim->updates <= 30000, "newton: %lld evaluations, want <= 30000",
+              (long long)r.sim->updates);
+    stop(&r);
+}
+
 void suite_solvers(cft *t)
 {
     cft_run(t, "solvers/flow_m1_is_paper_bit_for_bit", CFT_QUICK, test_m1_is_paper);
@@ -648,4 +879,9 @@ void suite_solvers(cft *t)
     cft_run(t, "solvers/cg_equilibrium", CFT_QUICK, test_cg_equilibrium);
     cft_run(t, "solvers/fire_small_force", CFT_QUICK, test_fire_small_force);
     cft_run(t, "solvers/cg_small_force", CFT_QUICK, test_cg_small_force);
+    cft_run(t, "solvers/newton_equilibrium", CFT_QUICK, test_newton_equilibrium);
+    cft_run(t, "solvers/newton_small_force", CFT_QUICK, test_newton_small_force);
+    cft_run(t, "solvers/newton_rejects", CFT_QUICK, test_newton_rejects);
+    cft_run(t, "solvers/newton_tall_film", CFT_QUICK, test_newton_tall_film);
+    cft_run(t, "solvers/newton_l20h8_force_history", CFT_FULL, test_newton_l20h8_force);
 }

@@ -26,7 +26,8 @@ static const char *const crit_names[] = {"force", "stagnation", "stagnation_rel"
 static const char *const break_names[] = {"one", "until_stable", NULL};
 static const char *const slip_names[] = {"gate", "coulomb", NULL};
 static const char *const stop_names[] = {"dried", "first", "both", NULL};
-static const char *const solver_names[] = {"paper", "flow", "fire", "cg", "flow2", NULL};
+static const char *const solver_names[] = {"paper", "flow", "fire", "cg",
+                                            "flow2", "newton", NULL};
 static const char *const schedule_names[] = {"lag", "front", NULL};
 static const char *const site_names[] = {"substrate", "bottom", NULL};
 static const char *const peel_names[] = {"all", "side", NULL};

@@ -20,6 +20,7 @@ int cf_solver_aux_arrays(const cf_scene *s)
     if (s->solver == CF_SOLVER_FIRE) return 2; /* velocities vx, vy */
     if (s->solver == CF_SOLVER_CG) return 6;   /* direction, line-search origin, old force */
     if (s->solver == CF_SOLVER_FLOW2) return 4; /* the step's start and its force */
+    if (s->solver == CF_SOLVER_NEWTON) return cf_newton_aux_arrays(s->L, s->H); /* band */
     return 0;
 }
 

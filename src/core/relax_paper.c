@@ -526,6 +526,7 @@ cf_status cf_relax(cf_sim *sim)
         return cf_relax_flow(sim); /* relax_flow.c */
     if (sim->sc.solver == CF_SOLVER_FIRE) return cf_relax_fire(sim); /* relax_fire.c */
     if (sim->sc.solver == CF_SOLVER_CG) return cf_relax_cg(sim);     /* relax_cg.c */
+    if (sim->sc.solver == CF_SOLVER_NEWTON) return cf_relax_newton(sim); /* relax_newton.c */
     const double dt2 = sim->sc.dt * sim->sc.dt, tol = sim->sc.ftol;
     const int stagnation = sim->sc.criterion != CF_CRIT_FORCE;
     const int relative = sim->sc.criterion == CF_CRIT_STAGNATION_REL;

@@ -105,18 +105,19 @@ cf_status cf_scene_validate(const cf_scene *s, const char **field, const char **
     if (s->max_updates < 1) REJECT("max_updates", "an integer >= 1");
     if (s->solver != CF_SOLVER_PAPER && s->solver != CF_SOLVER_FLOW &&
         s->solver != CF_SOLVER_FIRE && s->solver != CF_SOLVER_CG &&
-        s->solver != CF_SOLVER_FLOW2)
-        REJECT("solver", "paper, flow, fire, cg or flow2");
-    /* fire and cg minimise: they have no stagnation reading (their force maxima do not follow
-     * the paper's trajectory) and no slip gate (FIRE's inertia would carry a pinned node on, a
-     * line search needs F to be a gradient). Reported on the other key, so that a scene file
-     * may set `solver` before `criterion`. */
-    if (s->solver == CF_SOLVER_FIRE || s->solver == CF_SOLVER_CG) {
+        s->solver != CF_SOLVER_FLOW2 && s->solver != CF_SOLVER_NEWTON)
+        REJECT("solver", "paper, flow, fire, cg, flow2 or newton");
+    /* fire, cg and newton minimise: they have no stagnation reading (their force maxima do not
+     * follow the paper's trajectory) and no slip gate (FIRE's inertia would carry a pinned node
+     * on, a line search or a Hessian needs F to be a gradient). Reported on the other key, so
+     * that a scene file may set `solver` before `criterion`. */
+    if (s->solver == CF_SOLVER_FIRE || s->solver == CF_SOLVER_CG ||
+        s->solver == CF_SOLVER_NEWTON) {
         if (s->criterion != CF_CRIT_FORCE)
-            REJECT("criterion", "force with solver fire or cg (they minimise: no stagnation "
-                                "reading)");
-        if (s->fixed_updates != 0) REJECT("fixed_updates", "0 with solver fire or cg");
-        if (s->vth <= DBL_MAX) REJECT("vth", "inf (no slip) with solver fire or cg");
+            REJECT("criterion", "force with solver fire, cg or newton (they minimise: no "
+                                "stagnation reading)");
+        if (s->fixed_updates != 0) REJECT("fixed_updates", "0 with solver fire, cg or newton");
+        if (s->vth <= DBL_MAX) REJECT("vth", "inf (no slip) with solver fire, cg or newton");
     }
     if (s->fixed_updates < 0 || s->fixed_updates > 1000000000)
         REJECT("fixed_updates", "an integer in [0, 1000000000] (0: relax by the criterion)");

@@ -93,6 +93,10 @@ cf_status cf_relax_flow(cf_sim *sim);
 /* relax_fire.c, relax_cg.c: cf_relax for solvers fire and cg (scratch: cf_solver_aux). */
 cf_status cf_relax_fire(cf_sim *sim);
 cf_status cf_relax_cg(cf_sim *sim);
+/* relax_newton.c: cf_relax for solver newton, and the scratch node arrays it needs for an L x H
+ * film (the band of its Hessian, the step, the positions before a step). */
+cf_status cf_relax_newton(cf_sim *sim);
+int cf_newton_aux_arrays(int L, int H);
 /* lattice.c: node arrays of solver scratch a scene's solver needs (0 for paper and flow, so
  * their workspace is what it was), and array a of them (`nodes` doubles, 16-byte aligned; found
  * from the layout, not kept in cf_sim, whose size is part of every workspace). cf_solver_aux
