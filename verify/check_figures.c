@@ -26,7 +26,7 @@ static void fresh(void)
 {
     mkdir("build", 0777);
     mkdir(CFT_TMP, 0777);
-    (void)system("rm -rf " DIR);
+    (void)system("rm -rf '" DIR "'"); /* quoted: DIR comes from the build directory's name */
     mkdir(DIR, 0777);
 }
 
@@ -293,8 +293,8 @@ static void strip_rejects(cft *t, const char *file, int line, int commas, const 
 {
     char path[256];
     FILE *f;
-    (void)system("rm -rf " DIR "/bad && mkdir " DIR "/bad && cp " DIR "/h2/nodes.csv " DIR
-                 "/h2/springs.csv " DIR "/h2/summary.txt " DIR "/bad/");
+    (void)system("rm -rf '" DIR "/bad' && mkdir '" DIR "/bad' && cp '" DIR "/h2/nodes.csv' '" DIR
+                 "/h2/springs.csv' '" DIR "/h2/summary.txt' '" DIR "/bad/'");
     snprintf(path, sizeof path, DIR "/h2/%s", file);
     slurp_to(path, other);
     edit_row(other, line, commas, ins, overwrite);

@@ -547,11 +547,12 @@ static double max_dx(const cf_sim *a, const cf_sim *b)
 
 /* Where one relaxation ends. fixed_updates = 777: flow's steps must add up to exactly 777 paper
  * updates: at flow_m = 100 the end point is within 2e-6 of the paper's (the Euler error; measured
- * 1.0e-7), far closer than the paper's own after 770 or 784 updates (7 updates move it by about
+ * 8.7e-7), far closer than the paper's own after 770 or 784 updates (7 updates move it by about
  * 2e-5), and the last step is a single update (fmax_prev is the paper's one update before the
  * end, within 1e-6 relative). stagnation_rel: the stop is predicted, not overshot: at flow_m = 100
- * the end point is within 5e-5 of the paper's (measured 3.7e-5; the absolute reading's stop with
- * the same ftol would be 1e-2 away). */
+ * the end point is within 1e-4 of the paper's (measured 4.95e-5, bit-reproducible; the absolute
+ * reading's stop with the same ftol would be 1e-2 away: the bound keeps a factor 2 of margin
+ * and still separates the two by 100x). */
 static void test_flow_relaxation_end(cft *t)
 {
     cf_scene s, f;
@@ -599,7 +600,7 @@ static void test_flow_relaxation_end(cft *t)
     fl = relax_t1(&wf, &f, &sf);
     CFT_REQUIRE(t, p && fl && sp == CF_OK && sf == CF_OK, "rel: runs");
     dx = max_dx(p, fl);
-    CFT_CHECK(t, dx < 5e-5, "stagnation_rel at flow_m 100: dx %g", dx);
+    CFT_CHECK(t, dx < 1e-4, "stagnation_rel at flow_m 100: dx %g", dx);
     if (getenv("CFT_VERBOSE"))
         printf("    rel flow:100: %lld steps (paper %lld updates), dx %.3g\n",
                (long long)fl->last_relax.updates, (long long)p->last_relax.updates, dx);

@@ -58,7 +58,7 @@ static void fresh(void)
 {
     mkdir("build", 0777);
     mkdir(CFT_TMP, 0777);
-    (void)system("rm -rf " DIR);
+    (void)system("rm -rf '" DIR "'"); /* quoted: DIR comes from the build directory's name */
     mkdir(DIR, 0777);
 }
 
