@@ -777,6 +777,51 @@ static void test_keys(cft *t)
               "fixed_updates 1e9+1: field '%s'", field);
 }
 
+/* max_updates is a hard cap for flow and flow2 too: a relaxation never takes more evaluations
+ * than it allows (flow2's long step costs two, its going back one), and ends CF_OK only with
+ * its criterion met. Caps 1..40 (long steps start within the first few evaluations) and the
+ * last few up to past the uncapped count, for each reading. */
+static void test_flow_update_cap(cft *t)
+{
+    static const struct { cf_solver solver; int m; cf_criterion crit; int64_t fixed; } cases[] = {
+        {CF_SOLVER_FLOW2, 200, CF_CRIT_STAGNATION, 0},
+        {CF_SOLVER_FLOW2, 200, CF_CRIT_STAGNATION_REL, 0},
+        {CF_SOLVER_FLOW2, 200, CF_CRIT_FORCE, 0},
+        {CF_SOLVER_FLOW2, 100, CF_CRIT_STAGNATION, 3000},
+        {CF_SOLVER_FLOW, 100, CF_CRIT_STAGNATION, 0},
+    };
+    size_t i;
+    for (i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        cf_scene s;
+        cf_status st;
+        cf_relax_record rec;
+        int64_t full, cap, over = 0, early = 0;
+        small(&s);
+        s.solver = cases[i].solver;
+        s.flow_m = cases[i].m;
+        s.criterion = cases[i].crit;
+        s.fixed_updates = cases[i].fixed;
+        if (s.criterion == CF_CRIT_FORCE) s.ftol = 1e-6;
+        if (s.criterion == CF_CRIT_STAGNATION_REL) s.ftol = 1e-5;
+        full = first_relax(&s, &st, &rec);
+        CFT_REQUIRE(t, full > 0 && st == CF_OK, "case %d uncapped: %lld, %s", (int)i,
+                    (long long)full, cf_status_name(st));
+        for (cap = 1; cap <= full + 2; cap = cap == 40 && full > 48 ? full - 6 : cap + 1) {
+            int64_t n;
+            s.max_updates = cap;
+            n = first_relax(&s, &st, &rec);
+            if (n > cap) over++;
+            if (st == CF_OK && n != full) early++;
+            if (st != CF_OK && st != CF_ERR_UPDATE_LIMIT) early++;
+        }
+        if (getenv("CFT_VERBOSE")) printf("    case %d: %lld evaluations uncapped\n", (int)i,
+                                          (long long)full);
+        CFT_CHECK(t, over == 0, "case %d: %lld caps exceeded", (int)i, (long long)over);
+        CFT_CHECK(t, early == 0, "case %d: %lld caps gave another end than the uncapped run's or "
+                  "the limit", (int)i, (long long)early);
+    }
+}
+
 void suite_readings(cft *t)
 {
     cft_run(t, "readings/keys", CFT_QUICK, test_keys);
@@ -792,4 +837,5 @@ void suite_readings(cft *t)
     cft_run(t, "readings/flow_relaxation_end", CFT_QUICK, test_flow_relaxation_end);
     cft_run(t, "readings/flow_readings_bounds", CFT_QUICK, test_flow_readings_bounds);
     cft_run(t, "readings/flow2_gate_stop", CFT_QUICK, test_flow2_gate_stop);
+    cft_run(t, "readings/flow_update_cap", CFT_QUICK, test_flow_update_cap);
 }

@@ -205,6 +205,7 @@ cf_status cf_relax_flow(cf_sim *sim)
              * missed it), or may (a gate switch): back to the step's start, then single
              * updates to find it; after a gate switch, only over the step's m updates */
             singles = stop_in ? 0 : m;
+            if (n >= cap) { st = CF_ERR_UPDATE_LIMIT; break; } /* no evaluation left to go back */
             restore(sim);
             n++;
             f2 = cf_forces(sim);
@@ -215,7 +216,6 @@ cf_status cf_relax_flow(cf_sim *sim)
             m = 1;
         } else if (singles > 0 && --singles == 0)
             mcap = sim->sc.flow_m; /* past the switch without a stop: long steps again */
-        if (n >= cap) { st = CF_ERR_UPDATE_LIMIT; break; }
         if (n > 0) {
             int64_t m_next = next_m(stagnation, mcap, relative ? tol * f : tol, d, m, d_prev,
                                     m_prev, have_prev);
@@ -228,6 +228,8 @@ cf_status cf_relax_flow(cf_sim *sim)
             m_prev = m;
             m = m_next;
         }
+        /* the next step's evaluations (two for a second-order one) must fit under the cap */
+        if (n + (second && m > 1 ? 2 : 1) > cap) { st = CF_ERR_UPDATE_LIMIT; break; }
         if (second && m > 1) {
             st = move2(sim, (double)m * dt2, (double)(m - 1) / (double)(2 * m), gate, f2,
                        &switched_mid);
