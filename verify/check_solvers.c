@@ -832,6 +832,35 @@ static void test_newton_tall_film(cft *t)
     stop(&b);
 }
 
+/* An ftol below what rounding lets the forces reach (T = 1 of the default scene stalls at
+ * fmax 2.6e-15): every step is rejected, mu grows past MU_MAX and newton must stop at once with
+ * CF_ERR_DIVERGED (it ran on to max_updates with mu = inf before), reporting the max force of
+ * the positions it restored, not of the rejected trial. */
+static void test_newton_stall(cft *t)
+{
+    cf_scene s;
+    run r;
+    cf_status st;
+    double f_restored;
+    cf_scene_default(&s);
+    s.solver = CF_SOLVER_NEWTON;
+    s.criterion = CF_CRIT_FORCE;
+    s.ftol = 1e-15;
+    s.max_updates = 100000;
+    CFT_REQUIRE(t, start(&r, &s) == 0, "init");
+    st = cf_step(r.sim);
+    f_restored = sqrt(cf_forces(r.sim)); /* the forces at the positions it left */
+    if (verbose(t))
+        printf("    ftol 1e-15: %s after %lld evaluations, fmax %.3e (restored point %.3e)\n",
+               cf_status_name(st), (long long)r.sim->last_relax.updates, r.sim->fmax, f_restored);
+    CFT_CHECK(t, st == CF_ERR_DIVERGED, "ftol 1e-15: %s, want CF_ERR_DIVERGED", cf_status_name(st));
+    CFT_CHECK(t, r.sim->last_relax.updates < 1000, "ftol 1e-15: %lld evaluations before giving up",
+              (long long)r.sim->last_relax.updates);
+    CFT_CHECK(t, r.sim->fmax == f_restored, "reported fmax %.17g, at the positions %.17g",
+              r.sim->fmax, f_restored);
+    stop(&r);
+}
+
 /* Whole run of the L = 20, H = 8 golden film under criterion force at dt = 0.2 (bench-solvers'
  * L20H8_force): the paper scheme's 14 breaks, spring for spring (taken from a paper-scheme run,
  * 10 s; fire differs from T = 12, CG keeps them; docs/performance.md), in at most 30000
@@ -862,6 +891,226 @@ static void test_newton_l20h8_force(cft *t)
     stop(&r);
 }
 
+/* Energy and max node force (rows 1..H) recomputed here from the positions, spring by spring. */
+static double energy_from_positions(const cf_sim *sim)
+{
+    double e = 0.0;
+    int s, a, b;
+    for (s = 0; s < sim->springs; s++) {
+        double d;
+        cf_spring_nodes(sim, s, &a, &b);
+        d = hypot(sim->x[b] - sim->x[a], sim->y[b] - sim->y[a]) - sim->l0[s];
+        e += 0.5 * sim->k[s] * d * d;
+    }
+    return e;
+}
+
+static double fmax_from_positions(const cf_sim *sim)
+{
+    double gx[64] = {0.0}, gy[64] = {0.0}, m = 0.0;
+    int s, a, b, n;
+    if (sim->nodes > 64) return HUGE_VAL; /* small films only */
+    for (s = 0; s < sim->springs; s++) {
+        double dx, dy, len, c;
+        cf_spring_nodes(sim, s, &a, &b);
+        dx = sim->x[b] - sim->x[a];
+        dy = sim->y[b] - sim->y[a];
+        len = hypot(dx, dy);
+        c = sim->k[s] * (len - sim->l0[s]) / len;
+        gx[a] += c * dx;
+        gy[a] += c * dy;
+        gx[b] -= c * dx;
+        gy[b] -= c * dy;
+    }
+    for (n = sim->L; n < sim->nodes; n++) m = fmax(m, hypot(gx[n], gy[n]));
+    return m;
+}
+
+/* newton's rejected step (rho <= 0: back to the point before the step, mu <- mu nu, nu <- 2 nu).
+ * Why a special state: K+ is the exact Hessian for stretched springs and stiffer than it for
+ * compressed ones, so over a step of at most DMAX = 0.1 on springs about 1 long the model
+ * errs only at third order: no golden or measured run and no film with displaced (up to 5
+ * spacings), compressed or stretched nodes rejects a step. A spring much shorter than a step
+ * does: near its natural length it has no transverse stiffness in K+, but moved across by h >>
+ * its length it costs k h^2 / 2. The state: a film drying at the edge of the range (b = 7.6793,
+ * r = 3: b / ln r = 6.99; the top layer dries to 0.0095 at T = 1), L = 12, H = 2, breaks until
+ * stable, the sixth relaxation of T = 1 (after top-row springs 13, 19, 15, 16, 17 broke; a
+ * cf_step run breaks the same): the top row is in pieces with springs 0.01 long, and newton
+ * rejects 2 steps, at evaluations 15 and 17 (counted with an instrumented copy of
+ * relax_newton.c: spring 20, 0.0092 long, grew to 0.051, the energy rose by 6.3e-4 where the
+ * model predicted a fall of 1.9e-4).
+ * Checked from outside: the relaxation from that state is redone with every cap c = 1..N (N the
+ * evaluations of the full relaxation), which stops after exactly c evaluations, at the positions
+ * the solver holds then (a rejected trial stops with them already restored). A rejected trial
+ * and the evaluation that restores the forces leave the positions of evaluation c - 1 bit for
+ * bit, so each rejection shows as two caps in a row with the same positions: runs of equal
+ * positions of even length, both evaluations counted (the header), at least one run, and the
+ * restoring evaluation reproduces the force bits of the point it returned to. Cap N - 1:
+ * CF_ERR_UPDATE_LIMIT; cap N: CF_OK below ftol (recomputed from the positions), the full run's
+ * end bit for bit. End point: flow:9999 from the same state ends at the same energy (relative
+ * 1e-8, measured 2.6e-9), row 1 within 5e-5 of it (measured 1.3e-5) and the top row within
+ * 3e-2 (measured 1.5e-2): its pieces hang from row 1 on springs at their natural lengths and
+ * swing freely (nodes 29 and 30 on one spring each, 31-32 a four-bar linkage), so where they
+ * stop depends on the path (spec section 8). Measured on mutants: a newton that accepts every
+ * step (no run), does not count the restoring evaluation, restores one ulp off, or does not
+ * raise mu (stuck: CF_ERR_UPDATE_LIMIT) fails here. */
+static void test_newton_rejected_step(cft *t)
+{
+    static const int first_breaks[] = {13, 19, 15, 16, 17};
+    cf_scene s;
+    run r, w;
+    cf_sim *sim;
+    double *p = 0, *fl = 0, *sx, *sy, e_newton, e_flow, dx_row1 = 0.0, dx_top = 0.0;
+    int i, sat, nodes, stall = 0, rejections = 0, bad_runs = 0, restore_bits = 1, caps_ok = 1;
+    int64_t c, n_full;
+    cf_status st;
+    cf_scene_default(&s);
+    s.L = 12;
+    s.H = 2;
+    s.b = 7.6793;
+    s.r = 3.0;
+    s.criterion = CF_CRIT_FORCE;
+    s.breaks = CF_BREAK_UNTIL_STABLE;
+    s.solver = CF_SOLVER_NEWTON;
+    s.max_updates = 20000; /* T = 1 needs at most 1023 a relaxation: a stuck solver fails fast */
+    CFT_REQUIRE(t, cf_scene_validate(&s, 0, 0) == CF_OK, "scene rejected");
+    /* what a real run breaks at T = 1 (the state below is one cf_step passes through) */
+    CFT_REQUIRE(t, start(&w, &s) == 0, "init");
+    CFT_CHECK(t, cf_step(w.sim) == CF_OK && w.sim->n_breaks > 5, "T = 1: %d breaks",
+              w.sim->n_breaks);
+    for (i = 0; i < 5 && i < w.sim->n_breaks; i++)
+        CFT_CHECK(t, w.sim->history[i].spring == first_breaks[i] && w.sim->history[i].timestep == 1,
+                  "cf_step: break %d is spring %d at T = %d, want %d at 1", i,
+                  w.sim->history[i].spring, w.sim->history[i].timestep, first_breaks[i]);
+    stop(&w);
+    /* white-box: T = 1 by hand as cf_step does it (dry, relax, break, relax, ...) up to the
+     * sixth relaxation */
+    CFT_REQUIRE(t, start(&r, &s) == 0, "init");
+    sim = r.sim;
+    nodes = sim->nodes;
+    sim->T = 1;
+    cf_drying_apply(sim, 1, &sat);
+    for (i = 0; i < 5; i++) {
+        int b;
+        CFT_REQUIRE(t, cf_relax(sim) == CF_OK, "relaxation %d failed", i);
+        b = cf_break_candidate(sim);
+        CFT_REQUIRE(t, b == first_breaks[i], "break %d: spring %d, want %d", i, b,
+                    first_breaks[i]);
+        cf_break_spring(sim, b);
+    }
+    sx = malloc(2 * sizeof(double) * (size_t)nodes);
+    CFT_REQUIRE(t, sx, "out of memory");
+    sy = sx + nodes;
+    memcpy(sx, sim->x, sizeof(double) * (size_t)nodes);
+    memcpy(sy, sim->y, sizeof(double) * (size_t)nodes);
+    st = cf_relax(sim);
+    n_full = sim->last_relax.updates;
+    CFT_CHECK(t, st == CF_OK && fmax_from_positions(sim) < s.ftol && sim->fmax < s.ftol,
+              "newton: %s, fmax %.3e (from positions %.3e), ftol %.0e", cf_status_name(st),
+              sim->fmax, fmax_from_positions(sim), s.ftol);
+    if (st != CF_OK || n_full < 1 || n_full > 1000) {
+        CFT_CHECK(t, 0, "newton: %lld evaluations", (long long)n_full);
+        free(sx);
+        stop(&r);
+        return;
+    }
+    /* positions (x then y) and fmax_last after c evaluations, c = 0..n_full */
+    p = malloc(sizeof(double) * 2 * (size_t)nodes * (size_t)(n_full + 1));
+    fl = malloc(sizeof(double) * (size_t)(n_full + 1));
+    if (!p || !fl) {
+        CFT_CHECK(t, 0, "out of memory");
+        free(p);
+        free(fl);
+        free(sx);
+        stop(&r);
+        return;
+    }
+    for (c = 0; c <= n_full; c++) {
+        double *q = p + 2 * (size_t)nodes * (size_t)c;
+        memcpy(sim->x, sx, sizeof(double) * (size_t)nodes);
+        memcpy(sim->y, sy, sizeof(double) * (size_t)nodes);
+        sim->sc.max_updates = c; /* 0 is below the scene's range: set in the private copy */
+        st = cf_relax(sim);
+        if (st != (c < n_full ? CF_ERR_UPDATE_LIMIT : CF_OK) || sim->last_relax.updates != c) {
+            if (caps_ok) CFT_CHECK(t, 0, "newton, cap %lld: %s after %lld evaluations",
+                                   (long long)c, cf_status_name(st),
+                                   (long long)sim->last_relax.updates);
+            caps_ok = 0;
+        }
+        memcpy(q, sim->x, sizeof(double) * (size_t)nodes);
+        memcpy(q + nodes, sim->y, sizeof(double) * (size_t)nodes);
+        fl[c] = sim->last_relax.fmax_last;
+    }
+    CFT_CHECK(t, sim->fmax < s.ftol && fmax_from_positions(sim) < s.ftol,
+              "newton, cap N: fmax %.3e (from positions %.3e)", sim->fmax,
+              fmax_from_positions(sim));
+    /* runs of caps whose positions are those of the cap before, bit for bit */
+    for (c = 1; c <= n_full + 1; c++) {
+        const int same = c <= n_full && !memcmp(p + 2 * (size_t)nodes * (size_t)c,
+                                                p + 2 * (size_t)nodes * (size_t)(c - 1),
+                                                sizeof(double) * 2 * (size_t)nodes);
+        if (same) {
+            stall++;
+            continue;
+        }
+        if (stall) {
+            const int64_t back = c - 1 - stall; /* the point the trials returned to */
+            if (stall % 2) bad_runs++;
+            rejections += stall / 2;
+            if (memcmp(&fl[c - 1], &fl[back], sizeof(double))) restore_bits = 0;
+            if (verbose(t))
+                printf("    rejected: evaluations %lld..%lld leave the positions of %lld "
+                       "(fmax there %.6e, after the restore %.6e)\n",
+                       (long long)(back + 1), (long long)(c - 1), (long long)back, fl[back],
+                       fl[c - 1]);
+        }
+        stall = 0;
+    }
+    CFT_CHECK(t, rejections >= 1, "newton: no rejected step (no cap stops where the cap before "
+                                  "it stopped): the state no longer exercises the branch, or "
+                                  "every step is accepted");
+    CFT_CHECK(t, bad_runs == 0, "newton: %d runs of equal positions of odd length (a rejected "
+                                "trial or its restoring evaluation not counted)", bad_runs);
+    CFT_CHECK(t, restore_bits, "newton: the evaluation after a rejection does not give the force "
+                               "bits of the point it returned to");
+    CFT_CHECK(t, !memcmp(sim->x, p + 2 * (size_t)nodes * (size_t)n_full,
+                         sizeof(double) * (size_t)nodes) &&
+                     !memcmp(sim->y, p + 2 * (size_t)nodes * (size_t)n_full + nodes,
+                             sizeof(double) * (size_t)nodes),
+              "newton: cap N does not end where the full relaxation ended");
+    /* the same state relaxed by flow at its largest stable step */
+    e_newton = energy_from_positions(sim);
+    memcpy(sim->x, sx, sizeof(double) * (size_t)nodes);
+    memcpy(sim->y, sy, sizeof(double) * (size_t)nodes);
+    sim->sc.solver = CF_SOLVER_FLOW;
+    sim->sc.flow_m = 9999;
+    sim->sc.max_updates = 1000000; /* needs 10859 */
+    st = cf_relax(sim);
+    CFT_CHECK(t, st == CF_OK, "flow:9999: %s", cf_status_name(st));
+    e_flow = energy_from_positions(sim);
+    {
+        const double *nx = p + 2 * (size_t)nodes * (size_t)n_full, *ny = nx + nodes;
+        for (i = sim->L; i < nodes; i++) {
+            const double d = fmax(fabs(nx[i] - sim->x[i]), fabs(ny[i] - sim->y[i]));
+            if (i < 2 * sim->L) dx_row1 = fmax(dx_row1, d);
+            else dx_top = fmax(dx_top, d);
+        }
+    }
+    if (verbose(t))
+        printf("    newton %lld evaluations, %d rejections; flow:9999 %lld: energy %.10e vs "
+               "%.10e, dx row 1 %.3e, top row %.3e\n",
+               (long long)n_full, rejections, (long long)sim->last_relax.updates, e_newton,
+               e_flow, dx_row1, dx_top);
+    CFT_CHECK(t, fabs(e_newton - e_flow) < 1e-8 * e_flow, "newton: energy %.12e, flow %.12e",
+              e_newton, e_flow);
+    CFT_CHECK(t, dx_row1 < 5e-5 && dx_top < 3e-2, "newton: end point %.3e (row 1), %.3e (top "
+              "row) from flow's (want < 5e-5, < 3e-2)", dx_row1, dx_top);
+    free(p);
+    free(fl);
+    free(sx);
+    stop(&r);
+}
+
 void suite_solvers(cft *t)
 {
     cft_run(t, "solvers/flow_m1_is_paper_bit_for_bit", CFT_QUICK, test_m1_is_paper);
@@ -883,5 +1132,7 @@ void suite_solvers(cft *t)
     cft_run(t, "solvers/newton_small_force", CFT_QUICK, test_newton_small_force);
     cft_run(t, "solvers/newton_rejects", CFT_QUICK, test_newton_rejects);
     cft_run(t, "solvers/newton_tall_film", CFT_QUICK, test_newton_tall_film);
+    cft_run(t, "solvers/newton_rejected_step", CFT_QUICK, test_newton_rejected_step);
+    cft_run(t, "solvers/newton_stall", CFT_QUICK, test_newton_stall);
     cft_run(t, "solvers/newton_l20h8_force_history", CFT_FULL, test_newton_l20h8_force);
 }

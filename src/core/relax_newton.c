@@ -34,6 +34,9 @@
  * A factorization that meets a pivot below mu/2 (in exact arithmetic every pivot of K+ + mu I is
  * at least mu: only rounding, or a Hessian that is not what it should be, gets there) is retried
  * with mu * 10; beyond MU_MAX the relaxation stops with CF_ERR_DIVERGED (no shift makes a step).
+ * So does a run of rejected steps that raises mu beyond MU_MAX (seen where ftol is below what
+ * rounding lets the forces reach: without this stop mu would reach inf and every later
+ * evaluation would be wasted up to max_updates).
  *
  * Band. The unknowns are the positions of rows 1..H, node-major (x_n, y_n), the nodes column by
  * column when H <= L (node (i, j) at i H + j - 1: neighbours 1 or H apart) and row by row
@@ -307,7 +310,14 @@ cf_status cf_relax_newton(cf_sim *sim)
         }
         mu *= nu;
         nu *= 2.0;
-        if (n >= cap) { st = CF_ERR_UPDATE_LIMIT; break; }
+        /* No evaluation left, or no shift gives a step that lowers the energy (also where ftol
+         * is below what rounding lets the forces reach): an error at the restored point, whose
+         * max force is the one before the step (fx, fy still hold the trial's). */
+        if (n >= cap || mu > MU_MAX) {
+            st = n >= cap ? CF_ERR_UPDATE_LIMIT : CF_ERR_DIVERGED;
+            f = prev;
+            break;
+        }
         n++;
         prev = f;
         f2 = cf_forces(sim); /* the forces there again: the same bits as before the step */
