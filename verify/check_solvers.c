@@ -639,8 +639,10 @@ static void test_fire_cg_rejects(cft *t)
  * docs/performance.md). At ftol 1e-11: within 1e-9 (measured 1.1e-10; fire 4.2e-10, cg 3.5e-10),
  * at most 40 evaluations (measured 24). At ftol 1e-7, where the soft modes are not converged and
  * the direction of approach shows: within 2e-6 of flow's end point (measured 8.7e-7; fire
- * 2.7e-6, cg 3.5e-6: newton's steps are backward-Euler steps of the paper's flow). A Hessian
- * without the projection, or with a wrong band index, fails the evaluation bound. */
+ * 2.7e-6, cg 3.5e-6: newton's steps are backward-Euler steps of the paper's flow). A wrong
+ * band index fails the distance and evaluation bounds; a Hessian without the projection does
+ * not (at T = 1 every spring is stretched, where the clip does nothing): newton_small_force's
+ * pinned hash catches that. */
 static void test_newton_equilibrium(cft *t)
 {
     static const double tols[] = {1e-11, 1e-7}, bounds[] = {1e-9, 2e-6};
@@ -675,8 +677,8 @@ static void test_newton_equilibrium(cft *t)
 
 /* Whole run of golden/small_force: the paper scheme's break history spring for spring (fire and
  * cg differ at T = 10 and 11), every relaxation ending below ftol, a pinned hash (the same with
- * gcc -O0, -O2, -O3 -march=native, clang -O2, aarch64 gcc: docs/performance.md) and at most 2500 evaluations (measured 1767; fire 32992,
- * cg 14197). With the shift floor MU_MIN at 5e-3 instead of 1e-2 the history differs at T = 24
+ * gcc -O0, -O2, -O3 -march=native, clang -O2, aarch64 gcc: docs/performance.md) and at most
+ * 2500 evaluations (measured 1767; fire 32992, cg 14197). With the shift floor MU_MIN at 5e-3 instead of 1e-2 the history differs at T = 24
  * (a near-tie: 41 for 36), so this test also guards the floor. */
 static void test_newton_small_force(cft *t)
 {

@@ -65,9 +65,10 @@
  * back and takes the step's m updates singly; if the paper's test has not fired by then, long
  * steps resume. (In every run measured the predictor's check is the one that fires: removing
  * the end's check changed no test, hash or update count. It stays for a node that switches
- * between the predictor's point and the end of a step, which the predictor cannot see.) flow (no saved start) cannot go back: it steps over these stops, which is why
- * it departs from the paper's break history more often with slip_site = bottom
- * (docs/performance.md, "flow with the other readings"). */
+ * between the predictor's point and the end of a step, which the predictor cannot see.)
+ * flow (no saved start) cannot go back: it steps over these stops, which is why it departs
+ * from the paper's break history more often with slip_site = bottom (docs/performance.md,
+ * "flow with the other readings"). */
 #include "sim.h"
 
 #include <math.h>
