@@ -80,13 +80,11 @@ cf_status cf_relax_cg(cf_sim *sim)
     double *restrict oy = cf_solver_aux(sim, 3) + first;
     double *restrict gx = cf_solver_aux(sim, 4) + first;
     double *restrict gy = cf_solver_aux(sim, 5) + first;
-    double f2 = cf_forces(sim), f, prev, t_last = 1.0;
+    double f2, f, prev, t_last = 1.0;
     int64_t n = 0;
     int i;
-    cf_status st = cf_check_force(f2);
-    f = SQRT(f2);
+    cf_status st = cf_relax_begin(sim, &f2, &f);
     prev = f;
-    sim->last_relax.fmax_first = f;
     for (i = 0; i < count; i++) {
         dx[i] = gx[i] = fx[i];
         dy[i] = gy[i] = fy[i];

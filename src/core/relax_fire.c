@@ -39,13 +39,11 @@ cf_status cf_relax_fire(cf_sim *sim)
     const double *restrict fx = sim->fx + first, *restrict fy = sim->fy + first;
     double *restrict vx = cf_solver_aux(sim, 0) + first;
     double *restrict vy = cf_solver_aux(sim, 1) + first;
-    double f2 = cf_forces(sim), f, prev, dt = DT_START, alpha = ALPHA_START;
+    double f2, f, prev, dt = DT_START, alpha = ALPHA_START;
     int64_t n = 0;
     int i, since_uphill = 0;
-    cf_status st = cf_check_force(f2);
-    f = SQRT(f2);
+    cf_status st = cf_relax_begin(sim, &f2, &f);
     prev = f;
-    sim->last_relax.fmax_first = f;
     for (i = 0; i < count; i++) vx[i] = vy[i] = 0.0;
     while (st == CF_OK) {
         double p = 0.0, vv = 0.0, ff = 0.0, scale;

@@ -179,15 +179,13 @@ cf_status cf_relax_flow(cf_sim *sim)
     const int gate = second && (sim->slip || sim->slip_bottom) &&
                      sim->sc.slip_rule == CF_SLIP_GATE;
     int64_t mcap = sim->sc.flow_m; /* flow2: 1 once the stop is being refined */
-    double f2 = cf_forces(sim), f2_prev = 0.0, f, prev, d = 0.0, d_prev = 0.0;
+    double f2, f2_prev = 0.0, f, prev, d = 0.0, d_prev = 0.0;
     int64_t n = 0, m = 1, m_prev = 1, done = 0; /* done: paper updates' worth (fixed_updates) */
     int64_t singles = 0; /* flow2, gate: single updates left before long steps resume */
     int switched_mid = 0; /* flow2, gate: gate_switch at the last step's predictor */
     int have_prev = 0;
-    cf_status st = cf_check_force(f2);
-    f = SQRT(f2);
+    cf_status st = cf_relax_begin(sim, &f2, &f);
     prev = f;
-    sim->last_relax.fmax_first = f;
     while (st == CF_OK) {
         if (fixed > 0) {
             if (done >= fixed) break;

@@ -254,21 +254,20 @@ cf_status cf_relax_newton(cf_sim *sim)
     double *restrict x0 = cf_solver_aux(sim, 2) + first;
     double *restrict y0 = cf_solver_aux(sim, 3) + first;
     double *restrict x = sim->x + first, *restrict y = sim->y + first;
-    double f2 = cf_forces(sim), f, prev, e = energy(sim), ff = force_sq(sim);
+    double f2, f, prev;
     double mu = MU_START, nu = 2.0;
     newton_band b;
     int64_t n = 0;
     int i;
-    cf_status st = cf_check_force(f2);
+    cf_status st = cf_relax_begin(sim, &f2, &f);
+    double e = energy(sim), ff = force_sq(sim); /* of the forces cf_relax_begin left */
     b.a = cf_solver_aux(sim, 4);
     b.L = sim->L;
     b.H = sim->H;
     b.by_column = sim->H <= sim->L;
     b.bw = half_bandwidth(sim->L, sim->H);
     b.n = 2 * count;
-    f = SQRT(f2);
     prev = f;
-    sim->last_relax.fmax_first = f;
     while (st == CF_OK && !(f < tol)) {
         double fs, ss, dmax2, t = 1.0, pred, act, e_new, ff_new;
         int accept;

@@ -493,6 +493,17 @@ void cf_update_positions(cf_sim *sim, double dt2)
     }
 }
 
+/* The start of every solver's relaxation: the forces at the current positions (cf_forces), their
+ * max node force squared (*f2) and plain (*f), recorded as the relaxation's first, and the fault
+ * they show, if any (cf_check_force). */
+cf_status cf_relax_begin(cf_sim *sim, double *f2, double *f)
+{
+    *f2 = cf_forces(sim);
+    *f = SQRT(*f2);
+    sim->last_relax.fmax_first = *f;
+    return cf_check_force(*f2);
+}
+
 /* The end of every solver's relaxation: its record (n updates or evaluations, the last two
  * force maxima), the run's update count and the max force it left. */
 void cf_relax_end(cf_sim *sim, int64_t n, double prev, double f)
@@ -531,12 +542,10 @@ cf_status cf_relax(cf_sim *sim)
     const int stagnation = sim->sc.criterion != CF_CRIT_FORCE;
     const int relative = sim->sc.criterion == CF_CRIT_STAGNATION_REL;
     const int64_t cap = sim->sc.max_updates, fixed = sim->sc.fixed_updates;
-    double f2 = cf_forces(sim), f, prev;
+    double f2, f, prev;
     int64_t n = 0;
-    cf_status st = cf_check_force(f2);
-    f = SQRT(f2);
+    cf_status st = cf_relax_begin(sim, &f2, &f);
     prev = f;
-    sim->last_relax.fmax_first = f;
     while (st == CF_OK) {
         if (fixed > 0) {
             if (n >= fixed) break;
