@@ -119,9 +119,7 @@ cf_status cf_relax_cg(cf_sim *sim)
             n++;
             t_eval = t;
             prev = f;
-            f2 = cf_forces(sim);
-            st = cf_check_force(f2);
-            f = SQRT(f2);
+            st = cf_evaluate(sim, &f2, &f);
             if (st != CF_OK) break;
             s = dot(count, fx, fy, dx, dy);
             if (f < tol || FABS(s) <= ETA * s0 || (s > 0.0 && t >= tmax)) {

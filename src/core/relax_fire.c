@@ -84,9 +84,7 @@ cf_status cf_relax_fire(cf_sim *sim)
         }
         n++;
         prev = f;
-        f2 = cf_forces(sim);
-        st = cf_check_force(f2);
-        f = SQRT(f2);
+        st = cf_evaluate(sim, &f2, &f);
     }
     cf_relax_end(sim, n, prev, f);
     return st;

@@ -207,9 +207,7 @@ cf_status cf_relax_flow(cf_sim *sim)
             if (n >= cap) { st = CF_ERR_UPDATE_LIMIT; break; } /* no evaluation left to go back */
             restore(sim);
             n++;
-            f2 = cf_forces(sim);
-            st = cf_check_force(f2);
-            f = SQRT(f2);
+            st = cf_evaluate(sim, &f2, &f);
             if (st != CF_OK) break;
             mcap = 1;
             m = 1;
@@ -240,9 +238,7 @@ cf_status cf_relax_flow(cf_sim *sim)
         done += m;
         prev = f;
         f2_prev = f2;
-        f2 = cf_forces(sim);
-        st = cf_check_force(f2);
-        f = SQRT(f2);
+        st = cf_evaluate(sim, &f2, &f);
         d = (f - prev) / (double)m;
     }
     cf_relax_end(sim, n, prev, f);

@@ -284,9 +284,7 @@ cf_status cf_relax_newton(cf_sim *sim)
         }
         n++;
         prev = f;
-        f2 = cf_forces(sim);
-        st = cf_check_force(f2);
-        f = SQRT(f2);
+        st = cf_evaluate(sim, &f2, &f);
         if (st != CF_OK || f < tol) break;
         e_new = energy(sim);
         ff_new = force_sq(sim);

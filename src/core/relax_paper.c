@@ -493,15 +493,22 @@ void cf_update_positions(cf_sim *sim, double dt2)
     }
 }
 
-/* The start of every solver's relaxation: the forces at the current positions (cf_forces), their
- * max node force squared (*f2) and plain (*f), recorded as the relaxation's first, and the fault
- * they show, if any (cf_check_force). */
-cf_status cf_relax_begin(cf_sim *sim, double *f2, double *f)
+/* One force evaluation of any solver: the forces at the current positions (cf_forces), their max
+ * node force squared (*f2) and plain (*f), and the fault they show, if any (cf_check_force):
+ * every evaluation is checked, so no solver can go on from a NaN or a diverged state. */
+cf_status cf_evaluate(cf_sim *sim, double *f2, double *f)
 {
     *f2 = cf_forces(sim);
     *f = SQRT(*f2);
-    sim->last_relax.fmax_first = *f;
     return cf_check_force(*f2);
+}
+
+/* The start of every solver's relaxation: cf_evaluate, recorded as the relaxation's first. */
+cf_status cf_relax_begin(cf_sim *sim, double *f2, double *f)
+{
+    const cf_status st = cf_evaluate(sim, f2, f);
+    sim->last_relax.fmax_first = *f;
+    return st;
 }
 
 /* The end of every solver's relaxation: its record (n updates or evaluations, the last two
@@ -557,9 +564,7 @@ cf_status cf_relax(cf_sim *sim)
         cf_update_positions(sim, dt2);
         n++;
         prev = f;
-        f2 = cf_forces(sim);
-        st = cf_check_force(f2);
-        f = SQRT(f2);
+        st = cf_evaluate(sim, &f2, &f);
     }
     cf_relax_end(sim, n, prev, f);
     return st;

@@ -82,8 +82,10 @@ double cf_forces(cf_sim *sim);
 /* relax_paper.c: x <- x + F h for every node that can move (rows 1..H, and row 0 with slip),
  * the paper's update with h = dt^2 (flow takes it with h = m dt^2: the same bits for m = 1). */
 void cf_update_positions(cf_sim *sim, double h);
-/* relax_paper.c: forces, max force and status at the start of a relaxation, recorded as its
- * fmax_first (every solver). */
+/* relax_paper.c: one force evaluation: forces, max force squared and plain, and its fault if
+ * any (every solver, every evaluation). */
+cf_status cf_evaluate(cf_sim *sim, double *f2, double *f);
+/* relax_paper.c: cf_evaluate at the start of a relaxation, recorded as its fmax_first. */
 cf_status cf_relax_begin(cf_sim *sim, double *f2, double *f);
 /* relax_paper.c: record the end of a relaxation of n updates (every solver). */
 void cf_relax_end(cf_sim *sim, int64_t n, double prev, double f);
