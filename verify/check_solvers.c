@@ -928,6 +928,18 @@ static double fmax_from_positions(const cf_sim *sim)
     return m;
 }
 
+/* Largest coordinate difference between two sets of positions over nodes [from, to). One loop
+ * with a single accumulator: gcc 12's aarch64 vectoriser crashes (vect_transform_reduction) on
+ * a loop that feeds two fmax reductions chosen by a condition. */
+static double max_distance(const double *ax, const double *ay, const double *bx, const double *by,
+                           int from, int to)
+{
+    double m = 0.0;
+    int i;
+    for (i = from; i < to; i++) m = fmax(m, fmax(fabs(ax[i] - bx[i]), fabs(ay[i] - by[i])));
+    return m;
+}
+
 /* newton's rejected step (rho <= 0: back to the point before the step, mu <- mu nu, nu <- 2 nu).
  * Why a special state: K+ is the exact Hessian for stretched springs and stiffer than it for
  * compressed ones, so over a step of at most DMAX = 0.1 on springs about 1 long the model
@@ -1092,11 +1104,8 @@ static void test_newton_rejected_step(cft *t)
     e_flow = energy_from_positions(sim);
     {
         const double *nx = p + 2 * (size_t)nodes * (size_t)n_full, *ny = nx + nodes;
-        for (i = sim->L; i < nodes; i++) {
-            const double d = fmax(fabs(nx[i] - sim->x[i]), fabs(ny[i] - sim->y[i]));
-            if (i < 2 * sim->L) dx_row1 = fmax(dx_row1, d);
-            else dx_top = fmax(dx_top, d);
-        }
+        dx_row1 = max_distance(nx, ny, sim->x, sim->y, sim->L, 2 * sim->L);
+        dx_top = max_distance(nx, ny, sim->x, sim->y, 2 * sim->L, nodes);
     }
     if (verbose(t))
         printf("    newton %lld evaluations, %d rejections; flow:9999 %lld: energy %.10e vs "
