@@ -1,6 +1,6 @@
 /* bench_equilibrium.c - criterion force (full equilibrium, spec section 8): where do the solvers
  * land, against the paper scheme at the paper's dt and against the LAMMPS equilibria of
- * ../shared/reference/ (conjugate gradient to max force 1e-12)? The relaxation is timestep 1 of
+ * verify/data/ (conjugate gradient to max force 1e-12)? The relaxation is timestep 1 of
  * the default scene (t_d = 1): the top row's horizontal springs at d_1, every other spring at 1,
  * substrate fixed, which is the reference's setup; nothing breaks at T = 1.
  * Usage: bench_equilibrium L H [--ftol F] [--csv FILE] CONFIG ...
@@ -24,7 +24,7 @@ static int load_reference(int L, int H, double *x, double *y)
     char path[128], line[256];
     FILE *f;
     int n = 0;
-    snprintf(path, sizeof path, "../shared/reference/pos_L%d_H%d.csv", L, H);
+    snprintf(path, sizeof path, "verify/data/pos_L%d_H%d.csv", L, H);
     f = fopen(path, "r");
     if (!f) return -1;
     while (fgets(line, sizeof line, f)) {

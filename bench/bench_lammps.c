@@ -3,7 +3,7 @@
  * lattice), writes it as a LAMMPS data file (every intact spring a harmonic bond, K = 1/2 so that
  * the force is k (r - l) with k = 1; one bond type per distinct natural length; substrate atoms
  * held by fix setforce 0, i.e. no slip), minimises it with LAMMPS (min_style cg, as the
- * reference equilibria of ../shared/reference/ were made), and relaxes the same state with our
+ * reference equilibria of verify/data/ were made), and relaxes the same state with our
  * solver flow (criterion force, flow_m = the largest the stability bound allows). Both stop at
  * max force FTOL (LAMMPS: max force component, norm max; ours: max node force norm, which is
  * stricter by up to sqrt 2). It prints both times, force evaluations, the ratios per force

@@ -17,7 +17,7 @@
 #                               L=80 H=12, ftol 1e-7 and 1e-11: flow at its largest stable step,
 #                               fire, cg, newton (bench_equilibrium; CSV equilibrium.csv)
 #   bench_equilibrium (built by both): criterion force, where each solver lands against the
-#                               paper scheme and the LAMMPS equilibria (../shared/reference/)
+#                               paper scheme and the LAMMPS equilibria (verify/data/)
 .PHONY: bench-solvers bench-solvers-golden bench-solvers-build bench-solvers-force bench-equilibrium
 
 BENCH_SOLVERS_B       ?= build/bench-solvers

@@ -302,7 +302,7 @@ static void test_dry_spec_digits(cft *t)
               "d_1 = %.17g does not start 0.95342818326400", d1);
     CFT_CHECK(t, dmin >= 0.591790297 && dmin < 0.591790298,
               "d_min = %.17g does not start 0.591790297", dmin);
-    /* ../shared/reference/README.md: d_1 = 0.9534281832640076 (17 digits round-trip exactly) */
+    /* verify/data/README.md: d_1 = 0.9534281832640076 (17 digits round-trip exactly) */
     CFT_CHECK(t, d1 == strtod("0.9534281832640076", 0), "d_1 = %.17g, the reference used "
               "0.9534281832640076", d1);
     /* far past saturation r^-n - 1 rounds to -1 and d_n is d_min to the last bit */

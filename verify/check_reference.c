@@ -1,7 +1,7 @@
 /* check_reference.c - suite "reference": the paper's relaxation against equilibria computed by an
- * independent code (LAMMPS, conjugate gradient, max force < 1e-12; ../shared/reference/).
+ * independent code (LAMMPS, conjugate gradient, max force < 1e-12; verify/data/).
  *
- * Setup, as in ../shared/reference/README.md: the undeformed unit lattice, substrate fixed, the
+ * Setup, as in verify/data/README.md: the undeformed unit lattice, substrate fixed, the
  * top row's horizontal springs at d_1 = cf_dry_length(b, r, 1), every other spring at 1, relaxed
  * with the force criterion. It is built through the private struct (no drying schedule, no
  * breaking) so that only the relaxation is compared.
@@ -257,9 +257,9 @@ static void test_L20_H8(cft *t)
     int64_t upd = 0, upd2 = 0;
     int n;
     CFT_REQUIRE(t, sim, "cf_init");
-    CFT_REQUIRE(t, read_positions(t, CFT_SHARED_DIR "/reference/pos_L20_H8.csv", 20, 8, &p),
+    CFT_REQUIRE(t, read_positions(t, CFT_DATA_DIR "/pos_L20_H8.csv", 20, 8, &p),
                 "reference positions");
-    CFT_REQUIRE(t, read_bonds(t, CFT_SHARED_DIR "/reference/bonds_L20_H8.csv", sim, &rb),
+    CFT_REQUIRE(t, read_bonds(t, CFT_DATA_DIR "/bonds_L20_H8.csv", sim, &rb),
                 "reference bonds");
     /* the start is far from the reference: the comparison is not vacuous */
     CFT_CHECK(t, max_pos_diff(sim, &p) > 0.1, "the undeformed lattice is already at the "
@@ -300,9 +300,9 @@ static void test_L80_H12(cft *t)
     double diff, e, er, sm, smr, sd;
     int64_t upd = 0;
     CFT_REQUIRE(t, sim, "cf_init");
-    CFT_REQUIRE(t, read_positions(t, CFT_SHARED_DIR "/reference/pos_L80_H12.csv", 80, 12, &p),
+    CFT_REQUIRE(t, read_positions(t, CFT_DATA_DIR "/pos_L80_H12.csv", 80, 12, &p),
                 "reference positions");
-    CFT_REQUIRE(t, read_bonds(t, CFT_SHARED_DIR "/reference/bonds_L80_H12.csv", sim, &rb),
+    CFT_REQUIRE(t, read_bonds(t, CFT_DATA_DIR "/bonds_L80_H12.csv", sim, &rb),
                 "reference bonds");
     CFT_CHECK(t, max_pos_diff(sim, &p) > 0.1, "the undeformed lattice is already at the reference");
     relax_and_compare(t, sim, &p, 1e-7, 3.0 * 7e-5, &diff, &upd);

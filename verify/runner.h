@@ -45,8 +45,9 @@ void cft_sim_close(cft_sim *w);
  * coverage and sanitizer builds test their own CLI), else build/clayfilm. */
 const char *cft_clayfilm(void);
 
-/* Paths of the repository's data, relative to the working directory (the repository root). */
-#define CFT_SHARED_DIR "../shared"
+/* The repository's test data (verify/data/README.md), relative to the working directory (the
+ * repository root). */
+#define CFT_DATA_DIR "verify/data"
 
 /* Scratch directory of the tests that write files. The Makefile sets it to $(B)/test-tmp, so
  * that builds in different directories (coverage, sanitizers) can run their tests side by side
