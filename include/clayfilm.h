@@ -131,8 +131,8 @@ typedef enum cf_spring_kind {
 #define CF_FORCE_LIMIT 1.0e6       /* a max node force above this is divergence */
 
 /* A scene: everything that determines a run. Make one with cf_scene_default(), change fields,
- * check with cf_scene_validate(). Lengths are in lattice spacings, forces in units of k * spacing,
- * time in the paper's units (unit mass, unit spring constant). */
+ * check with cf_scene_validate(). Lengths are in lattice spacings; a spring of stiffness k pulls
+ * with k (len - l); unit mass; time in the paper's units. */
 typedef struct cf_scene {
     uint32_t magic;          /* CF_SCENE_MAGIC; cf_init() rejects a struct without it */
     int L;                   /* nodes per row, 2..CF_MAX_SIDE (default 20) */
@@ -177,6 +177,12 @@ typedef struct cf_scene {
                                 break; they act only while the substrate slides, so
                                 substrate_k > 0 requires vth finite and slip_site =
                                 substrate; 0 = none, [0, 1e6] (0) */
+    double k;                /* force scale: the stiffness of every spring, which the paper
+                                never states. slip_ky and substrate_k are in units of k, and
+                                dt, ftol and vth stay absolute, so a run with k equals the
+                                unit-k run with dt sqrt(k), ftol / k and vth / k (bit for bit
+                                when k is a power of 4); the stability bounds of dt and flow_m
+                                carry a factor k; (0, 1000] (1) */
 } cf_scene;
 
 /* One broken spring, in the order they broke. */
@@ -289,7 +295,7 @@ int cf_dry_saturation_step(double b, double r, double tol);
  * inside intact bytes (a count, a spring index, a flag; only a faulty writer makes one) is found
  * while loading: the restore returns CF_ERR_CKPT_CORRUPT and leaves the sim half loaded and
  * unusable (its error is set, so cf_step returns CF_ERR_CKPT_CORRUPT); cf_init it again. */
-#define CF_CHECKPOINT_VERSION 1
+#define CF_CHECKPOINT_VERSION 2
 cf_status cf_checkpoint_bytes(const cf_sim *sim, size_t *bytes); /* exact size of a save */
 /* Write the state into buf (at least cf_checkpoint_bytes); *written = bytes used. */
 cf_status cf_checkpoint_save(const cf_sim *sim, void *buf, size_t bytes, size_t *written);

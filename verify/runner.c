@@ -113,6 +113,7 @@ int main(int argc, char **argv)
     suite_sweep(&t);
     suite_solvers(&t);
     suite_readings(&t);
+    suite_scale(&t);
     suite_checkpoint(&t);
     suite_figures(&t);
     printf("%d passed, %d failed\n", t.passed, t.failed);

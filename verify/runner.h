@@ -70,6 +70,7 @@ void suite_golden(cft *t);
 void suite_sweep(cft *t);
 void suite_solvers(cft *t);
 void suite_readings(cft *t);
+void suite_scale(cft *t);
 void suite_checkpoint(cft *t);
 void suite_figures(cft *t);
 

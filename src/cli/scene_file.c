@@ -18,7 +18,7 @@ enum key_id {
     KEY_CRITERION, KEY_BREAKS, KEY_ADHESION_DRIES, KEY_TENSION_ONLY, KEY_TIE_TOL, KEY_VTH,
     KEY_SLIP_KY, KEY_SLIP_RULE, KEY_STOP, KEY_MAX_STEPS, KEY_MAX_UPDATES, KEY_SOLVER,
     KEY_FIXED_UPDATES, KEY_DRY_SCHEDULE, KEY_SLIP_SITE, KEY_PEEL_RULE, KEY_FLOW_M,
-    KEY_SUBSTRATE_K, KEY_COUNT
+    KEY_SUBSTRATE_K, KEY_K, KEY_COUNT
 };
 
 /* Enum spellings, indexed by the enum value (the header's enums count from 0). */
@@ -48,7 +48,7 @@ static const key_def keys[KEY_COUNT] = {
     {"max_steps", K_INT, NULL}, {"max_updates", K_I64, NULL}, {"solver", K_ENUM, solver_names},
     {"fixed_updates", K_I64, NULL}, {"dry_schedule", K_ENUM, schedule_names},
     {"slip_site", K_ENUM, site_names}, {"peel_rule", K_ENUM, peel_names},
-    {"flow_m", K_INT, NULL}, {"substrate_k", K_DBL, NULL},
+    {"flow_m", K_INT, NULL}, {"substrate_k", K_DBL, NULL}, {"k", K_DBL, NULL},
 };
 
 /* A parsed value: integers (ints, bools, enums) in i, doubles in d. */
@@ -99,6 +99,7 @@ static void put(cf_scene *s, int id, value v)
     case KEY_PEEL_RULE: s->peel_rule = (cf_peel_rule)v.i; break;
     case KEY_FLOW_M: s->flow_m = (int)v.i; break;
     case KEY_SUBSTRATE_K: s->substrate_k = v.d; break;
+    case KEY_K: s->k = v.d; break;
     default: s->solver = (cf_solver)v.i; break;
     }
 }
@@ -136,6 +137,7 @@ static value get(const cf_scene *s, int id)
     case KEY_PEEL_RULE: v.i = s->peel_rule; break;
     case KEY_FLOW_M: v.i = s->flow_m; break;
     case KEY_SUBSTRATE_K: v.d = s->substrate_k; break;
+    case KEY_K: v.d = s->k; break;
     default: v.i = s->solver; break;
     }
     return v;

@@ -114,6 +114,7 @@ static void scene_fields(ck_cursor *c, cf_scene *s)
     IO_ENUM(c, s->peel_rule);
     io_int(c, &s->flow_m);
     io_dbl(c, &s->substrate_k);
+    io_dbl(c, &s->k);
 }
 
 static void doubles(ck_cursor *c, double *a, int n)

@@ -128,7 +128,7 @@ cf_status cf_init(const cf_scene *s, void *mem, size_t bytes, cf_sim **out)
         sim->sfx[n] = 0.0;
         sim->sfy[n] = 0.0;
         sim->l0[n] = 1.0;
-        sim->k[n] = 1.0;
+        sim->k[n] = s->k;
         sim->broken[n] = 0;
     }
     for (i = 0; i < s->L; i++) sim->widths[i] = 0.0;

@@ -39,7 +39,10 @@ cf_status cf_relax_fire(cf_sim *sim)
     const double *restrict fx = sim->fx + first, *restrict fy = sim->fy + first;
     double *restrict vx = cf_solver_aux(sim, 0) + first;
     double *restrict vy = cf_solver_aux(sim, 1) + first;
-    double f2, f, prev, dt = DT_START, alpha = ALPHA_START;
+    /* The MD time steps are in units of 1 / sqrt(k): the stiffest mode's omega^2 is 8 k. */
+    const double unit = 1.0 / SQRT(sim->sc.k);
+    const double dt_max = DT_MAX * unit, dt_min = DT_MIN * unit;
+    double f2, f, prev, dt = DT_START * unit, alpha = ALPHA_START;
     int64_t n = 0;
     int i, since_uphill = 0;
     cf_status st = cf_relax_begin(sim, &f2, &f);
@@ -54,7 +57,7 @@ cf_status cf_relax_fire(cf_sim *sim)
             /* at rest: P = 0 is not uphill, keep dt_start */
         } else if (p > 0.0) {
             if (++since_uphill > N_MIN) {
-                dt = dt * F_INC < DT_MAX ? dt * F_INC : DT_MAX;
+                dt = dt * F_INC < dt_max ? dt * F_INC : dt_max;
                 alpha *= F_ALPHA;
             }
         } else {
@@ -65,7 +68,7 @@ cf_status cf_relax_fire(cf_sim *sim)
                 vx[i] = vy[i] = 0.0;
             }
             since_uphill = 0;
-            dt = dt * F_DEC > DT_MIN ? dt * F_DEC : DT_MIN;
+            dt = dt * F_DEC > dt_min ? dt * F_DEC : dt_min;
             alpha = ALPHA_START;
         }
         /* kick, then mix: v <- (1 - alpha) v + alpha |v| F / |F|, then drift */

@@ -358,7 +358,7 @@ static void all_sums(cf_sim *sim, fmax_acc *a)
  * *gy as ((right - left)), each spring c d with c = (k (|d| - 1)) / |d| as in the sample. */
 static void substrate_springs(const cf_sim *sim, int i, double *gx, double *gy)
 {
-    const double ks = sim->sc.substrate_k, *x = sim->x, *y = sim->y;
+    const double ks = sim->sc.substrate_k * sim->sc.k, *x = sim->x, *y = sim->y;
     double rx = 0.0, ry = 0.0, lx = 0.0, ly = 0.0;
     if (i < sim->L - 1) {
         const double dx = x[i + 1] - x[i], dy = y[i + 1] - y[i], len = SQRT(dx * dx + dy * dy);
@@ -383,7 +383,7 @@ static void substrate_springs(const cf_sim *sim, int i, double *gx, double *gy)
 static void slip_sums(cf_sim *sim, fmax_acc *a)
 {
     const int L = sim->L, nh = sim->n_horizontal;
-    const double vth = sim->sc.vth, ky = sim->sc.slip_ky;
+    const double vth = sim->sc.vth, ky = sim->sc.slip_ky * sim->sc.k;
     const int coulomb = sim->sc.slip_rule == CF_SLIP_COULOMB, springs = sim->sc.substrate_k > 0.0;
     int i;
     for (i = 0; i < L; i++) {

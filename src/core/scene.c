@@ -36,6 +36,7 @@ void cf_scene_default(cf_scene *s)
     s->peel_rule = CF_PEEL_ALL;
     s->substrate_k = 0.0;
     s->flow_m = 100;
+    s->k = 1.0;
 }
 
 /* Gershgorin bound on the stiffness matrix's largest eigenvalue: a sample node has at most four
@@ -45,11 +46,12 @@ void cf_scene_default(cf_scene *s)
  * (the stagnation criterion stops on any two equal successive force maxima). */
 static double stiffness_bound(const cf_scene *s)
 {
+    const double k = s->k > 0.0 ? s->k : 1.0; /* an out-of-range k is reported on its own key */
     /* substrate springs (only on a sliding substrate): two more per substrate node, each
      * adding at most 2 substrate_k to the row sum */
     const double springs = s->slip_site == CF_SLIP_SUBSTRATE ? 4.0 * s->substrate_k : 0.0;
     const double slip = s->vth <= DBL_MAX ? (2.0 + s->slip_ky) + springs : 0.0;
-    return slip > 8.0 ? slip : 8.0;
+    return k * (slip > 8.0 ? slip : 8.0);
 }
 
 static int in_open_closed(double v, double lo, double hi) { return v > lo && v <= hi; }
@@ -82,9 +84,11 @@ cf_status cf_scene_validate(const cf_scene *s, const char **field, const char **
     if (!(s->b <= 7.0 * cf_log(s->r)))
         REJECT("r", "a number in (1, 100] with b / ln r <= 7 (d_min = exp(-b / ln r) >= 1e-3)");
     if (!(s->dry_tol > 0.0 && s->dry_tol < 1.0)) REJECT("dry_tol", "a number in (0, 1)");
+    if (!in_open_closed(s->k, 0.0, 1000.0)) REJECT("k", "a number in (0, 1000]");
     if (!(s->dt > 0.0 && s->dt * s->dt * stiffness_bound(s) < 2.0))
-        REJECT("dt", "a number in (0, 0.5), and dt^2 (2 + slip_ky + 4 substrate_k) < 2 with slip "
-                     "on the substrate: larger steps make x <- x + F dt^2 unstable");
+        REJECT("dt", "a number with dt^2 k bound < 2, bound = max(8, 2 + slip_ky + 4 "
+                     "substrate_k) with slip on the substrate, else 8 (dt < 0.5 at k = 1): "
+                     "larger steps make x <- x + F dt^2 unstable");
     if (!(s->ftol > 0.0 && s->ftol < 1.0)) REJECT("ftol", "a number in (0, 1)");
     if (s->criterion != CF_CRIT_FORCE && s->criterion != CF_CRIT_STAGNATION &&
         s->criterion != CF_CRIT_STAGNATION_REL)
@@ -150,8 +154,8 @@ cf_status cf_scene_validate(const cf_scene *s, const char **field, const char **
         if (s->criterion == CF_CRIT_FORCE && s->fixed_updates == 0 ? !(h < 2.0) : !(h <= 1.0))
             REJECT("flow_m", "an integer in [1, 1000000] with flow_m dt^2 bound <= 1 (criterion "
                              "stagnation or stagnation_rel, or fixed_updates > 0) or < 2 "
-                             "(criterion force, fixed_updates = 0); bound = max(8, 2 + slip_ky "
-                             "+ 4 substrate_k) with slip (vth finite), else 8");
+                             "(criterion force, fixed_updates = 0); bound = k max(8, 2 + "
+                             "slip_ky + 4 substrate_k) with slip (vth finite), else 8 k");
     }
     return CF_OK;
 }
