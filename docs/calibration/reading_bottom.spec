@@ -1,7 +1,7 @@
-# reading_bottom - spec section 8, untried reading 4: slip on the sample's bottom row instead of
-# the substrate nodes (slip_site = bottom; the substrate is fixed, row 1 obeys the gate rule in
-# x), on the coarse slip-table grid of issue 5. Only vth = 1e-4: with vth = inf the reading is
-# the no-slip column of golden/sweeps/slip_table.phase and of the other readings.
+# reading_bottom - untried reading 4 (docs/model.md, open choice 33): slip on the sample's bottom
+# row instead of the substrate nodes (slip_site = bottom; the substrate is fixed, row 1 obeys the
+# gate rule in x), on the coarse slip-table grid of issue 5. Only vth = 1e-4: with vth = inf the
+# reading is the no-slip column of golden/sweeps/slip_table.phase and of the other readings.
 L = 20
 H = 8
 S1 = 0.1

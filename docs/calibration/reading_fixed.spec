@@ -1,5 +1,5 @@
-# reading_fixed - spec section 8, untried reading 2: a fixed number of updates per relaxation
-# (fixed_updates = 30000, the N whose t_d = 1 cross-over came nearest the paper in
+# reading_fixed - untried reading 2 (docs/model.md, open choice 31): a fixed number of updates per
+# relaxation (fixed_updates = 30000, the N whose t_d = 1 cross-over came nearest the paper in
 # reading_fixed_td1.spec), on the coarse slip-table grid of issue 5 and otherwise the lead of
 # golden/sweeps/slip_table.spec. Results: docs/calibration.md, "Untried readings".
 L = 20

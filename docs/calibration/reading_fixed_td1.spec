@@ -1,6 +1,6 @@
-# reading_fixed_td1 - spec section 8, untried reading 2: a fixed number of updates per
-# relaxation (fixed_updates = N, the criterion ignored), t_d = 1 cross-over in S2 for four N, on
-# the lead of golden/sweeps/s2_crossover_td1.spec. Results: docs/calibration.md.
+# reading_fixed_td1 - untried reading 2 (docs/model.md, open choice 31): a fixed number of updates
+# per relaxation (fixed_updates = N, the criterion ignored), t_d = 1 cross-over in S2 for four N,
+# on the lead of golden/sweeps/s2_crossover_td1.spec. Results: docs/calibration.md.
 L = 20
 H = 8
 S1 = 0.1

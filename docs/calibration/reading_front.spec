@@ -1,6 +1,7 @@
-# reading_front - spec section 8, untried reading 3: only the front layer shrinks in a timestep
-# (dry_schedule = front: td timesteps per layer, top to bottom, then again from the top), on the
-# coarse slip-table grid of issue 5 and otherwise the lead of golden/sweeps/slip_table.spec.
+# reading_front - untried reading 3 (docs/model.md, open choice 32): only the front layer shrinks
+# in a timestep (dry_schedule = front: td timesteps per layer, top to bottom, then again from the
+# top), on the coarse slip-table grid of issue 5 and otherwise the lead of
+# golden/sweeps/slip_table.spec.
 L = 20
 H = 8
 S1 = 0.1

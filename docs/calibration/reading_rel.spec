@@ -1,7 +1,7 @@
-# reading_rel - spec section 8, untried reading 1: criterion (b) as a relative change,
-# |fmax(k) - fmax(k-1)| < ftol fmax(k-1) (criterion = stagnation_rel), on the coarse slip-table
-# grid of issue 5 and otherwise the lead of golden/sweeps/slip_table.spec. ftol = 1e-5: 1e-7
-# is about as costly as criterion (a) (4.7e8 updates for one run), 1e-4 stops after a single
+# reading_rel - untried reading 1 (docs/model.md, open choice 30): criterion (b) as a relative
+# change, |fmax(k) - fmax(k-1)| < ftol fmax(k-1) (criterion = stagnation_rel), on the coarse
+# slip-table grid of issue 5 and otherwise the lead of golden/sweeps/slip_table.spec. ftol = 1e-5:
+# 1e-7 is about as costly as criterion (a) (4.7e8 updates for one run), 1e-4 stops after a single
 # update. Results: docs/calibration.md, "Untried readings".
 L = 20
 H = 8

@@ -1,6 +1,6 @@
-# reading_side - spec section 8, untried reading 6: peeling judged per side of a crack
-# (peel_rule = side: peeling completes when some piece that reaches row 1 is held by no intact
-# adhesion spring), on the coarse slip-table grid of issue 5.
+# reading_side - untried reading 6 (docs/model.md, open choice 34): peeling judged per side of a
+# crack (peel_rule = side: peeling completes when some piece that reaches row 1 is held by no
+# intact adhesion spring), on the coarse slip-table grid of issue 5.
 L = 20
 H = 8
 S1 = 0.1

@@ -1,6 +1,6 @@
-# reading_substrate - spec section 8, untried reading 5: springs within the substrate row
-# (substrate_k = 1: unit springs of natural length 1 between neighbouring substrate nodes; they
-# act only while the substrate slides), on the coarse slip-table grid of issue 5. Only
+# reading_substrate - untried reading 5 (docs/model.md, open choice 35): springs within the
+# substrate row (substrate_k = 1: unit springs of natural length 1 between neighbouring substrate
+# nodes; they act only while the substrate slides), on the coarse slip-table grid of issue 5. Only
 # vth = 1e-4: without slip the substrate is fixed and the springs do nothing.
 L = 20
 H = 8

@@ -1,6 +1,6 @@
-# s2_crossover_td1 - the t_d = 1 peel-to-crack cross-over in S2 (spec section 7: the paper has
-# it at 0.06-0.065 with slip and 0.065-0.07 without) as our model computes it, on the model of
-# golden/sweeps/slip_table.spec. Expected: s2_crossover_td1.phase.
+# s2_crossover_td1 - the t_d = 1 peel-to-crack cross-over in S2 (docs/model.md, "What the paper
+# reports": the paper has it at 0.06-0.065 with slip and 0.065-0.07 without) as our model computes
+# it, on the model of golden/sweeps/slip_table.spec. Expected: s2_crossover_td1.phase.
 L = 20
 H = 8
 S1 = 0.1
