@@ -18,6 +18,7 @@
 #include "report.h"
 #include "run_files.h"
 #include "scene_file.h"
+#include "score.h"
 #include "svg.h"
 #include "sweep.h"
 
@@ -364,6 +365,7 @@ int main(int argc, char **argv)
     if (argc >= 2 && (!strcmp(argv[1], "sweep") || !strcmp(argv[1], "merge")))
         return sweep_main(argc, argv);
     if (argc >= 2 && !strcmp(argv[1], "strip")) return strip_main(argc, argv);
+    if (argc >= 2 && !strcmp(argv[1], "score")) return score_main(argc, argv);
     rc = parse_args(argc, argv, &a);
     if (rc < 0) return fflush(stdout) ? EXIT_CF_OUTPUT : EXIT_CF_OK;
     if (rc > 0) return rc;
