@@ -116,6 +116,7 @@ int main(int argc, char **argv)
     suite_scale(&t);
     suite_checkpoint(&t);
     suite_figures(&t);
+    suite_score(&t);
     printf("%d passed, %d failed\n", t.passed, t.failed);
     return t.failed == 0 && t.passed > 0 ? 0 : 1;
 }

@@ -73,5 +73,6 @@ void suite_readings(cft *t);
 void suite_scale(cft *t);
 void suite_checkpoint(cft *t);
 void suite_figures(cft *t);
+void suite_score(cft *t);
 
 #endif
