@@ -417,6 +417,15 @@ static void test_counts(cft *t)
                        == EXIT_CF_OK, "%s", errtext);
     CFT_CHECK(t, strstr(out, "counts: cracks_through") &&
                      strstr(out, "total absolute error 16 over 3 of 3 films"), "%s", out);
+    /* the scene key `breaks` as a column and the result `breaks` after `status` */
+    write_file(COUNTS, "run,H,breaks,status,outcome,breaks,cracks_top\n0,4,one,ok,crack,39,9\n"
+                       "1,8,until_stable,ok,crack,72,7\n2,12,one,ok,crack,119,6\n");
+    CFT_CHECK(t, score("--counts " COUNTS " --spec " COUNTS_SPEC) == EXIT_CF_OK &&
+                     strstr(out, "total absolute error 0 over 3 of 3 films: exact"),
+              "breaks twice: %s %s", out, errtext);
+    write_file(COUNTS, "run,H,breaks,status,outcome,breaks,cracks_top\n0,4,39,ok,crack,39,9\n");
+    CFT_CHECK(t, score("--counts " COUNTS " --spec " COUNTS_SPEC) == EXIT_CF_INPUT &&
+                     strstr(errtext, "counts.csv:2: key 'breaks'"), "breaks = 39: %s", errtext);
     /* summaries: one printed by `clayfilm run` with its scene file, one summary.txt with the
      * scene inside; a missing film; L = 40 is another film */
     write_file(DIR "/h4.expected", "status: ok\noutcome: crack\ncracks_top: 9\nhash: 0x1\n");
@@ -579,6 +588,7 @@ static void test_csv_reader(cft *t)
     CFT_CHECK(t, csv_column_need(&r, "y", 0, &col, err, sizeof err) < 0 &&
                      strstr(err, "a.csv:1: no column 'y'"), "need: %s", err);
     CFT_REQUIRE(t, csv_next(&r, err, sizeof err) == 1, "row 1: %s", err);
+    CFT_CHECK(t, !strcmp(csv_raw(&r), "0,one,ok,7,1.5"), "raw line: %s", csv_raw(&r));
     CFT_CHECK(t, csv_long(&r, 3, 0, 10, &v, err, sizeof err) == 0 && v == 7, "long");
     CFT_CHECK(t, csv_long(&r, 3, 0, 6, &v, err, sizeof err) < 0 &&
                      strstr(err, "a.csv:2: column 'breaks': '7' is not a whole number in [0, 6]"),

@@ -146,12 +146,15 @@ int csv_next(csv_reader *r, char *err, size_t errlen)
     r->line++;
     if ((got = read_line(r, r->text, err, errlen)) <= 0) return got;
     if (!r->text[0]) return csv_error(r, err, errlen, "empty line");
+    strcpy(r->raw, r->text);
     n = split(r->text, r->field);
     if (n != r->columns)
         return csv_error(r, err, errlen, "%s%d fields, the header has %d", n < 0 ? "more than " : "",
                          n < 0 ? CSV_MAX_FIELDS : n, r->columns);
     return 1;
 }
+
+const char *csv_raw(const csv_reader *r) { return r->raw; }
 
 const char *csv_text(const csv_reader *r, int col)
 {

@@ -8,9 +8,9 @@
  * A line longer than CSV_MAX_LINE characters, a NUL byte, an empty line or a line with another
  * number of fields is an error, never cut or split into two rows.
  *
- * The reader allocates nothing: a csv_reader holds the header, the current line and the field
- * pointers in fixed arrays, so the caller can place it on the stack (about 8 KB) or in static
- * memory. Reading goes one row at a time, so a file of any length is read in that space.
+ * The reader allocates nothing: a csv_reader holds the header, the current line (as read and
+ * split) and the field pointers in fixed arrays, so the caller can place it on the stack (about
+ * 13 KB) or in static memory. Reading goes one row at a time, so a file of any length is read in that space.
  *
  *     csv_reader r;
  *     int col_x;
@@ -37,7 +37,8 @@ typedef struct csv_reader {
     char header[CSV_MAX_LINE + 1];    /* the header, split in place into names */
     const char *name[CSV_MAX_FIELDS];
     int columns;
-    char text[CSV_MAX_LINE + 1];      /* the current data line, split in place into fields */
+    char raw[CSV_MAX_LINE + 1];       /* the current data line as read, without its newline */
+    char text[CSV_MAX_LINE + 1];      /* the same, split in place into fields */
     const char *field[CSV_MAX_FIELDS];
 } csv_reader;
 
@@ -63,6 +64,10 @@ int csv_column_need(const csv_reader *r, const char *name, int from, int *col, c
 /* Read the next data line: 1 (its fields are in r->field[0 .. r->columns - 1]), 0 at the end
  * of the file, or -1 with "path:LINE: ..." in err. */
 int csv_next(csv_reader *r, char *err, size_t errlen);
+
+/* The current data line as read, without its newline (to copy a row on unchanged, as a merge
+ * of rows does). */
+const char *csv_raw(const csv_reader *r);
 
 /* Field `col` of the current line as text ("" for an empty field). */
 const char *csv_text(const csv_reader *r, int col);

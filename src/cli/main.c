@@ -1,5 +1,6 @@
 /* main.c - build/clayfilm: runs one scene file and reports the result. The command line, the
- * exit codes (exit_codes.h) and the all-or-nothing output rule are documented in usage_text. */
+ * exit codes (exit_codes.h) and the all-or-nothing output rule are documented in usage_text
+ * and usage_commands. */
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
 #include <stdint.h>
@@ -30,6 +31,9 @@ static const char usage_text[] =
     "       clayfilm sweep SPEC --out DIR [-j N | --list | --slurm | --only K]\n"
     "       clayfilm merge SPEC --out DIR\n"
     "       clayfilm strip OUT.svg RUNDIR...\n"
+    "       clayfilm score [--table RESULTS.csv [--spec SPEC]]\n"
+    "                      [--crossover RESULTS.csv [--spec SPEC]]\n"
+    "                      [--counts FILE [--spec SPEC]]... [--count-field FIELD] [--json]\n"
     "       clayfilm --help | --version\n"
     "\n"
     "Runs the spring-network model of a drying clay film on the scene file SCENE\n"
@@ -65,7 +69,11 @@ static const char usage_text[] =
     "                     into FILE at its interval unless --checkpoint says otherwise.\n"
     "                     A truncated, corrupted, other-version or other-scene FILE: exit 2\n"
     "  --help             this text;  --version  the version\n"
-    "\n"
+    "\n";
+
+/* The rest of --help: the other commands and the exit codes (one string would pass the 4095
+ * characters C99 promises). */
+static const char usage_commands[] =
     "sweep: SPEC is a scene file whose values may be lists (`S2 = 0.04, 0.05`) or integer\n"
     "ranges (`td = 1..80`, `1..80:5`); run K of the grid writes DIR/runs/K.csv (a finished\n"
     "run is skipped). -j N runs N at a time here; --list prints one command per run for GNU\n"
@@ -73,6 +81,16 @@ static const char usage_text[] =
     "DIR/results.csv, DIR/phase.txt and DIR/phase.svg (outcome against the last swept key)\n"
     "and DIR/times.svg (t_crack and t_peel against the last swept key).\n"
     "strip: the final films of runs written by `run --out RUNDIR`, stacked in one picture.\n"
+    "score: results against the paper's claims, each part optional: --table, the slip\n"
+    "table (L = 20, H = 8, S1 = 0.1, td = 1..80, S2 = 0.04..0.07, vth = 1e-4 and inf: 640\n"
+    "cells, any subset; \"both\" agrees only at S2 = 0.05 with slip from td = 75); --crossover,\n"
+    "the td = 1 peel-to-crack cross-over in S2 (paper 0.06-0.065 with slip, 0.065-0.07\n"
+    "without); --counts, the dried L = 80 films at H = 4, 8, 12 (paper 9, 7, 6 cracks, read\n"
+    "as --count-field, default cracks_top) from a results.csv or a run summary. --spec after\n"
+    "a part names the sweep's spec (or the run's scene), which holds the values that are\n"
+    "not columns. Prints each part, the misses marked, and `verdict: reproduced` (>= 95% of\n"
+    "the 640 cells, both cross-overs inside, counts exact) or `verdict: not reproduced (...)`;\n"
+    "--json prints it as one JSON object. Exit 0 when scored, 2 on bad input (file:line).\n"
     "\n"
     "exit codes:\n"
     "  0  success\n"
@@ -137,6 +155,7 @@ static int parse_args(int argc, char **argv, args *a)
     for (i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
             fputs(usage_text, stdout);
+            fputs(usage_commands, stdout);
             return -1;
         }
         if (!strcmp(argv[i], "--version")) {
