@@ -1,5 +1,5 @@
 /* check_score.c - suite "score": `clayfilm score` through the real CLI on tables written here
- * from the paper's rule as the issue states it (independently of src/cli/paper.c), and the CSV
+ * from the paper's rule written out by hand (independently of src/cli/paper.c), and the CSV
  * reader (src/cli/csv.c) on files that are well and badly formed.
  *
  * The paper's table written out scores 640 of 640 and `reproduced`; one flipped cell scores
@@ -67,9 +67,9 @@ static void write_file(const char *path, const char *body)
     fclose(f);
 }
 
-/* The slip table's rule as the issue states it, written out here on its own: slip, S2 in
+/* The slip table's rule, written out here on its own: slip, S2 in
  * hundredths (4..7), t_d. */
-static const char *issue_rule(int slip, int s2, int td)
+static const char *paper_rule_by_hand(int slip, int s2, int td)
 {
     switch (s2) {
     case 4: return "peel";
@@ -79,12 +79,12 @@ static const char *issue_rule(int slip, int s2, int td)
     }
 }
 
-/* 1 when `outcome` agrees with the issue's rule in the cell ("both" only at S2 = 0.05 with
+/* 1 when `outcome` agrees with that rule in the cell ("both" only at S2 = 0.05 with
  * slip from t_d = 75). */
-static int issue_agrees(int slip, int s2, int td, const char *outcome)
+static int agrees_by_hand(int slip, int s2, int td, const char *outcome)
 {
     if (!strcmp(outcome, "both")) return slip && s2 == 5 && td >= 75;
-    return !strcmp(outcome, issue_rule(slip, s2, td));
+    return !strcmp(outcome, paper_rule_by_hand(slip, s2, td));
 }
 
 /* A table as written to results.csv: one outcome text per cell ("" = leave the cell out,
@@ -100,7 +100,7 @@ static void table_from_rule(table *t)
     int v, k, d;
     for (v = 0; v < 2; v++)
         for (k = 0; k < 4; k++)
-            for (d = 0; d < 80; d++) strcpy(t->cell[v][k][d], issue_rule(v == 0, 4 + k, d + 1));
+            for (d = 0; d < 80; d++) strcpy(t->cell[v][k][d], paper_rule_by_hand(v == 0, 4 + k, d + 1));
 }
 
 /* results.csv with L, H, S1 as columns (no spec needed); `extra` is appended as more rows. */
@@ -125,7 +125,7 @@ static void write_table(const char *path, const table *t, const char *extra)
     fclose(f);
 }
 
-/* The t_d = 1 cross-overs as the issue states them, on S2 = 0.04..0.08 in steps of 0.005:
+/* The paper's t_d = 1 cross-overs, on S2 = 0.04..0.08 in steps of 0.005:
  * slip peels up to 0.06 and cracks from 0.065, no slip up to 0.065 and from 0.07. */
 static const char *const xo_S2[] = {"0.04", "0.045", "0.05", "0.055", "0.06", "0.065", "0.07",
                                     "0.075", "0.08"};
@@ -247,7 +247,7 @@ static void test_flipped_cell(cft *t)
     CFT_CHECK(t, strstr(out, "\nverdict: reproduced\n") != NULL, "639 is above 95%%: %s", out);
 }
 
-/* Each case: a cell set to an outcome, and whether it must agree (from issue_agrees). */
+/* Each case: a cell set to an outcome, and whether it must agree (from agrees_by_hand). */
 static void test_both_only_where_simultaneous(cft *t)
 {
     static const struct { int v, k, td; const char *outcome; } cases[] = {
@@ -259,7 +259,7 @@ static void test_both_only_where_simultaneous(cft *t)
     for (i = 0; i < sizeof cases / sizeof cases[0]; i++) {
         char want[64];
         const int agrees = strcmp(cases[i].outcome, "E") && strcmp(cases[i].outcome, "none") &&
-                           issue_agrees(cases[i].v == 0, 4 + cases[i].k, cases[i].td,
+                           agrees_by_hand(cases[i].v == 0, 4 + cases[i].k, cases[i].td,
                                         cases[i].outcome);
         write_paper();
         strcpy(tab.cell[cases[i].v][cases[i].k][cases[i].td - 1], cases[i].outcome);
@@ -438,6 +438,9 @@ static void test_counts(cft *t)
                      strstr(out, "H = 12: missing, paper 6") &&
                      strstr(out, "total absolute error 0 over 2 of 3 films: not exact"),
               "summaries: %s", out);
+    write_file(DIR "/h8bad.txt", "status: ok\noutcome: crack\ncracks_top: 7\n\nL = 80\nH = 8\nH = 9\n");
+    CFT_CHECK(t, score("--counts " DIR "/h8bad.txt") == EXIT_CF_INPUT &&
+                     strstr(errtext, "h8bad.txt:7: key 'H'"), "scene line: %s", errtext);
     CFT_CHECK(t, score("--counts " DIR "/h4.expected") == EXIT_CF_INPUT &&
                      strstr(errtext, "give the scene file with --spec"), "no scene: %s", errtext);
     CFT_CHECK(t, score("--counts " DIR "/h4.expected --spec " DIR "/h4.scene --counts " DIR
@@ -504,7 +507,7 @@ static void test_landed_golden(cft *t)
         CFT_REQUIRE(t, s2 && bar, "phase row");
         for (d = 0; d < 80; d++) {
             const char c = bar[2 + d];
-            agree += issue_agrees(slip, s2[6] - '0', d + 1, c == 'p' ? "peel" : c == 'c' ? "crack"
+            agree += agrees_by_hand(slip, s2[6] - '0', d + 1, c == 'p' ? "peel" : c == 'c' ? "crack"
                                                        : c == 'b' ? "both" : "none");
         }
         rows++;
@@ -525,7 +528,7 @@ static void test_landed_golden(cft *t)
 }
 
 /* The claims as data: the spans of each row cover t_d = 1..80 once, and every cell accepts
- * what the issue's rule says (with "both" where the paper says simultaneous). */
+ * what the rule written here says (with "both" where the paper says simultaneous). */
 static void test_paper_data(cft *t)
 {
     static const char *const outcomes[] = {"peel", "crack", "both"};
@@ -547,7 +550,7 @@ static void test_paper_data(cft *t)
             CFT_CHECK(t, paper_table_accepts(vth, S2, td) == accept, "row %d td %d", r, td);
             for (o = 0; o < 3; o++)
                 CFT_CHECK(t, !!(accept & bits[o]) ==
-                                 issue_agrees(r < PAPER_S2_COUNT, 4 + r % PAPER_S2_COUNT, td,
+                                 agrees_by_hand(r < PAPER_S2_COUNT, 4 + r % PAPER_S2_COUNT, td,
                                               outcomes[o]),
                           "row %d td %d: %s", r, td, outcomes[o]);
         }

@@ -13,6 +13,7 @@
 
 #define SPEC_MAX_KEYS 64
 #define SUMMARY_MAX_LINE 8192
+#define SUMMARY_MAX_BYTES (256 * 1024) /* a summary is a few KB: widths of every crack */
 #define COUNT_MAX 1000000000L
 
 const score_count_field score_count_fields[] = {
@@ -181,67 +182,58 @@ done:
     return rc;
 }
 
-/* The `key: value` fields of a summary that score reads. */
+/* The `key: value` fields of a summary that score reads, and the summary's scene lines. */
 typedef struct summary_fields {
     char status[32], outcome[32], count[32];
     int has_status, has_outcome, has_count;
     int scene_lines;
+    size_t used;                       /* bytes in scene[] */
+    char scene[SUMMARY_MAX_BYTES + 1]; /* the file with every line but the scene's blanked */
 } summary_fields;
 
-static char *trim(char *s)
+/* One line of a summary, without its newline: `key: value` as report.c writes it (a result),
+ * or else a line of the scene (`key = value`, a comment or blank, as summary.txt holds it),
+ * which is kept in sf->scene at its line so that the scene reader's messages name the line. */
+static int summary_line(const char *path, long lineno, const char *line, const score_needs *needs,
+                        summary_fields *sf, char *err, size_t errlen)
 {
-    char *e;
-    while (*s == ' ' || *s == '\t') s++;
-    e = s + strlen(s);
-    while (e > s && (e[-1] == ' ' || e[-1] == '\t' || e[-1] == '\r' || e[-1] == '\n')) *--e = 0;
-    return s;
-}
-
-/* One line of a summary: `key: value` (a result), `key = value` (the scene, in summary.txt),
- * a comment or a blank line. */
-static int summary_line(const char *path, long lineno, char *line, const score_needs *needs,
-                        cf_scene *scene, summary_fields *sf, char *err, size_t errlen)
-{
-    char *colon, *eq, *key, *val, *dst = NULL, problem[1024];
+    const size_t klen = strspn(line, "abcdefghijklmnopqrstuvwxyz_");
+    const char *val = line + klen + 1;
+    char *dst = NULL;
     int *has = NULL;
-    if ((colon = strchr(line, '#')) != NULL) *colon = '\0';
-    line = trim(line);
-    if (!*line) return 0;
-    colon = strchr(line, ':');
-    eq = strchr(line, '=');
-    if (eq && (!colon || eq < colon)) { /* a scene line */
-        *eq = '\0';
-        if (scene_set(scene, trim(line), trim(eq + 1), problem, sizeof problem)) {
-            snprintf(err, errlen, "%s:%ld: %s", path, lineno, problem);
+    if (klen == 0 || line[klen] != ':') { /* not a result: a scene line */
+        const size_t n = strlen(line);
+        if (sf->used + n + 1 > SUMMARY_MAX_BYTES) {
+            snprintf(err, errlen, "%s:%ld: larger than %d bytes: not a run summary", path,
+                     lineno, SUMMARY_MAX_BYTES);
             return -1;
         }
-        sf->scene_lines++;
+        memcpy(sf->scene + sf->used, line, n);
+        sf->used += n;
+        sf->scene[sf->used++] = '\n';
+        sf->scene_lines += line[strspn(line, " \t")] != '\0' && line[0] != '#';
         return 0;
     }
-    if (!colon) {
-        snprintf(err, errlen, "%s:%ld: expected 'key: value' (a run summary) or 'key = value' "
-                 "(its scene)", path, lineno);
+    if (*val == ' ') val++;
+    if (sf->used + 1 > SUMMARY_MAX_BYTES) {
+        snprintf(err, errlen, "%s:%ld: larger than %d bytes: not a run summary", path, lineno,
+                 SUMMARY_MAX_BYTES);
         return -1;
     }
-    *colon = '\0';
-    key = trim(line);
-    val = trim(colon + 1);
-    if (!strcmp(key, "status")) has = &sf->has_status, dst = sf->status;
-    else if (!strcmp(key, "outcome")) has = &sf->has_outcome, dst = sf->outcome;
-    else if (needs->count_field && !strcmp(key, needs->count_field))
+    sf->scene[sf->used++] = '\n';
+    if (!strncmp(line, "status:", 7)) has = &sf->has_status, dst = sf->status;
+    else if (!strncmp(line, "outcome:", 8)) has = &sf->has_outcome, dst = sf->outcome;
+    else if (needs->count_field && klen == strlen(needs->count_field) &&
+             !strncmp(line, needs->count_field, klen))
         has = &sf->has_count, dst = sf->count;
-    if (has) {
-        if (*has) {
-            snprintf(err, errlen, "%s:%ld: '%s' given twice", path, lineno, key);
-            return -1;
-        }
-        if (strlen(val) >= sizeof sf->status) {
-            snprintf(err, errlen, "%s:%ld: '%s': value too long", path, lineno, key);
-            return -1;
-        }
-        strcpy(dst, val);
-        *has = 1;
+    if (!has) return 0;
+    if (*has || strlen(val) >= sizeof sf->status) {
+        snprintf(err, errlen, "%s:%ld: '%.*s' %s", path, lineno, (int)klen, line,
+                 *has ? "given twice" : "value too long");
+        return -1;
     }
+    strcpy(dst, val);
+    *has = 1;
     return 0;
 }
 
@@ -249,7 +241,7 @@ int score_read_summary(const char *path, const char *scene, const score_needs *n
                        score_row_fn fn, void *ctx, char *err, size_t errlen)
 {
     static char line[SUMMARY_MAX_LINE + 2];
-    summary_fields sf;
+    static summary_fields sf; /* static: the scene text, up to SUMMARY_MAX_BYTES */
     score_row row;
     long lineno = 0;
     FILE *f;
@@ -265,7 +257,7 @@ int score_read_summary(const char *path, const char *scene, const score_needs *n
         return -1;
     }
     while (fgets(line, sizeof line, f)) {
-        const size_t n = strlen(line);
+        size_t n = strlen(line);
         lineno++;
         if (n > SUMMARY_MAX_LINE && line[n - 1] != '\n') {
             snprintf(err, errlen, "%s:%ld: line longer than %d characters", path, lineno,
@@ -273,7 +265,8 @@ int score_read_summary(const char *path, const char *scene, const score_needs *n
             fclose(f);
             return -1;
         }
-        if (summary_line(path, lineno, line, needs, &row.scene, &sf, err, errlen)) {
+        while (n > 0 && (line[n - 1] == '\n' || line[n - 1] == '\r')) line[--n] = '\0';
+        if (summary_line(path, lineno, line, needs, &sf, err, errlen)) {
             fclose(f);
             return -1;
         }
@@ -283,6 +276,8 @@ int score_read_summary(const char *path, const char *scene, const score_needs *n
         snprintf(err, errlen, "%s: no 'status:' line: not a run summary", path);
         return -1;
     }
+    sf.scene[sf.used] = '\0';
+    if (sf.scene_lines && scene_parse_text(sf.scene, path, &row.scene, err, errlen)) return -1;
     if (!scene && !sf.scene_lines && needs->keys && needs->keys[0]) {
         snprintf(err, errlen, "%s: the summary does not hold its scene (a golden .expected "
                  "file): give the scene file with --spec", path);
