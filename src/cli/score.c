@@ -4,7 +4,6 @@
 #define _POSIX_C_SOURCE 200809L
 #include "score.h"
 
-#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 

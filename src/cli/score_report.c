@@ -55,7 +55,7 @@ static void row_says(int row, char *out, size_t n)
         const paper_span *s = &paper_table_spans[i];
         const size_t used = strlen(out);
         if (s->vth == row_vth(row) && s->S2 == row_S2(row))
-            snprintf(out + used, n - used, "%s%s", used ? ", " : "", s->says);
+            snprintf(out + used, n - used, "%s%s", used ? "; " : "", s->says);
     }
 }
 
