@@ -5,6 +5,7 @@
 #                   (thresholds: COV_LINE_MIN, COV_BRANCH_MIN; logic in verify/coverage.sh)
 #   make sanitize   gcc ASan + UBSan (no recovery) -O1 in build/asan, full tier
 #   make memcheck   valgrind (errors and leaks fail) of the CLI on scenes/small.scene
+#   make standalone-check  HEAD cloned into an empty directory passes the README's test command
 .PHONY: coverage sanitize memcheck
 
 COV_B        = build/cov
@@ -41,3 +42,9 @@ sanitize:
 memcheck: $(B)/clayfilm
 	valgrind --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=definite,indirect,possible \
 		$(B)/clayfilm run $(MEMCHECK_SCENE) --out $(B)/memcheck
+
+# The repository stands alone: HEAD cloned into an empty temporary directory passes the README's
+# test command there (verify/standalone_clone.sh).
+.PHONY: standalone-check
+standalone-check:
+	sh verify/standalone_clone.sh
