@@ -4,10 +4,15 @@
 # run the same scenes with each, and print the `hash:` of every run in one table. Fails when any
 # conforming build's hash differs from the first build's (or from a golden/*.expected hash).
 # Deliberately non-conforming builds (FMA contraction, x87 extended precision) are run too and
-# must be seen to DIFFER: that shows the hash is sharp enough to catch a bad port.
+# must be seen to DIFFER: that shows the hash is sharp enough to catch a bad port. A checkpoint
+# written part way by each big-endian build must resume on x86-64 to the same end, and the
+# reverse (verify/repro_checkpoint.sh).
 #
-# Usage: verify/repro.sh [--quick] [--list]      (from the repository root, or anywhere)
+# Usage: verify/repro.sh [--quick] [--build-only] [--list]   (from the repository root, or anywhere)
 #   --quick        a CI-sized subset on scenes/small.scene
+#   --build-only   build the CLI and the test runner in every configuration of the matrix
+#                  (conforming or not; x86-64-v3 too on a CPU without it) and run nothing:
+#                  fails when one does not build. No emulator is needed.
 #   --list         print the build matrix and exit
 # Environment:
 #   REPRO_SCENES   space-separated scene files to run (default: the scenes named in golden/QUICK,
@@ -19,6 +24,8 @@
 #   REPRO_DIR      where the builds go (default build/repro; each build in REPRO_DIR/<name>)
 #   REPRO_TIMEOUT  seconds allowed for one run of one scene (default 1800)
 #   REPRO_ALLOW_MISSING=1  skip builds whose compiler or emulator is missing instead of failing
+#   REPRO_CKPT_SCENE  scene of the checkpoint test (default golden/small_stagnation.scene);
+#                  REPRO_CKPT=0 skips the test
 #   MAKE           the make to use (set by mk/repro.mk so the jobserver is shared)
 set -u
 
@@ -29,11 +36,13 @@ dir=${REPRO_DIR:-build/repro}
 timeout_s=${REPRO_TIMEOUT:-1800}
 quick=0
 list=0
+build_only=0
 for a in "$@"; do
     case $a in
         --quick) quick=1 ;;
+        --build-only) build_only=1 ;;
         --list) list=1 ;;
-        -h|--help) sed -n '2,20p' "$0"; exit 0 ;;
+        -h|--help) sed -n '2,30p' "$0"; exit 0 ;;
         *) echo "repro: unknown argument '$a'" >&2; exit 2 ;;
     esac
 done
@@ -57,11 +66,20 @@ matrix=(
   "aarch64-O2|aarch64-linux-gnu-gcc|-O2||-static|aarch64-linux-gnu-ar|qemu-aarch64|yes|aarch64 gcc"
   "aarch64-O3|aarch64-linux-gnu-gcc|-O3||-static|aarch64-linux-gnu-ar|qemu-aarch64|yes|aarch64 gcc"
   "armhf-O2|arm-linux-gnueabihf-gcc|-O2||-static|arm-linux-gnueabihf-ar|qemu-arm|yes|armv7 VFP gcc"
+  "s390x-O2|s390x-linux-gnu-gcc|-O2||-static|s390x-linux-gnu-ar|qemu-s390x|yes|s390x big-endian gcc"
+  "ppc64le-O2|powerpc64le-linux-gnu-gcc|-O2||-static|powerpc64le-linux-gnu-ar|qemu-ppc64le|yes|ppc64le gcc"
+  "riscv64-O2|riscv64-linux-gnu-gcc|-O2||-static|riscv64-linux-gnu-ar|qemu-riscv64|yes|riscv64 gcc"
+  "mips-O2|mips-linux-gnu-gcc|-O2||-static|mips-linux-gnu-ar|qemu-mips|yes|mips32r2 big-endian gcc"
   "aarch64-fma|aarch64-linux-gnu-gcc|-O2|-ffp-contract=fast|-static|aarch64-linux-gnu-ar|qemu-aarch64|no|aarch64 -ffp-contract=fast"
   "gcc-v3-fma|gcc|-O2|-march=x86-64-v3 -ffp-contract=fast||ar|v3|no|x86-64-v3 -ffp-contract=fast"
+  "s390x-fma|s390x-linux-gnu-gcc|-O2|-ffp-contract=fast|-static|s390x-linux-gnu-ar|qemu-s390x|no|s390x -ffp-contract=fast"
+  "ppc64le-fma|powerpc64le-linux-gnu-gcc|-O2|-ffp-contract=fast|-static|powerpc64le-linux-gnu-ar|qemu-ppc64le|no|ppc64le -ffp-contract=fast"
+  "riscv64-fma|riscv64-linux-gnu-gcc|-O2|-ffp-contract=fast|-static|riscv64-linux-gnu-ar|qemu-riscv64|no|riscv64 -ffp-contract=fast"
   "i686-x87|i686-linux-gnu-gcc|-O2|-mfpmath=387|-static|i686-linux-gnu-ar|i386|no|i686 x87 -mfpmath=387"
 )
-quick_names="gcc-O0 gcc-O3 clang-O2 i686-sse2 aarch64-O2 aarch64-fma"
+quick_names="gcc-O0 gcc-O3 clang-O2 i686-sse2 aarch64-O2 aarch64-fma s390x-O2"
+# Big-endian builds: each is paired with a native build in the checkpoint test.
+big_endian="s390x-O2 mips-O2"
 
 if [ -n "${REPRO_BUILDS:-}" ]; then want=$REPRO_BUILDS
 elif [ $quick -eq 1 ]; then want=$quick_names
@@ -73,10 +91,10 @@ for row in "${matrix[@]}"; do
     if [ -z "$want" ] || [[ " $want " == *" $n "* ]]; then builds+=("$row"); fi
 done
 if [ $list -eq 1 ]; then
-    printf '%-12s %-24s %-4s %-38s %-8s %s\n' build compiler OPT CFLAGS LDFLAGS runner
+    printf '%-12s %-26s %-4s %-38s %-8s %s\n' build compiler OPT CFLAGS LDFLAGS runner
     for row in "${builds[@]}"; do
         IFS='|' read -r n cc opt cfl ldf ar run conf what <<<"$row"
-        printf '%-12s %-24s %-4s %-38s %-8s %s%s\n' "$n" "$cc" "$opt" "${cfl:--}" "${ldf:--}" "$run" \
+        printf '%-12s %-26s %-4s %-38s %-8s %s%s\n' "$n" "$cc" "$opt" "${cfl:--}" "${ldf:--}" "$run" \
             "$([ "$conf" = no ] && echo '  (non-conforming)')"
     done
     exit 0
@@ -133,7 +151,9 @@ golden_hash() { # scene
     sed -n 's/^.*hash[:=[:space:]]*\(0[xX]\)\{0,1\}\([0-9a-fA-F]\{16\}\).*$/\2/p' "$e" | head -n 1 | norm_hash
 }
 
-echo "repro: ${#builds[@]} builds x ${#scenes[@]} scenes (${scenes[*]}); logs in $dir/<build>/"
+if [ $build_only -eq 1 ]; then echo "repro: build only: ${#builds[@]} builds; logs in $dir/<build>/"
+else echo "repro: ${#builds[@]} builds x ${#scenes[@]} scenes (${scenes[*]}); logs in $dir/<build>/"; fi
+t_all=$(now)
 mkdir -p "$dir"
 declare -A cell time_b time_r note pre_of
 # Phase 1: build each configuration (one after another; each build uses make's jobserver).
@@ -146,7 +166,8 @@ for row in "${builds[@]}"; do
     # Toolchain and emulator present?
     miss=""
     command -v "$cc" >/dev/null 2>&1 || miss="$cc"
-    case $run in
+    # Building needs neither the emulator nor the CPU that runs the result.
+    [ $build_only -eq 1 ] || case $run in
         qemu-*) command -v "$run" >/dev/null 2>&1 || miss="${miss:+$miss, }$run" ;;
         v3) has_v3 || { note[$n]="skipped: this CPU has no AVX2+FMA"; continue; } ;;
     esac
@@ -167,6 +188,7 @@ for row in "${builds[@]}"; do
     fi
     time_b[$n]=$(secs "$t0" "$(now)")
     echo "${time_b[$n]}s"
+    [ $build_only -eq 0 ] || continue
     bin=$bdir/clayfilm
     pre_of[$n]=""
     case $run in
@@ -179,6 +201,45 @@ for row in "${builds[@]}"; do
             fi ;;
     esac
 done
+
+if [ $build_only -eq 1 ]; then
+    fail=0
+    nok=0
+    for row in "${builds[@]}"; do
+        IFS='|' read -r n cc opt cfl ldf ar run conf what <<<"$row"
+        if [ -n "${time_b[$n]:-}" ]; then nok=$((nok + 1)); continue; fi
+        case ${note[$n]} in
+            missing:*) [ "${REPRO_ALLOW_MISSING:-0}" = 1 ] && { echo "repro: $n not built (${note[$n]})"; continue; } ;;
+        esac
+        echo "repro: $n: ${note[$n]}"
+        fail=1
+    done
+    echo "repro: built $nok of ${#builds[@]} configurations in $(secs "$t_all" "$(now)")s"
+    if [ $fail -eq 0 ]; then echo "repro: OK: every configuration builds"; else echo "repro: FAILED: see above"; fi
+    exit $fail
+fi
+
+# The checkpoint test pairs each big-endian build with a native conforming one, the first not
+# at -O0 (its straight runs are the cheap side).
+ckpt_native=""
+for row in "${builds[@]}"; do
+    IFS='|' read -r n cc opt cfl ldf ar run conf what <<<"$row"
+    [ "$run" = native ] && [ "$conf" = yes ] && [ -n "${time_b[$n]:-}" ] || continue
+    [ -n "$ckpt_native" ] || ckpt_native=$n
+    if [ "$opt" != -O0 ]; then ckpt_native=$n; break; fi
+done
+ckpt_scene=${REPRO_CKPT_SCENE:-golden/small_stagnation.scene}
+ckpt_builds=()
+if [ "${REPRO_CKPT:-1}" != 0 ] && [ -n "$ckpt_native" ]; then
+    for n in $big_endian; do [ -n "${time_b[$n]:-}" ] && ckpt_builds+=("$n"); done
+fi
+run_ckpt() { # big-endian build
+    local out=$dir/checkpoint-$1
+    timeout "$timeout_s" bash verify/repro_checkpoint.sh "$out" "$ckpt_scene" \
+        "$1" "${pre_of[$1]} $dir/$1/clayfilm" "$ckpt_native" "$dir/$ckpt_native/clayfilm" \
+        >"$out.log" 2>&1
+    echo $? >"$out.rc"
+}
 
 # Phase 2: run every (build, scene), REPRO_JOBS at a time (default: the number of cores),
 # emulated runs first since they are the slow ones.
@@ -196,6 +257,7 @@ run_one() { # build scene
 }
 jobs_max=${REPRO_JOBS:-$(nproc 2>/dev/null || echo 2)}
 queue=()
+for n in "${ckpt_builds[@]}"; do queue+=("@checkpoint|$n"); done
 for pass in emulated native; do
     for row in "${builds[@]}"; do
         n=${row%%|*}
@@ -214,13 +276,16 @@ t_runs=$(now)
 running=0
 for job in "${queue[@]}"; do
     if [ $running -ge "$jobs_max" ]; then wait -n; running=$((running - 1)); fi
-    run_one "${job%%|*}" "${job#*|}" &
+    if [ "${job%%|*}" = @checkpoint ]; then run_ckpt "${job#*|}" &
+    else run_one "${job%%|*}" "${job#*|}" &
+    fi
     running=$((running + 1))
 done
 wait
 echo "repro: runs took $(secs "$t_runs" "$(now)")s"
 for job in "${queue[@]}"; do
     n=${job%%|*}; s=${job#*|}; sn=$(basename "$s" .scene); bdir=$dir/$n
+    [ "$n" != @checkpoint ] || continue
     rc=$(cat "$bdir/$sn.rc" 2>/dev/null || echo 255)
     h=$(hash_of "$bdir/$sn.log" "$bdir/out/$sn")
     if [ "$rc" -eq 124 ]; then cell[$n,$sn]="TIMEOUT"
@@ -294,6 +359,18 @@ for s in "${scenes[@]}"; do
     if [ "$v" = "$g" ]; then echo "golden: $sn matches ${s%.scene}.expected ($g)"
     else fail=1; reasons+=("$sn: $ref gives ${v:-nothing}, ${s%.scene}.expected says $g"); fi
 done
+
+# Checkpoints across byte order.
+for n in "${ckpt_builds[@]}"; do
+    out=$dir/checkpoint-$n
+    echo
+    sed 's/^/  /' "$out.log" 2>/dev/null | sed "1i checkpoint test, $n against $ckpt_native on $ckpt_scene (log $out.log):"
+    rc=$(cat "$out.rc" 2>/dev/null || echo 255)
+    if [ "$rc" -ne 0 ]; then fail=1; reasons+=("checkpoint test $n against $ckpt_native: rc $rc (log $out.log)"); fi
+done
+if [ "${REPRO_CKPT:-1}" != 0 ] && [ ${#ckpt_builds[@]} -eq 0 ]; then
+    echo; echo "checkpoint test: not run (no big-endian build and native build both built)"
+fi
 
 echo
 if [ -z "$ref" ]; then fail=1; reasons+=("no conforming build produced a hash"); fi
