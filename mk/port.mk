@@ -1,4 +1,6 @@
 # port.mk - the core on a Cortex-M4 (bare metal, freestanding), and the workspace sizes.
+#   make cortex-m4-run    firmware of our own on the emulated mps2-an386 board: a golden scene
+#                         to the end, hash against the host's, instructions per node-update
 #   make cortex-m4        core with arm-none-eabi-gcc, archive, link verify/port/cortex_m4_main.c,
 #                         print flash/RAM figures and the workspace for L=20,H=8 and L=80,H=12
 #   make workspace-bytes  the host's cf_workspace_bytes() for the same sizes
@@ -59,3 +61,13 @@ cortex-m4-hash: $(CM4_B)/eabi/workspace_bytes $(B)/workspace_bytes
 	echo "bare-metal ARM EABI soft-double (qemu-arm): L=12 H=3 hash: $$h2"; \
 	if [ -n "$$h1" ] && [ "$$h1" = "$$h2" ]; then echo "cortex-m4-hash: identical"; \
 	else echo "cortex-m4-hash: DIFFERENT"; exit 1; fi
+
+# A real bare-metal run: firmware of our own (verify/port/mps2/: startup, linker script,
+# semihosting) on qemu-system-arm's mps2-an386 board (Cortex-M4), one golden scene to the end
+# under -icount shift=0; its summary must be golden/NAME.expected line for line. Prints flash,
+# RAM, workspace, stack high-water mark, instructions per node-update (docs/porting.md).
+.PHONY: cortex-m4-run
+CM4_RUN_SCENE ?= golden/small_coarse.scene
+cortex-m4-run: $(CM4_B)/libclayfilm.a
+	@CM4_CC="$(CM4_CC)" CM4_CFLAGS="$(CM4_CFLAGS)" CM4_ARCH="$(CM4_ARCH)" CM4_B="$(CM4_B)" \
+		CM4_RUN_SCENE="$(CM4_RUN_SCENE)" bash verify/cortex_m4_run.sh

@@ -56,30 +56,7 @@ echo "  flash (text+data) = $((text + data)) bytes, static RAM (data+bss) = $((d
      "(of which workspace $ws), plus stack"
 # Where the flash and RAM go, from the linker map (input sections kept after --gc-sections).
 echo "  by origin (linker map):"
-awk '
-/^Linker script and memory map/ { on = 1; next }
-!on { next }
-/^ \.(text|rodata|data|bss)/ {
-    sec = $1
-    if (NF >= 4) { size = $3; file = $4 }
-    else { if ((getline line) <= 0) next; split(line, f, " "); size = f[2]; file = f[3] }
-    if (file == "") next
-    kind = (sec ~ /^\.(text|rodata)/) ? "flash" : "ram"
-    if (file ~ /libclayfilm\.a/) who = "core (libclayfilm.a)"
-    else if (file ~ /cortex_m4_main/) who = "cortex_m4_main.o"
-    else if (file ~ /libgcc\.a/) who = "libgcc (soft-double, division)"
-    else if (file ~ /libm\.a/) who = "newlib libm (sqrt, fabs)"
-    else if (file ~ /libc/) who = "newlib-nano libc (memcpy, startup)"
-    else who = "startup (crt*)"
-    b[who, kind] += strtonum_hex(size); names[who] = 1
-}
-function strtonum_hex(s,    i, c, v) {
-    v = 0; s = tolower(s); sub(/^0x/, "", s)
-    for (i = 1; i <= length(s); i++) { c = index("0123456789abcdef", substr(s, i, 1)) - 1; v = v * 16 + c }
-    return v
-}
-END { for (w in names) printf "    %-36s flash %6d  ram %6d\n", w, b[w, "flash"], b[w, "ram"] }
-' "$b/cortex_m4.map" | sort
+awk -f verify/port/map_origins.awk "$b/cortex_m4.map" | sort
 "$nm" -g --defined-only "$b/libclayfilm.a" | awk 'NF == 3 { print $3 }' | sort -u >"$b/defined.txt"
 "$nm" -u "$b/libclayfilm.a" | awk 'NF { print $NF }' | grep -v ':$' | sort -u >"$b/undefined.txt"
 echo "  the core needs from outside: $(comm -23 "$b/undefined.txt" "$b/defined.txt" | tr '\n' ' ')"
