@@ -42,7 +42,7 @@ for a in "$@"; do
         --quick) quick=1 ;;
         --build-only) build_only=1 ;;
         --list) list=1 ;;
-        -h|--help) sed -n '2,30p' "$0"; exit 0 ;;
+        -h|--help) sed -n '2,29p' "$0"; exit 0 ;;
         *) echo "repro: unknown argument '$a'" >&2; exit 2 ;;
     esac
 done
