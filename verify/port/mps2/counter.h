@@ -11,8 +11,8 @@ typedef struct counter {
 } counter;
 
 void counter_start(counter *c);
-/* Timer ticks since counter_start(); call it at least once every 2^32 ticks (minutes of
- * emulated time) so that no wrap of the hardware counter is missed. */
+/* Timer ticks since counter_start(); call it at least once every 2^32 ticks (2.7e12
+ * instructions under -icount shift=0) so that no wrap of the hardware counter is missed. */
 uint64_t counter_ticks(counter *c);
 /* A loop of exactly 2 * iterations instructions (subs, bne), for calibrating ticks. */
 void counter_spin(uint32_t iterations);
