@@ -24,18 +24,33 @@ prereq:
 	@command -v $(firstword $(CC)) >/dev/null 2>&1 || { echo "clayfilm: compiler '$(CC)' not found: apt-get install build-essential"; exit 1; }
 	@command -v nm >/dev/null 2>&1 && command -v $(AR) >/dev/null 2>&1 || { echo "clayfilm: nm/ar not found: apt-get install binutils"; exit 1; }
 
-$(B)/obj/%.o: %.c $(wildcard include/*.h src/core/*.h src/cli/*.h verify/*.h)
+# Every object lists the headers it includes in a .d file beside it (-MMD -MP), so a header
+# change rebuilds exactly the objects that use it. An object whose .d is missing (built before
+# its dependencies were recorded) is rebuilt: the .d is a prerequisite with no recipe.
+DEPFLAGS = -MMD -MP
+DEP = $(CORE_OBJ:.o=.d) $(CLI_OBJ:.o=.d) $(TEST_OBJ:.o=.d) $(B)/obj/src/cli/main.d
+
+# verify/ (and bench/) test the core white-box: they see its private header src/core/sim.h.
+$(B)/obj/%.o: %.c $(B)/obj/%.d
 	@mkdir -p $(dir $@)
-	$(CC) $(ALLCFLAGS) $(TEST_DEFS) -Isrc/core -Isrc/cli -c $< -o $@
+	$(CC) $(ALLCFLAGS) $(DEPFLAGS) $(TEST_DEFS) -Isrc/core -Isrc/cli -c $< -o $@
 
 # The tests write their scratch files under their own build directory (verify/runner.h), so
 # that builds in different directories can run their tests at the same time.
 $(TEST_OBJ): TEST_DEFS = -DCFT_TMP='"$(B)/test-tmp"'
 
-# The core is freestanding: compile it with -ffreestanding too.
-$(B)/obj/src/core/%.o: src/core/%.c $(wildcard include/*.h src/core/*.h)
+# The CLI is a client of the library: it sees only the public header include/clayfilm.h.
+$(B)/obj/src/cli/%.o: src/cli/%.c $(B)/obj/src/cli/%.d
 	@mkdir -p $(dir $@)
-	$(CC) $(ALLCFLAGS) -ffreestanding -Isrc/core -c $< -o $@
+	$(CC) $(ALLCFLAGS) $(DEPFLAGS) -Isrc/cli -c $< -o $@
+
+# The core is freestanding: compile it with -ffreestanding too.
+$(B)/obj/src/core/%.o: src/core/%.c $(B)/obj/src/core/%.d
+	@mkdir -p $(dir $@)
+	$(CC) $(ALLCFLAGS) $(DEPFLAGS) -ffreestanding -Isrc/core -c $< -o $@
+
+$(DEP):
+-include $(wildcard $(DEP))
 
 $(B)/libclayfilm.a: $(CORE_OBJ)
 	@rm -f $@

@@ -17,7 +17,9 @@ BENCH_PORTABLE_OPT ?= -O2
 BENCH_NATIVE_B     ?= build/bench-native
 BENCH_NATIVE_OPT   ?= -O3 -march=native
 BENCH_REPS         ?= 7
-BENCH_HDR = bench/bench.h $(wildcard include/*.h src/core/*.h)
+# Objects record the headers they include (DEPFLAGS, Makefile): BENCH_DEP lists their .d files.
+BENCH_DEP = $(patsubst bench/%.c,$(B)/obj/bench/%.d,$(wildcard bench/*.c)) \
+	$(B)/obj/bench/bench_bound_sse2.d
 
 bench:
 	+$(MAKE) --no-print-directory B=$(BENCH_PORTABLE_B) OPT="$(BENCH_PORTABLE_OPT)" bench-build
@@ -66,16 +68,19 @@ $(B)/bench_diff: $(B)/obj/bench/bench_diff.o $(B)/obj/bench/relax_ref.o $(B)/lib
 $(B)/bench_run: $(B)/obj/bench/bench_run.o $(B)/libclayfilm.a
 	$(CC) $(OPT) $(CFLAGS) $(LDFLAGS) -o $@ $^ $(LDLIBS)
 
-$(B)/obj/bench/%.o: bench/%.c $(BENCH_HDR)
+$(B)/obj/bench/%.o: bench/%.c $(B)/obj/bench/%.d
 	@mkdir -p $(dir $@)
-	$(CC) $(ALLCFLAGS) -Isrc/core -c $< -o $@
+	$(CC) $(ALLCFLAGS) $(DEPFLAGS) -Isrc/core -c $< -o $@
 
 # The same bound loop at -O3 for the baseline ISA (no -march): what 2-lane SSE2 reaches on x86-64.
-$(B)/obj/bench/bench_bound_sse2.o: bench/bench_bound.c $(BENCH_HDR)
+$(B)/obj/bench/bench_bound_sse2.o: bench/bench_bound.c $(B)/obj/bench/bench_bound_sse2.d
 	@mkdir -p $(dir $@)
-	$(CC) $(STD) $(FPFLAGS) -O3 $(CFLAGS) -Iinclude -Isrc/core -DBOUND_NAME=bench_bound_sse2 -c $< -o $@
+	$(CC) $(STD) $(FPFLAGS) $(DEPFLAGS) -O3 $(CFLAGS) -Iinclude -Isrc/core -DBOUND_NAME=bench_bound_sse2 -c $< -o $@
 
 # The code before the kernel, built like the core (freestanding) under other names.
-$(B)/obj/bench/relax_ref.o: bench/relax_ref.c $(BENCH_HDR)
+$(B)/obj/bench/relax_ref.o: bench/relax_ref.c $(B)/obj/bench/relax_ref.d
 	@mkdir -p $(dir $@)
-	$(CC) $(ALLCFLAGS) -ffreestanding -Isrc/core -Dcf_forces=ref_forces -Dcf_relax=ref_relax -c $< -o $@
+	$(CC) $(ALLCFLAGS) $(DEPFLAGS) -ffreestanding -Isrc/core -Dcf_forces=ref_forces -Dcf_relax=ref_relax -c $< -o $@
+
+$(BENCH_DEP):
+-include $(wildcard $(BENCH_DEP))

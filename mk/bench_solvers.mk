@@ -89,9 +89,9 @@ $(B)/bench_solvers: $(B)/obj/bench/bench_solvers.o $(B)/obj/src/cli/scene_file.o
 $(B)/bench_pareto: $(B)/obj/bench/bench_pareto.o
 	$(CC) $(OPT) $(CFLAGS) $(LDFLAGS) -o $@ $^ $(LDLIBS)
 
-$(B)/obj/bench/bench_solvers.o: bench/bench_solvers.c $(BENCH_HDR) src/cli/scene_file.h
+$(B)/obj/bench/bench_solvers.o: bench/bench_solvers.c $(B)/obj/bench/bench_solvers.d
 	@mkdir -p $(dir $@)
-	$(CC) $(ALLCFLAGS) -Isrc/core -Isrc/cli -c $< -o $@
+	$(CC) $(ALLCFLAGS) $(DEPFLAGS) -Isrc/core -Isrc/cli -c $< -o $@
 
 $(B)/bench_equilibrium: $(B)/obj/bench/bench_equilibrium.o $(B)/libclayfilm.a
 	$(CC) $(OPT) $(CFLAGS) $(LDFLAGS) -o $@ $^ $(LDLIBS)
@@ -110,6 +110,6 @@ bench-lammps:
 $(B)/bench_lammps: $(B)/obj/bench/bench_lammps.o $(B)/obj/src/cli/scene_file.o $(B)/libclayfilm.a
 	$(CC) $(OPT) $(CFLAGS) $(LDFLAGS) -o $@ $^ $(LDLIBS)
 
-$(B)/obj/bench/bench_lammps.o: bench/bench_lammps.c $(BENCH_HDR) src/cli/scene_file.h
+$(B)/obj/bench/bench_lammps.o: bench/bench_lammps.c $(B)/obj/bench/bench_lammps.d
 	@mkdir -p $(dir $@)
-	$(CC) $(ALLCFLAGS) -Isrc/core -Isrc/cli -c $< -o $@
+	$(CC) $(ALLCFLAGS) $(DEPFLAGS) -Isrc/core -Isrc/cli -c $< -o $@
