@@ -795,11 +795,11 @@ static void test_newton_rejects(cft *t)
     s.solver = CF_SOLVER_PAPER;
     CFT_REQUIRE(t, cf_workspace_bytes(&s, &paper) == CF_OK, "workspace");
     s.solver = CF_SOLVER_NEWTON;
-    CFT_CHECK(t, cf_newton_aux_arrays(20, 8) == 36 && cf_newton_aux_arrays(80, 12) == 4 + 48 &&
-                     cf_newton_aux_arrays(8, 20) == 39,
+    CFT_CHECK(t, cf_newton_scratch_arrays(20, 8) == 36 && cf_newton_scratch_arrays(80, 12) == 4 + 48 &&
+                     cf_newton_scratch_arrays(8, 20) == 39,
               "newton arrays %d (L20 H8), %d (L80 H12), %d (L8 H20): want 36, 52, 39",
-              cf_newton_aux_arrays(20, 8), cf_newton_aux_arrays(80, 12),
-              cf_newton_aux_arrays(8, 20));
+              cf_newton_scratch_arrays(20, 8), cf_newton_scratch_arrays(80, 12),
+              cf_newton_scratch_arrays(8, 20));
     CFT_CHECK(t, cf_workspace_bytes(&s, &bytes) == CF_OK && bytes == paper + 36 * 1440,
               "newton workspace %zu, want paper's %zu + 36 * 1440", bytes, paper);
 }

@@ -15,15 +15,6 @@ typedef struct layout {
 
 static uint64_t round_up(uint64_t n) { return (n + (CF_ALIGN - 1)) & ~(uint64_t)(CF_ALIGN - 1); }
 
-int cf_solver_aux_arrays(const cf_scene *s)
-{
-    if (s->solver == CF_SOLVER_FIRE) return 2; /* velocities vx, vy */
-    if (s->solver == CF_SOLVER_CG) return 6;   /* direction, line-search origin, old force */
-    if (s->solver == CF_SOLVER_FLOW2) return 4; /* the step's start and its force */
-    if (s->solver == CF_SOLVER_NEWTON) return cf_newton_aux_arrays(s->L, s->H); /* band */
-    return 0;
-}
-
 /* Offsets of every array from the aligned base; all sizes fit in 64 bits for L, H <= 4096. */
 static void plan(int L, int H, int aux, layout *p)
 {
@@ -52,44 +43,21 @@ static void plan(int L, int H, int aux, layout *p)
     p->total = at + CF_ALIGN; /* slack to align an arbitrary base */
 }
 
-cf_status cf_workspace_bytes(const cf_scene *s, size_t *bytes)
+uint64_t cf_lattice_bytes(int L, int H, int scratch_arrays)
 {
     layout p;
-    cf_status st;
-    if (!bytes) return CF_ERR_ARG;
-    *bytes = 0;
-    st = cf_scene_validate(s, 0, 0);
-    if (st != CF_OK) return st;
-    plan(s->L, s->H, cf_solver_aux_arrays(s), &p);
-    if (p.total > (uint64_t)SIZE_MAX) return CF_ERR_RANGE; /* too big for a 32-bit target */
-    *bytes = (size_t)p.total;
-    return CF_OK;
+    plan(L, H, scratch_arrays, &p);
+    return p.total;
 }
 
-/* The struct sits at offset 0 of the aligned base (plan), so the base is the struct's address. */
-double *cf_solver_aux(cf_sim *sim, int a)
+/* The struct sits at offset 0 of the aligned base (plan). */
+cf_sim *cf_lattice_build(const cf_scene *s, int scratch_arrays, void *mem)
 {
     layout p;
-    plan(sim->L, sim->H, cf_solver_aux_arrays(&sim->sc), &p);
-    return (double *)(void *)((unsigned char *)sim + p.aux + (uint64_t)a * p.aux_stride);
-}
-
-cf_status cf_init(const cf_scene *s, void *mem, size_t bytes, cf_sim **out)
-{
-    layout p;
-    size_t need;
-    unsigned char *base;
+    unsigned char *base = (unsigned char *)mem;
     cf_sim *sim;
-    int n, i, j, ok;
-    cf_status st;
-    if (!out) return CF_ERR_ARG;
-    *out = 0;
-    if (!mem) return CF_ERR_ARG;
-    st = cf_workspace_bytes(s, &need);
-    if (st != CF_OK) return st;
-    if (bytes < need) return CF_ERR_WORKSPACE;
-    plan(s->L, s->H, cf_solver_aux_arrays(s), &p);
-    base = (unsigned char *)mem;
+    int n, i, j;
+    plan(s->L, s->H, scratch_arrays, &p);
     base += (CF_ALIGN - (uintptr_t)base % CF_ALIGN) % CF_ALIGN;
 
     sim = (cf_sim *)(void *)(base + p.sim);
@@ -114,6 +82,8 @@ cf_status cf_init(const cf_scene *s, void *mem, size_t bytes, cf_sim **out)
     sim->parent = (int *)(void *)(base + p.parent);
     sim->scratch = (int *)(void *)(base + p.scratch);
     sim->broken = base + p.broken;
+    sim->solver_scratch = (double *)(void *)(base + p.aux);
+    sim->solver_stride = (int)(p.aux_stride / sizeof(double));
 
     for (j = 0; j <= s->H; j++) {
         for (i = 0; i < s->L; i++) {
@@ -132,22 +102,7 @@ cf_status cf_init(const cf_scene *s, void *mem, size_t bytes, cf_sim **out)
         sim->broken[n] = 0;
     }
     for (i = 0; i < s->L; i++) sim->widths[i] = 0.0;
-
-    sim->T = 0;
-    sim->updates = 0;
-    sim->n_breaks = 0;
-    sim->t_crack = sim->t_peel = sim->t_hcrack = 0;
-    sim->done = 0;
-    sim->error = CF_OK;
-    sim->dirty = 0;
-    sim->d_min = cf_dry_min(s->b, s->r);
-    sim->layer_step_sat = cf_dry_saturation_step(s->b, s->r, s->dry_tol);
-    sim->last_relax.updates = 0;
-    sim->last_relax.fmax_first = sim->last_relax.fmax_prev = sim->last_relax.fmax_last = 0.0;
-    sim->fmax = 0.0;
-    cf_topology_update(sim, &ok, &ok, &ok);
-    *out = sim;
-    return CF_OK;
+    return sim;
 }
 
 void cf_spring_nodes(const cf_sim *sim, int s, int *a, int *b)

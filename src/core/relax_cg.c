@@ -67,6 +67,14 @@ static double next_step(double lo, double slo, int bracketed, double hi, double 
     return t < tmax ? t : tmax;
 }
 
+/* Scratch: the direction d, the line search's origin and the old force (x and y of each). */
+int cf_cg_scratch_arrays(int L, int H)
+{
+    (void)L;
+    (void)H;
+    return 6;
+}
+
 cf_status cf_relax_cg(cf_sim *sim)
 {
     const double tol = sim->sc.ftol;
@@ -74,12 +82,12 @@ cf_status cf_relax_cg(cf_sim *sim)
     const int first = sim->L, count = sim->nodes - first;
     double *restrict x = sim->x + first, *restrict y = sim->y + first;
     const double *restrict fx = sim->fx + first, *restrict fy = sim->fy + first;
-    double *restrict dx = cf_solver_aux(sim, 0) + first;
-    double *restrict dy = cf_solver_aux(sim, 1) + first;
-    double *restrict ox = cf_solver_aux(sim, 2) + first;
-    double *restrict oy = cf_solver_aux(sim, 3) + first;
-    double *restrict gx = cf_solver_aux(sim, 4) + first;
-    double *restrict gy = cf_solver_aux(sim, 5) + first;
+    double *restrict dx = cf_solver_scratch(sim, 0) + first;
+    double *restrict dy = cf_solver_scratch(sim, 1) + first;
+    double *restrict ox = cf_solver_scratch(sim, 2) + first;
+    double *restrict oy = cf_solver_scratch(sim, 3) + first;
+    double *restrict gx = cf_solver_scratch(sim, 4) + first;
+    double *restrict gy = cf_solver_scratch(sim, 5) + first;
     double f2, f, prev, t_last = 1.0;
     int64_t n = 0;
     int i;

@@ -30,6 +30,14 @@
 #define DT_MAX (10.0 * DT_START)
 #define DT_MIN (0.02 * DT_START)
 
+/* Scratch: the velocities vx, vy. */
+int cf_fire_scratch_arrays(int L, int H)
+{
+    (void)L;
+    (void)H;
+    return 2;
+}
+
 cf_status cf_relax_fire(cf_sim *sim)
 {
     const double tol = sim->sc.ftol;
@@ -37,8 +45,8 @@ cf_status cf_relax_fire(cf_sim *sim)
     const int first = sim->L, count = sim->nodes - first; /* rows 1..H move (no slip) */
     double *restrict x = sim->x + first, *restrict y = sim->y + first;
     const double *restrict fx = sim->fx + first, *restrict fy = sim->fy + first;
-    double *restrict vx = cf_solver_aux(sim, 0) + first;
-    double *restrict vy = cf_solver_aux(sim, 1) + first;
+    double *restrict vx = cf_solver_scratch(sim, 0) + first;
+    double *restrict vy = cf_solver_scratch(sim, 1) + first;
     /* The MD time steps are in units of 1 / sqrt(k): the stiffest mode's omega^2 is 8 k. */
     const double unit = 1.0 / SQRT(sim->sc.k);
     const double dt_max = DT_MAX * unit, dt_min = DT_MIN * unit;

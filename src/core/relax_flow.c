@@ -85,10 +85,10 @@ static cf_status move2(cf_sim *sim, double h, double c, int gate, double f2, int
     const int first = sim->slip ? 0 : sim->L, count = sim->nodes - first;
     double *restrict x = sim->x + first, *restrict y = sim->y + first;
     const double *restrict fx = sim->fx + first, *restrict fy = sim->fy + first;
-    double *restrict x0 = cf_solver_aux(sim, 0) + first;
-    double *restrict y0 = cf_solver_aux(sim, 1) + first;
-    double *restrict gx = cf_solver_aux(sim, 2) + first;
-    double *restrict gy = cf_solver_aux(sim, 3) + first;
+    double *restrict x0 = cf_solver_scratch(sim, 0) + first;
+    double *restrict y0 = cf_solver_scratch(sim, 1) + first;
+    double *restrict gx = cf_solver_scratch(sim, 2) + first;
+    double *restrict gy = cf_solver_scratch(sim, 3) + first;
     const double a = 1.0 - c;
     cf_status st;
     int n;
@@ -118,8 +118,8 @@ static void restore(cf_sim *sim)
 {
     const int first = sim->slip ? 0 : sim->L, count = sim->nodes - first;
     double *restrict x = sim->x + first, *restrict y = sim->y + first;
-    const double *restrict x0 = cf_solver_aux(sim, 0) + first;
-    const double *restrict y0 = cf_solver_aux(sim, 1) + first;
+    const double *restrict x0 = cf_solver_scratch(sim, 0) + first;
+    const double *restrict y0 = cf_solver_scratch(sim, 1) + first;
     int n;
     for (n = 0; n < count; n++) {
         x[n] = x0[n];
@@ -139,7 +139,7 @@ static void restore(cf_sim *sim)
 static int gate_switch(cf_sim *sim, double f2_start, double f2_end)
 {
     const int first = sim->slip_bottom ? sim->L : 0, L = sim->L;
-    const double *gx = cf_solver_aux(sim, 2), *gy = cf_solver_aux(sim, 3);
+    const double *gx = cf_solver_scratch(sim, 2), *gy = cf_solver_scratch(sim, 3);
     const double *fx = sim->fx, *fy = sim->fy;
     int n;
     for (n = first; n < first + L; n++)
@@ -166,6 +166,14 @@ static int64_t next_m(int stagnation, int64_t mmax, double thr, double d, int64_
     if (u < 2.0) return 1;
     u *= 0.5;
     return u >= (double)grow ? grow : (int64_t)u;
+}
+
+/* Scratch of flow2 (flow has none): the positions and forces at the start of a step. */
+int cf_flow2_scratch_arrays(int L, int H)
+{
+    (void)L;
+    (void)H;
+    return 4;
 }
 
 cf_status cf_relax_flow(cf_sim *sim)

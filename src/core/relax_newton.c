@@ -73,9 +73,9 @@ static int min_int(int a, int b) { return a < b ? a : b; }
 
 static int half_bandwidth(int L, int H) { return 2 * min_int(L, H) + 1; }
 
-/* Scratch node arrays solver newton needs (cf_solver_aux_arrays): right-hand side (2 arrays of
+/* Scratch node arrays solver newton needs (relax.c's table): right-hand side (2 arrays of
  * (H + 1) L doubles hold the 2 H L unknowns), saved positions (2), and the band. */
-int cf_newton_aux_arrays(int L, int H)
+int cf_newton_scratch_arrays(int L, int H)
 {
     const uint64_t nodes = (uint64_t)(H + 1) * (uint64_t)L;
     const uint64_t band = 2 * (uint64_t)H * (uint64_t)L * (uint64_t)(half_bandwidth(L, H) + 1);
@@ -250,9 +250,9 @@ cf_status cf_relax_newton(cf_sim *sim)
     const double tol = sim->sc.ftol;
     const int64_t cap = sim->sc.max_updates;
     const int first = sim->L, count = sim->nodes - first;
-    double *restrict v = cf_solver_aux(sim, 0);
-    double *restrict x0 = cf_solver_aux(sim, 2) + first;
-    double *restrict y0 = cf_solver_aux(sim, 3) + first;
+    double *restrict v = cf_solver_scratch(sim, 0);
+    double *restrict x0 = cf_solver_scratch(sim, 2) + first;
+    double *restrict y0 = cf_solver_scratch(sim, 3) + first;
     double *restrict x = sim->x + first, *restrict y = sim->y + first;
     double f2, f, prev;
     double mu = MU_START, nu = 2.0;
@@ -261,7 +261,7 @@ cf_status cf_relax_newton(cf_sim *sim)
     int i;
     cf_status st = cf_relax_begin(sim, &f2, &f);
     double e = energy(sim), ff = force_sq(sim); /* of the forces cf_relax_begin left */
-    b.a = cf_solver_aux(sim, 4);
+    b.a = cf_solver_scratch(sim, 4);
     b.L = sim->L;
     b.H = sim->H;
     b.by_column = sim->H <= sim->L;

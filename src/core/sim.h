@@ -32,6 +32,8 @@ struct cf_sim {
     int *scratch;      /* per-piece / per-cluster scratch: twice the length of parent */
     cf_break_event *history; /* springs entries */
     double *widths;    /* L entries */
+    double *solver_scratch; /* the solver's scratch node arrays (relax.c's table), the last
+                             * arrays of the workspace; see cf_solver_scratch */
 
     /* Run state. */
     int T;             /* timesteps done */
@@ -50,7 +52,8 @@ struct cf_sim {
     int pieces, cracks_top, cracks_through, cracks_half, cracks_pieces, n_widths;
 
     int slip_bottom;   /* 1 when vth is finite and slip_site = bottom: the substrate is fixed
-                        * and row 1 obeys the sliding rule horizontally (relax_paper.c) */
+                        * and row 1 obeys the sliding rule horizontally (forces.c) */
+    int solver_stride; /* doubles from one solver scratch array to the next */
 };
 
 /* The core is built -ffreestanding, which turns off the compiler's builtins: sqrt and fabs
@@ -66,7 +69,12 @@ struct cf_sim {
 #define FABS fabs
 #endif
 
-/* Geometry helpers: spring index <-> nodes. */
+/* lattice.c: the workspace an L x H film needs with `scratch_arrays` node arrays of solver
+ * scratch, alignment slack included, and the undeformed lattice of scene s built in mem (any
+ * alignment; the sim is returned, run state left to the caller). */
+uint64_t cf_lattice_bytes(int L, int H, int scratch_arrays);
+cf_sim *cf_lattice_build(const cf_scene *s, int scratch_arrays, void *mem);
+/* lattice.c: geometry, spring index <-> nodes. */
 void cf_spring_nodes(const cf_sim *sim, int s, int *a, int *b);
 cf_spring_kind cf_spring_kind_of(const cf_sim *sim, int s);
 double cf_spring_length(const cf_sim *sim, int s);
@@ -76,39 +84,39 @@ double cf_spring_strain(const cf_sim *sim, int s); /* (len - l) / l */
  * *saturated = 1 when every layer is within dry_tol of d_min. */
 int cf_drying_apply(cf_sim *sim, int T, int *saturated);
 
-/* relax_paper.c: forces at the current positions into fx, fy (and sfx, sfy); returns the max
- * node force squared over the nodes that can move. */
+/* forces.c, the kernel: forces at the current positions into fx, fy (and sfx, sfy); returns
+ * the max node force squared over the nodes that can move. */
 double cf_forces(cf_sim *sim);
-/* relax_paper.c: x <- x + F h for every node that can move (rows 1..H, and row 0 with slip),
- * the paper's update with h = dt^2 (flow takes it with h = m dt^2: the same bits for m = 1). */
+/* forces.c, the kernel: x <- x + F h for every node that can move (rows 1..H, and row 0 with
+ * slip): the paper's update with h = dt^2 (flow takes it with h = m dt^2). */
 void cf_update_positions(cf_sim *sim, double h);
-/* relax_paper.c: one force evaluation: forces, max force squared and plain, and its fault if
- * any (every solver, every evaluation). */
+/* forces.c, the toolkit of every solver: one force evaluation (forces, max force squared and
+ * plain, and its fault if any); the same at the start of a relaxation, recorded as its
+ * fmax_first; the record of its end (n updates); the fault of a max node force squared
+ * (CF_OK, CF_ERR_NAN or CF_ERR_DIVERGED); array a of the solver scratch. */
 cf_status cf_evaluate(cf_sim *sim, double *f2, double *f);
-/* relax_paper.c: cf_evaluate at the start of a relaxation, recorded as its fmax_first. */
 cf_status cf_relax_begin(cf_sim *sim, double *f2, double *f);
-/* relax_paper.c: record the end of a relaxation of n updates (every solver). */
 void cf_relax_end(cf_sim *sim, int64_t n, double prev, double f);
-/* CF_OK, or CF_ERR_NAN / CF_ERR_DIVERGED for a max node force squared (every solver). */
 cf_status cf_check_force(double f2);
-/* Relax with the scene's solver and criterion; fills sim->last_relax. */
+double *cf_solver_scratch(cf_sim *sim, int a);
+
+/* relax.c, the dispatcher: relax with the scene's solver (fills sim->last_relax), and the node
+ * arrays of solver scratch a scene's solver needs. */
 cf_status cf_relax(cf_sim *sim);
-/* relax_flow.c: cf_relax for solver flow (cf_relax dispatches to it). */
-cf_status cf_relax_flow(cf_sim *sim);
-/* relax_fire.c, relax_cg.c: cf_relax for solvers fire and cg (scratch: cf_solver_aux). */
-cf_status cf_relax_fire(cf_sim *sim);
-cf_status cf_relax_cg(cf_sim *sim);
-/* relax_newton.c: cf_relax for solver newton, and the scratch node arrays it needs for an L x H
- * film (the band of its Hessian, the step, the positions before a step). */
-cf_status cf_relax_newton(cf_sim *sim);
-int cf_newton_aux_arrays(int L, int H);
-/* lattice.c: node arrays of solver scratch a scene's solver needs (0 for paper and flow, so
- * their workspace is what it was), and array a of them (`nodes` doubles, 16-byte aligned; found
- * from the layout, not kept in cf_sim, whose size is part of every workspace). cf_solver_aux
- * recomputes the layout (a few dozen operations): take the pointers once per step or
- * relaxation, not per node. */
-int cf_solver_aux_arrays(const cf_scene *s);
-double *cf_solver_aux(cf_sim *sim, int a);
+int cf_solver_scratch_arrays(const cf_scene *s);
+
+/* The solvers, leaves that use the kernel and toolkit only; relax.c's table calls them. Each
+ * relaxes until its criterion holds; the scratch functions give its node arrays of scratch for
+ * an L x H film. */
+cf_status cf_relax_paper(cf_sim *sim);  /* relax_paper.c */
+cf_status cf_relax_flow(cf_sim *sim);   /* relax_flow.c: solvers flow and flow2 */
+int cf_flow2_scratch_arrays(int L, int H);
+cf_status cf_relax_fire(cf_sim *sim);   /* relax_fire.c */
+int cf_fire_scratch_arrays(int L, int H);
+cf_status cf_relax_cg(cf_sim *sim);     /* relax_cg.c */
+int cf_cg_scratch_arrays(int L, int H);
+cf_status cf_relax_newton(cf_sim *sim); /* relax_newton.c */
+int cf_newton_scratch_arrays(int L, int H);
 
 /* fracture.c: the spring that breaks next, or -1 when no spring exceeds its threshold. */
 int cf_break_candidate(const cf_sim *sim);

@@ -1,0 +1,26 @@
+/* relax.c - the relaxation dispatcher: one table of solvers, indexed by cf_solver, each with its
+ * relax function and the solver scratch it needs. The only core file that calls a solver. */
+#include "sim.h"
+
+typedef struct solver_entry {
+    cf_status (*relax)(cf_sim *sim);
+    int (*scratch_arrays)(int L, int H); /* node arrays of scratch for an L x H film; 0: none */
+} solver_entry;
+
+static const solver_entry solvers[] = {
+    /* CF_SOLVER_PAPER  */ {cf_relax_paper, 0},
+    /* CF_SOLVER_FLOW   */ {cf_relax_flow, 0},
+    /* CF_SOLVER_FIRE   */ {cf_relax_fire, cf_fire_scratch_arrays},
+    /* CF_SOLVER_CG     */ {cf_relax_cg, cf_cg_scratch_arrays},
+    /* CF_SOLVER_FLOW2  */ {cf_relax_flow, cf_flow2_scratch_arrays},
+    /* CF_SOLVER_NEWTON */ {cf_relax_newton, cf_newton_scratch_arrays}};
+typedef char solvers_cover_cf_solver[sizeof solvers / sizeof solvers[0] == CF_SOLVER_NEWTON + 1
+                                         ? 1 : -1];
+
+int cf_solver_scratch_arrays(const cf_scene *s)
+{
+    const solver_entry *e = &solvers[s->solver];
+    return e->scratch_arrays ? e->scratch_arrays(s->L, s->H) : 0;
+}
+
+cf_status cf_relax(cf_sim *sim) { return solvers[sim->sc.solver].relax(sim); }
