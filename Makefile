@@ -75,9 +75,11 @@ check: prereq symbols $(B)/cftest $(B)/clayfilm
 verify: prereq symbols $(B)/cftest $(B)/clayfilm
 	$(B)/cftest --tier full
 
-# The core may reference no allocator and no stdio, and export only cf_ names.
+# The core exports exactly the functions of include/clayfilm.h (its other names are cfi_) and
+# references no allocator and no stdio; the self-test plants each violation and expects a failure.
 symbols: $(B)/libclayfilm.a
 	@sh verify/check_symbols.sh $(B)/libclayfilm.a
+	@CC="$(CC)" AR="$(AR)" sh verify/check_symbols_selftest.sh $(B)/libclayfilm.a
 
 clean:
 	rm -rf $(B)

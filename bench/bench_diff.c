@@ -4,7 +4,7 @@
  * coincident nodes (NaN), nodes far away (max force above the divergence limit, f2 = inf, a sum
  * of f2 that overflows), every slip rule, both criteria, stable and unstable dt (set in the sim,
  * past what cf_scene_validate accepts), small and not so small L and H.
- * Compares the return value of cf_forces, every force array, and after a short cf_relax also the
+ * Compares the return value of cfi_forces, every force array, and after a short cfi_relax also the
  * positions, the status and the relaxation record. Exit status 1 on the first difference. */
 #define _POSIX_C_SOURCE 199309L /* bench.h: clock_gettime */
 #include "bench.h"
@@ -100,7 +100,7 @@ static int compare(const cf_sim *a, const cf_sim *b, const char *what)
 
 typedef struct tally { long cases, nan, diverged, overflow; } tally;
 
-/* One state: cf_forces and then a cf_relax from it, in the kernel and in the reference. 0 when
+/* One state: cfi_forces and then a cfi_relax from it, in the kernel and in the reference. 0 when
  * bit-identical, 1 (after a message) when not, 2 when it could not be set up. */
 static int one_case(int L, int H, double vth, int rule, int mode, uint64_t seed, tally *t)
 {
@@ -136,10 +136,10 @@ static int one_case(int L, int H, double vth, int rule, int mode, uint64_t seed,
     setup(b, seed, mode);
     sprintf(what, "L=%d H=%d vth=%g rule=%d mode=%d seed=%llu", L, H, vth, rule, mode,
             (unsigned long long)seed);
-    fa = cf_forces(a);
+    fa = cfi_forces(a);
     fb = ref_forces(b);
     if (!same(&fa, &fb, sizeof fa)) {
-        printf("bench_diff: %s: cf_forces returns %a, the reference %a\n", what, fa, fb);
+        printf("bench_diff: %s: cfi_forces returns %a, the reference %a\n", what, fa, fb);
         bad = 1;
     }
     if (!bad) bad = compare(a, b, what);
@@ -154,10 +154,10 @@ static int one_case(int L, int H, double vth, int rule, int mode, uint64_t seed,
         t->overflow += finite;
     }
     if (!bad) {
-        sa = cf_relax(a);
+        sa = cfi_relax(a);
         sb = ref_relax(b);
         if (sa != sb) {
-            printf("bench_diff: %s: cf_relax returns %s, the reference %s\n", what,
+            printf("bench_diff: %s: cfi_relax returns %s, the reference %s\n", what,
                    cf_status_name(sa), cf_status_name(sb));
             bad = 1;
         }
@@ -187,7 +187,7 @@ int main(void)
                         st = one_case(Ls[li], Hs[hi], vths[vi], rule, mode, seed, &t);
                         if (st) return st;
                     }
-    printf("bench_diff: %ld states, cf_forces and a cf_relax from each bit-identical to the "
+    printf("bench_diff: %ld states, cfi_forces and a cfi_relax from each bit-identical to the "
            "reference (%ld NaN, %ld above the force limit, %ld with every f2 finite and their sum "
            "inf)\n", t.cases, t.nan, t.diverged, t.overflow);
     return 0;

@@ -7,7 +7,7 @@
  *          division per spring, as many springs as the lattice has, as many passes as updates),
  *          compiled with this build's flags and again at -O3 for the baseline ISA (2-lane SSE2
  *          on x86-64, which -O2 does not vectorise but the kernel's chunks do): the faster;
- *   kernel cf_relax (src/core/relax_paper.c) doing a fixed number of updates;
+ *   kernel cfi_relax (src/core/relax_paper.c) doing a fixed number of updates;
  *   before ref_relax (bench/relax_ref.c: the code before the vectorised kernel), the same updates;
  * and print medians in ns per sample node (H L of them) and update, the ratio kernel/bound and
  * the cf_state_hash after the updates, which must equal the original code's (a fast wrong build
@@ -105,7 +105,7 @@ static int run_case(const bench_case *c, int reps)
     q = malloc((size_t)n * sizeof *q);
     if (!a || !b || !q) return 1;
     for (i = 0; i < n; i++) {
-        const double len = cf_spring_length(sim, i);
+        const double len = cfi_spring_length(sim, i);
         a[i] = len * len;
         b[i] = sim->k[i] * (len - sim->l0[i]);
     }
@@ -119,7 +119,7 @@ static int run_case(const bench_case *c, int reps)
         t_sse2[r] = bench_cpu_seconds() - t0;
         memcpy(mem, snap, bytes);
         t0 = bench_cpu_seconds();
-        st = cf_relax(sim);
+        st = cfi_relax(sim);
         t_new[r] = bench_cpu_seconds() - t0;
         if (st != CF_ERR_UPDATE_LIMIT || sim->last_relax.updates != c->updates) bad = 1;
         if (r > 0 && cf_state_hash(sim) != h_new) bad = 1;

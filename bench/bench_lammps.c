@@ -1,5 +1,5 @@
 /* bench_lammps.c - LAMMPS as a peer for one equilibrium (issue 6 item 4). From a scene it takes
- * the state of timestep 1 before relaxing (natural lengths of cf_drying_apply(T = 1), undeformed
+ * the state of timestep 1 before relaxing (natural lengths of cfi_drying_apply(T = 1), undeformed
  * lattice), writes it as a LAMMPS data file (every intact spring a harmonic bond, K = 1/2 so that
  * the force is k (r - l) with k = 1; one bond type per distinct natural length; substrate atoms
  * held by fix setforce 0, i.e. no slip), minimises it with LAMMPS (min_style cg, as the
@@ -8,7 +8,7 @@
  * max force FTOL (LAMMPS: max force component, norm max; ours: max node force norm, which is
  * stricter by up to sqrt 2). It prints both times, force evaluations, the ratios per force
  * evaluation and per equilibrium, and the max position difference between the two end points.
- * Our time is CPU time of cf_relax; LAMMPS's is its "Loop time" of the minimisation (wall time,
+ * Our time is CPU time of cfi_relax; LAMMPS's is its "Loop time" of the minimisation (wall time,
  * startup and file reading excluded), measured in the same run of this program.
  * Usage: bench_lammps SCENE [KEY=VALUE ...] [--ftol F] [--dir DIR] [--lmp PATH] [--reps N] */
 #define _POSIX_C_SOURCE 200809L
@@ -53,7 +53,7 @@ static int write_inputs(const cf_sim *sim, const char *dir, double ftol)
         int a, b, k;
         if (sim->broken[s]) continue;
         for (k = 0; types[k] != sim->l0[s]; k++) {}
-        cf_spring_nodes(sim, s, &a, &b);
+        cfi_spring_nodes(sim, s, &a, &b);
         fprintf(f, "%d %d %d %d\n", ++bonds, k + 1, a + 1, b + 1);
     }
     fclose(f);
@@ -174,14 +174,14 @@ int main(int argc, char **argv)
     for (r = 0; r < reps; r++) {
         double t0;
         if (cf_init(&s, mem, bytes, &sim) != CF_OK) return 2;
-        cf_drying_apply(sim, 1, &sat); /* white-box: the state cf_step(T = 1) relaxes */
+        cfi_drying_apply(sim, 1, &sat); /* white-box: the state cf_step(T = 1) relaxes */
         if (r == 0 && write_inputs(sim, dir, ftol)) {
             fprintf(stderr, "cannot write %s\n", dir);
             return 2;
         }
         t0 = bench_cpu_seconds();
-        if (cf_relax(sim) != CF_OK) {
-            fprintf(stderr, "cf_relax failed\n");
+        if (cfi_relax(sim) != CF_OK) {
+            fprintf(stderr, "cfi_relax failed\n");
             return 1;
         }
         ours[r] = bench_cpu_seconds() - t0;

@@ -92,8 +92,8 @@ static int same_times(const cf_sim *a, const cf_sim *b)
     if (a->n_breaks != b->n_breaks || a->T != b->T) return 0;
     for (i = 0; i < a->n_breaks; i++)
         if (a->history[i].timestep != b->history[i].timestep ||
-            cf_spring_kind_of(a, a->history[i].spring) !=
-                cf_spring_kind_of(b, b->history[i].spring))
+            cfi_spring_kind_of(a, a->history[i].spring) !=
+                cfi_spring_kind_of(b, b->history[i].spring))
             return 0;
     return 1;
 }
@@ -110,7 +110,7 @@ static void compare(const cf_sim *ref, config *c)
     for (n = 0; n < ref->springs; n++) {
         if (ref->broken[n] || s->broken[n]) continue;
         {
-            const double d = fabs(cf_spring_strain(s, n) - cf_spring_strain(ref, n));
+            const double d = fabs(cfi_spring_strain(s, n) - cfi_spring_strain(ref, n));
             if (d > c->dstrain) c->dstrain = d;
         }
     }

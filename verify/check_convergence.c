@@ -1,4 +1,4 @@
-/* check_convergence.c - suite "convergence": the two termination criteria of cf_relax (spec
+/* check_convergence.c - suite "convergence": the two termination criteria of cfi_relax (spec
  * section 3) at ftol = 1e-7, instrumented: where a relaxation stops, that it stops at the first
  * update where its criterion holds and not before, that the update cap is an error, and that an
  * unstable step is reported as divergence (white box, through sim.h).
@@ -72,10 +72,10 @@ static double max_force_from_positions(const cf_sim *sim)
 }
 
 /* Replay of a relaxation from the initial state of `sim` (which must not have moved yet):
- * forces by cf_forces on a clone, the update x += F dt^2 applied here by hand, and the stopping
+ * forces by cfi_forces on a clone, the update x += F dt^2 applied here by hand, and the stopping
  * rule of each criterion evaluated here, the k-th fmax being the max force after k updates.
  * Checks that the rule does not hold for k < n and holds at k = n, and that the replayed
- * positions after n updates are those cf_relax left in `done` (bit for bit). */
+ * positions after n updates are those cfi_relax left in `done` (bit for bit). */
 static void replay(cft *t, const char *what, const cf_sim *done, int64_t n)
 {
     cft_sim sb;
@@ -89,16 +89,16 @@ static void replay(cft *t, const char *what, const cf_sim *done, int64_t n)
     CFT_REQUIRE(t, c, "cf_init");
     for (k = 0;; k++) {
         int stop;
-        f = sqrt(cf_forces(c));
+        f = sqrt(cfi_forces(c));
         stop = f < tol || (stag && k > 0 && fabs(f - prev) < tol);
         if (k < n && stop) {
             if (bad++ < 5)
                 cft_fail(t, __FILE__, __LINE__, "%s: the criterion already held after %lld "
-                         "updates (fmax %.17g, previous %.17g), cf_relax went on to %lld", what,
+                         "updates (fmax %.17g, previous %.17g), cfi_relax went on to %lld", what,
                          (long long)k, f, prev, (long long)n);
         }
         if (k == n) {
-            CFT_CHECK(t, stop, "%s: the criterion does not hold where cf_relax stopped (%lld "
+            CFT_CHECK(t, stop, "%s: the criterion does not hold where cfi_relax stopped (%lld "
                       "updates): fmax %.17g, previous %.17g", what, (long long)n, f, prev);
             break;
         }
@@ -115,7 +115,7 @@ static void replay(cft *t, const char *what, const cf_sim *done, int64_t n)
                   "%.17g", what, done->last_relax.fmax_prev, prev);
     for (i = 0; i < c->nodes; i++)
         if (!same_bits(c->x[i], done->x[i]) || !same_bits(c->y[i], done->y[i])) {
-            cft_fail(t, __FILE__, __LINE__, "%s: replayed node %d at (%.17g, %.17g), cf_relax "
+            cft_fail(t, __FILE__, __LINE__, "%s: replayed node %d at (%.17g, %.17g), cfi_relax "
                      "left (%.17g, %.17g)", what, i, c->x[i], c->y[i], done->x[i], done->y[i]);
             break;
         }
@@ -138,9 +138,9 @@ static void check_stop(cft *t, int L, int H, double dt, cf_criterion crit, int64
     *n_out = 0;
     *f_out = 0.0;
     CFT_REQUIRE(t, s1, "cf_init");
-    st = cf_relax(s1);
+    st = cfi_relax(s1);
     n = s1->last_relax.updates;
-    CFT_REQUIRE(t, st == CF_OK, "%s: cf_relax returned %s", what, cf_status_name(st));
+    CFT_REQUIRE(t, st == CF_OK, "%s: cfi_relax returned %s", what, cf_status_name(st));
     CFT_REQUIRE(t, n >= 1, "%s: stopped after %lld updates: nothing to instrument", what,
                 (long long)n);
     CFT_CHECK(t, s1->updates == n, "%s: sim->updates %lld, last_relax.updates %lld", what,
@@ -167,16 +167,16 @@ static void check_stop(cft *t, int L, int H, double dt, cf_criterion crit, int64
     s2 = make_dried1(&b, L, H, dt, crit, n > 1 ? n - 1 : 1);
     CFT_REQUIRE(t, s2, "cf_init");
     s2->sc.max_updates = n - 1; /* 0 is below the scene's range: set it in the private copy */
-    st = cf_relax(s2);
-    CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT, "%s: with cap n - 1 = %lld cf_relax returned %s", what,
+    st = cfi_relax(s2);
+    CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT, "%s: with cap n - 1 = %lld cfi_relax returned %s", what,
               (long long)(n - 1), cf_status_name(st));
     CFT_CHECK(t, s2->last_relax.updates == n - 1, "%s: with cap n - 1 it applied %lld updates",
               what, (long long)s2->last_relax.updates);
     cft_sim_close(&b);
     s2 = make_dried1(&b, L, H, dt, crit, n);
     CFT_REQUIRE(t, s2, "cf_init");
-    st = cf_relax(s2);
-    CFT_CHECK(t, st == CF_OK && s2->last_relax.updates == n, "%s: with cap n = %lld cf_relax "
+    st = cfi_relax(s2);
+    CFT_CHECK(t, st == CF_OK && s2->last_relax.updates == n, "%s: with cap n = %lld cfi_relax "
               "returned %s after %lld updates", what, (long long)n, cf_status_name(st),
               (long long)s2->last_relax.updates);
     cft_sim_close(&b);
@@ -238,7 +238,7 @@ static void test_stagnation_criterion_wider(cft *t)
                            (long long)n, f);
 }
 
-/* The cap is an error at every level: cf_relax, cf_step and cf_run all return
+/* The cap is an error at every level: cfi_relax, cf_step and cf_run all return
  * CF_ERR_UPDATE_LIMIT, never CF_OK, and the state is not reported as a finished run. */
 static void test_update_cap_is_error(cft *t)
 {
@@ -251,8 +251,8 @@ static void test_update_cap_is_error(cft *t)
         cf_sim *sim = make_dried1(&sb, 20, 8, 0.005, crits[c], 10);
         cf_status st;
         CFT_REQUIRE(t, sim, "cf_init");
-        st = cf_relax(sim);
-        CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT, "cf_relax with cap 10: %s", cf_status_name(st));
+        st = cfi_relax(sim);
+        CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT, "cfi_relax with cap 10: %s", cf_status_name(st));
         CFT_CHECK(t, sim->last_relax.updates == 10, "applied %lld updates",
                   (long long)sim->last_relax.updates);
         cft_sim_close(&sb);
@@ -324,8 +324,8 @@ static void check_diverges(cft *t, double dt)
     cf_sim *sim = make_dried1(&sb, 20, 8, dt, CF_CRIT_FORCE, 1000000);
     cf_status st;
     CFT_REQUIRE(t, sim, "cf_init");
-    st = cf_relax(sim);
-    CFT_CHECK(t, st == CF_ERR_DIVERGED, "dt %g: cf_relax returned %s after %lld updates (fmax "
+    st = cfi_relax(sim);
+    CFT_CHECK(t, st == CF_ERR_DIVERGED, "dt %g: cfi_relax returned %s after %lld updates (fmax "
               "%.17g, one update earlier %.17g)", dt, cf_status_name(st),
               (long long)sim->last_relax.updates, sim->last_relax.fmax_last,
               sim->last_relax.fmax_prev);
@@ -336,7 +336,7 @@ static void check_diverges(cft *t, double dt)
               "update before: %g), not where it first crossed %g", dt, sim->last_relax.fmax_last,
               sim->last_relax.fmax_prev, CF_FORCE_LIMIT);
     if (verbose(t))
-        printf("    dt %g: cf_relax %s after %lld updates (fmax %.3g, before %.3g)\n", dt,
+        printf("    dt %g: cfi_relax %s after %lld updates (fmax %.3g, before %.3g)\n", dt,
                cf_status_name(st), (long long)sim->last_relax.updates,
                sim->last_relax.fmax_last, sim->last_relax.fmax_prev);
     cft_sim_close(&sb);
@@ -357,8 +357,8 @@ static void test_unstable_capped(cft *t)
     cf_sim *sim = make_dried1(&sb, 20, 8, 0.75, CF_CRIT_FORCE, 20000);
     cf_status st;
     CFT_REQUIRE(t, sim, "cf_init");
-    st = cf_relax(sim);
-    CFT_CHECK(t, st != CF_OK, "dt 0.75: cf_relax returned ok after %lld updates with fmax %g",
+    st = cfi_relax(sim);
+    CFT_CHECK(t, st != CF_OK, "dt 0.75: cfi_relax returned ok after %lld updates with fmax %g",
               (long long)sim->last_relax.updates, sim->last_relax.fmax_last);
     if (verbose(t)) printf("    dt 0.75, force, cap 20000: %s, fmax %.3g\n", cf_status_name(st),
                            sim->last_relax.fmax_last);
@@ -395,8 +395,8 @@ static void test_stable_below_limit(cft *t)
     cf_sim *sim = make_dried1(&sb, 20, 8, 0.49, CF_CRIT_FORCE, 1000000);
     cf_status st;
     CFT_REQUIRE(t, sim, "cf_init");
-    st = cf_relax(sim);
-    CFT_CHECK(t, st == CF_OK, "dt 0.49 (dt^2 = 0.2401 < 2/8): cf_relax returned %s",
+    st = cfi_relax(sim);
+    CFT_CHECK(t, st == CF_OK, "dt 0.49 (dt^2 = 0.2401 < 2/8): cfi_relax returned %s",
               cf_status_name(st));
     CFT_CHECK(t, max_force_from_positions(sim) < FTOL, "dt 0.49: max force %.3g",
               max_force_from_positions(sim));

@@ -363,7 +363,7 @@ static void test_dry_saturation(cft *t)
             }
 }
 
-/* ---- the layer front through cf_drying_apply (white box) ------------------------------- */
+/* ---- the layer front through cfi_drying_apply (white box) ------------------------------- */
 
 static int make_sim(cft_sim *sb, const cf_scene *s)
 {
@@ -403,7 +403,7 @@ static void check_front(cft *t, int L, int H, int td, int adhesion_dries, double
     last_T = sat_step + (H - (adhesion_dries ? 0 : 1)) * td;
     for (T = 1; T <= last_T + td + 2; T++) {
         int saturated = -1, changed, any = 0, all_close = 1;
-        changed = cf_drying_apply(sim, T, &saturated);
+        changed = cfi_drying_apply(sim, T, &saturated);
         for (s = 0; s < sim->springs; s++) {
             const int p = layer_of(sim, s);
             double want;
@@ -421,7 +421,7 @@ static void check_front(cft *t, int L, int H, int td, int adhesion_dries, double
             if (!(p == 0 && !adhesion_dries) && !(sim->l0[s] - sim->d_min < dry_tol))
                 all_close = 0;
         }
-        CFT_CHECK(t, changed == any, "T=%d: cf_drying_apply says changed=%d, lengths changed=%d",
+        CFT_CHECK(t, changed == any, "T=%d: cfi_drying_apply says changed=%d, lengths changed=%d",
                   T, changed, any);
         /* saturated exactly when every drying spring is within dry_tol of d_min (spec 2) */
         CFT_CHECK(t, saturated == all_close, "L%d H%d td%d adh%d T=%d: saturated=%d, every "

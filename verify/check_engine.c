@@ -649,7 +649,7 @@ static int check_gate(cft *t, cf_sim *sim)
     const int nh = sim->n_horizontal;
     const double vth = sim->sc.vth;
     int i, above = 0;
-    cf_forces(sim);
+    cfi_forces(sim);
     for (i = 0; i < sim->L; i++) {
         const double pull = sim->sfx[nh + i];
         double want;

@@ -5,7 +5,7 @@
  * substrate node moves only the springs attached to it) or, where one spring must be strained
  * without touching its neighbours, through its natural length l0 (strain (len - l0) / l0 with
  * len = 1 in the undeformed lattice). Every test first checks that its set-up produced the
- * strains it meant (CFT_REQUIRE), then that cf_break_candidate() picks what the rule says:
+ * strains it meant (CFT_REQUIRE), then that cfi_break_candidate() picks what the rule says:
  *   thresholds   S2 for adhesion springs, S1 for every other, strictly: strain > S;
  *   measure      strain (tension_only = 1) or |strain| (tension_only = 0);
  *   maximum      the highest measure breaks;
@@ -52,10 +52,10 @@ static int mirror_of(const cf_sim *sim, int s)
 /* Give spring s strain e at its current length by setting its natural length. */
 static void set_strain(cf_sim *sim, int s, double e)
 {
-    sim->l0[s] = cf_spring_length(sim, s) / (1.0 + e);
+    sim->l0[s] = cfi_spring_length(sim, s) / (1.0 + e);
 }
 
-static double strain(const cf_sim *sim, int s) { return cf_spring_strain(sim, s); }
+static double strain(const cf_sim *sim, int s) { return cfi_spring_strain(sim, s); }
 
 static void break_by_hand(cf_sim *sim, int s)
 {
@@ -73,11 +73,11 @@ static void test_undeformed_no_candidate(cft *t)
     scene_of(&s, 7, 3);
     sim = cft_sim_open(&w, &s);
     CFT_REQUIRE(t, sim, "cf_init failed");
-    CFT_CHECK(t, cf_break_candidate(sim) == -1, "undeformed film has candidate %d",
-              cf_break_candidate(sim));
+    CFT_CHECK(t, cfi_break_candidate(sim) == -1, "undeformed film has candidate %d",
+              cfi_break_candidate(sim));
     sim->sc.tension_only = 0;
-    CFT_CHECK(t, cf_break_candidate(sim) == -1, "undeformed film, |strain|: candidate %d",
-              cf_break_candidate(sim));
+    CFT_CHECK(t, cfi_break_candidate(sim) == -1, "undeformed film, |strain|: candidate %d",
+              cfi_break_candidate(sim));
     cft_sim_close(&w);
 }
 
@@ -98,14 +98,14 @@ static void test_thresholds(cft *t)
     adh = v_index(L, H, 2, 0);
     hor = h_index(L, L - 2, H);
     ver = v_index(L, H, 0, H - 1);
-    CFT_REQUIRE(t, cf_spring_kind_of(sim, adh) == CF_SPRING_ADHESION, "set-up: adhesion index");
-    CFT_REQUIRE(t, cf_spring_kind_of(sim, ver) == CF_SPRING_VERTICAL, "set-up: vertical index");
+    CFT_REQUIRE(t, cfi_spring_kind_of(sim, adh) == CF_SPRING_ADHESION, "set-up: adhesion index");
+    CFT_REQUIRE(t, cfi_spring_kind_of(sim, ver) == CF_SPRING_VERTICAL, "set-up: vertical index");
 
     /* 1. adhesion at 0.07: above S2, below S1 -> it is the candidate (S2 applies to it) */
     sim->y[node_of(L, 2, 0)] = -0.07;
     CFT_REQUIRE(t, fabs(strain(sim, adh) - 0.07) < 1e-12, "set-up: adhesion strain %.17g",
                 strain(sim, adh));
-    cand = cf_break_candidate(sim);
+    cand = cfi_break_candidate(sim);
     CFT_CHECK(t, cand == adh, "adhesion spring at strain 0.07 (S2 0.05 < e < S1 0.1): candidate %d, "
               "want %d", cand, adh);
 
@@ -113,7 +113,7 @@ static void test_thresholds(cft *t)
     sim->x[node_of(L, L - 1, H)] = (double)(L - 1) + 0.09;
     CFT_REQUIRE(t, fabs(strain(sim, hor) - 0.09) < 1e-12, "set-up: horizontal strain %.17g",
                 strain(sim, hor));
-    cand = cf_break_candidate(sim);
+    cand = cfi_break_candidate(sim);
     CFT_CHECK(t, cand == adh, "horizontal at 0.09 < S1 must not be a candidate: got %d, want %d",
               cand, adh);
 
@@ -121,35 +121,35 @@ static void test_thresholds(cft *t)
     sim->y[node_of(L, 0, H)] = (double)H + 0.09;
     CFT_REQUIRE(t, fabs(strain(sim, ver) - 0.09) < 1e-12, "set-up: vertical strain %.17g",
                 strain(sim, ver));
-    cand = cf_break_candidate(sim);
+    cand = cfi_break_candidate(sim);
     CFT_CHECK(t, cand == adh, "vertical at 0.09 < S1 must not be a candidate: got %d, want %d",
               cand, adh);
 
     /* 4. the horizontal spring at 0.15 > S1: the highest candidate breaks */
     sim->x[node_of(L, L - 1, H)] = (double)(L - 1) + 0.15;
     CFT_REQUIRE(t, fabs(strain(sim, hor) - 0.15) < 1e-12, "set-up: horizontal strain");
-    cand = cf_break_candidate(sim);
+    cand = cfi_break_candidate(sim);
     CFT_CHECK(t, cand == hor, "horizontal at 0.15 > S1 and highest: candidate %d, want %d", cand, hor);
 
     /* 5. the vertical spring at 0.2: now the highest */
     sim->y[node_of(L, 0, H)] = (double)H + 0.2;
-    cand = cf_break_candidate(sim);
+    cand = cfi_break_candidate(sim);
     CFT_CHECK(t, cand == ver, "vertical at 0.2: candidate %d, want %d", cand, ver);
 
     /* 6. an adhesion spring above both: 0.3 */
     sim->y[node_of(L, 2, 0)] = -0.3;
-    cand = cf_break_candidate(sim);
+    cand = cfi_break_candidate(sim);
     CFT_CHECK(t, cand == adh, "adhesion at 0.3: candidate %d, want %d", cand, adh);
 
     /* 7. broken springs are never candidates: break them one by one, highest first */
     break_by_hand(sim, adh);
-    cand = cf_break_candidate(sim);
+    cand = cfi_break_candidate(sim);
     CFT_CHECK(t, cand == ver, "adhesion broken: candidate %d, want %d", cand, ver);
     break_by_hand(sim, ver);
-    cand = cf_break_candidate(sim);
+    cand = cfi_break_candidate(sim);
     CFT_CHECK(t, cand == hor, "vertical broken too: candidate %d, want %d", cand, hor);
     break_by_hand(sim, hor);
-    cand = cf_break_candidate(sim);
+    cand = cfi_break_candidate(sim);
     CFT_CHECK(t, cand == -1, "all three broken: candidate %d, want -1", cand);
     cft_sim_close(&w);
 }
@@ -179,17 +179,17 @@ static void test_threshold_strict(cft *t)
     }
     CFT_REQUIRE(t, strain(sim, hor) == 0.125, "set-up: strain %.17g, want exactly 0.125",
                 strain(sim, hor));
-    cand = cf_break_candidate(sim);
+    cand = cfi_break_candidate(sim);
     CFT_CHECK(t, cand != hor && cand != h_index(L, 0, 2), "strain == S1 is a candidate (%d): the "
               "rule is strain > S1", cand);
     CFT_CHECK(t, cand == -1, "candidate %d, want -1", cand);
     sim->y[node_of(L, 4, 0)] = -0.125;
     CFT_REQUIRE(t, strain(sim, adh) == 0.125, "set-up: adhesion strain %.17g", strain(sim, adh));
-    cand = cf_break_candidate(sim);
+    cand = cfi_break_candidate(sim);
     CFT_CHECK(t, cand == -1, "adhesion strain == S2 is a candidate (%d)", cand);
     /* one ulp-ish above: a candidate */
     sim->x[node_of(L, 0, 1)] -= 0x1p-40;
-    cand = cf_break_candidate(sim);
+    cand = cfi_break_candidate(sim);
     CFT_CHECK(t, cand == hor, "strain 0.125 + 2^-40 > S1: candidate %d, want %d", cand, hor);
     cft_sim_close(&w);
 }
@@ -213,10 +213,10 @@ static void test_tension_only(cft *t)
     /* a horizontal spring compressed to -0.15 (|e| > S1) */
     sim->x[node_of(L, L - 1, H)] = (double)(L - 1) - 0.15;
     CFT_REQUIRE(t, fabs(strain(sim, hor) + 0.15) < 1e-12, "set-up: strain %.17g", strain(sim, hor));
-    cand = cf_break_candidate(sim);
+    cand = cfi_break_candidate(sim);
     CFT_CHECK(t, cand == -1, "tension_only = 1: compressed spring is candidate %d", cand);
     sim->sc.tension_only = 0;
-    cand = cf_break_candidate(sim);
+    cand = cfi_break_candidate(sim);
     CFT_CHECK(t, cand == hor, "tension_only = 0: candidate %d, want the compressed %d", cand, hor);
 
     /* a compressed adhesion spring at -0.07: |e| > S2 */
@@ -224,19 +224,19 @@ static void test_tension_only(cft *t)
     sim->x[node_of(L, L - 1, H)] = (double)(L - 1);
     sim->y[node_of(L, 1, 0)] = 0.07;
     CFT_REQUIRE(t, fabs(strain(sim, adh) + 0.07) < 1e-12, "set-up: adhesion strain");
-    cand = cf_break_candidate(sim);
+    cand = cfi_break_candidate(sim);
     CFT_CHECK(t, cand == -1, "tension_only = 1: compressed adhesion is candidate %d", cand);
     sim->sc.tension_only = 0;
-    cand = cf_break_candidate(sim);
+    cand = cfi_break_candidate(sim);
     CFT_CHECK(t, cand == adh, "tension_only = 0: candidate %d, want compressed adhesion %d", cand, adh);
 
     /* both: |-0.15| > |-0.07| -> the horizontal; and a stretched spring at 0.12 loses to |-0.15| */
     sim->x[node_of(L, L - 1, H)] = (double)(L - 1) - 0.15;
     sim->y[node_of(L, 0, H)] = (double)H + 0.12; /* top-left vertical: +0.12 */
-    cand = cf_break_candidate(sim);
+    cand = cfi_break_candidate(sim);
     CFT_CHECK(t, cand == hor, "|strain| 0.15 vs 0.12 vs 0.07: candidate %d, want %d", cand, hor);
     sim->sc.tension_only = 1;
-    cand = cf_break_candidate(sim);
+    cand = cfi_break_candidate(sim);
     CFT_CHECK(t, cand == v_index(L, H, 0, H - 1), "tension_only = 1: candidate %d, want the "
               "stretched vertical %d", cand, v_index(L, H, 0, H - 1));
     cft_sim_close(&w);
@@ -262,11 +262,11 @@ static void test_highest_wins(cft *t)
     set_strain(sim, mid, 0.15);
     set_strain(sim, ver, 0.18);
     set_strain(sim, adh, 0.19);
-    cand = cf_break_candidate(sim);
+    cand = cfi_break_candidate(sim);
     CFT_CHECK(t, cand == far, "strains 0.2 (edge) 0.19 0.18 0.15 (centre): candidate %d, want %d",
               cand, far);
     set_strain(sim, adh, 0.21);
-    cand = cf_break_candidate(sim);
+    cand = cfi_break_candidate(sim);
     CFT_CHECK(t, cand == adh, "adhesion raised to 0.21: candidate %d, want %d", cand, adh);
     cft_sim_close(&w);
 }
@@ -301,7 +301,7 @@ static void test_tie_tolerance(cft *t)
                     rel, rels[k]);
         /* default tolerance 1e-9 */
         sim->sc.tie_tol = 1e-9;
-        cand = cf_break_candidate(sim);
+        cand = cfi_break_candidate(sim);
         if (rel < 1e-9)
             CFT_CHECK(t, cand == B, "rel diff %.3e < tie_tol 1e-9: tied, nearer-centre %d must win, "
                       "got %d", rel, B, cand);
@@ -311,12 +311,12 @@ static void test_tie_tolerance(cft *t)
         /* tolerance just above and just below the actual relative difference */
         sim->sc.tie_tol = rel * 1.5;
         if (sim->sc.tie_tol <= 1e-2) {
-            cand = cf_break_candidate(sim);
+            cand = cfi_break_candidate(sim);
             CFT_CHECK(t, cand == B, "tie_tol %.3e > rel %.3e: want %d, got %d", sim->sc.tie_tol, rel,
                       B, cand);
         }
         sim->sc.tie_tol = rel * 0.5;
-        cand = cf_break_candidate(sim);
+        cand = cfi_break_candidate(sim);
         CFT_CHECK(t, cand == A, "tie_tol %.3e < rel %.3e: want %d, got %d", sim->sc.tie_tol, rel, A,
                   cand);
         /* the central C (0.12) is never inside the tolerance here */
@@ -325,15 +325,15 @@ static void test_tie_tolerance(cft *t)
     /* a large tolerance takes C in: it is the nearest to the centre */
     sim->sc.tie_tol = 1e-2;
     set_strain(sim, C, 0.15 * (1.0 - 5e-3));
-    CFT_CHECK(t, cf_break_candidate(sim) == C, "C within 5e-3 of the max, tie_tol 1e-2: want %d, "
-              "got %d", C, cf_break_candidate(sim));
+    CFT_CHECK(t, cfi_break_candidate(sim) == C, "C within 5e-3 of the max, tie_tol 1e-2: want %d, "
+              "got %d", C, cfi_break_candidate(sim));
     /* tie_tol = 0: only exact equals tie */
     sim->sc.tie_tol = 0.0;
     set_strain(sim, B, 0.15);
     set_strain(sim, A, 0.15);
     CFT_REQUIRE(t, strain(sim, A) == strain(sim, B), "set-up: equal strains");
-    CFT_CHECK(t, cf_break_candidate(sim) == B, "tie_tol 0, bit-equal strains: nearer %d must win, "
-              "got %d", B, cf_break_candidate(sim));
+    CFT_CHECK(t, cfi_break_candidate(sim) == B, "tie_tol 0, bit-equal strains: nearer %d must win, "
+              "got %d", B, cfi_break_candidate(sim));
     cft_sim_close(&w);
 }
 
@@ -356,22 +356,22 @@ static void test_mirror_pairs(cft *t)
     set_strain(sim, b, 0.2);
     set_strain(sim, a, 0.2);
     CFT_REQUIRE(t, strain(sim, a) == strain(sim, b), "set-up: equal strains");
-    cand = cf_break_candidate(sim);
+    cand = cfi_break_candidate(sim);
     CFT_CHECK(t, cand == a, "even L, mirror pair (3,2)/(5,2): want the left %d, got %d", a, cand);
     /* set the right one very slightly higher, inside the tolerance: still the left */
     set_strain(sim, b, 0.2 * (1.0 + 1e-12));
     CFT_REQUIRE(t, strain(sim, b) > strain(sim, a), "set-up: right higher");
-    cand = cf_break_candidate(sim);
+    cand = cfi_break_candidate(sim);
     CFT_CHECK(t, cand == a, "even L, right one higher by 1e-12 (inside tie_tol): want %d, got %d",
               a, cand);
     /* a central spring in a higher row at equal strain beats both (distance 0 < 2) */
     c = h_index(10, 4, 3);
     set_strain(sim, c, 0.2);
-    cand = cf_break_candidate(sim);
+    cand = cfi_break_candidate(sim);
     CFT_CHECK(t, cand == c, "central spring of row 3 at equal strain: want %d, got %d", c, cand);
     /* same distance in two rows: the lower row */
     set_strain(sim, h_index(10, 4, 1), 0.2);
-    cand = cf_break_candidate(sim);
+    cand = cfi_break_candidate(sim);
     CFT_CHECK(t, cand == h_index(10, 4, 1), "central springs of rows 1 and 3 tied: want row 1 %d, "
               "got %d", h_index(10, 4, 1), cand);
     cft_sim_close(&w);
@@ -386,11 +386,11 @@ static void test_mirror_pairs(cft *t)
     c = v_index(10, 3, 4, 0);
     set_strain(sim, a, 0.2);
     set_strain(sim, b, 0.2);
-    cand = cf_break_candidate(sim);
+    cand = cfi_break_candidate(sim);
     CFT_CHECK(t, cand == b, "vertical springs of columns 4 and 5 tied: want column 4 %d, got %d",
               b, cand);
     set_strain(sim, c, 0.2);
-    cand = cf_break_candidate(sim);
+    cand = cfi_break_candidate(sim);
     CFT_CHECK(t, cand == c, "adhesion (column 4) tied with verticals: want adhesion %d, got %d", c,
               cand);
     cft_sim_close(&w);
@@ -404,17 +404,17 @@ static void test_mirror_pairs(cft *t)
     CFT_REQUIRE(t, mirror_of(sim, a) == b, "set-up: odd mirror");
     set_strain(sim, b, 0.2);
     set_strain(sim, a, 0.2);
-    cand = cf_break_candidate(sim);
+    cand = cfi_break_candidate(sim);
     CFT_CHECK(t, cand == a, "odd L, central pair (3,1)/(4,1): want the left %d, got %d", a, cand);
     /* the pair of row 2 too: lower row first */
     set_strain(sim, h_index(9, 3, 2), 0.2);
     set_strain(sim, h_index(9, 4, 2), 0.2);
-    CFT_CHECK(t, cf_break_candidate(sim) == a, "odd L, pairs in rows 1 and 2: want %d, got %d", a,
-              cf_break_candidate(sim));
+    CFT_CHECK(t, cfi_break_candidate(sim) == a, "odd L, pairs in rows 1 and 2: want %d, got %d", a,
+              cfi_break_candidate(sim));
     /* the vertical spring of the central column 4 is at distance 0: it wins */
     c = v_index(9, 2, 4, 1);
     set_strain(sim, c, 0.2);
-    cand = cf_break_candidate(sim);
+    cand = cfi_break_candidate(sim);
     CFT_CHECK(t, cand == c, "odd L, central column vertical at equal strain: want %d, got %d", c,
               cand);
     cft_sim_close(&w);
@@ -443,11 +443,11 @@ static void test_undeformed_midpoint(cft *t)
     {
         int pa, pb;
         double mid;
-        cf_spring_nodes(sim, b, &pa, &pb);
+        cfi_spring_nodes(sim, b, &pa, &pb);
         mid = 0.5 * (sim->x[pa] + sim->x[pb]);
         CFT_REQUIRE(t, mid == 0.5 * (L - 1), "set-up: current midpoint of %d is %g", b, mid);
     }
-    cand = cf_break_candidate(sim);
+    cand = cfi_break_candidate(sim);
     CFT_CHECK(t, cand == a, "tie between undeformed-central %d and currently-central %d: got %d "
               "(the rule uses the undeformed midpoint)", a, b, cand);
     cft_sim_close(&w);
@@ -509,7 +509,7 @@ static void first_break_even(cft *t, int L, int H)
               "moved after the break)", ev[0].strain, strain(sim, s0));
     CFT_CHECK(t, ev[0].updates == sim->updates && ev[0].updates > 0, "event updates %lld, run %lld",
               (long long)ev[0].updates, (long long)sim->updates);
-    CFT_CHECK(t, cf_break_candidate(sim) != s0, "a broken spring is still a candidate");
+    CFT_CHECK(t, cfi_break_candidate(sim) != s0, "a broken spring is still a candidate");
     if (t->verbose)
         printf("    L=%d H=%d: first break T=%d spring %d = (%d,%d), strain %.17g\n", L, H,
                ev[0].timestep, s0, i, row, ev[0].strain);
@@ -619,7 +619,7 @@ static void run_modes(cft *t, cf_break_mode mode, int steps, int *max_per_step, 
         CFT_REQUIRE(t, st == CF_OK, "cf_step T=%d: %s", sim->T, cf_status_name(st));
         for (; k < sim->n_breaks; k++) {
             const cf_break_event *e = &sim->history[k];
-            const double th = cf_spring_kind_of(sim, e->spring) == CF_SPRING_ADHESION ? s.S2 : s.S1;
+            const double th = cfi_spring_kind_of(sim, e->spring) == CF_SPRING_ADHESION ? s.S2 : s.S1;
             CFT_CHECK(t, e->timestep == sim->T, "event %d has timestep %d in step %d", k,
                       e->timestep, sim->T);
             CFT_CHECK(t, e->strain > th, "event %d: strain %.17g not above threshold %g", k,
@@ -629,8 +629,8 @@ static void run_modes(cft *t, cf_break_mode mode, int steps, int *max_per_step, 
         }
         if (here > *max_per_step) *max_per_step = here;
         if (mode == CF_BREAK_UNTIL_STABLE)
-            CFT_CHECK(t, cf_break_candidate(sim) == -1, "until_stable: T=%d left candidate %d",
-                      sim->T, cf_break_candidate(sim));
+            CFT_CHECK(t, cfi_break_candidate(sim) == -1, "until_stable: T=%d left candidate %d",
+                      sim->T, cfi_break_candidate(sim));
     }
     *total = sim->n_breaks;
     cft_sim_close(&w);

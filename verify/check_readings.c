@@ -39,8 +39,8 @@ static int64_t first_relax(const cf_scene *s, cf_status *st, cf_relax_record *re
     memset(rec, 0, sizeof *rec);
     if (!sim) return -1;
     sim->T = 1;
-    cf_drying_apply(sim, 1, &saturated);
-    *st = cf_relax(sim);
+    cfi_drying_apply(sim, 1, &saturated);
+    *st = cfi_relax(sim);
     *rec = sim->last_relax;
     n = sim->last_relax.updates;
     cft_sim_close(&w);
@@ -150,7 +150,7 @@ static void test_front_schedule(cft *t)
     sim = cft_sim_open(&w, &s);
     CFT_REQUIRE(t, sim != 0, "no workspace");
     for (T = 1; T <= 12; T++) {
-        int changed = cf_drying_apply(sim, T, &sat), i, ok = 1;
+        int changed = cfi_drying_apply(sim, T, &sat), i, ok = 1;
         for (p = 3; p >= 1; p--) {
             const int got = layer_length_step(sim, p);
             CFT_CHECK(t, got == want[T - 1][3 - p], "T=%d layer %d at step %d, want %d", T, p,
@@ -158,9 +158,9 @@ static void test_front_schedule(cft *t)
         }
         /* every spring of a layer has the layer's length (vertical ones of p < H included) */
         for (i = 0; i < sim->springs; i++) {
-            cf_spring_kind k = cf_spring_kind_of(sim, i);
+            cf_spring_kind k = cfi_spring_kind_of(sim, i);
             int a, b, row;
-            cf_spring_nodes(sim, i, &a, &b);
+            cfi_spring_nodes(sim, i, &a, &b);
             row = a / sim->L;
             if (k == CF_SPRING_ADHESION) { ok &= sim->l0[i] == 1.0; continue; }
             ok &= step_of_length(&s, sim->l0[i]) == want[T - 1][3 - row];
@@ -172,7 +172,7 @@ static void test_front_schedule(cft *t)
      * reaches the saturation step, and every layer has then reached it */
     for (T = 13; T < 2000; T++) {
         const int before = layer_length_step(sim, 1) >= sim->layer_step_sat;
-        cf_drying_apply(sim, T, &sat);
+        cfi_drying_apply(sim, T, &sat);
         CFT_REQUIRE(t, !before, "T=%d: layer 1 saturated earlier but not reported", T);
         if (layer_length_step(sim, 1) >= sim->layer_step_sat) break;
         CFT_REQUIRE(t, !sat, "T=%d: saturated before layer 1 is", T);
@@ -187,7 +187,7 @@ static void test_front_schedule(cft *t)
     s.td = 2;
     sim = cft_sim_open(&w, &s);
     CFT_REQUIRE(t, sim != 0, "no workspace");
-    cf_drying_apply(sim, 8, &sat);
+    cfi_drying_apply(sim, 8, &sat);
     CFT_CHECK(t, layer_length_step(sim, 3) == 8 && layer_length_step(sim, 2) == 6 &&
                      layer_length_step(sim, 1) == 4,
               "lag schedule at T=8: %d %d %d", layer_length_step(sim, 3),
@@ -208,14 +208,14 @@ static void test_front_with_adhesion(cft *t)
     sim = cft_sim_open(&w, &s);
     CFT_REQUIRE(t, sim != 0, "no workspace");
     nh = sim->n_horizontal;
-    cf_drying_apply(sim, 3, &sat); /* td = 1: layers 3, 2, 1 have one step, adhesion none */
+    cfi_drying_apply(sim, 3, &sat); /* td = 1: layers 3, 2, 1 have one step, adhesion none */
     CFT_CHECK(t, layer_length_step(sim, 1) == 1 && sim->l0[nh] == 1.0, "T=3: %d, adhesion %g",
               layer_length_step(sim, 1), sim->l0[nh]);
-    cf_drying_apply(sim, 4, &sat);
+    cfi_drying_apply(sim, 4, &sat);
     CFT_CHECK(t, step_of_length(&s, sim->l0[nh]) == 1 && layer_length_step(sim, 3) == 1,
               "T=4: adhesion at %d, top at %d", step_of_length(&s, sim->l0[nh]),
               layer_length_step(sim, 3));
-    cf_drying_apply(sim, 5, &sat);
+    cfi_drying_apply(sim, 5, &sat);
     CFT_CHECK(t, layer_length_step(sim, 3) == 2, "T=5: top at %d", layer_length_step(sim, 3));
     cft_sim_close(&w);
 }
@@ -256,7 +256,7 @@ static void test_bottom_slip(cft *t)
     moved = 0;
     for (i = 0; i < sim->L; i++) moved |= sim->x[sim->L + i] != (double)i;
     CFT_CHECK(t, moved, "vth = 1e-4: no bottom-row node slid");
-    f2 = cf_forces(sim);
+    f2 = cfi_forces(sim);
     {
         double m = 0.0;
         for (i = sim->L; i < sim->nodes; i++) {
@@ -303,18 +303,18 @@ static void test_peel_side(cft *t)
         CFT_REQUIRE(t, sim != 0, "no workspace");
         /* no crack, every adhesion spring but the rightmost broken: not peeled by either rule */
         for (i = 0; i < sim->L - 1; i++) brk(sim, sim->n_horizontal + i);
-        cf_topology_update(sim, &c, &p, &h);
+        cfi_topology_update(sim, &c, &p, &h);
         CFT_CHECK(t, !c && !p, "%s: one spring holds: cracked %d peeled %d", side ? "side" : "all",
                   c, p);
         /* a straight cut between columns 3 and 4: the left side (columns 0..3) is held by
          * nothing, the right side by the last adhesion spring */
         for (j = 1; j <= sim->H; j++) brk(sim, (j - 1) * (sim->L - 1) + 3);
-        cf_topology_update(sim, &c, &p, &h);
+        cfi_topology_update(sim, &c, &p, &h);
         CFT_CHECK(t, c && p == side, "%s: left side lifted: cracked %d peeled %d, want %d",
                   side ? "side" : "all", c, p, side);
         /* the last adhesion spring too: peeled by both rules */
         brk(sim, sim->n_horizontal + sim->L - 1);
-        cf_topology_update(sim, &c, &p, &h);
+        cfi_topology_update(sim, &c, &p, &h);
         CFT_CHECK(t, p == 1, "%s: all adhesion broken, peeled %d", side ? "side" : "all", p);
         cft_sim_close(&w);
     }
@@ -324,7 +324,7 @@ static void test_peel_side(cft *t)
     sim = cft_sim_open(&w, &s);
     CFT_REQUIRE(t, sim != 0, "no workspace");
     for (i = 0; i < sim->L; i++) brk(sim, sim->n_horizontal + 2 * sim->L + i); /* rows 2-3 */
-    cf_topology_update(sim, &c, &p, &h);
+    cfi_topology_update(sim, &c, &p, &h);
     CFT_CHECK(t, h && !p && !c, "horizontal crack: hcracked %d peeled %d cracked %d", h, p, c);
     cft_sim_close(&w);
 }
@@ -350,8 +350,8 @@ static void test_substrate_springs(cft *t)
     CFT_REQUIRE(t, a && b, "no workspace");
     a->x[5] += 0.1;
     b->x[5] += 0.1;
-    cf_forces(a);
-    cf_forces(b);
+    cfi_forces(a);
+    cfi_forces(b);
     {
         const double x5 = b->x[5], dr = 6.0 - x5, dl = x5 - 4.0;
         const double lr = sqrt(dr * dr + 0.0 * 0.0), ll = sqrt(dl * dl + 0.0 * 0.0);
@@ -529,8 +529,8 @@ static cf_sim *relax_t1(cft_sim *w, const cf_scene *s, cf_status *st)
     int saturated;
     if (!sim) return 0;
     sim->T = 1;
-    cf_drying_apply(sim, 1, &saturated);
-    *st = cf_relax(sim);
+    cfi_drying_apply(sim, 1, &saturated);
+    *st = cfi_relax(sim);
     return sim;
 }
 
@@ -643,18 +643,18 @@ static void test_flow2_gate_stop(cft *t)
         CFT_REQUIRE(t, cf_step(a) == CF_OK && cf_step(b) == CF_OK, "step %d", T);
     a->sc.solver = CF_SOLVER_PAPER; /* flow2's workspace serves the paper scheme too */
     a->T = b->T = 26;
-    cf_drying_apply(a, 26, &sat);
-    cf_drying_apply(b, 26, &sat);
+    cfi_drying_apply(a, 26, &sat);
+    cfi_drying_apply(b, 26, &sat);
     for (k = 0; k < 10; k++) {
         int c;
-        CFT_REQUIRE(t, cf_relax(a) == CF_OK && cf_relax(b) == CF_OK, "relaxation %d", k);
+        CFT_REQUIRE(t, cfi_relax(a) == CF_OK && cfi_relax(b) == CF_OK, "relaxation %d", k);
         worst = fmax(worst, max_dx(a, b));
         ea += a->last_relax.updates;
         eb += b->last_relax.updates;
-        c = cf_break_candidate(a);
+        c = cfi_break_candidate(a);
         if (c < 0) break;
-        cf_break_spring(a, c);
-        cf_break_spring(b, c);
+        cfi_break_spring(a, c);
+        cfi_break_spring(b, c);
     }
     CFT_CHECK(t, k >= 3, "only %d relaxations at T = 26 (the scene changed?)", k + 1);
     CFT_CHECK(t, worst < 1e-4, "flow2:200 ended a relaxation %g from the paper's", worst);

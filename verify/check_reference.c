@@ -196,10 +196,10 @@ static void relax_and_compare(cft *t, cf_sim *sim, const ref_pos *p, double ftol
 {
     cf_status st;
     sim->sc.ftol = ftol;
-    st = cf_relax(sim);
+    st = cfi_relax(sim);
     *updates += sim->last_relax.updates;
     *diff = max_pos_diff(sim, p);
-    CFT_CHECK(t, st == CF_OK, "L%d H%d ftol %g: cf_relax returned %s", sim->L, sim->H, ftol,
+    CFT_CHECK(t, st == CF_OK, "L%d H%d ftol %g: cfi_relax returned %s", sim->L, sim->H, ftol,
               cf_status_name(st));
     CFT_CHECK(t, *diff < allow, "L%d H%d ftol %g: max position difference %.3g > %.3g allowed",
               sim->L, sim->H, ftol, *diff, allow);
@@ -220,7 +220,7 @@ static void compare_bonds(cft *t, const cf_sim *sim, const ref_bonds *rb, double
     *e_ours = *e_ref = *smax_ours = *smax_ref = *sdiff = 0.0;
     for (q = 0; q < rb->count; q++) {
         const ref_bond *b = &rb->b[q];
-        const double len = cf_spring_length(sim, b->spring), l0 = sim->l0[b->spring];
+        const double len = cfi_spring_length(sim, b->spring), l0 = sim->l0[b->spring];
         const double strain = (len - l0) / l0;
         CFT_CHECK(t, l0 == b->r0, "spring %d: natural length %.17g, reference %.17g", b->spring,
                   l0, b->r0);

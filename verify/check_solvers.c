@@ -549,7 +549,7 @@ static void check_small_force(cft *t, cf_solver solver, const char *name, uint64
     ok = r.sim->n_breaks == 7 && r.sim->T == 159;
     for (i = 0; ok && i < 7; i++)
         ok = r.sim->history[i].timestep == times[i] &&
-             cf_spring_kind_of(r.sim, r.sim->history[i].spring) == CF_SPRING_ADHESION;
+             cfi_spring_kind_of(r.sim, r.sim->history[i].spring) == CF_SPRING_ADHESION;
     CFT_CHECK(t, ok, "%s: %d breaks, %d timesteps: not the paper's 7 adhesion breaks at T = 9, "
                      "10, 11, 12, 13, 17, 24 in 159 timesteps", name, r.sim->n_breaks, r.sim->T);
     stop(&r);
@@ -795,11 +795,11 @@ static void test_newton_rejects(cft *t)
     s.solver = CF_SOLVER_PAPER;
     CFT_REQUIRE(t, cf_workspace_bytes(&s, &paper) == CF_OK, "workspace");
     s.solver = CF_SOLVER_NEWTON;
-    CFT_CHECK(t, cf_newton_scratch_arrays(20, 8) == 36 && cf_newton_scratch_arrays(80, 12) == 4 + 48 &&
-                     cf_newton_scratch_arrays(8, 20) == 39,
+    CFT_CHECK(t, cfi_newton_scratch_arrays(20, 8) == 36 && cfi_newton_scratch_arrays(80, 12) == 4 + 48 &&
+                     cfi_newton_scratch_arrays(8, 20) == 39,
               "newton arrays %d (L20 H8), %d (L80 H12), %d (L8 H20): want 36, 52, 39",
-              cf_newton_scratch_arrays(20, 8), cf_newton_scratch_arrays(80, 12),
-              cf_newton_scratch_arrays(8, 20));
+              cfi_newton_scratch_arrays(20, 8), cfi_newton_scratch_arrays(80, 12),
+              cfi_newton_scratch_arrays(8, 20));
     CFT_CHECK(t, cf_workspace_bytes(&s, &bytes) == CF_OK && bytes == paper + 36 * 1440,
               "newton workspace %zu, want paper's %zu + 36 * 1440", bytes, paper);
 }
@@ -851,7 +851,7 @@ static void test_newton_stall(cft *t)
     s.max_updates = 100000;
     CFT_REQUIRE(t, start(&r, &s) == 0, "init");
     st = cf_step(r.sim);
-    f_restored = sqrt(cf_forces(r.sim)); /* the forces at the positions it left */
+    f_restored = sqrt(cfi_forces(r.sim)); /* the forces at the positions it left */
     if (verbose(t))
         printf("    ftol 1e-15: %s after %lld evaluations, fmax %.3e (restored point %.3e)\n",
                cf_status_name(st), (long long)r.sim->last_relax.updates, r.sim->fmax, f_restored);
@@ -900,7 +900,7 @@ static double energy_from_positions(const cf_sim *sim)
     int s, a, b;
     for (s = 0; s < sim->springs; s++) {
         double d;
-        cf_spring_nodes(sim, s, &a, &b);
+        cfi_spring_nodes(sim, s, &a, &b);
         d = hypot(sim->x[b] - sim->x[a], sim->y[b] - sim->y[a]) - sim->l0[s];
         e += 0.5 * sim->k[s] * d * d;
     }
@@ -914,7 +914,7 @@ static double fmax_from_positions(const cf_sim *sim)
     if (sim->nodes > 64) return HUGE_VAL; /* small films only */
     for (s = 0; s < sim->springs; s++) {
         double dx, dy, len, c;
-        cf_spring_nodes(sim, s, &a, &b);
+        cfi_spring_nodes(sim, s, &a, &b);
         dx = sim->x[b] - sim->x[a];
         dy = sim->y[b] - sim->y[a];
         len = hypot(dx, dy);
@@ -1003,21 +1003,21 @@ static void test_newton_rejected_step(cft *t)
     sim = r.sim;
     nodes = sim->nodes;
     sim->T = 1;
-    cf_drying_apply(sim, 1, &sat);
+    cfi_drying_apply(sim, 1, &sat);
     for (i = 0; i < 5; i++) {
         int b;
-        CFT_REQUIRE(t, cf_relax(sim) == CF_OK, "relaxation %d failed", i);
-        b = cf_break_candidate(sim);
+        CFT_REQUIRE(t, cfi_relax(sim) == CF_OK, "relaxation %d failed", i);
+        b = cfi_break_candidate(sim);
         CFT_REQUIRE(t, b == first_breaks[i], "break %d: spring %d, want %d", i, b,
                     first_breaks[i]);
-        cf_break_spring(sim, b);
+        cfi_break_spring(sim, b);
     }
     sx = malloc(2 * sizeof(double) * (size_t)nodes);
     CFT_REQUIRE(t, sx, "out of memory");
     sy = sx + nodes;
     memcpy(sx, sim->x, sizeof(double) * (size_t)nodes);
     memcpy(sy, sim->y, sizeof(double) * (size_t)nodes);
-    st = cf_relax(sim);
+    st = cfi_relax(sim);
     n_full = sim->last_relax.updates;
     CFT_CHECK(t, st == CF_OK && fmax_from_positions(sim) < s.ftol && sim->fmax < s.ftol,
               "newton: %s, fmax %.3e (from positions %.3e), ftol %.0e", cf_status_name(st),
@@ -1044,7 +1044,7 @@ static void test_newton_rejected_step(cft *t)
         memcpy(sim->x, sx, sizeof(double) * (size_t)nodes);
         memcpy(sim->y, sy, sizeof(double) * (size_t)nodes);
         sim->sc.max_updates = c; /* 0 is below the scene's range: set in the private copy */
-        st = cf_relax(sim);
+        st = cfi_relax(sim);
         if (st != (c < n_full ? CF_ERR_UPDATE_LIMIT : CF_OK) || sim->last_relax.updates != c) {
             if (caps_ok) CFT_CHECK(t, 0, "newton, cap %lld: %s after %lld evaluations",
                                    (long long)c, cf_status_name(st),
@@ -1099,7 +1099,7 @@ static void test_newton_rejected_step(cft *t)
     sim->sc.solver = CF_SOLVER_FLOW;
     sim->sc.flow_m = 9999;
     sim->sc.max_updates = 1000000; /* needs 10859 */
-    st = cf_relax(sim);
+    st = cfi_relax(sim);
     CFT_CHECK(t, st == CF_OK, "flow:9999: %s", cf_status_name(st));
     e_flow = energy_from_positions(sim);
     {

@@ -3,7 +3,7 @@
  * src/core/topology.c), white box through sim.h.
  *
  * Hand-built broken sets: a spring is broken by setting sim->broken[s] = 1 and sim->k[s] = 0,
- * then cf_topology_update() classifies; every case states the whole expected classification
+ * then cfi_topology_update() classifies; every case states the whole expected classification
  * (pieces, cracked, peeled, hcracked, cracks_top, cracks_through, cracks_half, cracks_pieces,
  * the widths) and cf_result_get() must report the same numbers. Cases: intact film, one and two
  * straight cuts, a cut through the top half only, a staircase crack with and without its
@@ -63,7 +63,7 @@ static void check_topo(cft *t, const char *what, cf_sim *sim, expect e, int nw, 
     int cracked = -1, peeled = -1, hcracked = -1, n = -1, k;
     const double *got;
     cf_result r;
-    cf_topology_update(sim, &cracked, &peeled, &hcracked);
+    cfi_topology_update(sim, &cracked, &peeled, &hcracked);
     CFT_CHECK(t, sim->pieces == e.pieces, "%s: pieces %d, want %d", what, sim->pieces, e.pieces);
     CFT_CHECK(t, cracked == e.cracked, "%s: cracked %d, want %d", what, cracked, e.cracked);
     CFT_CHECK(t, peeled == e.peeled, "%s: peeled %d, want %d", what, peeled, e.peeled);
@@ -379,7 +379,7 @@ static void completion_run(cft *t, const char *what, cf_scene *s, int steps, int
         int c, p, h;
         cf_status st = cf_step(sim);
         CFT_REQUIRE(t, st == CF_OK, "%s: cf_step T=%d: %s", what, sim->T, cf_status_name(st));
-        cf_topology_update(sim, &c, &p, &h);
+        cfi_topology_update(sim, &c, &p, &h);
         if (c && !first_c) first_c = sim->T;
         if (p && !first_p) first_p = sim->T;
         if (h && !first_h) first_h = sim->T;
@@ -495,7 +495,7 @@ static void test_widths_after_step(cft *t)
     sim = cft_sim_open(&w, &s);
     CFT_REQUIRE(t, sim, "cf_init failed");
     cut(sim, 5, 1, 3);
-    cf_topology_update(sim, &c, &p, &h);
+    cfi_topology_update(sim, &c, &p, &h);
     CFT_REQUIRE(t, sim->cracks_top == 1 && c, "set-up: cut not classified");
     check_widths_now(t, "before the first timestep", sim, 0);
     CFT_REQUIRE(t, cf_step(sim) == CF_OK, "cf_step");

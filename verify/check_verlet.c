@@ -140,7 +140,7 @@ static void check_forces_exact(cft *t, cf_sim *sim, const char *what)
     int n, bad = 0;
     CFT_REQUIRE(t, fx && fy, "malloc");
     want2 = hand_forces(sim, sim->x, sim->y, spring_force, fx, fy);
-    got2 = cf_forces(sim);
+    got2 = cfi_forces(sim);
     for (n = sim->L; n < sim->nodes; n++) {
         if (!same_bits(sim->fx[n], fx[n]) || !same_bits(sim->fy[n], fy[n])) {
             if (bad++ < 5)
@@ -148,7 +148,7 @@ static void check_forces_exact(cft *t, cf_sim *sim, const char *what)
                          "(%.17g, %.17g)", what, n, sim->fx[n], sim->fy[n], fx[n], fy[n]);
         }
     }
-    CFT_CHECK(t, same_bits(got2, want2), "%s: cf_forces returned max f^2 %.17g, by hand %.17g",
+    CFT_CHECK(t, same_bits(got2, want2), "%s: cfi_forces returned max f^2 %.17g, by hand %.17g",
               what, got2, want2);
     free(fx);
     free(fy);
@@ -173,7 +173,7 @@ static void test_forces_L2H1(cft *t)
     spring_force(0.1, 1.05, 0.93, 0.98, 1.0, 0.95, &h_x, &h_y);
     spring_force(0.0, 0.0, 0.1, 1.05, 1.0, 1.0, &a0x, &a0y);
     spring_force(1.0, 0.0, 0.93, 0.98, 1.0, 0.97, &a1x, &a1y);
-    cf_forces(sim);
+    cfi_forces(sim);
     /* node 2: right = horizontal, no left, no up (top row), down = adhesion 0 */
     g = ((h_x - 0.0) + 0.0) - a0x;
     CFT_CHECK(t, same_bits(sim->fx[2], g), "node 2 fx %.17g, want %.17g", sim->fx[2], g);
@@ -218,7 +218,7 @@ static void test_forces_four_springs(cft *t)
     spring_force(px[1], py[1], px[4], py[4], 1.0, sim->l0[5], &dx, &dy); /* down (adhesion) */
     gx = ((rx - lx) + ux) - dx;
     gy = ((ry - ly) + uy) - dy;
-    cf_forces(sim);
+    cfi_forces(sim);
     CFT_CHECK(t, same_bits(sim->fx[4], gx), "node (1,1) fx %.17g, want %.17g", sim->fx[4], gx);
     CFT_CHECK(t, same_bits(sim->fy[4], gy), "node (1,1) fy %.17g, want %.17g", sim->fy[4], gy);
     /* the order matters at this level: a different order gives different bits here, so the
@@ -296,11 +296,11 @@ static void test_broken_spring_no_force(cft *t)
     s = h_index(4, 1, 2); /* a middle horizontal spring */
     sim->k[s] = 0.0;
     sim->broken[s] = 1;
-    cf_forces(sim);
+    cfi_forces(sim);
     memcpy(fx, sim->fx, (size_t)sim->nodes * sizeof *fx);
     memcpy(fy, sim->fy, (size_t)sim->nodes * sizeof *fy);
     sim->l0[s] = 0.1; /* would pull hard if intact */
-    cf_forces(sim);
+    cfi_forces(sim);
     for (n = 0; n < sim->nodes; n++)
         CFT_CHECK(t, sim->fx[n] == fx[n] && sim->fy[n] == fy[n], "node %d: a broken spring's "
                   "natural length changed the force", n);
@@ -311,8 +311,8 @@ static void test_broken_spring_no_force(cft *t)
     cft_sim_close(&sb);
 }
 
-/* One update x <- x + F dt^2, bit-exact. It goes through cf_relax with max_updates = 1 and a
- * force tolerance no state meets (1e-300), so cf_relax must apply exactly one update and
+/* One update x <- x + F dt^2, bit-exact. It goes through cfi_relax with max_updates = 1 and a
+ * force tolerance no state meets (1e-300), so cfi_relax must apply exactly one update and
  * return CF_ERR_UPDATE_LIMIT: that exercises the core's own update (a static function) rather
  * than a copy of it. The expected positions are x0 + F0 * (dt * dt) with F0 by hand. */
 static void check_updates(cft *t, int L, int H, double dt, int updates, uint64_t seed)
@@ -350,8 +350,8 @@ static void check_updates(cft *t, int L, int H, double dt, int updates, uint64_t
     last2 = hand_forces(sim, x, y, spring_force, fx, fy);
     sim->sc.ftol = 1e-300;
     sim->sc.max_updates = updates;
-    st = cf_relax(sim);
-    CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT, "cf_relax with cap %d returned %s", updates,
+    st = cfi_relax(sim);
+    CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT, "cfi_relax with cap %d returned %s", updates,
               cf_status_name(st));
     CFT_CHECK(t, sim->last_relax.updates == updates, "applied %lld updates, want %d",
               (long long)sim->last_relax.updates, updates);
@@ -456,7 +456,7 @@ static void check_slip(cft *t, int L, int H, cf_slip_rule rule, double vth, doub
         f2 = fx[i] * fx[i] + fy[i] * fy[i];
         if (f2 > want2) want2 = f2;
     }
-    got2 = cf_forces(sim);
+    got2 = cfi_forces(sim);
     for (n = 0; n < sim->nodes; n++)
         CFT_CHECK(t, same_bits(sim->fx[n], fx[n]) && same_bits(sim->fy[n], fy[n]), "slip %s "
                   "L%d: node %d force (%.17g, %.17g), by hand (%.17g, %.17g)",
@@ -468,7 +468,7 @@ static void check_slip(cft *t, int L, int H, cf_slip_rule rule, double vth, doub
     memcpy(y0, sim->y, (size_t)sim->nodes * sizeof *y0);
     sim->sc.ftol = 1e-300;
     sim->sc.max_updates = 1;
-    st = cf_relax(sim);
+    st = cfi_relax(sim);
     CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT, "slip update: %s", cf_status_name(st));
     dt2 = sim->sc.dt * sim->sc.dt;
     for (n = 0; n < sim->nodes; n++)
@@ -511,7 +511,7 @@ static void test_force_is_minus_gradient(cft *t)
     perturb(sim, 99, 0.15, 0.6, 1.05);
     for (s = 0; s < sim->springs; s++)
         if (lcg_uniform(&seed) < 0.1) { sim->k[s] = 0.0; sim->broken[s] = 1; }
-    cf_forces(sim);
+    cfi_forces(sim);
     for (n = sim->L; n < sim->nodes; n++) {
         for (c = 0; c < 2; c++) {
             double *q = c == 0 ? sim->x : sim->y;
@@ -537,7 +537,7 @@ static void test_force_is_minus_gradient(cft *t)
 /* Energy descent: the update is gradient descent with step dt^2, and every spring's Hessian
  * block is at most k = 1 in the stretch direction, so the Hessian of E is at most 8 (4 springs
  * per node, 2 ends per spring): for dt^2 < 2/8, E never increases, from any state. Run `count`
- * single updates (cf_relax, cap 1) and return the number of updates where E increased beyond
+ * single updates (cfi_relax, cap 1) and return the number of updates where E increased beyond
  * rounding. */
 static int energy_increases(cft *t, double dt, int count, double *e_first, double *e_last)
 {
@@ -552,7 +552,7 @@ static int energy_increases(cft *t, double dt, int count, double *e_first, doubl
     sim->sc.max_updates = 1;
     prev = *e_first = energy(sim, sim->x, sim->y);
     for (u = 0; u < count; u++) {
-        const cf_status st = cf_relax(sim);
+        const cf_status st = cfi_relax(sim);
         if (st != CF_ERR_UPDATE_LIMIT) { up += count; break; } /* diverged: counts as increase */
         e = energy(sim, sim->x, sim->y);
         /* rounding of E: each term (len - l)^2 / 2 carries an error of about

@@ -10,7 +10,7 @@
  *   trailer  u64 FNV-1a 64 of every byte before it
  *
  * Everything that affects the future of a run is saved, including what a fresh cf_init() would
- * recompute (d_min, layer_step_sat) and the forces (cf_relax recomputes them first, but a solver
+ * recompute (d_min, layer_step_sat) and the forces (cfi_relax recomputes them first, but a solver
  * that reads them would then still resume exactly). Scratch arrays (parent, scratch, and the
  * solver scratch of fire and cg, set at the start of every relaxation) are not: every user
  * fills them before reading. A new field of cf_scene or struct cf_sim that outlives

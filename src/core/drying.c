@@ -60,7 +60,7 @@ static int layer_step(const cf_sim *sim, int p, int T)
                                                 : lag_step(sim, p, T);
 }
 
-int cf_drying_apply(cf_sim *sim, int T, int *saturated)
+int cfi_drying_apply(cf_sim *sim, int T, int *saturated)
 {
     const int L = sim->L, H = sim->H;
     const int lowest = sim->sc.adhesion_dries ? 0 : 1;

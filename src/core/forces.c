@@ -452,7 +452,7 @@ static double fmax_of(const cf_sim *sim, const fmax_acc *a)
 /* Forces at the current positions into sfx, sfy (every spring) and fx, fy (every node that can
  * move); returns the max node force squared over those nodes, or what the scalar loop returned
  * in its place (fmax_of). */
-double cf_forces(cf_sim *sim)
+double cfi_forces(cf_sim *sim)
 {
     fmax_acc a;
     int l;
@@ -480,7 +480,7 @@ static void move_chunk(double dt2, double *restrict x, double *restrict y,
 
 /* x <- x + F dt^2 for every node that can move: rows 1..H, and row 0 too with slip. A move is
  * not idempotent, so the chunks do not overlap: the last few nodes are moved one by one. */
-void cf_update_positions(cf_sim *sim, double dt2)
+void cfi_update_positions(cf_sim *sim, double dt2)
 {
     const int first = sim->slip ? 0 : sim->L, count = sim->nodes - first;
     double *x = sim->x + first, *y = sim->y + first;
@@ -493,27 +493,27 @@ void cf_update_positions(cf_sim *sim, double dt2)
     }
 }
 
-/* One force evaluation of any solver: the forces at the current positions (cf_forces), their max
- * node force squared (*f2) and plain (*f), and the fault they show, if any (cf_check_force):
+/* One force evaluation of any solver: the forces at the current positions (cfi_forces), their max
+ * node force squared (*f2) and plain (*f), and the fault they show, if any (cfi_check_force):
  * every evaluation is checked, so no solver can go on from a NaN or a diverged state. */
-cf_status cf_evaluate(cf_sim *sim, double *f2, double *f)
+cf_status cfi_evaluate(cf_sim *sim, double *f2, double *f)
 {
-    *f2 = cf_forces(sim);
+    *f2 = cfi_forces(sim);
     *f = SQRT(*f2);
-    return cf_check_force(*f2);
+    return cfi_check_force(*f2);
 }
 
-/* The start of every solver's relaxation: cf_evaluate, recorded as the relaxation's first. */
-cf_status cf_relax_begin(cf_sim *sim, double *f2, double *f)
+/* The start of every solver's relaxation: cfi_evaluate, recorded as the relaxation's first. */
+cf_status cfi_relax_begin(cf_sim *sim, double *f2, double *f)
 {
-    const cf_status st = cf_evaluate(sim, f2, f);
+    const cf_status st = cfi_evaluate(sim, f2, f);
     sim->last_relax.fmax_first = *f;
     return st;
 }
 
 /* The end of every solver's relaxation: its record (n updates or evaluations, the last two
  * force maxima), the run's update count and the max force it left. */
-void cf_relax_end(cf_sim *sim, int64_t n, double prev, double f)
+void cfi_relax_end(cf_sim *sim, int64_t n, double prev, double f)
 {
     sim->last_relax.updates = n;
     sim->last_relax.fmax_prev = prev;
@@ -524,7 +524,7 @@ void cf_relax_end(cf_sim *sim, int64_t n, double prev, double f)
 
 /* A max node force squared that is NaN (or from an infinite force) or beyond CF_FORCE_LIMIT is
  * a fault of the relaxation, never a state to go on from. Shared by every solver. */
-cf_status cf_check_force(double f2)
+cf_status cfi_check_force(double f2)
 {
     if (f2 != f2) return CF_ERR_NAN;
     if (f2 > CF_FORCE_LIMIT * CF_FORCE_LIMIT) return CF_ERR_DIVERGED;
@@ -533,7 +533,7 @@ cf_status cf_check_force(double f2)
 
 /* Array a of the solver scratch (`nodes` doubles, 16-byte aligned; the solver table in relax.c
  * says how many a solver has). */
-double *cf_solver_scratch(cf_sim *sim, int a)
+double *cfi_solver_scratch(cf_sim *sim, int a)
 {
     return sim->solver_scratch + (size_t)a * (size_t)sim->solver_stride;
 }

@@ -15,25 +15,25 @@
 
 static double measure(const cf_sim *sim, int s)
 {
-    const double e = cf_spring_strain(sim, s);
+    const double e = cfi_spring_strain(sim, s);
     return sim->sc.tension_only ? e : fabs(e);
 }
 
 static double threshold(const cf_sim *sim, int s)
 {
-    return cf_spring_kind_of(sim, s) == CF_SPRING_ADHESION ? sim->sc.S2 : sim->sc.S1;
+    return cfi_spring_kind_of(sim, s) == CF_SPRING_ADHESION ? sim->sc.S2 : sim->sc.S1;
 }
 
 /* Twice the undeformed midpoint's distance from the centre: an exact integer. */
 static int centre_distance2(const cf_sim *sim, int s)
 {
     int a, b, d;
-    cf_spring_nodes(sim, s, &a, &b);
+    cfi_spring_nodes(sim, s, &a, &b);
     d = (a % sim->L) + (b % sim->L) - (sim->L - 1);
     return d < 0 ? -d : d;
 }
 
-int cf_break_candidate(const cf_sim *sim)
+int cfi_break_candidate(const cf_sim *sim)
 {
     double m_max = 0.0, cut;
     int s, best = -1, best_d = 0, any = 0;
@@ -63,12 +63,12 @@ int cf_break_candidate(const cf_sim *sim)
     return best;
 }
 
-void cf_break_spring(cf_sim *sim, int s)
+void cfi_break_spring(cf_sim *sim, int s)
 {
     cf_break_event *e = &sim->history[sim->n_breaks++];
     e->timestep = sim->T;
     e->spring = s;
-    e->strain = cf_spring_strain(sim, s);
+    e->strain = cfi_spring_strain(sim, s);
     e->updates = sim->updates;
     sim->broken[s] = 1;
     sim->k[s] = 0.0;

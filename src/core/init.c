@@ -12,7 +12,7 @@ cf_status cf_workspace_bytes(const cf_scene *s, size_t *bytes)
     *bytes = 0;
     st = cf_scene_validate(s, 0, 0);
     if (st != CF_OK) return st;
-    total = cf_lattice_bytes(s->L, s->H, cf_solver_scratch_arrays(s));
+    total = cfi_lattice_bytes(s->L, s->H, cfi_solver_scratch_arrays(s));
     if (total > (uint64_t)SIZE_MAX) return CF_ERR_RANGE; /* too big for a 32-bit target */
     *bytes = (size_t)total;
     return CF_OK;
@@ -30,7 +30,7 @@ cf_status cf_init(const cf_scene *s, void *mem, size_t bytes, cf_sim **out)
     st = cf_workspace_bytes(s, &need);
     if (st != CF_OK) return st;
     if (bytes < need) return CF_ERR_WORKSPACE;
-    sim = cf_lattice_build(s, cf_solver_scratch_arrays(s), mem);
+    sim = cfi_lattice_build(s, cfi_solver_scratch_arrays(s), mem);
     sim->T = 0;
     sim->updates = 0;
     sim->n_breaks = 0;
@@ -43,7 +43,7 @@ cf_status cf_init(const cf_scene *s, void *mem, size_t bytes, cf_sim **out)
     sim->last_relax.updates = 0;
     sim->last_relax.fmax_first = sim->last_relax.fmax_prev = sim->last_relax.fmax_last = 0.0;
     sim->fmax = 0.0;
-    cf_topology_update(sim, &ok, &ok, &ok);
+    cfi_topology_update(sim, &ok, &ok, &ok);
     *out = sim;
     return CF_OK;
 }

@@ -43,7 +43,7 @@ static void plan(int L, int H, int aux, layout *p)
     p->total = at + CF_ALIGN; /* slack to align an arbitrary base */
 }
 
-uint64_t cf_lattice_bytes(int L, int H, int scratch_arrays)
+uint64_t cfi_lattice_bytes(int L, int H, int scratch_arrays)
 {
     layout p;
     plan(L, H, scratch_arrays, &p);
@@ -51,7 +51,7 @@ uint64_t cf_lattice_bytes(int L, int H, int scratch_arrays)
 }
 
 /* The struct sits at offset 0 of the aligned base (plan). */
-cf_sim *cf_lattice_build(const cf_scene *s, int scratch_arrays, void *mem)
+cf_sim *cfi_lattice_build(const cf_scene *s, int scratch_arrays, void *mem)
 {
     layout p;
     unsigned char *base = (unsigned char *)mem;
@@ -105,7 +105,7 @@ cf_sim *cf_lattice_build(const cf_scene *s, int scratch_arrays, void *mem)
     return sim;
 }
 
-void cf_spring_nodes(const cf_sim *sim, int s, int *a, int *b)
+void cfi_spring_nodes(const cf_sim *sim, int s, int *a, int *b)
 {
     if (s < sim->n_horizontal) {
         int j = s / (sim->L - 1) + 1, i = s % (sim->L - 1);
@@ -117,23 +117,23 @@ void cf_spring_nodes(const cf_sim *sim, int s, int *a, int *b)
     }
 }
 
-double cf_spring_length(const cf_sim *sim, int s)
+double cfi_spring_length(const cf_sim *sim, int s)
 {
     int a, b;
     double dx, dy;
-    cf_spring_nodes(sim, s, &a, &b);
+    cfi_spring_nodes(sim, s, &a, &b);
     dx = sim->x[b] - sim->x[a];
     dy = sim->y[b] - sim->y[a];
     return sqrt(dx * dx + dy * dy);
 }
 
 /* strain = (len - l) / l against the current natural length l (spec section 1) */
-double cf_spring_strain(const cf_sim *sim, int s)
+double cfi_spring_strain(const cf_sim *sim, int s)
 {
-    return (cf_spring_length(sim, s) - sim->l0[s]) / sim->l0[s];
+    return (cfi_spring_length(sim, s) - sim->l0[s]) / sim->l0[s];
 }
 
-cf_spring_kind cf_spring_kind_of(const cf_sim *sim, int s)
+cf_spring_kind cfi_spring_kind_of(const cf_sim *sim, int s)
 {
     if (s < sim->n_horizontal) return CF_SPRING_HORIZONTAL;
     return s - sim->n_horizontal < sim->L ? CF_SPRING_ADHESION : CF_SPRING_VERTICAL;
@@ -147,12 +147,12 @@ const double *cf_positions_y(const cf_sim *sim) { return sim->y; }
 cf_status cf_spring_info(const cf_sim *sim, int k, cf_spring_state *out)
 {
     if (!sim || !out || k < 0 || k >= sim->springs) return CF_ERR_ARG;
-    cf_spring_nodes(sim, k, &out->a, &out->b);
-    out->kind = cf_spring_kind_of(sim, k);
+    cfi_spring_nodes(sim, k, &out->a, &out->b);
+    out->kind = cfi_spring_kind_of(sim, k);
     out->row = out->a / sim->L;
     out->natural = sim->l0[k];
-    out->length = cf_spring_length(sim, k);
-    out->strain = cf_spring_strain(sim, k);
+    out->length = cfi_spring_length(sim, k);
+    out->strain = cfi_spring_strain(sim, k);
     out->broken = sim->broken[k];
     return CF_OK;
 }

@@ -8,19 +8,19 @@ typedef struct solver_entry {
 } solver_entry;
 
 static const solver_entry solvers[] = {
-    /* CF_SOLVER_PAPER  */ {cf_relax_paper, 0},
-    /* CF_SOLVER_FLOW   */ {cf_relax_flow, 0},
-    /* CF_SOLVER_FIRE   */ {cf_relax_fire, cf_fire_scratch_arrays},
-    /* CF_SOLVER_CG     */ {cf_relax_cg, cf_cg_scratch_arrays},
-    /* CF_SOLVER_FLOW2  */ {cf_relax_flow, cf_flow2_scratch_arrays},
-    /* CF_SOLVER_NEWTON */ {cf_relax_newton, cf_newton_scratch_arrays}};
+    /* CF_SOLVER_PAPER  */ {cfi_relax_paper, 0},
+    /* CF_SOLVER_FLOW   */ {cfi_relax_flow, 0},
+    /* CF_SOLVER_FIRE   */ {cfi_relax_fire, cfi_fire_scratch_arrays},
+    /* CF_SOLVER_CG     */ {cfi_relax_cg, cfi_cg_scratch_arrays},
+    /* CF_SOLVER_FLOW2  */ {cfi_relax_flow, cfi_flow2_scratch_arrays},
+    /* CF_SOLVER_NEWTON */ {cfi_relax_newton, cfi_newton_scratch_arrays}};
 typedef char solvers_cover_cf_solver[sizeof solvers / sizeof solvers[0] == CF_SOLVER_NEWTON + 1
                                          ? 1 : -1];
 
-int cf_solver_scratch_arrays(const cf_scene *s)
+int cfi_solver_scratch_arrays(const cf_scene *s)
 {
     const solver_entry *e = &solvers[s->solver];
     return e->scratch_arrays ? e->scratch_arrays(s->L, s->H) : 0;
 }
 
-cf_status cf_relax(cf_sim *sim) { return solvers[sim->sc.solver].relax(sim); }
+cf_status cfi_relax(cf_sim *sim) { return solvers[sim->sc.solver].relax(sim); }

@@ -68,30 +68,30 @@ static double next_step(double lo, double slo, int bracketed, double hi, double 
 }
 
 /* Scratch: the direction d, the line search's origin and the old force (x and y of each). */
-int cf_cg_scratch_arrays(int L, int H)
+int cfi_cg_scratch_arrays(int L, int H)
 {
     (void)L;
     (void)H;
     return 6;
 }
 
-cf_status cf_relax_cg(cf_sim *sim)
+cf_status cfi_relax_cg(cf_sim *sim)
 {
     const double tol = sim->sc.ftol;
     const int64_t cap = sim->sc.max_updates;
     const int first = sim->L, count = sim->nodes - first;
     double *restrict x = sim->x + first, *restrict y = sim->y + first;
     const double *restrict fx = sim->fx + first, *restrict fy = sim->fy + first;
-    double *restrict dx = cf_solver_scratch(sim, 0) + first;
-    double *restrict dy = cf_solver_scratch(sim, 1) + first;
-    double *restrict ox = cf_solver_scratch(sim, 2) + first;
-    double *restrict oy = cf_solver_scratch(sim, 3) + first;
-    double *restrict gx = cf_solver_scratch(sim, 4) + first;
-    double *restrict gy = cf_solver_scratch(sim, 5) + first;
+    double *restrict dx = cfi_solver_scratch(sim, 0) + first;
+    double *restrict dy = cfi_solver_scratch(sim, 1) + first;
+    double *restrict ox = cfi_solver_scratch(sim, 2) + first;
+    double *restrict oy = cfi_solver_scratch(sim, 3) + first;
+    double *restrict gx = cfi_solver_scratch(sim, 4) + first;
+    double *restrict gy = cfi_solver_scratch(sim, 5) + first;
     double f2, f, prev, t_last = 1.0;
     int64_t n = 0;
     int i;
-    cf_status st = cf_relax_begin(sim, &f2, &f);
+    cf_status st = cfi_relax_begin(sim, &f2, &f);
     prev = f;
     for (i = 0; i < count; i++) {
         dx[i] = gx[i] = fx[i];
@@ -127,7 +127,7 @@ cf_status cf_relax_cg(cf_sim *sim)
             n++;
             t_eval = t;
             prev = f;
-            st = cf_evaluate(sim, &f2, &f);
+            st = cfi_evaluate(sim, &f2, &f);
             if (st != CF_OK) break;
             s = dot(count, fx, fy, dx, dy);
             if (f < tol || FABS(s) <= ETA * s0 || (s > 0.0 && t >= tmax)) {
@@ -159,6 +159,6 @@ cf_status cf_relax_cg(cf_sim *sim)
             gy[i] = fy[i];
         }
     }
-    cf_relax_end(sim, n, prev, f);
+    cfi_relax_end(sim, n, prev, f);
     return st;
 }

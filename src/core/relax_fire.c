@@ -31,29 +31,29 @@
 #define DT_MIN (0.02 * DT_START)
 
 /* Scratch: the velocities vx, vy. */
-int cf_fire_scratch_arrays(int L, int H)
+int cfi_fire_scratch_arrays(int L, int H)
 {
     (void)L;
     (void)H;
     return 2;
 }
 
-cf_status cf_relax_fire(cf_sim *sim)
+cf_status cfi_relax_fire(cf_sim *sim)
 {
     const double tol = sim->sc.ftol;
     const int64_t cap = sim->sc.max_updates;
     const int first = sim->L, count = sim->nodes - first; /* rows 1..H move (no slip) */
     double *restrict x = sim->x + first, *restrict y = sim->y + first;
     const double *restrict fx = sim->fx + first, *restrict fy = sim->fy + first;
-    double *restrict vx = cf_solver_scratch(sim, 0) + first;
-    double *restrict vy = cf_solver_scratch(sim, 1) + first;
+    double *restrict vx = cfi_solver_scratch(sim, 0) + first;
+    double *restrict vy = cfi_solver_scratch(sim, 1) + first;
     /* The MD time steps are in units of 1 / sqrt(k): the stiffest mode's omega^2 is 8 k. */
     const double unit = 1.0 / SQRT(sim->sc.k);
     const double dt_max = DT_MAX * unit, dt_min = DT_MIN * unit;
     double f2, f, prev, dt = DT_START * unit, alpha = ALPHA_START;
     int64_t n = 0;
     int i, since_uphill = 0;
-    cf_status st = cf_relax_begin(sim, &f2, &f);
+    cf_status st = cfi_relax_begin(sim, &f2, &f);
     prev = f;
     for (i = 0; i < count; i++) vx[i] = vy[i] = 0.0;
     while (st == CF_OK) {
@@ -95,8 +95,8 @@ cf_status cf_relax_fire(cf_sim *sim)
         }
         n++;
         prev = f;
-        st = cf_evaluate(sim, &f2, &f);
+        st = cfi_evaluate(sim, &f2, &f);
     }
-    cf_relax_end(sim, n, prev, f);
+    cfi_relax_end(sim, n, prev, f);
     return st;
 }

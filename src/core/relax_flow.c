@@ -33,7 +33,7 @@
  * bound <= 1 for stagnation, stagnation_rel and fixed_updates (every mode decays without
  * oscillating, as under the paper's scheme: successive maxima compare as they do there, and
  * after N updates' worth no mode has the wrong sign), < 2 for force (stable).
- * Slip: cf_forces applies the sliding rule (slip_site = substrate: a substrate node; bottom: the
+ * Slip: cfi_forces applies the sliding rule (slip_site = substrate: a substrate node; bottom: the
  * x of a row-1 node) at the start of each step, as the paper's scheme does at each update. A
  * sliding node's own x stiffness k (its neighbours held) is within the bound, so h k <= 1: under
  * the gate (driven by Fx) a step leaves Fx' = Fx (1 - h k), of the same sign; under Coulomb
@@ -85,10 +85,10 @@ static cf_status move2(cf_sim *sim, double h, double c, int gate, double f2, int
     const int first = sim->slip ? 0 : sim->L, count = sim->nodes - first;
     double *restrict x = sim->x + first, *restrict y = sim->y + first;
     const double *restrict fx = sim->fx + first, *restrict fy = sim->fy + first;
-    double *restrict x0 = cf_solver_scratch(sim, 0) + first;
-    double *restrict y0 = cf_solver_scratch(sim, 1) + first;
-    double *restrict gx = cf_solver_scratch(sim, 2) + first;
-    double *restrict gy = cf_solver_scratch(sim, 3) + first;
+    double *restrict x0 = cfi_solver_scratch(sim, 0) + first;
+    double *restrict y0 = cfi_solver_scratch(sim, 1) + first;
+    double *restrict gx = cfi_solver_scratch(sim, 2) + first;
+    double *restrict gy = cfi_solver_scratch(sim, 3) + first;
     const double a = 1.0 - c;
     cf_status st;
     int n;
@@ -101,8 +101,8 @@ static cf_status move2(cf_sim *sim, double h, double c, int gate, double f2, int
         y[n] = y[n] + fy[n] * h;
     }
     {
-        const double f2_mid = cf_forces(sim);
-        st = cf_check_force(f2_mid);
+        const double f2_mid = cfi_forces(sim);
+        st = cfi_check_force(f2_mid);
         if (st != CF_OK) return st;
         *switched = gate && gate_switch(sim, f2, f2_mid);
     }
@@ -118,8 +118,8 @@ static void restore(cf_sim *sim)
 {
     const int first = sim->slip ? 0 : sim->L, count = sim->nodes - first;
     double *restrict x = sim->x + first, *restrict y = sim->y + first;
-    const double *restrict x0 = cf_solver_scratch(sim, 0) + first;
-    const double *restrict y0 = cf_solver_scratch(sim, 1) + first;
+    const double *restrict x0 = cfi_solver_scratch(sim, 0) + first;
+    const double *restrict y0 = cfi_solver_scratch(sim, 1) + first;
     int n;
     for (n = 0; n < count; n++) {
         x[n] = x0[n];
@@ -139,7 +139,7 @@ static void restore(cf_sim *sim)
 static int gate_switch(cf_sim *sim, double f2_start, double f2_end)
 {
     const int first = sim->slip_bottom ? sim->L : 0, L = sim->L;
-    const double *gx = cf_solver_scratch(sim, 2), *gy = cf_solver_scratch(sim, 3);
+    const double *gx = cfi_solver_scratch(sim, 2), *gy = cfi_solver_scratch(sim, 3);
     const double *fx = sim->fx, *fy = sim->fy;
     int n;
     for (n = first; n < first + L; n++)
@@ -169,14 +169,14 @@ static int64_t next_m(int stagnation, int64_t mmax, double thr, double d, int64_
 }
 
 /* Scratch of flow2 (flow has none): the positions and forces at the start of a step. */
-int cf_flow2_scratch_arrays(int L, int H)
+int cfi_flow2_scratch_arrays(int L, int H)
 {
     (void)L;
     (void)H;
     return 4;
 }
 
-cf_status cf_relax_flow(cf_sim *sim)
+cf_status cfi_relax_flow(cf_sim *sim)
 {
     const double dt2 = sim->sc.dt * sim->sc.dt, tol = sim->sc.ftol;
     const int64_t fixed = sim->sc.fixed_updates; /* > 0: exactly that many paper updates */
@@ -192,7 +192,7 @@ cf_status cf_relax_flow(cf_sim *sim)
     int64_t singles = 0; /* flow2, gate: single updates left before long steps resume */
     int switched_mid = 0; /* flow2, gate: gate_switch at the last step's predictor */
     int have_prev = 0;
-    cf_status st = cf_relax_begin(sim, &f2, &f);
+    cf_status st = cfi_relax_begin(sim, &f2, &f);
     prev = f;
     while (st == CF_OK) {
         if (fixed > 0) {
@@ -215,7 +215,7 @@ cf_status cf_relax_flow(cf_sim *sim)
             if (n >= cap) { st = CF_ERR_UPDATE_LIMIT; break; } /* no evaluation left to go back */
             restore(sim);
             n++;
-            st = cf_evaluate(sim, &f2, &f);
+            st = cfi_evaluate(sim, &f2, &f);
             if (st != CF_OK) break;
             mcap = 1;
             m = 1;
@@ -241,14 +241,14 @@ cf_status cf_relax_flow(cf_sim *sim)
             n++; /* the predictor's evaluation */
             if (st != CF_OK) break;
         } else
-            cf_update_positions(sim, (double)m * dt2);
+            cfi_update_positions(sim, (double)m * dt2);
         n++;
         done += m;
         prev = f;
         f2_prev = f2;
-        st = cf_evaluate(sim, &f2, &f);
+        st = cfi_evaluate(sim, &f2, &f);
         d = (f - prev) / (double)m;
     }
-    cf_relax_end(sim, n, prev, f);
+    cfi_relax_end(sim, n, prev, f);
     return st;
 }

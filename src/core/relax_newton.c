@@ -75,7 +75,7 @@ static int half_bandwidth(int L, int H) { return 2 * min_int(L, H) + 1; }
 
 /* Scratch node arrays solver newton needs (relax.c's table): right-hand side (2 arrays of
  * (H + 1) L doubles hold the 2 H L unknowns), saved positions (2), and the band. */
-int cf_newton_scratch_arrays(int L, int H)
+int cfi_newton_scratch_arrays(int L, int H)
 {
     const uint64_t nodes = (uint64_t)(H + 1) * (uint64_t)L;
     const uint64_t band = 2 * (uint64_t)H * (uint64_t)L * (uint64_t)(half_bandwidth(L, H) + 1);
@@ -245,23 +245,23 @@ static int newton_step(newton_band *b, const cf_sim *sim, double *mu, double *v,
     return 1;
 }
 
-cf_status cf_relax_newton(cf_sim *sim)
+cf_status cfi_relax_newton(cf_sim *sim)
 {
     const double tol = sim->sc.ftol;
     const int64_t cap = sim->sc.max_updates;
     const int first = sim->L, count = sim->nodes - first;
-    double *restrict v = cf_solver_scratch(sim, 0);
-    double *restrict x0 = cf_solver_scratch(sim, 2) + first;
-    double *restrict y0 = cf_solver_scratch(sim, 3) + first;
+    double *restrict v = cfi_solver_scratch(sim, 0);
+    double *restrict x0 = cfi_solver_scratch(sim, 2) + first;
+    double *restrict y0 = cfi_solver_scratch(sim, 3) + first;
     double *restrict x = sim->x + first, *restrict y = sim->y + first;
     double f2, f, prev;
     double mu = MU_START, nu = 2.0;
     newton_band b;
     int64_t n = 0;
     int i;
-    cf_status st = cf_relax_begin(sim, &f2, &f);
-    double e = energy(sim), ff = force_sq(sim); /* of the forces cf_relax_begin left */
-    b.a = cf_solver_scratch(sim, 4);
+    cf_status st = cfi_relax_begin(sim, &f2, &f);
+    double e = energy(sim), ff = force_sq(sim); /* of the forces cfi_relax_begin left */
+    b.a = cfi_solver_scratch(sim, 4);
     b.L = sim->L;
     b.H = sim->H;
     b.by_column = sim->H <= sim->L;
@@ -284,7 +284,7 @@ cf_status cf_relax_newton(cf_sim *sim)
         }
         n++;
         prev = f;
-        st = cf_evaluate(sim, &f2, &f);
+        st = cfi_evaluate(sim, &f2, &f);
         if (st != CF_OK || f < tol) break;
         e_new = energy(sim);
         ff_new = force_sq(sim);
@@ -317,9 +317,9 @@ cf_status cf_relax_newton(cf_sim *sim)
         }
         n++;
         prev = f;
-        f2 = cf_forces(sim); /* the forces there again: the same bits as before the step */
+        f2 = cfi_forces(sim); /* the forces there again: the same bits as before the step */
         f = SQRT(f2);
     }
-    cf_relax_end(sim, n, prev, f);
+    cfi_relax_end(sim, n, prev, f);
     return st;
 }

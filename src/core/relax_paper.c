@@ -9,7 +9,7 @@
  *   stagnation_rel: the same with |fmax(k) - fmax(k-1)| < ftol fmax(k-1) (a relative change);
  *   fixed_updates = N >= 1: stop at k = N whatever the criterion (an error still stops it).
  * No update is applied at the stopping k. */
-cf_status cf_relax_paper(cf_sim *sim)
+cf_status cfi_relax_paper(cf_sim *sim)
 {
     const double dt2 = sim->sc.dt * sim->sc.dt, tol = sim->sc.ftol;
     const int stagnation = sim->sc.criterion != CF_CRIT_FORCE;
@@ -17,7 +17,7 @@ cf_status cf_relax_paper(cf_sim *sim)
     const int64_t cap = sim->sc.max_updates, fixed = sim->sc.fixed_updates;
     double f2, f, prev;
     int64_t n = 0;
-    cf_status st = cf_relax_begin(sim, &f2, &f);
+    cf_status st = cfi_relax_begin(sim, &f2, &f);
     prev = f;
     while (st == CF_OK) {
         if (fixed > 0) {
@@ -27,11 +27,11 @@ cf_status cf_relax_paper(cf_sim *sim)
             if (stagnation && n > 0 && FABS(f - prev) < (relative ? tol * prev : tol)) break;
         }
         if (n >= cap) { st = CF_ERR_UPDATE_LIMIT; break; }
-        cf_update_positions(sim, dt2);
+        cfi_update_positions(sim, dt2);
         n++;
         prev = f;
-        st = cf_evaluate(sim, &f2, &f);
+        st = cfi_evaluate(sim, &f2, &f);
     }
-    cf_relax_end(sim, n, prev, f);
+    cfi_relax_end(sim, n, prev, f);
     return st;
 }

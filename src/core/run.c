@@ -5,7 +5,7 @@
 static void record_completion(cf_sim *sim)
 {
     int cracked, peeled, hcracked;
-    cf_topology_update(sim, &cracked, &peeled, &hcracked);
+    cfi_topology_update(sim, &cracked, &peeled, &hcracked);
     if (cracked && !sim->t_crack) sim->t_crack = sim->T;
     if (peeled && !sim->t_peel) sim->t_peel = sim->T;
     if (hcracked && !sim->t_hcrack) sim->t_hcrack = sim->T;
@@ -16,13 +16,13 @@ static cf_status break_springs(cf_sim *sim, int *broke)
 {
     *broke = 0;
     for (;;) {
-        const int s = cf_break_candidate(sim);
+        const int s = cfi_break_candidate(sim);
         cf_status st;
         if (s < 0) return CF_OK;
-        cf_break_spring(sim, s);
+        cfi_break_spring(sim, s);
         ++*broke;
         if (sim->sc.breaks == CF_BREAK_ONE) return CF_OK;
-        st = cf_relax(sim);
+        st = cfi_relax(sim);
         sim->dirty = 0;
         if (st != CF_OK) return st;
     }
@@ -45,16 +45,16 @@ cf_status cf_step(cf_sim *sim)
     T = sim->T + 1;
     if (T > sim->sc.max_steps) return fail(sim, CF_ERR_STEP_LIMIT);
     sim->T = T;
-    if (cf_drying_apply(sim, T, &saturated)) sim->dirty = 1;
+    if (cfi_drying_apply(sim, T, &saturated)) sim->dirty = 1;
     /* Nothing changed since the last relaxation: the state still satisfies the criterion. */
     if (sim->dirty) {
-        st = cf_relax(sim);
+        st = cfi_relax(sim);
         sim->dirty = 0;
         if (st != CF_OK) return fail(sim, st);
     }
     st = break_springs(sim, &broke);
     if (broke) record_completion(sim);
-    else cf_top_openings(sim); /* the widths follow the nodes even when nothing broke */
+    else cfi_top_openings(sim); /* the widths follow the nodes even when nothing broke */
     if (st != CF_OK) return fail(sim, st);
     if (sim->sc.stop == CF_STOP_FIRST && (sim->t_crack || sim->t_peel)) sim->done = 1;
     if (sim->sc.stop == CF_STOP_BOTH && sim->t_crack && sim->t_peel) sim->done = 1;

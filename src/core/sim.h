@@ -33,7 +33,7 @@ struct cf_sim {
     cf_break_event *history; /* springs entries */
     double *widths;    /* L entries */
     double *solver_scratch; /* the solver's scratch node arrays (relax.c's table), the last
-                             * arrays of the workspace; see cf_solver_scratch */
+                             * arrays of the workspace; see cfi_solver_scratch */
 
     /* Run state. */
     int T;             /* timesteps done */
@@ -48,7 +48,7 @@ struct cf_sim {
     cf_relax_record last_relax;
     double fmax;       /* max node force at the end of the last relaxation */
 
-    /* Derived results of the current state (refreshed by cf_topology_update). */
+    /* Derived results of the current state (refreshed by cfi_topology_update). */
     int pieces, cracks_top, cracks_through, cracks_half, cracks_pieces, n_widths;
 
     int slip_bottom;   /* 1 when vth is finite and slip_site = bottom: the substrate is fixed
@@ -72,61 +72,61 @@ struct cf_sim {
 /* lattice.c: the workspace an L x H film needs with `scratch_arrays` node arrays of solver
  * scratch, alignment slack included, and the undeformed lattice of scene s built in mem (any
  * alignment; the sim is returned, run state left to the caller). */
-uint64_t cf_lattice_bytes(int L, int H, int scratch_arrays);
-cf_sim *cf_lattice_build(const cf_scene *s, int scratch_arrays, void *mem);
+uint64_t cfi_lattice_bytes(int L, int H, int scratch_arrays);
+cf_sim *cfi_lattice_build(const cf_scene *s, int scratch_arrays, void *mem);
 /* lattice.c: geometry, spring index <-> nodes. */
-void cf_spring_nodes(const cf_sim *sim, int s, int *a, int *b);
-cf_spring_kind cf_spring_kind_of(const cf_sim *sim, int s);
-double cf_spring_length(const cf_sim *sim, int s);
-double cf_spring_strain(const cf_sim *sim, int s); /* (len - l) / l */
+void cfi_spring_nodes(const cf_sim *sim, int s, int *a, int *b);
+cf_spring_kind cfi_spring_kind_of(const cf_sim *sim, int s);
+double cfi_spring_length(const cf_sim *sim, int s);
+double cfi_spring_strain(const cf_sim *sim, int s); /* (len - l) / l */
 
 /* drying.c: set every natural length for timestep T; returns 1 if any length changed.
  * *saturated = 1 when every layer is within dry_tol of d_min. */
-int cf_drying_apply(cf_sim *sim, int T, int *saturated);
+int cfi_drying_apply(cf_sim *sim, int T, int *saturated);
 
 /* forces.c, the kernel: forces at the current positions into fx, fy (and sfx, sfy); returns
  * the max node force squared over the nodes that can move. */
-double cf_forces(cf_sim *sim);
+double cfi_forces(cf_sim *sim);
 /* forces.c, the kernel: x <- x + F h for every node that can move (rows 1..H, and row 0 with
  * slip): the paper's update with h = dt^2 (flow takes it with h = m dt^2). */
-void cf_update_positions(cf_sim *sim, double h);
+void cfi_update_positions(cf_sim *sim, double h);
 /* forces.c, the toolkit of every solver: one force evaluation (forces, max force squared and
  * plain, and its fault if any); the same at the start of a relaxation, recorded as its
  * fmax_first; the record of its end (n updates); the fault of a max node force squared
  * (CF_OK, CF_ERR_NAN or CF_ERR_DIVERGED); array a of the solver scratch. */
-cf_status cf_evaluate(cf_sim *sim, double *f2, double *f);
-cf_status cf_relax_begin(cf_sim *sim, double *f2, double *f);
-void cf_relax_end(cf_sim *sim, int64_t n, double prev, double f);
-cf_status cf_check_force(double f2);
-double *cf_solver_scratch(cf_sim *sim, int a);
+cf_status cfi_evaluate(cf_sim *sim, double *f2, double *f);
+cf_status cfi_relax_begin(cf_sim *sim, double *f2, double *f);
+void cfi_relax_end(cf_sim *sim, int64_t n, double prev, double f);
+cf_status cfi_check_force(double f2);
+double *cfi_solver_scratch(cf_sim *sim, int a);
 
 /* relax.c, the dispatcher: relax with the scene's solver (fills sim->last_relax), and the node
  * arrays of solver scratch a scene's solver needs. */
-cf_status cf_relax(cf_sim *sim);
-int cf_solver_scratch_arrays(const cf_scene *s);
+cf_status cfi_relax(cf_sim *sim);
+int cfi_solver_scratch_arrays(const cf_scene *s);
 
 /* The solvers, leaves that use the kernel and toolkit only; relax.c's table calls them. Each
  * relaxes until its criterion holds; the scratch functions give its node arrays of scratch for
  * an L x H film. */
-cf_status cf_relax_paper(cf_sim *sim);  /* relax_paper.c */
-cf_status cf_relax_flow(cf_sim *sim);   /* relax_flow.c: solvers flow and flow2 */
-int cf_flow2_scratch_arrays(int L, int H);
-cf_status cf_relax_fire(cf_sim *sim);   /* relax_fire.c */
-int cf_fire_scratch_arrays(int L, int H);
-cf_status cf_relax_cg(cf_sim *sim);     /* relax_cg.c */
-int cf_cg_scratch_arrays(int L, int H);
-cf_status cf_relax_newton(cf_sim *sim); /* relax_newton.c */
-int cf_newton_scratch_arrays(int L, int H);
+cf_status cfi_relax_paper(cf_sim *sim);  /* relax_paper.c */
+cf_status cfi_relax_flow(cf_sim *sim);   /* relax_flow.c: solvers flow and flow2 */
+int cfi_flow2_scratch_arrays(int L, int H);
+cf_status cfi_relax_fire(cf_sim *sim);   /* relax_fire.c */
+int cfi_fire_scratch_arrays(int L, int H);
+cf_status cfi_relax_cg(cf_sim *sim);     /* relax_cg.c */
+int cfi_cg_scratch_arrays(int L, int H);
+cf_status cfi_relax_newton(cf_sim *sim); /* relax_newton.c */
+int cfi_newton_scratch_arrays(int L, int H);
 
 /* fracture.c: the spring that breaks next, or -1 when no spring exceeds its threshold. */
-int cf_break_candidate(const cf_sim *sim);
-void cf_break_spring(cf_sim *sim, int s);
+int cfi_break_candidate(const cf_sim *sim);
+void cfi_break_spring(cf_sim *sim, int s);
 
 /* topology.c: recompute pieces, completion flags and crack counts of the current state.
  * *cracked = a (vertical) crack exists, *peeled = no adhesion spring intact,
  * *hcracked = a piece has no node in row 1. */
-void cf_topology_update(cf_sim *sim, int *cracked, int *peeled, int *hcracked);
+void cfi_topology_update(cf_sim *sim, int *cracked, int *peeled, int *hcracked);
 /* topology.c: the top-row openings and their widths at the current positions. */
-void cf_top_openings(cf_sim *sim);
+void cfi_top_openings(cf_sim *sim);
 
 #endif

@@ -66,7 +66,7 @@ static void sample_pieces(cf_sim *sim, int *cracked, int *hcracked, int *detache
 
 /* Runs of broken springs in the top row, and the gap each leaves between its bounding nodes
  * (positions move after the break, so run.c refreshes this at the end of every timestep). */
-void cf_top_openings(cf_sim *sim)
+void cfi_top_openings(cf_sim *sim)
 {
     const int L = sim->L, top = sim->H * L;
     const unsigned char *brk = sim->broken + (sim->H - 1) * (L - 1);
@@ -116,11 +116,11 @@ static void broken_clusters(cf_sim *sim)
  * (peel_rule = side), some piece of the sample that reaches row 1 is held by no intact adhesion
  * spring: before any crack this is the same as `all`; after one, a side that has lifted off
  * counts although the other side still holds. */
-void cf_topology_update(cf_sim *sim, int *cracked, int *peeled, int *hcracked)
+void cfi_topology_update(cf_sim *sim, int *cracked, int *peeled, int *hcracked)
 {
     int i, detached;
     sample_pieces(sim, cracked, hcracked, &detached);
-    cf_top_openings(sim);
+    cfi_top_openings(sim);
     broken_clusters(sim);
     if (sim->sc.peel_rule == CF_PEEL_SIDE) {
         *peeled = detached;

@@ -75,7 +75,7 @@ double stress_energy(const cf_sim *sim)
     for (s = 0; s < sim->springs; s++) {
         double d;
         if (sim->broken[s]) continue;
-        d = cf_spring_length(sim, s) - sim->l0[s];
+        d = cfi_spring_length(sim, s) - sim->l0[s];
         e += 0.5 * d * d;
     }
     return e;
@@ -88,7 +88,7 @@ double stress_max_strain(const cf_sim *sim)
     for (s = 0; s < sim->springs; s++) {
         double e;
         if (sim->broken[s]) continue;
-        e = fabs(cf_spring_strain(sim, s));
+        e = fabs(cfi_spring_strain(sim, s));
         if (!(e <= m)) m = e; /* NaN propagates */
     }
     return m;
