@@ -126,64 +126,88 @@ typedef enum cf_spring_kind {
     CF_SPRING_ADHESION = 2    /* (i,0)-(i,1): substrate to the bottom sample row */
 } cf_spring_kind;
 
-#define CF_SCENE_MAGIC 0x43465343u /* "CFSC": set by cf_scene_default() */
 #define CF_MAX_SIDE 4096           /* largest L and largest H + 1 */
 #define CF_FORCE_LIMIT 1.0e6       /* a max node force above this is divergence */
 
 /* A scene: everything that determines a run. Make one with cf_scene_default(), change fields,
- * check with cf_scene_validate(). Lengths are in lattice spacings; a spring of stiffness k pulls
- * with k (len - l); unit mass; time in the paper's units. */
+ * check with cf_scene_validate(). Lengths are in lattice spacings; unit mass; time in the
+ * paper's units. Fields are grouped as docs/model.md presents the model; the default of each
+ * is in parentheses. Fields that hold an enum are int32_t (an enum's size depends on the ABI:
+ * arm-none-eabi makes them short); the comment names the enum. */
 typedef struct cf_scene {
-    uint32_t magic;          /* CF_SCENE_MAGIC; cf_init() rejects a struct without it */
-    int L;                   /* nodes per row, 2..CF_MAX_SIDE (default 20) */
-    int H;                   /* sample rows above the substrate, 1..CF_MAX_SIDE-1 (default 8) */
-    double S1;               /* breaking strain of every non-adhesion spring, > 0 (0.1) */
-    double S2;               /* breaking strain of the adhesion springs, > 0 (0.05) */
+    uint32_t magic;          /* CF_SCENE_MAGIC, set by cf_scene_default(): it carries the
+                                layout version and size of this struct, so a scene made by a
+                                program compiled against another clayfilm.h is CF_ERR_ARG */
+
+    /* Lattice (docs/model.md, Geometry). */
+    int L;                   /* nodes per row, 2..CF_MAX_SIDE (20) */
+    int H;                   /* sample rows above the substrate, 1..CF_MAX_SIDE-1 (8) */
+
+    /* Springs and the force scale (docs/model.md, Springs and the force scale). */
+    double k;                /* the stiffness of every spring, which pulls with k (len - l),
+                                (0, 1000] (1). slip_ky and substrate_k are in units of k; dt,
+                                ftol and vth are absolute, so a run with k equals the unit-k
+                                run with dt sqrt(k), ftol / k and vth / k (bit for bit when k
+                                is a power of 4); the stability bounds of dt and flow_m carry
+                                a factor k */
+
+    /* Drying (docs/model.md, Drying). */
     int td;                  /* timesteps each layer lags the one above, 1..100000 (1) */
+    int adhesion_dries;      /* 1: adhesion springs dry as a layer 0, td behind layer 1 (0) */
     double b;                /* drying rate b of d_n = exp(b (r^-n - 1) / ln r), (0, 10] (0.05) */
     double r;                /* drying ratio r, (1, 100], with b / ln r <= 7 (1.1) */
     double dry_tol;          /* a layer is saturated when d_n - d_min < dry_tol, (0, 1) (1e-7) */
-    double dt;               /* relaxation step; positions move by F dt^2, (0, 0.5) and, with
-                                slip, dt^2 (2 + slip_ky + 4 substrate_k) < 2: the stability
-                                bound (0.005) */
-    double ftol;             /* force tolerance of both criteria, (0, 1) (1e-7) */
-    cf_criterion criterion;  /* termination reading of spec section 3 (stagnation) */
-    cf_break_mode breaks;    /* one break per timestep or until stable (one) */
-    int adhesion_dries;      /* 1: adhesion springs dry as a layer 0, td behind layer 1 (0) */
-    int tension_only;        /* 1: break when strain > S; 0: when |strain| > S (1) */
-    double tie_tol;          /* relative strain tolerance for ties, [0, 1e-2] (1e-9) */
-    double vth;              /* slip threshold V_th >= 0; +inf = no slip (inf) */
-    double slip_ky;          /* vertical harmonic stiffness of slipping substrate nodes, > 0 (1) */
-    cf_slip_rule slip_rule;  /* sliding rule (gate) */
-    cf_stop stop;            /* when the run ends (dried) */
-    int max_steps;           /* timestep cap; reaching it is CF_ERR_STEP_LIMIT, >= 1 (100000) */
+    int32_t dry_schedule;    /* cf_dry_schedule: which layers shrink in a timestep (lag) */
+
+    /* Relaxation (docs/model.md, Relaxation). */
+    int32_t criterion;       /* cf_criterion: when a relaxation stops (stagnation) */
+    double dt;               /* relaxation step; positions move by F dt^2, dt^2 k bound < 2
+                                with bound = max(8, 2 + slip_ky + 4 substrate_k) with slip on
+                                the substrate, else 8: the stability bound (0.005) */
+    double ftol;             /* force tolerance of every criterion, (0, 1) (1e-7) */
     int64_t max_updates;     /* update cap per relaxation; CF_ERR_UPDATE_LIMIT, >= 1 (1e9) */
-    cf_solver solver;        /* relaxation solver (paper) */
-    /* Readings of spec section 8 that were untried (docs/calibration.md); defaults = before. */
     int64_t fixed_updates;   /* 0: relax until the criterion holds; N >= 1: every relaxation
-                                applies exactly N updates, criterion ignored, [0, 1e9] (0) */
-    cf_dry_schedule dry_schedule; /* drying schedule (lag) */
-    cf_slip_site slip_site;  /* which row slides when slip is on (substrate) */
-    cf_peel_rule peel_rule;  /* when peeling completes (all) */
+                                applies exactly N updates, criterion ignored, [0, 1e9]
+                                (docs/model.md, open choice 31) (0) */
+
+    /* Breaking (docs/model.md, Breaking). */
+    int32_t breaks;          /* cf_break_mode: one break per timestep or until stable (one) */
+    int tension_only;        /* 1: break when strain > S; 0: when |strain| > S (1) */
+    double S1;               /* breaking strain of every non-adhesion spring, (0, 1e6] (0.1) */
+    double S2;               /* breaking strain of the adhesion springs, (0, 1e6] (0.05) */
+    double tie_tol;          /* relative strain tolerance for ties, [0, 1e-2] (1e-9) */
+
+    /* Slip (docs/model.md, Slip). */
+    int32_t slip_rule;       /* cf_slip_rule: how a sliding node moves (gate) */
+    int32_t slip_site;       /* cf_slip_site: which row slides (substrate) */
+    double vth;              /* slip threshold V_th >= 0; +inf = no slip (inf) */
+    double slip_ky;          /* vertical stiffness holding slipping substrate nodes, in units
+                                of k, (0, 1e6] (1) */
+    double substrate_k;      /* springs of natural length 1 joining neighbouring substrate
+                                nodes, which never dry or break: stiffness in units of k, 0 =
+                                none, [0, 1e6]; they act only while the substrate slides, so
+                                substrate_k > 0 requires vth finite and slip_site = substrate
+                                (docs/model.md, open choice 35) (0) */
+
+    /* End of the run (docs/model.md, Outcomes). */
+    int32_t stop;            /* cf_stop: when the run ends (dried) */
+    int32_t peel_rule;       /* cf_peel_rule: when peeling completes (all) */
+    int max_steps;           /* timestep cap; reaching it is CF_ERR_STEP_LIMIT, >= 1 (100000) */
+
+    /* Solver. */
+    int32_t solver;          /* cf_solver: the relaxation solver (paper) */
     int flow_m;              /* solvers flow, flow2: largest step, in paper updates,
-                                1..1000000, with flow_m dt^2 bound <= 1 for stagnation,
+                                1..1000000, with flow_m dt^2 k bound <= 1 for stagnation,
                                 stagnation_rel or fixed_updates > 0 (every mode decays
-                                monotonically) and < 2 for force alone (stable); bound =
-                                max(8, 2 + slip_ky + 4 substrate_k) with slip (vth finite),
-                                else 8 (100). Every criterion, fixed_updates and slip_site
-                                are taken (relax_flow.c) */
-    double substrate_k;      /* springs joining neighbouring substrate nodes (spec section 8,
-                                untried reading 5): stiffness, natural length 1, never dry or
-                                break; they act only while the substrate slides, so
-                                substrate_k > 0 requires vth finite and slip_site =
-                                substrate; 0 = none, [0, 1e6] (0) */
-    double k;                /* force scale: the stiffness of every spring, which the paper
-                                never states. slip_ky and substrate_k are in units of k, and
-                                dt, ftol and vth stay absolute, so a run with k equals the
-                                unit-k run with dt sqrt(k), ftol / k and vth / k (bit for bit
-                                when k is a power of 4); the stability bounds of dt and flow_m
-                                carry a factor k; (0, 1000] (1) */
+                                monotonically) and < 2 for force alone (stable); bound as for
+                                dt with slip (vth finite), else 8 (100) */
 } cf_scene;
+
+/* The magic of this header's cf_scene: 'C', the layout version and sizeof(cf_scene). Raise the
+ * layout version whenever a field is added, removed, moved or retyped: the size alone misses
+ * a field that fills padding. */
+#define CF_SCENE_LAYOUT 2u
+#define CF_SCENE_MAGIC (0x43000000u | (CF_SCENE_LAYOUT << 16) | (uint32_t)sizeof(cf_scene))
 
 /* One broken spring, in the order they broke. */
 typedef struct cf_break_event {
@@ -213,8 +237,12 @@ typedef struct cf_result {
 
 typedef struct cf_sim cf_sim; /* opaque; lives inside the workspace */
 
-/* Fill *s with the defaults listed beside each field, and the magic. */
-void cf_scene_default(cf_scene *s);
+/* Fill *s with the defaults listed beside each field, and the magic. cf_scene_default passes
+ * the magic of the caller's clayfilm.h: a scene of another layout or size than the library's
+ * gets that magic alone (nothing else is written, the struct may be smaller), which
+ * cf_scene_validate() and cf_init() reject with CF_ERR_ARG. */
+void cf_scene_default_for(cf_scene *s, uint32_t magic);
+#define cf_scene_default(s) cf_scene_default_for((s), CF_SCENE_MAGIC)
 
 /* CF_OK, or CF_ERR_ARG / CF_ERR_RANGE with *field set to the offending field's name and *why to
  * its allowed range (both static strings; either pointer may be NULL). */

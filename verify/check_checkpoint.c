@@ -240,10 +240,11 @@ static void test_rejects(cft *t)
 static void test_tripwire(cft *t)
 {
 #if defined(__LP64__) && (defined(__x86_64__) || defined(__aarch64__))
-    CFT_CHECK(t, sizeof(cf_scene) == 192, "sizeof(cf_scene) = %lu, was 192: add the new field "
+    CFT_CHECK(t, sizeof(cf_scene) == 184, "sizeof(cf_scene) = %lu, was 184: add the new field "
               "to src/core/checkpoint.c (scene_fields), raise CF_CHECKPOINT_VERSION if the bytes "
-              "change, then update this number", (unsigned long)sizeof(cf_scene));
-    CFT_CHECK(t, sizeof(struct cf_sim) == 464, "sizeof(struct cf_sim) = %lu, was 464: a run-state "
+              "change and CF_SCENE_LAYOUT (clayfilm.h), then update this number",
+              (unsigned long)sizeof(cf_scene));
+    CFT_CHECK(t, sizeof(struct cf_sim) == 456, "sizeof(struct cf_sim) = %lu, was 456: a run-state "
               "field must go into src/core/checkpoint.c (run_fields), then update this number",
               (unsigned long)sizeof(struct cf_sim));
 #else

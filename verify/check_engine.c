@@ -331,6 +331,43 @@ static void test_no_magic(cft *t)
     CFT_CHECK(t, cf_step(0) == CF_ERR_ARG && cf_run(0) == CF_ERR_ARG, "NULL sim: not CF_ERR_ARG");
 }
 
+/* A program compiled against another clayfilm.h passes its own CF_SCENE_MAGIC through the
+ * cf_scene_default macro: one of a smaller struct, one of the same size but another layout
+ * version, and the magic of the header before the magic carried either. Its scene must be
+ * rejected with CF_ERR_ARG everywhere, and nothing but the magic may be written into it. */
+static void test_other_header(cft *t)
+{
+    const uint32_t tag = 0x43000000u, version = CF_SCENE_LAYOUT << 16;
+    const uint32_t other[3] = {tag | version | (uint32_t)(sizeof(cf_scene) - 8),
+                               tag | ((CF_SCENE_LAYOUT - 1u) << 16) | (uint32_t)sizeof(cf_scene),
+                               0x43465343u};
+    union { cf_scene s; unsigned char b[sizeof(cf_scene) + 16]; } u;
+    static double mem[8192];
+    int i;
+    CFT_REQUIRE(t, CF_SCENE_MAGIC == (tag | version | (uint32_t)sizeof(cf_scene)),
+                "CF_SCENE_MAGIC = %#x does not carry the layout version and size",
+                (unsigned)CF_SCENE_MAGIC);
+    for (i = 0; i < 3; i++) {
+        const char *field = 0, *why = 0;
+        size_t bytes = 1, k, written = 0;
+        cf_sim *sim = (cf_sim *)mem;
+        memset(u.b, 0xa5, sizeof u.b);
+        cf_scene_default_for(&u.s, other[i]);
+        for (k = sizeof(uint32_t); k < sizeof u.b; k++) written += u.b[k] != 0xa5;
+        CFT_CHECK(t, u.s.magic == other[i] && written == 0,
+                  "magic %#x: cf_scene_default_for wrote %lu bytes past the magic (magic %#x)",
+                  (unsigned)other[i], (unsigned long)written, (unsigned)u.s.magic);
+        CFT_CHECK(t, cf_scene_validate(&u.s, &field, &why) == CF_ERR_ARG && !strcmp(field, "magic"),
+                  "magic %#x: cf_scene_validate not CF_ERR_ARG on magic", (unsigned)other[i]);
+        CFT_CHECK(t, why && strstr(why, "another clayfilm.h"),
+                  "magic %#x: why '%s'", (unsigned)other[i], why ? why : "");
+        CFT_CHECK(t, cf_workspace_bytes(&u.s, &bytes) == CF_ERR_ARG && bytes == 0,
+                  "magic %#x: cf_workspace_bytes not CF_ERR_ARG", (unsigned)other[i]);
+        CFT_CHECK(t, cf_init(&u.s, mem, sizeof mem, &sim) == CF_ERR_ARG && sim == 0,
+                  "magic %#x: cf_init not CF_ERR_ARG", (unsigned)other[i]);
+    }
+}
+
 /* ---- status codes of a run ------------------------------------------------------------- */
 
 /* The tiny film L = 8, H = 1 cracks through at T = 7 (about 7e5 updates in all). */
@@ -744,6 +781,7 @@ void suite_engine(cft *t)
     cft_run(t, "engine/workspace_largest_lattice", CFT_QUICK, test_workspace_large);
     cft_run(t, "engine/validate_every_field", CFT_QUICK, test_validate_ranges);
     cft_run(t, "engine/no_magic_is_arg_error", CFT_QUICK, test_no_magic);
+    cft_run(t, "engine/other_header_is_arg_error", CFT_QUICK, test_other_header);
     cft_run(t, "engine/stop_first_then_done", CFT_QUICK, test_done_and_stop_first);
     cft_run(t, "engine/max_steps_limit", CFT_QUICK, test_step_limit);
     cft_run(t, "engine/max_updates_limit", CFT_QUICK, test_update_limit);

@@ -763,7 +763,7 @@ static void test_keys(cft *t)
     CFT_CHECK(t, cf_scene_validate(&s, &field, &why) == CF_ERR_RANGE && !strcmp(field, "peel_rule"),
               "peel_rule 7: field '%s'", field);
     cf_scene_default(&s);
-    s.slip_site = (cf_slip_site)-1;
+    s.slip_site = -1;
     CFT_CHECK(t, cf_scene_validate(&s, &field, &why) == CF_ERR_RANGE && !strcmp(field, "slip_site"),
               "slip_site -1: field '%s'", field);
     cf_scene_default(&s);

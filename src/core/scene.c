@@ -5,9 +5,11 @@
 #include <float.h>
 #include <math.h>
 
-void cf_scene_default(cf_scene *s)
+void cf_scene_default_for(cf_scene *s, uint32_t magic)
 {
-    s->magic = CF_SCENE_MAGIC;
+    if (!s) return;
+    s->magic = magic;
+    if (magic != CF_SCENE_MAGIC) return; /* another layout: its fields are not ours to write */
     s->L = 20;
     s->H = 8;
     s->S1 = 0.1;
@@ -70,7 +72,11 @@ cf_status cf_scene_validate(const cf_scene *s, const char **field, const char **
     if (!s) { if (why) *why = "scene is NULL"; return CF_ERR_ARG; }
     if (s->magic != CF_SCENE_MAGIC) {
         if (field) *field = "magic";
-        if (why) *why = "scene not made by cf_scene_default()";
+        if (why)
+            *why = s->magic >> 24 == CF_SCENE_MAGIC >> 24
+                       ? "scene made against another clayfilm.h (its cf_scene has another "
+                         "layout or size): rebuild the program with this library's header"
+                       : "scene not made by cf_scene_default()";
         return CF_ERR_ARG;
     }
     if (s->L < 2 || s->L > CF_MAX_SIDE) REJECT("L", "an integer in [2, 4096]");
