@@ -13,6 +13,20 @@
  * A buffer smaller than cf_workspace_bytes() is rejected with CF_ERR_WORKSPACE; there is no
  * fallback. The library keeps no pointer to the scene struct passed in (it copies it).
  *
+ * NULL POINTERS. One rule for every function: a NULL pointer argument is never dereferenced.
+ *  - A function that returns a cf_status returns CF_ERR_ARG for a NULL sim, scene or buffer and
+ *    for a NULL required output; an output it was given is set to 0 (or NULL) first
+ *    (cf_workspace_bytes, cf_init, cf_checkpoint_bytes, cf_checkpoint_save).
+ *  - A function that returns a value returns 0 for a NULL sim (cf_done, cf_node_count,
+ *    cf_spring_count, cf_state_hash) or NULL (cf_breaks, cf_crack_widths, cf_positions_x,
+ *    cf_positions_y), with its *count set to 0.
+ *  - cf_result_get(NULL, out) fills *out with the empty result (every field 0, outcome
+ *    CF_OUTCOME_NONE); with a NULL out it writes nothing. cf_scene_default(NULL) does nothing.
+ *  - Outputs marked "optional" may be NULL, and are then not written: cf_scene_validate's field
+ *    and why, cf_checkpoint_save's written, the count of cf_breaks and cf_crack_widths.
+ *    Every other output is required.
+ * verify/check_api.c calls every function of this header with NULLs and checks these answers.
+ *
  * DETERMINISM. Every result is a function of the scene alone: fixed summation order, no FMA
  * contraction (build with -ffp-contract=off), no libm transcendental (cf_exp/cf_log are our own,
  * built from + - * / only), IEEE-754 sqrt and division. See docs/model.md for the model and
@@ -33,7 +47,8 @@ extern "C" {
 /* Status codes. CF_OK is 0; bad data and numerical faults are distinct codes. */
 typedef enum cf_status {
     CF_OK = 0,
-    CF_ERR_ARG,          /* a NULL pointer or a scene not made by cf_scene_default() */
+    CF_ERR_ARG,          /* a NULL pointer (see NULL POINTERS above), or a scene not made by
+                          * this header's cf_scene_default() */
     CF_ERR_RANGE,        /* a scene field is out of its documented range */
     CF_ERR_WORKSPACE,    /* the workspace is smaller than cf_workspace_bytes() */
     CF_ERR_NAN,          /* a force or position became NaN or infinite */
@@ -245,7 +260,7 @@ void cf_scene_default_for(cf_scene *s, uint32_t magic);
 #define cf_scene_default(s) cf_scene_default_for((s), CF_SCENE_MAGIC)
 
 /* CF_OK, or CF_ERR_ARG / CF_ERR_RANGE with *field set to the offending field's name and *why to
- * its allowed range (both static strings; either pointer may be NULL). */
+ * its allowed range (both static strings; field and why optional). */
 cf_status cf_scene_validate(const cf_scene *s, const char **field, const char **why);
 
 /* Bytes of workspace cf_init() needs for this scene, alignment slack included. */
@@ -268,11 +283,12 @@ int cf_done(const cf_sim *sim);
 /* The summary so far (crack counts and hash are computed on the current state). */
 void cf_result_get(const cf_sim *sim, cf_result *out);
 
-/* The break history: *count events, oldest first (pointer into the workspace). */
+/* The break history: *count events, oldest first (pointer into the workspace; count optional). */
 const cf_break_event *cf_breaks(const cf_sim *sim, int *count);
 
 /* Widths of the top-row openings, left to right: *count values (cracks_top of them), each the
- * horizontal gap between the two nodes that bound the opening, in lattice spacings. */
+ * horizontal gap between the two nodes that bound the opening, in lattice spacings (count
+ * optional). */
 const double *cf_crack_widths(const cf_sim *sim, int *count);
 
 /* Canonical order. Node (i,j), column i = 0..L-1, row j = 0..H (row 0 = substrate), has index
@@ -286,8 +302,9 @@ int cf_spring_count(const cf_sim *sim);
 const double *cf_positions_x(const cf_sim *sim);
 const double *cf_positions_y(const cf_sim *sim);
 
-/* Spring k: its end nodes a < b, kind, row of node a, natural length, current length, strain
- * (len - l) / l, and whether it is broken. Any output pointer may be NULL. CF_ERR_ARG for a bad k. */
+/* Spring k into *out (required): its end nodes a < b, kind, row of node a, natural length,
+ * current length, strain (len - l) / l, and whether it is broken. CF_ERR_ARG for a k outside
+ * 0..cf_spring_count() - 1 (out is then not written). */
 typedef struct cf_spring_state {
     int a, b;
     cf_spring_kind kind;
@@ -325,7 +342,7 @@ int cf_dry_saturation_step(double b, double r, double tol);
  * unusable (its error is set, so cf_step returns CF_ERR_CKPT_CORRUPT); cf_init it again. */
 #define CF_CHECKPOINT_VERSION 2
 cf_status cf_checkpoint_bytes(const cf_sim *sim, size_t *bytes); /* exact size of a save */
-/* Write the state into buf (at least cf_checkpoint_bytes); *written = bytes used. */
+/* Write the state into buf (at least cf_checkpoint_bytes); *written = bytes used (optional). */
 cf_status cf_checkpoint_save(const cf_sim *sim, void *buf, size_t bytes, size_t *written);
 cf_status cf_checkpoint_restore(cf_sim *sim, const void *buf, size_t bytes);
 

@@ -107,6 +107,7 @@ int main(int argc, char **argv)
     suite_fracture(&t);
     suite_topology(&t);
     suite_engine(&t);
+    suite_api(&t);
     suite_scene(&t);
     suite_cli(&t);
     suite_golden(&t);

@@ -64,6 +64,7 @@ void suite_reference(cft *t);
 void suite_fracture(cft *t);
 void suite_topology(cft *t);
 void suite_engine(cft *t);
+void suite_api(cft *t);
 void suite_scene(cft *t);
 void suite_cli(cft *t);
 void suite_golden(cft *t);

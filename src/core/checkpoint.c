@@ -203,6 +203,7 @@ cf_status cf_checkpoint_bytes(const cf_sim *sim, size_t *bytes)
 {
     ck_cursor c;
     cf_scene sc;
+    if (bytes) *bytes = 0;
     if (!sim || !bytes) return CF_ERR_ARG;
     c.mode = CK_SIZE;
     c.at = CK_HEADER;

@@ -26,6 +26,7 @@ uint64_t cf_state_hash(const cf_sim *sim)
 {
     uint64_t h = FNV_OFFSET;
     int n;
+    if (!sim) return 0;
     h = mix_u64(h, (uint32_t)sim->L, 4);
     h = mix_u64(h, (uint32_t)sim->H, 4);
     h = mix_u64(h, (uint32_t)sim->T, 4);

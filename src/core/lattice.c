@@ -139,10 +139,10 @@ cf_spring_kind cfi_spring_kind_of(const cf_sim *sim, int s)
     return s - sim->n_horizontal < sim->L ? CF_SPRING_ADHESION : CF_SPRING_VERTICAL;
 }
 
-int cf_node_count(const cf_sim *sim) { return sim->nodes; }
-int cf_spring_count(const cf_sim *sim) { return sim->springs; }
-const double *cf_positions_x(const cf_sim *sim) { return sim->x; }
-const double *cf_positions_y(const cf_sim *sim) { return sim->y; }
+int cf_node_count(const cf_sim *sim) { return sim ? sim->nodes : 0; }
+int cf_spring_count(const cf_sim *sim) { return sim ? sim->springs : 0; }
+const double *cf_positions_x(const cf_sim *sim) { return sim ? sim->x : 0; }
+const double *cf_positions_y(const cf_sim *sim) { return sim ? sim->y : 0; }
 
 cf_status cf_spring_info(const cf_sim *sim, int k, cf_spring_state *out)
 {

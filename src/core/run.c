@@ -72,7 +72,7 @@ cf_status cf_run(cf_sim *sim)
     return CF_OK;
 }
 
-int cf_done(const cf_sim *sim) { return sim->done; }
+int cf_done(const cf_sim *sim) { return sim ? sim->done : 0; }
 
 static cf_outcome outcome_of(int t_crack, int t_peel)
 {
@@ -86,6 +86,12 @@ static cf_outcome outcome_of(int t_crack, int t_peel)
 
 void cf_result_get(const cf_sim *sim, cf_result *out)
 {
+    static const cf_result empty; /* every field 0: outcome CF_OUTCOME_NONE, fmax +0.0 */
+    if (!out) return;
+    if (!sim) {
+        *out = empty;
+        return;
+    }
     out->outcome = outcome_of(sim->t_crack, sim->t_peel);
     out->t_crack = sim->t_crack;
     out->t_peel = sim->t_peel;
@@ -104,12 +110,12 @@ void cf_result_get(const cf_sim *sim, cf_result *out)
 
 const cf_break_event *cf_breaks(const cf_sim *sim, int *count)
 {
-    *count = sim->n_breaks;
-    return sim->history;
+    if (count) *count = sim ? sim->n_breaks : 0;
+    return sim ? sim->history : 0;
 }
 
 const double *cf_crack_widths(const cf_sim *sim, int *count)
 {
-    *count = sim->n_widths;
-    return sim->widths;
+    if (count) *count = sim ? sim->n_widths : 0;
+    return sim ? sim->widths : 0;
 }
