@@ -61,48 +61,48 @@ typedef enum cf_status {
     CF_ERR_CKPT_SCENE    /* a checkpoint of another scene than the one the sim was made from */
 } cf_status;
 
-/* Relaxation termination (spec section 3). */
+/* Relaxation termination (docs/model.md, Relaxation). */
 typedef enum cf_criterion {
     CF_CRIT_FORCE = 0,     /* (a) max over free nodes of |net force| < ftol */
     CF_CRIT_STAGNATION = 1, /* (b) |fmax(k) - fmax(k-1)| < ftol between successive updates */
     CF_CRIT_STAGNATION_REL = 2 /* (b) read as a relative change: |fmax(k) - fmax(k-1)| <
-                                * ftol fmax(k-1) (spec section 8, untried reading 1) */
+                                * ftol fmax(k-1) (docs/model.md, open choice 30) */
 } cf_criterion;
 
-/* Breaking per timestep (spec section 4). */
+/* Breaking per timestep (docs/model.md, Breaking). */
 typedef enum cf_break_mode {
     CF_BREAK_ONE = 0,         /* at most one spring per timestep (the paper read literally) */
     CF_BREAK_UNTIL_STABLE = 1 /* break the worst, relax, repeat until no candidate is left */
 } cf_break_mode;
 
-/* When a run ends (spec section 2 and 6). */
+/* When a run ends (docs/model.md, Outcomes; open choice 8). */
 typedef enum cf_stop {
     CF_STOP_DRIED = 0, /* the final dried state: drying saturated and a timestep broke nothing */
     CF_STOP_FIRST = 1, /* as soon as a crack or peeling completes (which comes first?) */
     CF_STOP_BOTH = 2   /* as soon as both have completed, or at the dried state */
 } cf_stop;
 
-/* How a substrate node slides when slip is on (spec section 5). */
+/* How a substrate node slides when slip is on (docs/model.md, Slip). */
 typedef enum cf_slip_rule {
     CF_SLIP_GATE = 0,   /* pinned while |Fx| <= vth, moves under the full Fx otherwise */
     CF_SLIP_COULOMB = 1 /* pinned while |Fx| <= vth, moves under Fx - sign(Fx) vth otherwise */
 } cf_slip_rule;
 
-/* Drying schedule of the layers (spec section 2; section 8, untried reading 3). */
+/* Drying schedule of the layers (docs/model.md, Drying; open choice 32). */
 typedef enum cf_dry_schedule {
     CF_DRY_LAG = 0,  /* layer p at step max(0, T - (H - p) td): every started layer shrinks */
     CF_DRY_FRONT = 1 /* only the front layer shrinks in a timestep: the front sweeps down from the
                       * top, td timesteps per layer, and starts again at the top (docs/model.md) */
 } cf_dry_schedule;
 
-/* Which nodes slide when slip is on (spec section 5; section 8, untried reading 4). */
+/* Which nodes slide when slip is on (docs/model.md, Slip; open choice 33). */
 typedef enum cf_slip_site {
     CF_SLIP_SUBSTRATE = 0, /* the substrate nodes (row 0) slide, held vertically by slip_ky */
     CF_SLIP_BOTTOM = 1     /* the substrate is fixed; the sample's bottom row (row 1) obeys the
                             * sliding rule horizontally (moves freely vertically) */
 } cf_slip_site;
 
-/* When peeling completes (spec section 6; section 8, untried reading 6). */
+/* When peeling completes (docs/model.md, Outcomes; open choice 34). */
 typedef enum cf_peel_rule {
     CF_PEEL_ALL = 0, /* no adhesion spring is intact */
     CF_PEEL_SIDE = 1 /* judged per side of a crack: some piece of the sample that reaches row 1

@@ -9,13 +9,12 @@
  *   state    L, H, every run scalar, then x y fx fy sfx sfy l0 k broken, history, widths
  *   trailer  u64 FNV-1a 64 of every byte before it
  *
- * Everything that affects the future of a run is saved, including what a fresh cf_init() would
- * recompute (d_min, layer_step_sat) and the forces (cfi_relax recomputes them first, but a solver
- * that reads them would then still resume exactly). Scratch arrays (parent, scratch, and the
- * solver scratch of fire and cg, set at the start of every relaxation) are not: every user
- * fills them before reading. A new field of cf_scene or struct cf_sim that outlives
- * a timestep must be added here, and CF_CHECKPOINT_VERSION raised if the bytes change
- * (verify/check_checkpoint.c trips when sizeof of either struct changes). */
+ * Everything that affects the future of a run is saved, including what cf_init() would
+ * recompute (d_min, layer_step_sat) and the forces, so a solver that reads them resumes exactly.
+ * Scratch (parent, scratch, the solver scratch) is not: every user fills it before reading. A
+ * new field of cf_scene or struct cf_sim that outlives a timestep must be added here, and
+ * CF_CHECKPOINT_VERSION raised if the bytes change (verify/check_checkpoint.c trips when the
+ * size of either struct changes). */
 #include "sim.h"
 
 #define CK_MAGIC 0x4b434643u /* "CFCK" read as little-endian bytes */
@@ -81,7 +80,8 @@ static void io_u8(ck_cursor *c, unsigned char *v)
     if (c->mode == CK_LOAD) *v = (unsigned char)u;
 }
 
-/* Enums travel as int; the scene is only ever saved or compared, never loaded. */
+/* The enum fields (int32_t) travel as 4 bytes; the scene is only saved or compared, never
+ * loaded. */
 #define IO_ENUM(c, field) do { int e_ = (int)(field); io_int((c), &e_); } while (0)
 
 static void scene_fields(ck_cursor *c, cf_scene *s)

@@ -1,5 +1,5 @@
 /* drying.c - the drying law d_n = exp(b (r^-n - 1) / ln r) and the layer front with its t_d lag
- * (spec section 2). Computed with cf_exp/cf_log only, so every target gets the same bits. */
+ * (docs/model.md, Drying). Computed with cf_exp/cf_log only, so every target gets the same bits. */
 #include "sim.h"
 
 /* d_n = exp(b (r^-n - 1) / ln r), evaluated as exp((b * (p - 1)) / ln r) with p = exp(-n ln r).
@@ -39,7 +39,7 @@ static int lag_step(const cf_sim *sim, int p, int T)
     return n > 0 ? (int)n : 0;
 }
 
-/* Front schedule (spec section 8, untried reading 3): only the front layer shrinks in a
+/* Front schedule (docs/model.md, open choice 32): only the front layer shrinks in a
  * timestep. The front is at the top layer for timesteps 1..td, one layer lower for the next td,
  * and so on down to the lowest drying layer; then it starts again at the top. A sweep takes
  * C = (H - lowest + 1) td timesteps and gives every layer td drying steps, so after T timesteps

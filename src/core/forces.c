@@ -1,31 +1,26 @@
-/* relax_paper.c - the paper's relaxation (spec section 3): net spring forces, the update
- * x <- x + F dt^2 (unit mass, "simplified Verlet"), both termination criteria, and slip of the
- * substrate nodes (spec section 5). Every value is computed by the same expression, from the
- * same operands, as in the plain scalar formulation (kept in bench/relax_ref.c), so every build
- * gives the same bits:
+/* forces.c - the kernel every solver runs on: the net spring forces and the paper's update
+ * x <- x + F h (docs/model.md, Relaxation), with the sliding rule of slip (docs/model.md, Slip),
+ * and the toolkit the solvers share (one checked force evaluation, the start and end record of
+ * a relaxation, the solver scratch). Every value is computed by the same expression, from the
+ * same operands, as the plain scalar formulation (bench/relax_ref.c), so every build gives the
+ * same bits:
  *   spring s on its end a from b:  c = (k (|d| - l)) / |d|,  d = x_b - x_a,  F_s = (c d_x, c d_y)
  *   node:                          F = ((right - left) + up) - down, a missing spring = +0.0
- *   move:                          x = x + F dt^2
+ *   move:                          x = x + F h
  *
- * Speed (docs/performance.md). An update costs one sqrt and one division per spring, and these
- * are the bottleneck: a vector unit does a W-lane sqrt or division in about the time of a scalar
- * one, so the kernel is organised to issue as few of them as it can, W lanes at a time.
- *  - Chunks: every loop body handles exactly W lanes over restrict-qualified pointers, with no
- *    branch: a loop of known length W vectorises with no scalar remainder, even under -O2's
- *    cheapest cost model, for SSE2 and NEON too. Where a lane must pick between two loaded
- *    values it does so with a bit mask from a table (pick, drop): a select between loads would
- *    become a branch around a load, which only ISAs with masked loads vectorise. A run whose
- *    length is not a multiple of W ends with a chunk moved back to overlap the one before: the
- *    overlapped lanes are computed again from the same inputs and store the same bits.
- *  - One run per kind of spring: the vertical springs are contiguous in canonical order and so
- *    are the horizontal ones, but the end nodes of those skip a node at each row end, so a
- *    chunk that runs from one row into the next picks its end nodes per lane (hspan_chunk). The
- *    node sums of rows 1..H-1 are one run of such chunks too (sum_chunk).
- *  - No data-dependent branch inside a run: a mispredicted one flushes the queued sqrt and
- *    divisions (row ends are found by arithmetic).
+ * Speed (docs/performance.md, "What the kernel does"): one sqrt and one division per spring are
+ * the bottleneck, and a vector unit does W lanes of them in about the time of one, so:
+ *  - every loop body handles exactly W lanes over restrict pointers, with no branch (a loop of
+ *    known length W vectorises with no remainder, under -O2 and for SSE2 and NEON too); a lane
+ *    picks between two loaded values with a mask from a table (pick, drop), since a select
+ *    between loads becomes a branch around a load; a run whose length is not a multiple of W
+ *    ends with a chunk moved back to overlap the one before (same inputs, same bits);
+ *  - one run per kind of spring, and one for the node sums of rows 1..H-1: a chunk that crosses
+ *    a row end picks its end nodes per lane (hspan_chunk, sum_chunk), and row ends are found by
+ *    arithmetic, since a mispredicted branch flushes the queued sqrt and divisions;
  *  - fmax: lane l keeps the max of its f2 (NaN-blind, like the scalar `if (f2 > fmax2)`) and
  *    z[l] = sum of (f2 - f2), +0 while every f2 is finite and NaN once one is not; both are
- *    exact in any order, so they vectorise (fmax_of says how the scalar acc is reproduced).
+ *    exact in any order, so they vectorise (fmax_of reproduces the scalar result).
  * Lattices narrower than NARROW nodes take a plain path: a chunk could span three rows there. */
 #include "sim.h"
 
@@ -425,11 +420,11 @@ static double bottom_slip(cf_sim *sim)
     return acc - acc == 0.0 ? fmax2 : acc;
 }
 
-/* What the scalar loop returned. It kept fmax2 = max of f2 (NaN-blind) and acc = sum of f2 over
- * rows 1..H, then row 0 with slip, and returned acc when acc was NaN or inf, fmax2 otherwise.
- * Every f2 finite and fmax2 at most the divergence limit: a sum of at most 4096^2 of them
- * cannot overflow, acc is finite, the answer is fmax2. Otherwise recompute acc, in that order,
- * from fx, fy (f2 is recomputed from the same doubles) and decide as it did. */
+/* What the scalar formulation (bench/relax_ref.c) returns. It keeps fmax2 = max of f2 (NaN-blind)
+ * and acc = sum of f2 over rows 1..H, then row 0 with slip, and returns acc when acc is NaN or
+ * inf, fmax2 otherwise. Every f2 finite and fmax2 at most the divergence limit: a sum of at most
+ * 4096^2 of them cannot overflow, acc is finite, the answer is fmax2. Otherwise recompute acc, in
+ * that order, from fx, fy (f2 is recomputed from the same doubles) and decide as it does. */
 static double fmax_of(const cf_sim *sim, const fmax_acc *a)
 {
     double fmax2 = a->m1, z = a->z1;
@@ -450,8 +445,8 @@ static double fmax_of(const cf_sim *sim, const fmax_acc *a)
 }
 
 /* Forces at the current positions into sfx, sfy (every spring) and fx, fy (every node that can
- * move); returns the max node force squared over those nodes, or what the scalar loop returned
- * in its place (fmax_of). */
+ * move); returns the max node force squared over those nodes, or what the scalar formulation
+ * returns in its place (fmax_of). */
 double cfi_forces(cf_sim *sim)
 {
     fmax_acc a;
@@ -465,31 +460,31 @@ double cfi_forces(cf_sim *sim)
     return fmax_of(sim, &a);
 }
 
-/* ---- the relaxation --------------------------------------------------------------------- */
+/* ---- the update and the solvers' toolkit ------------------------------------------------- */
 
-/* x <- x + F dt^2 for W nodes. */
-static void move_chunk(double dt2, double *restrict x, double *restrict y,
+/* x <- x + F h for W nodes. */
+static void move_chunk(double h, double *restrict x, double *restrict y,
                        const double *restrict fx, const double *restrict fy)
 {
     int l;
     for (l = 0; l < W; l++) {
-        x[l] = x[l] + fx[l] * dt2;
-        y[l] = y[l] + fy[l] * dt2;
+        x[l] = x[l] + fx[l] * h;
+        y[l] = y[l] + fy[l] * h;
     }
 }
 
-/* x <- x + F dt^2 for every node that can move: rows 1..H, and row 0 too with slip. A move is
+/* x <- x + F h for every node that can move: rows 1..H, and row 0 too with slip. A move is
  * not idempotent, so the chunks do not overlap: the last few nodes are moved one by one. */
-void cfi_update_positions(cf_sim *sim, double dt2)
+void cfi_update_positions(cf_sim *sim, double h)
 {
     const int first = sim->slip ? 0 : sim->L, count = sim->nodes - first;
     double *x = sim->x + first, *y = sim->y + first;
     const double *fx = sim->fx + first, *fy = sim->fy + first;
     int n;
-    for (n = 0; n + W <= count; n += W) move_chunk(dt2, x + n, y + n, fx + n, fy + n);
+    for (n = 0; n + W <= count; n += W) move_chunk(h, x + n, y + n, fx + n, fy + n);
     for (; n < count; n++) {
-        x[n] = x[n] + fx[n] * dt2;
-        y[n] = y[n] + fy[n] * dt2;
+        x[n] = x[n] + fx[n] * h;
+        y[n] = y[n] + fy[n] * h;
     }
 }
 

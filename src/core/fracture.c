@@ -1,4 +1,4 @@
-/* fracture.c - which spring breaks next (spec section 4), with the deterministic tie rule:
+/* fracture.c - which spring breaks next (docs/model.md, Breaking), with the deterministic tie rule:
  *  1. candidates: intact springs whose strain (tension_only) or |strain| exceeds the threshold,
  *     S2 for adhesion springs and S1 for all others;
  *  2. ties: every candidate whose measure m satisfies m >= m_max - tie_tol * m_max "shares" the

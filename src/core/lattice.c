@@ -1,5 +1,6 @@
-/* lattice.c - the workspace layout, the undeformed lattice in canonical order (spec section 1),
- * and read access to nodes and springs. */
+/* lattice.c - the workspace layout, the undeformed lattice in canonical order (docs/model.md,
+ * Geometry), and read access to nodes and springs. It takes the solver scratch it lays out as a
+ * count (init.c asks relax.c), so it depends on no later stage. */
 #include "sim.h"
 
 #include <float.h>
@@ -10,7 +11,7 @@
 
 typedef struct layout {
     uint64_t sim, x, y, fx, fy, sfx, sfy, l0, k, history, widths, parent, scratch, broken, total;
-    uint64_t aux, aux_stride; /* solver scratch last: 0 bytes for paper and flow */
+    uint64_t aux, aux_stride; /* solver scratch last: none for paper and flow */
 } layout;
 
 static uint64_t round_up(uint64_t n) { return (n + (CF_ALIGN - 1)) & ~(uint64_t)(CF_ALIGN - 1); }
@@ -127,7 +128,7 @@ double cfi_spring_length(const cf_sim *sim, int s)
     return sqrt(dx * dx + dy * dy);
 }
 
-/* strain = (len - l) / l against the current natural length l (spec section 1) */
+/* strain = (len - l) / l against the current natural length l (docs/model.md, open choice 3) */
 double cfi_spring_strain(const cf_sim *sim, int s)
 {
     return (cfi_spring_length(sim, s) - sim->l0[s]) / sim->l0[s];

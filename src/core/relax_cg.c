@@ -1,24 +1,24 @@
-/* relax_cg.c - solver cg: nonlinear conjugate gradient (Polak-Ribiere+) for criterion force.
+/* relax_cg.c - solver cg: nonlinear conjugate gradient (Polak-Ribiere+) for criterion force
+ * only (no slip), with a line search that needs no energy. Where it lands against the paper's
+ * scheme: docs/performance.md, "Criterion force: FIRE and nonlinear CG".
  *
  * Direction d = F + beta d_old, beta = max(0, F.(F - F_old) / F_old.F_old) (PR+: beta = 0 is a
  * steepest-descent restart); if d is not downhill (F.d <= 0) it restarts with d = F.
- * Line search along d without the energy: the slope of the energy along d at x + t d is
- * -s(t), s(t) = F(x + t d).d, and s(0) > 0. The search keeps lo (s > 0, downhill still) and,
- * once found, hi (s < 0, uphill), and takes secant steps: between lo and hi (interpolation,
- * kept at least a tenth of the bracket from either end), or past lo by extrapolation from the
- * last two points (at most 4 times as far; doubling where the slope is not falling). A bracket
- * from s > 0 to s < 0 holds a minimum along d, the first one from x; the step is accepted when
- * |s(t)| <= 0.1 s(0) (the curvature condition of strong Wolfe with sigma = 0.1, the usual
- * choice for CG), or when t reaches the step cap. On a quadratic energy s is linear in t and
- * the secant step is exact: two evaluations per iteration, as LAMMPS's quadratic line search.
- * Without the energy no sufficient-decrease test is made; the bracket is what keeps the search
- * at a minimum (and not a maximum) along d.
- * Step cap: no node moves by more than DMAX = 0.1 lattice spacings in one line search (LAMMPS's
- * dmax 0.1): a long step across a floppy film could reach another basin (spec section 8).
- * The first trial step is the last search's final step (or 1, the first time), capped.
- * Stops at the first evaluation with fmax < ftol. Sums over nodes in canonical order
- * (bit-reproducible). `updates` counts force evaluations after the first. A line search that
- * has not converged after LS_MAX evaluations takes its last point and restarts with d = F. */
+ * Line search: the slope of the energy along d at x + t d is -s(t), s(t) = F(x + t d).d, and
+ * s(0) > 0. The search keeps lo (s > 0, downhill still) and, once found, hi (s < 0, uphill), and
+ * takes secant steps: between lo and hi (kept at least a tenth of the bracket from either end),
+ * or past lo by extrapolation from the last two points (at most 4 times as far; doubling where
+ * the slope is not falling). A bracket from s > 0 to s < 0 holds a minimum along d, the first
+ * one from x: without the energy no sufficient-decrease test is made, and the bracket is what
+ * keeps the search at a minimum and not a maximum. The step is accepted when |s(t)| <= ETA s(0)
+ * (the curvature condition of strong Wolfe, the usual choice for CG), or when t reaches the
+ * step cap. On a quadratic energy s is linear in t and the secant step is exact.
+ * Step cap: no node moves by more than DMAX lattice spacings in one line search (LAMMPS's dmax):
+ * a long step across the floppy film could reach another equilibrium. The first trial step is
+ * the last search's final step (or 1, the first time), capped. A line search that has not
+ * converged after LS_MAX evaluations takes its last point and restarts with d = F.
+ * Stops at the first evaluation with fmax < ftol. Sums over nodes in canonical order.
+ * `updates` counts force evaluations after the first. */
 #include "sim.h"
 
 #include <math.h>

@@ -1,22 +1,21 @@
 /* relax_fire.c - solver fire: FIRE, the "fast inertial relaxation engine" of Bitzek, Koskinen,
- * Gaehler, Moseler and Gumbsch (Phys. Rev. Lett. 97, 170201, 2006), for criterion force only.
+ * Gaehler, Moseler and Gumbsch (Phys. Rev. Lett. 97, 170201, 2006), for criterion force only
+ * (no slip). Where it lands against the paper's scheme: docs/performance.md, "Criterion force:
+ * FIRE and nonlinear CG".
  *
- * Unit-mass molecular dynamics with a velocity that is steered towards the force and reset to
- * zero whenever it points uphill (power P = F.v <= 0), with an adaptive time step. The MD step
- * is semi-implicit Euler (v += F dt, then x += v dt), with the velocity mixing after the kick and
- * the half step back on P <= 0, as in "FIRE 2.0" (Guenole et al., Comput. Mater. Sci. 175,
- * 109584, 2020), which found it more robust than velocity Verlet for FIRE. Parameters: the
- * standard ones of both papers, N_min = 5, f_inc = 1.1, f_dec = 0.5, alpha_start = 0.1,
- * f_alpha = 0.99, dt_max = 10 dt_start, dt_min = 0.02 dt_start. The time step is the MD step of
- * FIRE, not the scene's dt: dt_max = 0.5 keeps dt omega_max <= 0.5 sqrt 8 = 1.41 < 2, inside
- * the stability bound of the MD step for the stiffest mode (omega_max^2 <= 8, the bound of
- * cf_scene_validate; no slip), with margin for the inertia FIRE gives it.
- * Why it lands where the paper's gradient flow lands: from rest, FIRE's trajectory is damped
- * dynamics steered along F, and it restarts from rest at every uphill step, so it descends the
- * same energy from the same start; whether it reaches the same minimum of a non-convex energy is
- * not guaranteed and is measured (docs/performance.md: bench-solvers, bench_equilibrium).
- * Stops at the first evaluation with fmax < ftol (criterion force). Sums run over nodes in
- * canonical order (bit-reproducible). `updates` counts force evaluations after the first. */
+ * Unit-mass dynamics whose velocity is steered towards the force and reset to zero whenever it
+ * points uphill (power P = F.v <= 0), with an adaptive time step. The MD step is semi-implicit
+ * Euler (v += F dt, then x += v dt), with the velocity mixing after the kick and the half step
+ * back on P <= 0, as in "FIRE 2.0" (Guenole et al., Comput. Mater. Sci. 175, 109584, 2020),
+ * which found it more robust than velocity Verlet for FIRE. Parameters: the standard ones of
+ * both papers. The time step is FIRE's own, not the scene's dt: dt_max = 0.5 keeps
+ * dt omega_max <= 0.5 sqrt 8 < 2, inside the stability bound of the MD step for the stiffest
+ * mode (omega_max^2 <= 8 k, the bound of cf_scene_validate), with margin for the inertia.
+ * From rest, FIRE's trajectory is damped dynamics steered along F that restarts from rest at
+ * every uphill step, so it descends the same energy from the same start as the paper's flow;
+ * that it reaches the same minimum of a non-convex energy is not guaranteed.
+ * Stops at the first evaluation with fmax < ftol. Sums run over nodes in canonical order.
+ * `updates` counts force evaluations after the first. */
 #include "sim.h"
 
 #include <math.h>

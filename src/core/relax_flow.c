@@ -1,74 +1,27 @@
-/* relax_flow.c - solver flow: the paper's relaxation (relax_paper.c) in larger steps.
+/* relax_flow.c - solvers flow and flow2: the paper's relaxation in larger steps. The paper's
+ * update x <- x + F h0, h0 = dt^2, is forward Euler of the flow x' = F(x); flow takes Euler
+ * steps h = m h0, m = 1..flow_m, flow2 second-order steps of m paper updates, and both stop
+ * where the paper's scheme would (docs/performance.md, "Solver flow", "Solver flow2", "flow with
+ * the other readings", says how and how well).
  *
- * The paper's update x <- x + F dt^2 is forward Euler, with step h0 = dt^2, of the overdamped
- * flow x' = F(x). This solver integrates the same flow with steps h = m h0, m = 1..flow_m, and
- * stops where the paper's scheme would:
- *  - criterion stagnation: the paper stops at the first update with |fmax(k) - fmax(k-1)| < ftol.
- *    After a step of m updates' worth, d = (fmax(k) - fmax(k-1)) / m estimates that per-update
- *    change, and the solver stops when |d| < ftol (for m = 1 the paper's own test, bit for bit).
- *    Since a long step could jump past the first such update, m is chosen from a prediction:
- *    d of the last two steps gives its rate of change r per update; the distance in updates to
- *    |d| = ftol is extrapolated linearly, and the next step covers at most half of it (down to
- *    m = 1, exact paper updates, for the last few). Where |d| is not shrinking, m doubles, up to
- *    flow_m. d decays roughly exponentially, so the linear (secant) extrapolation reaches the
- *    tolerance early: it errs towards small steps.
- *  - criterion stagnation_rel: the same with the threshold ftol fmax(k-1) (per update: stop when
- *    |d| < ftol fmax(k-1); m = 1 is the paper's test bit for bit), and the prediction aims at
- *    the threshold ftol fmax of now. That threshold moves too, by ftol d per update, which the
- *    prediction leaves out: while fmax falls the threshold falls and the stop comes later than
- *    predicted (small steps again); while it rises, earlier by a factor 1 + ftol d / |r|, far
- *    inside the halving of the predicted distance unless |d| itself changes at a relative rate
- *    below ftol.
- *  - criterion force: fmax < ftol does not depend on the step; m doubles up to flow_m (Euler at
- *    a fixed large stable step).
- *  - fixed_updates = N: no test at all, as in the paper's scheme; the steps add up to exactly N
- *    paper updates: m doubles up to flow_m but never beyond half of what is left, so the steps
- *    halve towards the end and the last one or two are single paper updates (the relaxation's
- *    fmax_prev is then fmax one paper update before the end, as for the paper's scheme).
- * The first step of every relaxation is m = 1, so a relaxation that the paper's scheme stops
- * after one update (as it does late in a run) is the paper's, bit for bit; with flow_m = 1 every
- * step is, and the whole run is the paper scheme's (verify/check_solvers.c and, for
- * the readings, check_readings.c check the hash).
- * Steps are taken only where cf_scene_validate allows them: flow_m dt^2 times the stiffness
- * bound <= 1 for stagnation, stagnation_rel and fixed_updates (every mode decays without
- * oscillating, as under the paper's scheme: successive maxima compare as they do there, and
- * after N updates' worth no mode has the wrong sign), < 2 for force (stable).
- * Slip: cfi_forces applies the sliding rule (slip_site = substrate: a substrate node; bottom: the
- * x of a row-1 node) at the start of each step, as the paper's scheme does at each update. A
- * sliding node's own x stiffness k (its neighbours held) is within the bound, so h k <= 1: under
- * the gate (driven by Fx) a step leaves Fx' = Fx (1 - h k), of the same sign; under Coulomb
- * (driven by Fx - vth) Fx' >= vth. A large step never throws a node past its rest point or,
- * under Coulomb, past the threshold; the gate stops it up to h k |Fx| late in force (the paper:
- * h0 k |Fx|), the same O(m h0) error as everywhere else.
- * `updates` counts steps, i.e. force evaluations after the first, not paper updates.
- *
- * Solver flow2: the same, but a step of m > 1 updates is second order (Heun-like):
- *   x1 = x + h F(x),  x <- x + h ((1 - c) F(x) + c F(x1)),  h = m dt^2,  c = (m - 1) / (2 m),
- * two force evaluations, both counted in `updates`. For the linearised flow x' = -A x, m paper
- * updates multiply by (1 - h0 A)^m = 1 - m h0 A + m (m - 1)/2 h0^2 A^2 - ..., and this step by
- * 1 - h A + c h^2 A^2: the same to second order in h0 A (c m^2 = m (m - 1)/2), so the error
- * against the paper's end point falls from O(m) to O(m^2 h0) per unit flow time. A step of m = 1
- * is the paper's update, bit for bit, as in flow. Its amplification g(z) = 1 - z + c z^2 of a
- * mode with z = h lambda lies in [0, 1) for z <= 1 and in (-1, 1) for z < 2 (c <= 1/2, and
- * c >= 1/4 for m >= 2), so flow's bounds on flow_m hold unchanged.
- * With the trajectory that close, the stopping update dominates the error: where a step of
- * m > 1 meets the stagnation test (the prediction above missed the stop), or where the per-update
- * change d of the max force changes sign between two steps (fmax turned from falling to rising or
- * back: |d| passed through zero inside the step, so the paper's |fmax(k) - fmax(k-1)| < ftol may
- * have fired there although neither end of the step shows it), flow2 goes back to the step's
- * start and takes single paper updates until the paper's own test fires (at most m more
- * evaluations, plus one to recompute the forces there, all counted).
- * Gate rule (either slip site): where the node with the max force switches between pinned and
- * sliding, fmax jumps within one update and the paper's test may fire on the jump (gate_switch
- * says when; it is frequent with slip_site = bottom, whose row-1 nodes carry the adhesion
- * springs' large forces). flow2 checks for such a switch at the step's predictor and end, goes
- * back and takes the step's m updates singly; if the paper's test has not fired by then, long
- * steps resume. (In every run measured the predictor's check is the one that fires: removing
- * the end's check changed no test, hash or update count. It stays for a node that switches
- * between the predictor's point and the end of a step, which the predictor cannot see.)
- * flow (no saved start) cannot go back: it steps over these stops, which is why it departs
- * from the paper's break history more often with slip_site = bottom (docs/performance.md,
- * "flow with the other readings"). */
+ * Stops. stagnation: d = (fmax(k) - fmax(k-1)) / m estimates the paper's per-update change, and
+ * the solver stops when |d| < ftol (stagnation_rel: < ftol fmax(k-1)); m is chosen so that a
+ * step covers at most half the predicted distance to that stop (next_m), down to single paper
+ * updates. force: m doubles up to flow_m. fixed_updates = N: the steps add up to exactly N paper
+ * updates, halving towards the end. A step of m = 1 is the paper's update bit for bit, and the
+ * first step of every relaxation is one, so flow_m = 1 is the paper's run.
+ * flow2: x1 = x + h F(x), x <- x + h ((1 - c) F(x) + c F(x1)), c = (m - 1) / (2 m), which is m
+ * paper updates to second order in h0 (two evaluations, both counted); its amplification of a
+ * mode, 1 - z + c z^2 with z = h lambda, lies in [0, 1) for z <= 1 and in (-1, 1) for z < 2, so
+ * flow's bounds hold. flow2 goes back to a step's start and takes single paper updates where the
+ * paper's stop may lie inside the step: the stagnation test met by a long step, d changing sign
+ * between two steps, or (gate rule) a switch between pinned and sliding of the node with the max
+ * force (gate_switch), looked for at the predictor and at the end of the step.
+ * Invariants: cf_scene_validate allows only flow_m dt^2 bound <= 1 (stagnation, stagnation_rel,
+ * fixed_updates: every mode decays without oscillating, as under the paper's scheme) or < 2
+ * (force: stable); a sliding node's own stiffness is within the bound, so a step never throws
+ * it past its rest point or, under Coulomb, past the threshold. `updates` counts force
+ * evaluations after the first, not paper updates. */
 #include "sim.h"
 
 #include <math.h>
@@ -76,8 +29,8 @@
 static int gate_switch(cf_sim *sim, double f2_start, double f2_end);
 
 /* flow2: one second-order step of h = m dt^2 (m > 1), from the forces at the current positions
- * (in fx, fy; f2 their max squared). Scratch: cf_solver_aux arrays 0-3 hold the start positions
- * and forces. *switched: with gate, whether gate_switch saw a switch at the predictor's point
+ * (in fx, fy; f2 their max squared). Scratch arrays 0-3 hold the start positions and
+ * forces. *switched: with gate, whether gate_switch saw a switch at the predictor's point
  * (a node that slides there for a single update and is pinned again at the end of the step is
  * seen only there). */
 static cf_status move2(cf_sim *sim, double h, double c, int gate, double f2, int *switched)
@@ -132,10 +85,10 @@ static void restore(cf_sim *sim)
  * while it held the max force at one of the two (f2_start, f2_end: the max node force squared
  * there)? When the node with the max force switches, fmax jumps in one update by about
  * vth^2 / (2 fmax) (its Fx, zeroed while pinned, is at least vth once sliding), and the paper's
- * |fmax(k) - fmax(k-1)| < ftol can fire at that update: with vth = 1e-4 the jump is ~2e-7 at
- * fmax 0.025, against ftol = 1e-7. A step of m updates sums the jump with m updates of change
- * and cannot see it. (Coulomb starts a node from Fx - vth = 0: no jump.) The start forces are
- * those move2 saved; a pinned node's Fx is exactly 0 (relax_paper.c zeroes it). */
+ * |fmax(k) - fmax(k-1)| < ftol can fire at that update, since the jump can be of the order of
+ * ftol. A step of m updates sums the jump with m updates of change and cannot see it. (Coulomb
+ * starts a node from Fx - vth = 0: no jump.) The start forces are those move2 saved; a pinned
+ * node's Fx is exactly 0 (forces.c zeroes it). */
 static int gate_switch(cf_sim *sim, double f2_start, double f2_end)
 {
     const int first = sim->slip_bottom ? sim->L : 0, L = sim->L;

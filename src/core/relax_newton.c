@@ -1,62 +1,52 @@
 /* relax_newton.c - solver newton: a shifted, projected-Hessian Newton method with a banded
- * Cholesky solve, for criterion force only (no slip: the substrate is fixed).
+ * Cholesky solve, for criterion force only (no slip: the substrate is fixed). Why it is built
+ * so, and what it costs: docs/performance.md, "Criterion force: projected-Hessian Newton".
  *
  * Step. With F the net force (= -grad E) at x and K the Hessian of the spring energy, each
- * iteration solves (K+ + mu I) s = F and moves x <- x + t s (t <= 1, below). K+ is K with every
+ * iteration solves (K+ + mu I) s = F and moves x <- x + t s (t <= 1). K+ is K with every
  * spring's block made positive semi-definite: a spring with d = x_b - x_a, len = |d|, u = d/len
- * has the block k [u u^T + (1 - l0/len)(I - u u^T)] on (a, a) and (b, b), minus it on (a, b);
- * its transverse factor 1 - l0/len is negative when the spring is compressed, and is clipped to
- * 0. K+ is then a sum of semi-definite terms, so K+ + mu I is positive definite for every mu > 0
- * (zero modes - a piece cut off by cracks, the floppy shear of the lattice, spec section 8 - get
- * mu; broken springs have k = 0 and add nothing).
- * Why this stays in the gradient flow's basin: (K + mu I) s = F is one linearised backward-Euler
- * step of the paper's flow x' = F(x) with time step 1/mu. A large mu is a short, safe step along
- * the flow (the first step of every relaxation is MU_START = 1: one time unit, about 4e4 paper
- * updates at dt = 0.005); mu falls only while the energy model predicts the step well, so the
- * time step grows as the residual shrinks (pseudo-transient continuation), but never beyond
- * 1/MU_MIN = 100 time units. That floor is what keeps whole runs on the paper's break history:
- * after a break the film slides along floppy directions, and where it stops on that manifold
- * depends on the path; with pure Newton at the end (floor 1e-8) the T = 1 equilibrium is the
- * same, but near-mirror pairs break the other way (measured in docs/performance.md: 1e-2 is the
- * cheapest floor that keeps the paper's history on both criterion-force benchmark films). It
- * also makes the end of a relaxation converge linearly, not quadratically, in the softest modes:
- * that is newton's cost. The step control of Levenberg-Marquardt (Nielsen's update: K. Madsen,
- * H. B. Nielsen, O. Tingleff, "Methods for non-linear least squares problems", 2004, eq. 2.21):
+ * has the block k [u u^T + (1 - l0/len)(I - u u^T)] on (a, a) and (b, b), minus it on (a, b),
+ * and its transverse factor 1 - l0/len, negative when the spring is compressed, is clipped to 0.
+ * K+ is a sum of semi-definite terms, so K+ + mu I is positive definite for every mu > 0 (zero
+ * modes, a piece cut off by cracks or the floppy shear of the lattice, get mu; broken springs
+ * have k = 0 and add nothing).
+ * Why it stays in the gradient flow's basin: (K + mu I) s = F is one linearised backward-Euler
+ * step of the paper's flow x' = F(x) with time step 1/mu. Every relaxation starts with the short
+ * step MU_START; mu falls only while the energy model predicts the step well (Levenberg-
+ * Marquardt with Nielsen's update: K. Madsen, H. B. Nielsen, O. Tingleff, "Methods for
+ * non-linear least squares problems", 2004, eq. 2.21), and never below MU_MIN, which keeps a
+ * whole run on the paper's path along the floppy directions after a break (the price: the
+ * softest modes converge linearly):
  *   predicted decrease  pred = t F.s - t^2/2 s.K+.s,  s.K+.s = F.s - mu s.s,
  *   actual decrease     act = E(x) - E(x + t s),  rho = act / pred,
  *   rho > 0: accept, mu <- mu max(1/3, 1 - (2 rho - 1)^3), nu = 2 (mu >= MU_MIN);
  *   else:    reject (back to x), mu <- mu nu, nu <- 2 nu.
  * Where pred is below the rounding of the energy sum (NOISE E), act is noise: the step is
- * accepted when it lowers the sum of squared node forces instead.
- * Trust region: no node moves by more than DMAX = 0.1 spacings in one step (t < 1 scales the
- * step down; CG's and LAMMPS's dmax): a long step across the floppy film could reach another
- * basin (spec section 8).
- * A factorization that meets a pivot below mu/2 (in exact arithmetic every pivot of K+ + mu I is
- * at least mu: only rounding, or a Hessian that is not what it should be, gets there) is retried
- * with mu * 10; beyond MU_MAX the relaxation stops with CF_ERR_DIVERGED (no shift makes a step).
- * So does a run of rejected steps that raises mu beyond MU_MAX (seen where ftol is below what
- * rounding lets the forces reach: without this stop mu would reach inf and every later
- * evaluation would be wasted up to max_updates).
+ * accepted when it lowers the sum of squared node forces instead. No node moves by more than
+ * DMAX in one step (t < 1 scales it down, as CG's line search): a long step across the floppy
+ * film could reach another equilibrium. A factorization that meets a pivot below mu/2 (in
+ * exact arithmetic each is at least mu: only rounding, or a Hessian that is not what it should
+ * be, gets there) is retried with mu * MU_RAISE; beyond MU_MAX, or when rejected steps raise mu
+ * beyond it (ftol below what rounding lets the forces reach), the relaxation stops with
+ * CF_ERR_DIVERGED rather than spend every evaluation up to max_updates.
  *
  * Band. The unknowns are the positions of rows 1..H, node-major (x_n, y_n), the nodes column by
  * column when H <= L (node (i, j) at i H + j - 1: neighbours 1 or H apart) and row by row
- * otherwise (j - 1) L + i: the half-bandwidth is bw = 2 min(L, H) + 1 (a horizontal or vertical
- * neighbour's y is at most that many unknowns away). The lower band is stored by rows, row r
- * holding columns r - bw .. r: n (bw + 1) doubles for n = 2 H L unknowns (L = 20 H = 8: 320 x 18,
- * 46,080 bytes; L = 80 H = 12: 1920 x 26, 399,360 bytes; row-major order would need 107,520 and
- * 2,488,320). Cholesky by rows (Banachiewicz), n bw^2 / 2 multiply-adds, in a fixed order.
- * Scratch (cf_solver_aux): arrays 0-1 the right-hand side and step (n doubles), 2-3 the positions
- * before a trial step, 4.. the band.
+ * otherwise ((j - 1) L + i): the half-bandwidth is bw = 2 min(L, H) + 1. The lower band is
+ * stored by rows, row r holding columns r - bw .. r: n (bw + 1) doubles for n = 2 H L unknowns.
+ * Cholesky by rows (Banachiewicz), n bw^2 / 2 multiply-adds, in a fixed order.
+ * Scratch: arrays 0-1 the right-hand side and step (n doubles), 2-3 the positions before a
+ * trial step, 4.. the band.
  *
- * Stops at the first force evaluation with fmax < ftol (criterion force), whether its step is
- * then accepted or not. `updates` counts force evaluations after the first, a rejected step's
- * (and the one that restores the forces at the point it returns to) included. */
+ * Stops at the first force evaluation with fmax < ftol, whether its step is then accepted or
+ * not. `updates` counts force evaluations after the first, a rejected step's (and the one that
+ * restores the forces at the point it returns to) included. */
 #include "sim.h"
 
 #include <math.h>
 
 #define MU_START 1.0 /* first step: backward Euler over one time unit of the flow */
-#define MU_MIN 1e-2  /* floor of the shift: pseudo-time steps of at most 100 (above) */
+#define MU_MIN 1e-2  /* floor of the shift: pseudo-time steps of at most 1/MU_MIN */
 #define MU_MAX 1e12  /* a Hessian no shift below this factors: give up */
 #define MU_RAISE 10.0 /* after a failed factorization */
 #define DMAX 0.1     /* max node displacement per step, lattice spacings */

@@ -1,5 +1,7 @@
 /* sim.h - private to the core (and to white-box tests in verify/): the simulation state that
- * lives in the workspace, and the functions the core's files share. */
+ * lives in the workspace, and the functions the core's files share. Those are cfi_: global
+ * only so that the library's objects can call each other, and no part of the API
+ * (verify/check_symbols.sh lets the library export no other cf_ name than clayfilm.h's). */
 #ifndef CF_SIM_H
 #define CF_SIM_H
 

@@ -1,5 +1,6 @@
 /* topology.c - pieces of the sample by union-find over intact springs, completion of a crack,
- * of peeling and of a horizontal crack (spec section 6), and crack counts by four definitions:
+ * of peeling and of a horizontal crack (docs/model.md, Outcomes), and crack counts by four
+ * definitions (docs/model.md, Crack counts and widths):
  *   cracks_top     openings in the top row: maximal runs of broken top-row springs;
  *   cracks_through clusters of broken springs that reach every sample row;
  *   cracks_half    clusters of broken springs that reach at least ceil(H/2) rows;
