@@ -488,16 +488,6 @@ void cfi_update_positions(cf_sim *sim, double h)
     }
 }
 
-/* One force evaluation of any solver: the forces at the current positions (cfi_forces), their max
- * node force squared (*f2) and plain (*f), and the fault they show, if any (cfi_check_force):
- * every evaluation is checked, so no solver can go on from a NaN or a diverged state. */
-cf_status cfi_evaluate(cf_sim *sim, double *f2, double *f)
-{
-    *f2 = cfi_forces(sim);
-    *f = SQRT(*f2);
-    return cfi_check_force(*f2);
-}
-
 /* The start of every solver's relaxation: cfi_evaluate, recorded as the relaxation's first. */
 cf_status cfi_relax_begin(cf_sim *sim, double *f2, double *f)
 {
@@ -515,15 +505,6 @@ void cfi_relax_end(cf_sim *sim, int64_t n, double prev, double f)
     sim->last_relax.fmax_last = f;
     sim->updates += n;
     sim->fmax = f;
-}
-
-/* A max node force squared that is NaN (or from an infinite force) or beyond CF_FORCE_LIMIT is
- * a fault of the relaxation, never a state to go on from. Shared by every solver. */
-cf_status cfi_check_force(double f2)
-{
-    if (f2 != f2) return CF_ERR_NAN;
-    if (f2 > CF_FORCE_LIMIT * CF_FORCE_LIMIT) return CF_ERR_DIVERGED;
-    return CF_OK;
 }
 
 /* Array a of the solver scratch (`nodes` doubles, 16-byte aligned; the solver table in relax.c

@@ -67,14 +67,6 @@ static double next_step(double lo, double slo, int bracketed, double hi, double 
     return t < tmax ? t : tmax;
 }
 
-/* Scratch: the direction d, the line search's origin and the old force (x and y of each). */
-int cfi_cg_scratch_arrays(int L, int H)
-{
-    (void)L;
-    (void)H;
-    return 6;
-}
-
 cf_status cfi_relax_cg(cf_sim *sim)
 {
     const double tol = sim->sc.ftol;

@@ -29,14 +29,6 @@
 #define DT_MAX (10.0 * DT_START)
 #define DT_MIN (0.02 * DT_START)
 
-/* Scratch: the velocities vx, vy. */
-int cfi_fire_scratch_arrays(int L, int H)
-{
-    (void)L;
-    (void)H;
-    return 2;
-}
-
 cf_status cfi_relax_fire(cf_sim *sim)
 {
     const double tol = sim->sc.ftol;

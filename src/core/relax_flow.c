@@ -121,14 +121,6 @@ static int64_t next_m(int stagnation, int64_t mmax, double thr, double d, int64_
     return u >= (double)grow ? grow : (int64_t)u;
 }
 
-/* Scratch of flow2 (flow has none): the positions and forces at the start of a step. */
-int cfi_flow2_scratch_arrays(int L, int H)
-{
-    (void)L;
-    (void)H;
-    return 4;
-}
-
 cf_status cfi_relax_flow(cf_sim *sim)
 {
     const double dt2 = sim->sc.dt * sim->sc.dt, tol = sim->sc.ftol;

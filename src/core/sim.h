@@ -92,15 +92,34 @@ double cfi_forces(cf_sim *sim);
 /* forces.c, the kernel: x <- x + F h for every node that can move (rows 1..H, and row 0 with
  * slip): the paper's update with h = dt^2 (flow takes it with h = m dt^2). */
 void cfi_update_positions(cf_sim *sim, double h);
-/* forces.c, the toolkit of every solver: one force evaluation (forces, max force squared and
- * plain, and its fault if any); the same at the start of a relaxation, recorded as its
- * fmax_first; the record of its end (n updates); the fault of a max node force squared
- * (CF_OK, CF_ERR_NAN or CF_ERR_DIVERGED); array a of the solver scratch. */
-cf_status cfi_evaluate(cf_sim *sim, double *f2, double *f);
+/* forces.c, the toolkit of every solver: a force evaluation at the start of a relaxation,
+ * recorded as its fmax_first (cfi_evaluate below); the record of its end (n updates or
+ * evaluations, the last two force maxima, the run's update count); array a of the solver
+ * scratch. */
 cf_status cfi_relax_begin(cf_sim *sim, double *f2, double *f);
 void cfi_relax_end(cf_sim *sim, int64_t n, double prev, double f);
-cf_status cfi_check_force(double f2);
 double *cfi_solver_scratch(cf_sim *sim, int a);
+
+/* The toolkit's two functions that a solver calls once per update, defined here so that they
+ * inline into its loop as they would in forces.c. A max node force squared that is NaN (or from
+ * an infinite force) or beyond CF_FORCE_LIMIT is a fault of the relaxation, never a state to go
+ * on from: CF_ERR_NAN or CF_ERR_DIVERGED. */
+static inline cf_status cfi_check_force(double f2)
+{
+    if (f2 != f2) return CF_ERR_NAN;
+    if (f2 > CF_FORCE_LIMIT * CF_FORCE_LIMIT) return CF_ERR_DIVERGED;
+    return CF_OK;
+}
+
+/* One force evaluation of any solver: the forces at the current positions (cfi_forces), their
+ * max node force squared (*f2) and plain (*f), and the fault they show, if any: every
+ * evaluation is checked, so no solver can go on from a NaN or a diverged state. */
+static inline cf_status cfi_evaluate(cf_sim *sim, double *f2, double *f)
+{
+    *f2 = cfi_forces(sim);
+    *f = SQRT(*f2);
+    return cfi_check_force(*f2);
+}
 
 /* relax.c, the dispatcher: relax with the scene's solver (fills sim->last_relax), and the node
  * arrays of solver scratch a scene's solver needs. */
@@ -108,15 +127,11 @@ cf_status cfi_relax(cf_sim *sim);
 int cfi_solver_scratch_arrays(const cf_scene *s);
 
 /* The solvers, leaves that use the kernel and toolkit only; relax.c's table calls them. Each
- * relaxes until its criterion holds; the scratch functions give its node arrays of scratch for
- * an L x H film. */
+ * relaxes until its criterion holds; newton's scratch depends on the film (its band). */
 cf_status cfi_relax_paper(cf_sim *sim);  /* relax_paper.c */
 cf_status cfi_relax_flow(cf_sim *sim);   /* relax_flow.c: solvers flow and flow2 */
-int cfi_flow2_scratch_arrays(int L, int H);
 cf_status cfi_relax_fire(cf_sim *sim);   /* relax_fire.c */
-int cfi_fire_scratch_arrays(int L, int H);
 cf_status cfi_relax_cg(cf_sim *sim);     /* relax_cg.c */
-int cfi_cg_scratch_arrays(int L, int H);
 cf_status cfi_relax_newton(cf_sim *sim); /* relax_newton.c */
 int cfi_newton_scratch_arrays(int L, int H);
 
