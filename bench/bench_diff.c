@@ -8,6 +8,7 @@
  * positions, the status and the relaxation record. Exit status 1 on the first difference. */
 #define _POSIX_C_SOURCE 199309L /* bench.h: clock_gettime */
 #include "bench.h"
+#include "forces.h"
 
 #include <math.h>
 #include <stdio.h>

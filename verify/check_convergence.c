@@ -6,7 +6,7 @@
  * Every relaxation here starts from the state after drying step 1: the top row's horizontal
  * springs at d_1, every other spring at natural length 1, the undeformed unit lattice. */
 #include "runner.h"
-#include "sim.h"
+#include "forces.h" /* white-box: the kernel, and sim.h */
 
 #include <math.h>
 #include <stdlib.h>

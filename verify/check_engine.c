@@ -11,7 +11,7 @@
  * force-criterion run uses dt = 0.2 (updates scale as 1/dt^2; 2.5e6 updates in all). "tiny"
  * is L = 8, H = 1, which cracks through at T = 7 (7e5 updates): the cheap run for the quick tier. */
 #include "runner.h"
-#include "sim.h"
+#include "forces.h" /* white-box: the kernel, and sim.h */
 
 #include <math.h>
 #include <stdlib.h>

@@ -14,7 +14,7 @@
  * broken sets. White box through sim.h, plus the scene parser for the new keys. */
 #include "runner.h"
 #include "scene_file.h"
-#include "sim.h"
+#include "forces.h" /* white-box: the kernel, and sim.h */
 
 #include <math.h>
 #include <stdlib.h>

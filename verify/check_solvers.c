@@ -11,6 +11,7 @@
 
 #include "runner.h"
 #include "scene_file.h"
+#include "forces.h" /* white-box: the kernel */
 #include "sim.h" /* white-box: positions, break history, the relaxation record */
 
 typedef cft_sim run;

@@ -9,7 +9,7 @@
  * g = ((right - left) + up) - down, a missing spring contributing +0.0. A different order or
  * formula is caught by the bit comparison; a wrong formula also by the order-free checks. */
 #include "runner.h"
-#include "sim.h"
+#include "forces.h" /* white-box: the kernel, and sim.h */
 
 #include <math.h>
 #include <stdlib.h>

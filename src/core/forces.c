@@ -22,7 +22,7 @@
  *    z[l] = sum of (f2 - f2), +0 while every f2 is finite and NaN once one is not; both are
  *    exact in any order, so they vectorise (fmax_of reproduces the scalar result).
  * Lattices narrower than NARROW nodes take a plain path: a chunk could span three rows there. */
-#include "sim.h"
+#include "forces.h"
 
 #include <math.h>
 

@@ -19,7 +19,7 @@
  * converged after LS_MAX evaluations takes its last point and restarts with d = F.
  * Stops at the first evaluation with fmax < ftol. Sums over nodes in canonical order.
  * `updates` counts force evaluations after the first. */
-#include "sim.h"
+#include "forces.h"
 
 #include <math.h>
 

@@ -16,7 +16,7 @@
  * that it reaches the same minimum of a non-convex energy is not guaranteed.
  * Stops at the first evaluation with fmax < ftol. Sums run over nodes in canonical order.
  * `updates` counts force evaluations after the first. */
-#include "sim.h"
+#include "forces.h"
 
 #include <math.h>
 

@@ -22,7 +22,7 @@
  * (force: stable); a sliding node's own stiffness is within the bound, so a step never throws
  * it past its rest point or, under Coulomb, past the threshold. `updates` counts force
  * evaluations after the first, not paper updates. */
-#include "sim.h"
+#include "forces.h"
 
 #include <math.h>
 

@@ -41,7 +41,7 @@
  * Stops at the first force evaluation with fmax < ftol, whether its step is then accepted or
  * not. `updates` counts force evaluations after the first, a rejected step's (and the one that
  * restores the forces at the point it returns to) included. */
-#include "sim.h"
+#include "forces.h"
 
 #include <math.h>
 

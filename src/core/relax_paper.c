@@ -1,6 +1,6 @@
 /* relax_paper.c - the paper's relaxation (docs/model.md, Relaxation): the update
  * x <- x + F dt^2 of the kernel (forces.c), repeated until the scene's criterion holds. */
-#include "sim.h"
+#include "forces.h"
 
 /* Relax until the criterion holds. fmax(k) is the max node force after k updates.
  *   force:      stop at the first k with fmax(k) < ftol;

@@ -86,40 +86,7 @@ double cfi_spring_strain(const cf_sim *sim, int s); /* (len - l) / l */
  * *saturated = 1 when every layer is within dry_tol of d_min. */
 int cfi_drying_apply(cf_sim *sim, int T, int *saturated);
 
-/* forces.c, the kernel: forces at the current positions into fx, fy (and sfx, sfy); returns
- * the max node force squared over the nodes that can move. */
-double cfi_forces(cf_sim *sim);
-/* forces.c, the kernel: x <- x + F h for every node that can move (rows 1..H, and row 0 with
- * slip): the paper's update with h = dt^2 (flow takes it with h = m dt^2). */
-void cfi_update_positions(cf_sim *sim, double h);
-/* forces.c, the toolkit of every solver: a force evaluation at the start of a relaxation,
- * recorded as its fmax_first (cfi_evaluate below); the record of its end (n updates or
- * evaluations, the last two force maxima, the run's update count); array a of the solver
- * scratch. */
-cf_status cfi_relax_begin(cf_sim *sim, double *f2, double *f);
-void cfi_relax_end(cf_sim *sim, int64_t n, double prev, double f);
-double *cfi_solver_scratch(cf_sim *sim, int a);
-
-/* The toolkit's two functions that a solver calls once per update, defined here so that they
- * inline into its loop as they would in forces.c. A max node force squared that is NaN (or from
- * an infinite force) or beyond CF_FORCE_LIMIT is a fault of the relaxation, never a state to go
- * on from: CF_ERR_NAN or CF_ERR_DIVERGED. */
-static inline cf_status cfi_check_force(double f2)
-{
-    if (f2 != f2) return CF_ERR_NAN;
-    if (f2 > CF_FORCE_LIMIT * CF_FORCE_LIMIT) return CF_ERR_DIVERGED;
-    return CF_OK;
-}
-
-/* One force evaluation of any solver: the forces at the current positions (cfi_forces), their
- * max node force squared (*f2) and plain (*f), and the fault they show, if any: every
- * evaluation is checked, so no solver can go on from a NaN or a diverged state. */
-static inline cf_status cfi_evaluate(cf_sim *sim, double *f2, double *f)
-{
-    *f2 = cfi_forces(sim);
-    *f = SQRT(*f2);
-    return cfi_check_force(*f2);
-}
+/* forces.h: the kernel and the toolkit of the solvers (forces.c). */
 
 /* relax.c, the dispatcher: relax with the scene's solver (fills sim->last_relax), and the node
  * arrays of solver scratch a scene's solver needs. */
