@@ -5,8 +5,8 @@
 #                         print flash/RAM figures and the workspace for L=20,H=8 and L=80,H=12
 #   make workspace-bytes  the host's cf_workspace_bytes() for the same sizes
 # The Cortex-M4's FPU is single precision: every double operation is libgcc's soft-double
-# (correctly rounded). The workspace depends on the ABI (4-byte pointers, short enums of the
-# bare-metal EABI), so it is measured by verify/port/workspace_bytes.c built with the same
+# (correctly rounded). The workspace depends on the ABI (4-byte pointers, field alignment of
+# the bare-metal EABI), so it is measured by verify/port/workspace_bytes.c built with the same
 # arm-none-eabi toolchain in ARM mode (same ABI and data layout) and run under qemu-arm with
 # semihosting; cortex_m4_main.c is then compiled with that exact figure as its static buffer.
 .PHONY: cortex-m4 workspace-bytes
