@@ -195,8 +195,8 @@ static int parse_args(int argc, char **argv, score_state *s, int *json)
     return 0;
 }
 
-/* Every input into s; 0, or -1 with the message in err. */
-static int read_inputs(score_state *s, char *err, size_t errlen)
+/* Every input into s (score.h). */
+int score_read_inputs(score_state *s, char *err, size_t errlen)
 {
     score_needs table_needs, count_needs;
     int i;
@@ -228,7 +228,7 @@ int score_main(int argc, char **argv)
         return EXIT_CF_INPUT;
     }
     if (parse_args(argc, argv, s, &json)) code = EXIT_CF_USAGE;
-    else if (read_inputs(s, err, sizeof err)) {
+    else if (score_read_inputs(s, err, sizeof err)) {
         fprintf(stderr, "clayfilm score: %s\n", err);
         code = EXIT_CF_INPUT;
     } else if ((json ? score_print_json(stdout, s) : score_print_text(stdout, s)) ||

@@ -97,6 +97,11 @@ void score_verdict(const score_state *s, score_verdict_t *v);
 int score_print_text(FILE *f, const score_state *s);
 int score_print_json(FILE *f, const score_state *s);
 
+/* Read every part s names (table.path, crossover.path, counts.path[], with their specs;
+ * counts.field set, e.g. to PAPER_COUNT_FIELD) into s, which starts zeroed. 0, or -1 with
+ * "file:line: ..." in err. */
+int score_read_inputs(score_state *s, char *err, size_t errlen);
+
 /* `clayfilm score ...`: argv[1] is "score". An exit code of exit_codes.h. */
 int score_main(int argc, char **argv);
 
