@@ -117,6 +117,7 @@ int main(int argc, char **argv)
     suite_checkpoint(&t);
     suite_figures(&t);
     suite_score(&t);
+    suite_paper(&t);
     printf("%d passed, %d failed\n", t.passed, t.failed);
     return t.failed == 0 && t.passed > 0 ? 0 : 1;
 }

@@ -74,5 +74,6 @@ void suite_scale(cft *t);
 void suite_checkpoint(cft *t);
 void suite_figures(cft *t);
 void suite_score(cft *t);
+void suite_paper(cft *t);
 
 #endif

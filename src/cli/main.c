@@ -20,6 +20,7 @@
 #include "run_files.h"
 #include "scene_file.h"
 #include "score.h"
+#include "ledger.h"
 #include "svg.h"
 #include "sweep.h"
 
@@ -385,6 +386,7 @@ int main(int argc, char **argv)
         return sweep_main(argc, argv);
     if (argc >= 2 && !strcmp(argv[1], "strip")) return strip_main(argc, argv);
     if (argc >= 2 && !strcmp(argv[1], "score")) return score_main(argc, argv);
+    if (argc >= 2 && !strcmp(argv[1], "ledger")) return ledger_main(argc, argv);
     rc = parse_args(argc, argv, &a);
     if (rc < 0) return fflush(stdout) ? EXIT_CF_OUTPUT : EXIT_CF_OK;
     if (rc > 0) return rc;
