@@ -12,7 +12,7 @@
 # rewritten only when their content changes; a sweep reruns a row whose scene changed), and an
 # interrupted make paper resumes from the runs already done. Sweeps run one after the other,
 # each with PAPER_J processes (clayfilm sweep -j), with a progress line every 10 s.
-.PHONY: paper paper-quick paper-one paper-docs paper-docs-check
+.PHONY: paper paper-quick paper-one paper-docs
 PRESET ?= paper/lead.scene
 FAST ?= paper/fast.scene
 PAPER_J ?= 2
@@ -99,7 +99,12 @@ $(PD)/ledger.md: $(PAPER_INPUTS) $(B)/clayfilm paper/stack_svg.sh
 paper-one: $(PD)/ledger.md
 endif
 
-# docs/reproduction.md from the default preset's ledger; paper-docs-check fails when they differ.
+# docs/reproduction.md from one preset's ledger (PAPER_DOCS_FROM, default the lead of make paper):
+# its ledger, tables and figures copied into docs/paper/, then the template expanded with them
+# (the quick test paper/reproduction_doc checks that docs/reproduction.md is that expansion).
+PAPER_DOCS_FROM ?= $(PAPER_OUT)/lead
+PAPER_DOCS_FILES = ledger.md ledger.csv tables.md stages.svg phase.svg peeltime.svg cracks.svg
 paper-docs: $(B)/clayfilm
-	$(B)/clayfilm ledger $(PAPER_OUT)/lead --reproduction docs/reproduction.md.in > docs/reproduction.md.tmp
+	@for f in $(PAPER_DOCS_FILES); do cp $(PAPER_DOCS_FROM)/$$f docs/paper/$$f.tmp && mv docs/paper/$$f.tmp docs/paper/$$f || exit 1; done
+	$(B)/clayfilm ledger --expand docs/reproduction.md.in docs/paper > docs/reproduction.md.tmp
 	mv docs/reproduction.md.tmp docs/reproduction.md

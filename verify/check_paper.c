@@ -211,8 +211,8 @@ static void test_fit_by_hand(cft *t)
 }
 
 /* t_d = 1: p p c c (boundary 0.05); t_d = 10: p b c c (the both passed over: 0.04); t_d = 20:
- * p c p c (a step back: no boundary). Row S2 = 0.04: p, b, c (one step in t_d); row 0.06:
- * c, c, p (a step back only). Added out of order: S2 must come out increasing. */
+ * c p c c (a step back, then one step: no boundary). Row S2 = 0.02: p, p, c (one step in t_d);
+ * row 0.04: p, b, p (no change). Added out of order: S2 must come out increasing. */
 static void test_boundary(cft *t)
 {
     static phase_grid g;
@@ -220,7 +220,7 @@ static void test_boundary(cft *t)
     static const struct { double S2; int td; unsigned o; } cells[] = {
         {0.06, 1, PAPER_CRACK}, {0.02, 1, PAPER_PEEL}, {0.08, 1, PAPER_CRACK}, {0.04, 1, PAPER_PEEL},
         {0.02, 10, PAPER_PEEL}, {0.04, 10, PAPER_BOTH}, {0.06, 10, PAPER_CRACK}, {0.08, 10, PAPER_CRACK},
-        {0.02, 20, PAPER_PEEL}, {0.04, 20, PAPER_CRACK}, {0.06, 20, PAPER_PEEL}, {0.08, 20, PAPER_CRACK},
+        {0.02, 20, PAPER_CRACK}, {0.04, 20, PAPER_PEEL}, {0.06, 20, PAPER_CRACK}, {0.08, 20, PAPER_CRACK},
         {0.04, 5, PAPER_PEEL} /* not a column: ignored */};
     phase_walk w;
     double b = -1;
@@ -233,11 +233,11 @@ static void test_boundary(cft *t)
     CFT_CHECK(t, phase_boundary(&g, 0, 1, &b) && fabs(b - 0.04) < 1e-15, "t_d = 10: %g", b);
     CFT_CHECK(t, !phase_boundary(&g, 0, 2, &b), "t_d = 20 has a step back");
     CFT_CHECK(t, !phase_boundary(&g, 1, 0, &b), "no slip: empty, no boundary");
-    phase_walk_row(&g, 0, 1, &w);
-    CFT_CHECK(t, w.steps == 1 && !w.reversals && w.low == 1 && w.high == 20, "row 0.04: %d %d %g %g",
+    phase_walk_row(&g, 0, 0, &w);
+    CFT_CHECK(t, w.steps == 1 && !w.reversals && w.low == 10 && w.high == 20, "row 0.02: %d %d %g %g",
               w.steps, w.reversals, w.low, w.high);
-    phase_walk_row(&g, 0, 2, &w);
-    CFT_CHECK(t, w.steps == 0 && w.reversals == 1, "row 0.06: %d %d", w.steps, w.reversals);
+    phase_walk_row(&g, 0, 1, &w);
+    CFT_CHECK(t, w.steps == 0 && w.reversals == 0, "row 0.04: %d %d", w.steps, w.reversals);
 }
 
 static void fresh(void)
