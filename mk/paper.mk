@@ -40,6 +40,9 @@ PD := $(PAPER_DIR)
 paper_quick_file = $(if $(PAPER_QUICK),$(wildcard paper/quick/$(1)))
 PAPER_FORCE:
 
+# The composed files are kept (make would delete them as intermediates of the runs).
+.PRECIOUS: $(PD)/specs/%.spec $(PD)/scenes/%.scene
+
 $(PD)/specs/%.spec: PAPER_FORCE
 	@sh paper/compose.sh $@ -- $(call paper_quick_file,$*.spec) paper/$*.spec $(FAST) $(PAPER_PRESET)
 
@@ -58,9 +61,9 @@ $(PD)/scenes/paper_check_%.scene: PAPER_FORCE
 # How many runs each sweep has: the plan the progress line counts against.
 $(PD)/plan.txt: $(PAPER_SWEEPS:%=$(PD)/specs/%.spec)
 	@for s in $(PAPER_SWEEPS); do \
-	  echo "$(PD)/sweeps/$$s $$($(B)/clayfilm sweep $(PD)/specs/$$s.spec --out $(PD)/none --list | wc -l)"; \
+	  echo "$(PD)/sweeps/$$s $(PD)/specs/$$s.spec $$($(B)/clayfilm sweep $(PD)/specs/$$s.spec --out $(PD)/.plan-probe --list | wc -l)"; \
 	done > $@.tmp && mv $@.tmp $@
-	@awk '{ n += $$2 } END { printf "paper: %s: %d sweep runs planned, %d single runs\n", \
+	@awk '{ n += $$3 } END { printf "paper: %s: %d sweep runs planned, %d single runs\n", \
 	  "$(PD)", n, $(words $(PAPER_RUNS) $(PAPER_CHECKS) $(PAPER_CHECKS)) + 1 }' $@
 
 # Sweeps one after the other (each uses PAPER_J processes): order-only links between them.
@@ -77,12 +80,15 @@ comma := ,
 paper_stage_files = $(wildcard $(foreach t,$(subst $(comma), ,$(call paper_snapshots,$(1))),$(PD)/runs/$(1)/step_$(t).svg)) $(PD)/runs/$(1)/final.svg
 $(PD)/runs/%/summary.txt: $(PD)/scenes/%.scene
 	@echo "paper: run $*"
+	@mkdir -p $(dir $@)
 	@$(B)/clayfilm run $< --out $(dir $@) \
 	  $(if $(call paper_snapshots,$*),--snapshots $(call paper_snapshots,$*)) > /dev/null
 $(PD)/runs/stages_crack_first/summary.txt: $(PD)/scenes/stages_crack.scene
+	@mkdir -p $(dir $@)
 	@$(B)/clayfilm run $< --set stop=first --out $(dir $@) > /dev/null
 $(PD)/runs/paper_check_%/summary.txt: $(PD)/scenes/paper_check_%.scene
 	@echo "paper: run paper_check_$* (solver = paper)"
+	@mkdir -p $(dir $@)
 	@$(B)/clayfilm run $< --out $(dir $@) > /dev/null
 
 PAPER_INPUTS = $(PAPER_SWEEPS:%=$(PD)/sweeps/%/results.csv) \

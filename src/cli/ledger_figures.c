@@ -12,6 +12,8 @@
 #define MARGIN_L 60
 #define MARGIN_T 50
 #define PANEL_GAP 70
+#define PANEL_MIN_W 240 /* a panel of few t_d still holds its title */
+#define FIG_MIN_W 900   /* the caption and the legend */
 
 static const char *cell_colour(unsigned o)
 {
@@ -75,7 +77,8 @@ static void phase_panel(FILE *f, const phase_grid *g, int slip, int x0, const ch
 int ledger_write_phase_svg(FILE *f, const ledger_data *d)
 {
     const phase_grid *g = &d->phase;
-    const int pw = g->ntd * CELL_W, w = 2 * (MARGIN_L + pw) + PANEL_GAP;
+    const int pw = g->ntd * CELL_W < PANEL_MIN_W ? PANEL_MIN_W : g->ntd * CELL_W;
+    const int w = 2 * (MARGIN_L + pw) + PANEL_GAP < FIG_MIN_W ? FIG_MIN_W : 2 * (MARGIN_L + pw) + PANEL_GAP;
     const int h = MARGIN_T + g->nS2 * CELL_H + 80;
     static const struct { unsigned o; const char *name; } legend[] = {
         {PAPER_PEEL, "peel first (phase I)"}, {PAPER_CRACK, "crack first (phase II)"},
@@ -179,9 +182,9 @@ int ledger_write_peeltime_svg(FILE *f, const ledger_data *d)
             fputs("\"/>\n", f);
         }
         fprintf(f, "<circle cx=\"%d\" cy=\"%d\" r=\"4\" fill=\"%s\"/><text x=\"%d\" y=\"%d\" "
-                "font-size=\"11\">t_d = %d", PX0 + 10 + k * 280, PY0 + PLOT_H + 56, colour[k],
-                PX0 + 20 + k * 280, PY0 + PLOT_H + 60, paper_tp_td[k]);
-        if (q->ok) fprintf(f, ": t_p = %.4g + %.4g S2 + %.4g S2^2, R^2 = %.3f", q->coef[0],
+                "font-size=\"11\">t_d = %d", PX0 + 10, PY0 + PLOT_H + 50 + 18 * k, colour[k],
+                PX0 + 20, PY0 + PLOT_H + 54 + 18 * k, paper_tp_td[k]);
+        if (q->ok) fprintf(f, ": t_p = %.4g %+.4g S2 %+.4g S2^2, R^2 = %.3f", q->coef[0],
                            q->coef[1], q->coef[2], q->r2);
         fputs("</text>\n", f);
     }
