@@ -41,7 +41,7 @@ paper_quick_file = $(if $(PAPER_QUICK),$(wildcard paper/quick/$(1)))
 PAPER_FORCE:
 
 # The composed files are kept (make would delete them as intermediates of the runs).
-.PRECIOUS: $(PD)/specs/%.spec $(PD)/scenes/%.scene
+.PRECIOUS: $(PD)/specs/%.spec $(PD)/scenes/%.scene $(PD)/scenes/check_%.scene $(PD)/scenes/paper_check_%.scene
 
 $(PD)/specs/%.spec: PAPER_FORCE
 	@sh paper/compose.sh $@ -- $(call paper_quick_file,$*.spec) paper/$*.spec $(FAST) $(PAPER_PRESET)
@@ -59,7 +59,7 @@ $(PD)/scenes/paper_check_%.scene: PAPER_FORCE
 	  sh paper/compose.sh $@ solver=paper "$$@" -- paper/$$f $(FAST) $(PAPER_PRESET)
 
 # How many runs each sweep has: the plan the progress line counts against.
-$(PD)/plan.txt: $(PAPER_SWEEPS:%=$(PD)/specs/%.spec)
+$(PD)/plan.txt: $(PAPER_SWEEPS:%=$(PD)/specs/%.spec) mk/paper.mk
 	@for s in $(PAPER_SWEEPS); do \
 	  echo "$(PD)/sweeps/$$s $(PD)/specs/$$s.spec $$($(B)/clayfilm sweep $(PD)/specs/$$s.spec --out $(PD)/.plan-probe --list | wc -l)"; \
 	done > $@.tmp && mv $@.tmp $@

@@ -72,7 +72,7 @@ static void print_table(FILE *f, const score_table *t)
     char label[64], says[256];
     int r, c, present, agree, failed = 0;
     score_table_totals(t, &present, &agree);
-    fprintf(f, "table: %s (%s%s)\n", t->path, t->spec ? "spec " : "no spec",
+    fprintf(f, "table: %s (%s%s)\n", t->path, t->spec ? "with spec " : "no spec",
             t->spec ? t->spec : "");
     fprintf(f, "  L = %d, H = %d, S1 = %g, td = %d..%d; cells present: %d of %d (%d missing)\n",
             PAPER_TABLE_L, PAPER_TABLE_H, PAPER_TABLE_S1, PAPER_TD_FIRST, PAPER_TD_LAST, present,
@@ -118,7 +118,7 @@ static void print_crossover(FILE *f, const score_crossover *x)
 {
     static score_transitions tr;
     int k, i;
-    fprintf(f, "cross-over in S2: %s (%s%s)\n", x->path, x->spec ? "spec " : "no spec",
+    fprintf(f, "cross-over in S2: %s (%s%s)\n", x->path, x->spec ? "with spec " : "no spec",
             x->spec ? x->spec : "");
     if (x->outside)
         fprintf(f, "  rows at another td or vth (not scored): %ld\n", x->outside);
