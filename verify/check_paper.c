@@ -21,6 +21,7 @@
 #include "paper_fit.h"
 #include "paper_phase.h"
 #include "runner.h"
+#include "xml_check.h"
 
 #define DIR CFT_TMP "/paper"
 #define BIG (1 << 20)
@@ -304,6 +305,18 @@ static void test_ledger_fixture(cft *t)
         "3,inf,0.055,ok,peel,0,7,0,1,1,0,0,0,0,7,1,0x1,0x1\n"
         "4,inf,0.06,ok,peel,0,7,0,1,1,0,0,0,0,7,1,0x1,0x1\n"
         "5,inf,0.065,ok,crack,9,0,0,1,1,1,1,1,1,9,1,0x1,0x1\n";
+    /* t_d 1 and 40, S2 0.03 and 0.05: with slip p -> c in both columns, without slip all crack */
+    static const char phase[] =
+        "run,vth,S2,td,status,outcome,t_crack,t_peel,t_hcrack,breaks,pieces,cracks_top,"
+        "cracks_through,cracks_half,cracks_pieces,steps,updates,hash,scene_id\n"
+        "0,1e-4,0.03,1,ok,peel,0,7,0,1,1,0,0,0,0,7,1,0x1,0x1\n"
+        "1,1e-4,0.03,40,ok,peel,0,7,0,1,1,0,0,0,0,7,1,0x1,0x1\n"
+        "2,1e-4,0.05,1,ok,crack,9,0,0,1,1,1,1,1,1,9,1,0x1,0x1\n"
+        "3,1e-4,0.05,40,ok,crack,9,0,0,1,1,1,1,1,1,9,1,0x1,0x1\n"
+        "4,inf,0.03,1,ok,crack,9,0,0,1,1,1,1,1,1,9,1,0x1,0x1\n"
+        "5,inf,0.03,40,ok,crack,9,0,0,1,1,1,1,1,1,9,1,0x1,0x1\n"
+        "6,inf,0.05,1,ok,crack,9,0,0,1,1,1,1,1,1,9,1,0x1,0x1\n"
+        "7,inf,0.05,40,ok,crack,9,0,0,1,1,1,1,1,1,9,1,0x1,0x1\n";
     static const char spec[] = "L = 20\nH = 8\nS1 = 0.1\ntd = 1\nvth = 1e-4, inf\n"
                                "S2 = 0.055, 0.06, 0.065\n";
     char csv_text[256], v[64];
@@ -315,8 +328,10 @@ static void test_ledger_fixture(cft *t)
     mkdir(DIR "/fx/sweeps", 0777);
     mkdir(DIR "/fx/sweeps/crossover", 0777);
     mkdir(DIR "/fx/sweeps/peeltime", 0777);
+    mkdir(DIR "/fx/sweeps/phase", 0777);
     CFT_REQUIRE(t, put(DIR "/fx/sweeps/crossover/results.csv", cross) == 0 &&
-                   put(DIR "/fx/specs/crossover.spec", spec) == 0, "cannot write the fixture");
+                   put(DIR "/fx/specs/crossover.spec", spec) == 0 &&
+                   put(DIR "/fx/sweeps/phase/results.csv", phase) == 0, "cannot write the fixture");
     f = fopen(DIR "/fx/sweeps/peeltime/results.csv", "w");
     CFT_REQUIRE(t, f != NULL, "cannot write peeltime");
     fputs("run,td,S2,status,outcome,t_crack,t_peel,t_hcrack,breaks,pieces,cracks_top,"
@@ -349,6 +364,19 @@ static void test_ledger_fixture(cft *t)
     snprintf(csv_text, sizeof csv_text, "| 1 | 6 | 10 ± ");
     CFT_CHECK(t, strstr(other, csv_text) != NULL, "fit row of t_d = 1 (A = 10, se ~ 0)");
     CFT_CHECK(t, cli("ledger " DIR "/fx") == 1, "no --preset: usage error");
+    CFT_REQUIRE(t, slurp(DIR "/fx/phase.svg", other) > 0, "no phase.svg");
+    CFT_CHECK(t, xml_well_formed(other, csv_text, sizeof csv_text) == 0, "phase.svg: %s", csv_text);
+    CFT_CHECK(t, xml_count(other, "rect", "cell") == 2 * 2 * 2, "phase.svg: %d cells, want 8",
+              xml_count(other, "rect", "cell"));
+    CFT_CHECK(t, xml_count(other, "polyline", "boundary") == 1, "phase.svg: %d boundary lines "
+              "(slip: a step in both columns; no slip: none)", xml_count(other, "polyline", "boundary"));
+    CFT_CHECK(t, csv_verdict(text, "phase_regions", v, sizeof v) == 0 && !strcmp(v, "partly"),
+              "phase_regions (2 of 4 columns bounded): %s", v);
+    CFT_REQUIRE(t, slurp(DIR "/fx/peeltime.svg", other) > 0, "no peeltime.svg");
+    CFT_CHECK(t, xml_well_formed(other, csv_text, sizeof csv_text) == 0, "peeltime.svg: %s", csv_text);
+    CFT_CHECK(t, xml_count(other, "circle", "tp") == 12 && xml_count(other, "polyline", "fit") == 2,
+              "peeltime.svg: %d points, %d fits", xml_count(other, "circle", "tp"),
+              xml_count(other, "polyline", "fit"));
 }
 
 /* docs/reproduction.md must be its template expanded with docs/paper/ (make paper-docs). */

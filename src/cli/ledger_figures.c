@@ -10,7 +10,7 @@
 #define CELL_W 26
 #define CELL_H 18
 #define MARGIN_L 60
-#define MARGIN_T 50
+#define MARGIN_T 70
 #define PANEL_GAP 70
 #define PANEL_MIN_W 240 /* a panel of few t_d still holds its title */
 #define FIG_MIN_W 900   /* the caption and the legend */
@@ -88,10 +88,11 @@ int ledger_write_phase_svg(FILE *f, const ledger_data *d)
     fprintf(f, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" "
             "width=\"%d\" height=\"%d\" font-family=\"sans-serif\">\n<title>phase diagram</title>\n"
             "<rect width=\"100%%\" height=\"100%%\" fill=\"white\"/>\n", w, h);
-    fprintf(f, "<text x=\"10\" y=\"20\" font-size=\"15\">Phase diagram, L = 20, H = 8, S1 = 0.1 "
-            "(preset ");
+    fputs("<text x=\"10\" y=\"20\" font-size=\"15\">Phase diagram, L = 20, H = 8, S1 = 0.1: "
+          "outcome at the first completion</text>\n<text x=\"10\" y=\"38\" font-size=\"12\">"
+          "black line: the boundary (peel below, crack above); preset ", f);
     svg_escape(f, d->preset);
-    fputs("): outcome at the first completion; black line: the boundary</text>\n", f);
+    fputs("</text>\n", f);
     phase_panel(f, g, 0, MARGIN_L, "slip (vth = 1e-4)");
     phase_panel(f, g, 1, 2 * MARGIN_L + pw + PANEL_GAP, "no slip (vth = inf)");
     for (i = 0; i < sizeof legend / sizeof legend[0]; i++) {
@@ -109,7 +110,7 @@ int ledger_write_phase_svg(FILE *f, const ledger_data *d)
 #define PLOT_W 560
 #define PLOT_H 340
 #define PX0 70
-#define PY0 40
+#define PY0 50
 
 typedef struct plot_axes {
     double xmin, xmax, ymax;
@@ -138,10 +139,11 @@ int ledger_write_peeltime_svg(FILE *f, const ledger_data *d)
             "width=\"%d\" height=\"%d\" font-family=\"sans-serif\">\n<title>peeling time</title>\n"
             "<rect width=\"100%%\" height=\"100%%\" fill=\"white\"/>\n", PX0 + PLOT_W + 40,
             PY0 + PLOT_H + 90);
-    fprintf(f, "<text x=\"10\" y=\"22\" font-size=\"15\">t_p (circles, fit lines) and t_c "
-            "(squares) against S2, L = 20, H = 8, S1 = 0.1 (preset ");
+    fputs("<text x=\"10\" y=\"18\" font-size=\"15\">t_p (dots, fitted lines) and t_c (squares) "
+          "against S2</text>\n<text x=\"10\" y=\"34\" font-size=\"12\">L = 20, H = 8, S1 = 0.1; "
+          "preset ", f);
     svg_escape(f, d->preset);
-    fputs(")</text>\n", f);
+    fputs("</text>\n", f);
     fprintf(f, "<rect x=\"%d\" y=\"%d\" width=\"%d\" height=\"%d\" fill=\"none\" stroke=\"black\"/>\n",
             PX0, PY0, PLOT_W, PLOT_H);
     for (t = 0; t <= 4; t++) {
