@@ -1,0 +1,18 @@
+# calib.mk - the figures of the calibration search (docs/calibration.md, "The joint search"):
+#   make calib-figures   the Pareto front (docs/img/calib_front.svg, from
+#                        docs/calibration/search/front.csv) and the probability map of the
+#                        perturbed slip table (docs/img/calib_probmap.svg, from the perturbation
+#                        results in docs/calibration/search/perturb/; its text form on stdout)
+.PHONY: calib-figures
+CALIB_DIR = docs/calibration/search
+CALIB_PERTURB = $(sort $(wildcard $(CALIB_DIR)/perturb/*.results.csv))
+
+calib-figures: $(B)/calib_front $(B)/calib_probmap
+	$(B)/calib_front $(CALIB_DIR)/front.csv docs/img/calib_front.svg
+	$(B)/calib_probmap docs/img/calib_probmap.svg --paper $(CALIB_DIR)/paper.phase $(CALIB_PERTURB)
+
+$(B)/calib_front: $(B)/obj/bench/calib_front.o
+	$(CC) $(OPT) $(CFLAGS) $(LDFLAGS) -o $@ $^
+
+$(B)/calib_probmap: $(B)/obj/bench/calib_probmap.o
+	$(CC) $(OPT) $(CFLAGS) $(LDFLAGS) -o $@ $^
