@@ -9,7 +9,8 @@
  *
  * Cells are keyed by vth (as written), S2 (to 4 decimals, so one-ulp neighbours share a cell)
  * and td; the columns are found by name in each CSV header. The paper file has the format of
- * `clayfilm merge`'s phase.txt: lines `vth=V S2=X | letters |`, one letter per td in order.
+ * `clayfilm merge`'s phase.txt: lines `vth=V S2=X | letters |`, one letter per td in order
+ * (p peel, c crack, b both; x: crack or both agree, as `clayfilm score` reads the paper).
  * Usage: calib_probmap OUT.svg [--paper PAPER.phase] RESULTS.csv... */
 #include <stdio.h>
 #include <stdlib.h>
@@ -200,6 +201,12 @@ static char paper_at(int r, int t)
     return rows[r].paper[td - 1];
 }
 
+/* Does the paper's letter p accept outcome kind k? */
+static int paper_accepts(char p, int k)
+{
+    return p == kind_letter[k] || (p == 'x' && (k == 0 || k == 2));
+}
+
 static int majority(int r, int t, int *total)
 {
     int k, best = 0;
@@ -249,12 +256,17 @@ static void write_svg(FILE *o)
                     y0 += hgt;
                 }
             }
-            if (p) {
-                const char *fill = p == 'c' ? kind_fill[0] : p == 'p' ? kind_fill[1]
+            if (p) { /* x (crack or both): half red, half purple */
+                const char *fill = p == 'c' || p == 'x' ? kind_fill[0] : p == 'p' ? kind_fill[1]
                                  : p == 'b' ? kind_fill[2] : "#ffffff";
                 fprintf(o,
                         "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"5\" fill=\"%s\"/>\n",
                         x, y + ch + 2.0, cw - 1.0, fill);
+                if (p == 'x')
+                    fprintf(o,
+                            "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"5\" "
+                            "fill=\"%s\"/>\n",
+                            x + (cw - 1.0) / 2, y + ch + 2.0, (cw - 1.0) / 2, kind_fill[2]);
             }
         }
     }
@@ -298,10 +310,14 @@ int main(int argc, char **argv)
             cells++;
             if (!unanimous) mixed++;
             if (!p) continue;
-            for (k = 0; k < NKIND && kind_letter[k] != p; k++) {}
-            if (unanimous && k == m) robust_agree++;
+            if (unanimous && paper_accepts(p, m)) robust_agree++;
             else if (unanimous) robust_differ++;
-            else if (k < NKIND && count[r][t][k] > 0) mixed_with_paper++;
+            else
+                for (k = 0; k < NKIND; k++)
+                    if (paper_accepts(p, k) && count[r][t][k] > 0) {
+                        mixed_with_paper++;
+                        break;
+                    }
         }
         maj[ntd] = mask[ntd] = '\0';
         printf("vth=%s S2=%.4g | %s |\n%*s | %s |\n", rows[r].vth, rows[r].s2, maj,

@@ -2,14 +2,19 @@
 #   make calib-figures   the Pareto front (docs/img/calib_front.svg, from
 #                        docs/calibration/search/front.csv) and the probability map of the
 #                        perturbed slip table (docs/img/calib_probmap.svg, from the perturbation
-#                        results in docs/calibration/search/perturb/; its text form on stdout)
+#                        results in docs/calibration/search/perturb/; its text form on stdout;
+#                        needs `clayfilm score` for the paper's table)
 .PHONY: calib-figures
 CALIB_DIR = docs/calibration/search
 CALIB_PERTURB = $(sort $(wildcard $(CALIB_DIR)/perturb/*.results.csv))
 
-calib-figures: $(B)/calib_front $(B)/calib_probmap
+# The paper's table comes from `clayfilm score` (src/cli/paper.c holds it), as phase lines.
+calib-figures: $(B)/calib_front $(B)/calib_probmap $(B)/clayfilm
 	$(B)/calib_front $(CALIB_DIR)/front.csv docs/img/calib_front.svg
-	$(B)/calib_probmap docs/img/calib_probmap.svg --paper $(CALIB_DIR)/paper.phase $(CALIB_PERTURB)
+	$(B)/clayfilm score --table golden/sweeps/slip_table_full.results.csv \
+		--spec golden/sweeps/slip_table_full.spec \
+		| awk '/ paper \|/ { print $$1, $$2, "|", $$5, "|" }' > $(B)/paper.phase
+	$(B)/calib_probmap docs/img/calib_probmap.svg --paper $(B)/paper.phase $(CALIB_PERTURB)
 
 $(B)/calib_front: $(B)/obj/bench/calib_front.o
 	$(CC) $(OPT) $(CFLAGS) $(LDFLAGS) -o $@ $^
