@@ -1,4 +1,5 @@
-# s1b_c - stage 1b: as s1b_a, k = 0.5 at ftol = 2e-7.
+# s5_full_b - stage 5: the whole 640-cell slip table (t_d = 1..80) at k = 0.5, ftol = 2e-7
+# (Q = ftol / k^2 = 8e-7), the slip-table rules, flow_m = 10 (the paper scheme's history).
 L = 20
 H = 8
 S1 = 0.1
@@ -13,4 +14,4 @@ k = 0.5
 ftol = 2e-7
 vth = 1e-4, inf
 S2 = 0.04, 0.05, 0.06, 0.07
-td = 1, 5, 10, 20, 25, 28, 30, 32, 34, 36, 40, 50, 60, 70, 75, 80
+td = 1..80
