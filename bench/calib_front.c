@@ -21,13 +21,14 @@
 
 typedef struct point {
     char name[48];
-    int agree, cells, err, front, grid;
+    int agree, cells, err, front, grid, label;
 } point;
 
 static point p[MAXP];
 static int np, grid_cells[MAXG], ngrid;
 static const char *const colours[MAXG] = {"#d62728", "#1f77b4", "#2ca02c", "#9467bd"};
 static int max_err = 1;
+#define ERR_CAP 30 /* errors beyond this sit on the right edge, marked */
 static double lo_share = 1.0;
 
 static int read_front(const char *path)
@@ -69,20 +70,24 @@ static int read_front(const char *path)
 }
 
 static double share(int i) { return (double)p[i].agree / p[i].cells; }
-static double px(int err) { return X0 + (X1 - X0) * err / (max_err + 1.0); }
+static double px(int err)
+{
+    return X0 + (X1 - X0) * (err < max_err ? err : max_err) / (max_err + 1.0);
+}
 static double py(double s) { return Y1 - (Y1 - Y0) * (s - lo_share) / (1.0 - lo_share); }
 
 int main(int argc, char **argv)
 {
-    int i, j, g, e;
+    int i, j, g, e, nlab = 0;
     char tmp[1024];
     FILE *o;
     if (argc != 3 || read_front(argv[1]) || np == 0) {
         fprintf(stderr, "usage: calib_front FRONT.csv OUT.svg (name,agree,cells,count_error)\n");
         return 2;
     }
-    lo_share = (double)(int)(lo_share * 10.0) / 10.0; /* down to a tenth */
-    if (lo_share >= 1.0) lo_share = 0.9;
+    lo_share = (double)(int)(lo_share * 20.0) / 20.0; /* down to a multiple of 5% */
+    if (lo_share >= 0.95) lo_share = 0.9;
+    if (max_err > ERR_CAP) max_err = ERR_CAP;
     for (i = 0; i < np; i++) {
         p[i].front = 1;
         for (j = 0; j < np; j++)
@@ -104,12 +109,12 @@ int main(int argc, char **argv)
     for (e = 0; e <= max_err; e++) {
         fprintf(o, "<line x1=\"%.1f\" y1=\"%g\" x2=\"%.1f\" y2=\"%g\" stroke=\"#eee\"/>\n",
                 px(e), Y0, px(e), Y1);
-        if (max_err <= 30 || e % 5 == 0)
-            fprintf(o, "<text x=\"%.1f\" y=\"%g\" text-anchor=\"middle\">%d</text>\n", px(e),
-                    Y1 + 15, e);
+        if (max_err <= 15 || e % 5 == 0 || e == max_err)
+            fprintf(o, "<text x=\"%.1f\" y=\"%g\" text-anchor=\"middle\">%s%d</text>\n",
+                    px(e), Y1 + 15, e == ERR_CAP ? "&gt;= " : "", e);
     }
-    for (i = 0; i <= 10; i++) {
-        const double s = lo_share + (1.0 - lo_share) * i / 10.0;
+    for (i = 0; i <= (int)((1.0 - lo_share) * 20.0 + 0.5); i++) {
+        const double s = lo_share + 0.05 * i;
         fprintf(o, "<line x1=\"%g\" y1=\"%.1f\" x2=\"%g\" y2=\"%.1f\" stroke=\"#eee\"/>\n", X0,
                 py(s), X1, py(s));
         fprintf(o, "<text x=\"%g\" y=\"%.1f\" text-anchor=\"end\">%.0f%%</text>\n", X0 - 4,
@@ -143,6 +148,7 @@ int main(int argc, char **argv)
             fprintf(o, "%s%.1f,%.1f", first ? "" : " ", px(p[best].err), py(share(best)));
             first = 0;
             last = p[best].err;
+            p[best].label = ++nlab; /* numbered along the front */
             last_y = py(share(best));
         }
         fprintf(o, "\"/>\n");
@@ -153,9 +159,14 @@ int main(int argc, char **argv)
                     "stroke-width=\"1.5\"/>\n",
                     px(p[i].err), py(share(i)), p[i].front ? 4 : 3,
                     p[i].front ? colours[g] : "white", colours[g]);
-            if (p[i].front)
-                fprintf(o, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"9\" fill=\"%s\">%s</text>\n",
-                        px(p[i].err) + 6, py(share(i)) - 4, colours[g], p[i].name);
+            if (p[i].label) { /* a number by the point, the name in the list on the right */
+                fprintf(o, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"10\" fill=\"%s\">%d</text>\n",
+                        px(p[i].err) + 5, py(share(i)) - 5, colours[g], p[i].label);
+                fprintf(o, "<text x=\"%g\" y=\"%d\" font-size=\"10\" fill=\"%s\">%d: %s, "
+                           "%d/%d, error %d</text>\n",
+                        X1 + 12, 150 + 14 * p[i].label, colours[g], p[i].label, p[i].name, p[i].agree,
+                        p[i].cells, p[i].err);
+            }
         }
         fprintf(o,
                 "<circle cx=\"%g\" cy=\"%d\" r=\"4\" fill=\"%s\"/><text x=\"%g\" y=\"%d\">table "

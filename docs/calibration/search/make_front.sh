@@ -28,6 +28,6 @@ awk '{ n = split($1, a, "_"); p = a[1] "_" a[2]; if (!(p in e) || $2 < e[p]) e[p
 {
     echo "# name,agree,cells,count_error - made by docs/calibration/search/make_front.sh"
     awk 'NR == FNR { e[$1] = $2; next }
-         { p = $1; full = sub(/^full:/, "", p); if (p in e) printf "%s%s,%d,%d,%d\n", full ? "full " : "", p, $2, full ? 640 : $3, e[p] }' \
-        "$tmp/best" "$tmp/table" | sort
+         { p = $1; full = sub(/^full:/, "", p); if (p in e) { split(p, kf, "_"); printf "%sk=%s ftol=%s,%d,%d,%d\n", full ? "full " : "", kf[1], kf[2], $2, full ? 640 : $3, e[p] } }' \
+        "$tmp/best" "$tmp/table" | sort -u
 } > $d/front.csv

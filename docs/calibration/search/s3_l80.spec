@@ -1,4 +1,4 @@
-# s3_l80 - stage 3: the L = 80 films' own unstated quantities (S2, t_d, slip) at the points of
+# s3_l80 - stage 3: the L = 80 films' own unstated quantities (S2 = 0.1 against s1/s4's 0.5, t_d, slip) at the points of
 # s1 where table and counts trade off (k = 0.375, 0.5; ftol = 5e-8, 1e-7: Q = ftol / k^2 = 2e-7 to 7e-7), rules as
 # s1_table, run to the dried state, flow_m = 100 (a screen).
 L = 80
@@ -9,7 +9,7 @@ slip_rule = gate
 slip_ky = 1
 solver = flow
 flow_m = 100
-S2 = 0.1, 0.5
+S2 = 0.1
 td = 1, 2, 3, 5
 k = 0.375, 0.5
 ftol = 5e-8, 1e-7

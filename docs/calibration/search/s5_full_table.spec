@@ -1,5 +1,5 @@
-# s5_full_c - stage 5: the whole 640-cell slip table (t_d = 1..80) at k = 0.35, ftol = 1e-7
-# (Q = ftol / k^2 = 8.2e-7), the slip-table rules, flow_m = 10 (the paper scheme's history).
+# s5_full_table - stage 5: the whole 640-cell slip table (t_d = 1..80) at k = 0.375, ftol = 1e-7
+# (Q = ftol / k^2 = 7.1e-7), the slip-table rules, flow_m = 10 (the paper scheme's history).
 L = 20
 H = 8
 S1 = 0.1
@@ -10,7 +10,7 @@ slip_ky = 1
 stop = first
 solver = flow
 flow_m = 10
-k = 0.35
+k = 0.375
 ftol = 1e-7
 vth = 1e-4, inf
 S2 = 0.04, 0.05, 0.06, 0.07

@@ -1,0 +1,17 @@
+# perturb_table/s2_down - every S2 one ulp down (the point k = 0.375, ftol = 1e-7; docs/calibration/search/README.md).
+L = 20
+H = 8
+S1 = 0.1
+criterion = stagnation
+breaks = until_stable
+slip_rule = gate
+slip_ky = 1
+stop = first
+solver = flow
+flow_m = 100
+k = 0.375
+ftol = 1e-7
+tie_tol = 1e-9
+vth = 1e-4, inf
+S2 = 0.039999999999999994, 0.049999999999999996, 0.059999999999999991, 0.069999999999999993
+td = 1..80
