@@ -1,5 +1,5 @@
-# s2_one - stage 2: one break per timestep instead of break-and-relax, at k = 0.375 and 0.8, ftol = 1e-7
-# (the two presets), coarse grid, flow_m = 100 (a screen).
+# s2_one - stage 2: one break per timestep instead of break-and-relax, at k = 0.375 and 0.8,
+# ftol = 1e-7 (the two presets), coarse grid, flow_m = 100 (a screen).
 L = 20
 H = 8
 S1 = 0.1

@@ -1,6 +1,7 @@
 # s2_rel - stage 2: criterion (b) read as a relative change (stagnation_rel) with solver flow2
 # (docs/performance.md: the paper scheme's history for this reading), for k = 0.375 and 0.8
-# and ftol = 1e-5 (dimensionless here; docs/calibration.md found it the nearest), coarse grid, flow2's flow_m = 200.
+# and ftol = 1e-5 (dimensionless here; docs/calibration.md found it the nearest), coarse grid,
+# flow2's flow_m = 200.
 L = 20
 H = 8
 S1 = 0.1

@@ -1,5 +1,6 @@
-# s4_table - stage 4: refinement towards larger k and smaller ftol (Q = ftol / k^2 from 4e-8 to 5e-7,
-# where s1 found both a good table and small count errors); otherwise as s1_table (flow_m = 100).
+# s4_table - stage 4: refinement towards larger k and smaller ftol (Q = ftol / k^2 from 4e-8 to
+# 5e-7, where s1 found both a good table and small count errors); otherwise as s1_table
+# (flow_m = 100).
 L = 20
 H = 8
 S1 = 0.1
