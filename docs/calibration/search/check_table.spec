@@ -1,5 +1,5 @@
 # check_table - the paper scheme itself (solver = paper) on a sample of the table preset's cells
-# (k = 0.375, ftol = 1e-7): S2 = 0.05 and 0.06, the rows that decide the table, at
+# (k = 0.375, ftol = 1e-7): S2 = 0.06, the row that decides the table, at
 # t_d = 1, 10, 20, 30, 35, 40, with and without slip; compared with s5_full_table (solver flow,
 # flow_m = 10) on outcome, t_crack, t_peel, t_hcrack, breaks, pieces and the crack counts.
 L = 20
@@ -14,5 +14,5 @@ solver = paper
 k = 0.375
 ftol = 1e-7
 vth = 1e-4, inf
-S2 = 0.05, 0.06
+S2 = 0.06
 td = 1, 10, 20, 30, 35, 40

@@ -1,7 +1,8 @@
 #!/bin/sh
 # mkperturb.sh NAME K FTOL: write the perturbation specs of one search point (k = K, ftol =
-# FTOL, the slip-table rules) into docs/calibration/search/perturb_NAME/: the full 640-cell
-# table once unperturbed and once for each small change of an unstated quantity: k +-5%, ftol
+# FTOL, the slip-table rules) into docs/calibration/search/perturb_NAME/: the table's two
+# deciding rows (S2 = 0.05, 0.06; t_d = 1..80, slip and not: 320 cells; the CPU at hand did not
+# allow all 640) once unperturbed and once for each small change of an unstated quantity: k +-5%, ftol
 # times and over 2, tie_tol 1e-12 and 1e-6 (default 1e-9), every S2 one ulp down and up
 # (nextafter, written with 17 digits). flow_m = 100 (the flow_m = 10 table of the point is
 # one more sample, copied in as base_m10). Run each with runsweep; calib_probmap reads them.
@@ -32,9 +33,9 @@ EOS
 }
 kk() { awk -v k="$k" -v f="$1" 'BEGIN { printf "%.6g", k * f }'; }
 ff() { awk -v x="$ftol" -v f="$1" 'BEGIN { printf "%.6g", x * f }'; }
-s2='0.04, 0.05, 0.06, 0.07'
-s2lo='0.039999999999999994, 0.049999999999999996, 0.059999999999999991, 0.069999999999999993'
-s2hi='0.040000000000000008, 0.05000000000000001, 0.060000000000000005, 0.070000000000000021'
+s2='0.05, 0.06'
+s2lo='0.049999999999999996, 0.059999999999999991'
+s2hi='0.05000000000000001, 0.060000000000000005'
 spec base "unperturbed, flow_m = 100" "$k" "$ftol" 1e-9 "$s2"
 spec k_up "k + 5%" "$(kk 1.05)" "$ftol" 1e-9 "$s2"
 spec k_down "k - 5%" "$(kk 0.95)" "$ftol" 1e-9 "$s2"

@@ -1,5 +1,5 @@
 # s2_slip - stage 2: the slip rule (gate, coulomb) and the vertical stiffness of a slipping
-# substrate node (slip_ky = 1, 10) at k = 0.375, 0.8, ftol = 1e-7; slip rows only (the
+# substrate node (slip_ky = 1, 10) at k = 0.375, ftol = 1e-7 (the table preset); slip rows only (the
 # no-slip rows do not depend on them); coarse grid, flow_m = 100 (a screen).
 L = 20
 H = 8
@@ -10,7 +10,7 @@ stop = first
 solver = flow
 flow_m = 100
 ftol = 1e-7
-k = 0.375, 0.8
+k = 0.375
 slip_rule = gate, coulomb
 slip_ky = 1, 10
 vth = 1e-4

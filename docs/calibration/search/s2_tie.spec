@@ -1,5 +1,5 @@
-# s2_tie - stage 2: the tie tolerance (1e-12, 1e-6; the default 1e-9 is s1_table) at k = 0.375 and
-# 0.8, ftol = 1e-7 (the two presets), coarse grid, flow_m = 100 (a screen).
+# s2_tie - stage 2: the tie tolerance (1e-12, 1e-6; the default 1e-9 is s1_table) at k = 0.375,
+# ftol = 1e-7 (the table preset), coarse grid, flow_m = 100 (a screen).
 L = 20
 H = 8
 S1 = 0.1
@@ -11,7 +11,7 @@ stop = first
 solver = flow
 flow_m = 100
 ftol = 1e-7
-k = 0.375, 0.8
+k = 0.375
 tie_tol = 1e-12, 1e-6
 vth = 1e-4, inf
 S2 = 0.04, 0.05, 0.06, 0.07
