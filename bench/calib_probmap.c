@@ -228,9 +228,18 @@ static void write_svg(FILE *o)
             "width=\"%.0f\" height=\"%.0f\" font-family=\"sans-serif\" font-size=\"10\">\n",
             width > 640.0 ? width : 640.0, height);
     fprintf(o, "<rect width=\"100%%\" height=\"100%%\" fill=\"white\"/>\n");
-    fprintf(o, "<text x=\"4\" y=\"16\" font-size=\"12\">probability of crack (red), both "
-               "(purple), peel (blue) in each cell over the perturbed tables; strip under a "
-               "row: the paper</text>\n");
+    {
+        int most = 0, total;
+        for (r = 0; r < nrows; r++)
+            for (t = 0; t < ntd; t++) {
+                majority(r, t, &total);
+                if (total > most) most = total;
+            }
+        fprintf(o, "<text x=\"4\" y=\"16\" font-size=\"12\">share of crack (red), both "
+                   "(purple), peel (blue) in each cell over %d perturbed tables; strip under a "
+                   "row: the paper</text>\n",
+                most);
+    }
     for (r = 0; r < nrows; r++) {
         const double y = top + (ch + gap) * r;
         fprintf(o, "<text x=\"4\" y=\"%.1f\">%s S2=%.4g</text>\n", y + ch / 2 + 4,

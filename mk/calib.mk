@@ -2,11 +2,11 @@
 #   make calib-figures   the Pareto front (docs/img/calib_front.svg, from
 #                        docs/calibration/search/front.csv) and the probability map of the
 #                        perturbed slip table (docs/img/calib_probmap.svg, from the perturbation
-#                        results in docs/calibration/search/perturb/; its text form on stdout;
+#                        results in docs/calibration/search/perturb_table/; its text form on stdout;
 #                        needs `clayfilm score` for the paper's table)
 .PHONY: calib-figures
 CALIB_DIR = docs/calibration/search
-CALIB_PERTURB = $(sort $(wildcard $(CALIB_DIR)/perturb/*.results.csv))
+CALIB_PERTURB = $(sort $(wildcard $(CALIB_DIR)/perturb_table/*.results.csv))
 
 # The paper's table comes from `clayfilm score` (src/cli/paper.c holds it), as phase lines.
 calib-figures: $(B)/calib_front $(B)/calib_probmap $(B)/clayfilm
