@@ -1,15 +1,16 @@
 #!/bin/sh
-# compare_check.sh CHECK.results.csv FLOW.results.csv: for every run of a paper-scheme check,
+# compare_check.sh CHECK.results.csv FLOW.results.csv [S2]: for every run of a paper-scheme check,
 # the flow run of the same cell (vth, S2, td): one line per cell with both histories'
 # outcome, t_crack, t_peel, t_hcrack, breaks, pieces and crack counts, "same" or "DIFFERS", and
-# a closing tally. Both files are results.csv of `clayfilm merge` (columns found by name).
+# a closing tally. Both files are results.csv of `clayfilm merge` (columns found by name); S2 is
+# the value of a file that does not sweep it.
 set -eu
-awk -F, '
+awk -F, -v S2="${3:-}" '
 function col(name,   i) { for (i = 1; i <= NF; i++) if ($i == name) return i; return 0 }
 FNR == 1 { nf++; v = col("vth"); s = col("S2"); t = col("td"); o = col("outcome");
-           if (!v || !s || !t || !o) { print FILENAME ": no vth, S2, td or outcome column"; exit 2 }
+           if (!v || !t || !o || (!s && S2 == "")) { print FILENAME ": no vth, S2, td or outcome column"; exit 2 }
            next }
-{ key = $v "," ($s + 0) "," $t; hist = $o; for (i = o + 1; i <= o + 9; i++) hist = hist " " $i }
+{ key = $v "," (s ? $s + 0 : S2 + 0) "," $t; hist = $o; for (i = o + 1; i <= o + 9; i++) hist = hist " " $i }
 nf == 1 { check[key] = hist; order[++n] = key; next }
 { flow[key] = hist }
 END { same = 0
