@@ -12,7 +12,7 @@
 
 #define MAXP 256
 #define MAXG 4
-#define W 820.0
+#define W 880.0
 #define HT 540.0
 #define X0 70.0
 #define X1 600.0

@@ -3,13 +3,15 @@
 # the stage results here: for every point (k, ftol) of a table stage, its slip-table agreement
 # (cells of its grid) and the smallest L = 80 count error over the film choices measured for it
 # (slip or not; in s3_l80 also the films' S2 and t_d). Reduced-grid tables (128 cells, stages
-# s1 and s4) and whole tables (640, stage s5) are separate series.
+# s1, s4, s6) and whole tables (640, stage s5) are separate series.
 set -eu
 cf=$1; d=docs/calibration/search
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
-for s in s1 s4; do
-    sh $d/score_points.sh "$cf" $d/${s}_table.results.csv $d/${s}_table.spec >> "$tmp/table"
-    sh $d/score_counts.sh "$cf" $d/${s}_l80.results.csv $d/${s}_l80.spec >> "$tmp/counts"
+for s in s1 s4 s6; do
+    # s6 sweeps k alone at ftol = 1e-7: its point names get the ftol
+    t=${s}_table; fix=; [ $s = s6 ] && { t=s6_kline; fix='s/^\([0-9.]*\)\([_ ]\)/\1_1e-7\2/'; }
+    sh $d/score_points.sh "$cf" $d/$t.results.csv $d/$t.spec | sed "$fix" >> "$tmp/table"
+    sh $d/score_counts.sh "$cf" $d/${s}_l80.results.csv $d/${s}_l80.spec | sed "$fix" >> "$tmp/counts"
 done
 for f in $d/s5_full_*.results.csv; do
     [ -f "$f" ] || continue
