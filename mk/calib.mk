@@ -2,8 +2,8 @@
 #   make calib-figures   the Pareto front (docs/img/calib_front.svg, from
 #                        docs/calibration/search/front.csv) and the probability map of the
 #                        perturbed slip table (docs/img/calib_probmap.svg, from the perturbation
-#                        results in docs/calibration/search/perturb_table/; its text form on stdout;
-#                        needs `clayfilm score` for the paper's table)
+#                        results in docs/calibration/search/perturb_table/; its text form in
+#                        perturb_table/probmap.txt; needs `clayfilm score` for the paper's table)
 .PHONY: calib-figures
 CALIB_DIR = docs/calibration/search
 CALIB_PERTURB = $(sort $(wildcard $(CALIB_DIR)/perturb_table/*.results.csv))
@@ -14,7 +14,8 @@ calib-figures: $(B)/calib_front $(B)/calib_probmap $(B)/clayfilm
 	$(B)/clayfilm score --table golden/sweeps/slip_table_full.results.csv \
 		--spec golden/sweeps/slip_table_full.spec \
 		| awk '/ paper \|/ { print $$1, $$2, "|", $$5, "|" }' > $(B)/paper.phase
-	$(B)/calib_probmap docs/img/calib_probmap.svg --paper $(B)/paper.phase $(CALIB_PERTURB)
+	$(B)/calib_probmap docs/img/calib_probmap.svg --paper $(B)/paper.phase $(CALIB_PERTURB) \
+		> $(CALIB_DIR)/perturb_table/probmap.txt
 
 $(B)/calib_front: $(B)/obj/bench/calib_front.o
 	$(CC) $(OPT) $(CFLAGS) $(LDFLAGS) -o $@ $^
