@@ -23,8 +23,13 @@
  *  - cf_result_get(NULL, out) fills *out with the empty result (every field 0, outcome
  *    CF_OUTCOME_NONE); with a NULL out it writes nothing. cf_scene_default(NULL) does nothing.
  *  - Outputs marked "optional" may be NULL, and are then not written: cf_scene_validate's field
- *    and why, cf_checkpoint_save's written, the count of cf_breaks and cf_crack_widths.
- *    Every other output is required.
+ *    and why, cf_checkpoint_save's written, the count of cf_breaks and cf_crack_widths, the
+ *    count and lost of cf_trace_take. Every other output is required.
+ *  - The two switches of TRACING below are the one place where NULL is a value: a NULL buffer
+ *    with every = 0 turns the records off (cf_trace_set), a NULL capture the capture
+ *    (cf_capture_set). A NULL buffer with every >= 1 is CF_ERR_ARG, as a NULL sim is.
+ *    The sim keeps both pointers (the one exception to "keeps no pointer"): the buffer and the
+ *    capture must outlive the steps that may fill them, or be switched off first.
  * verify/check_api.c calls every function of this header with NULLs and checks these answers.
  *
  * DETERMINISM. Every result is a function of the scene alone: fixed summation order, no FMA
@@ -345,6 +350,66 @@ cf_status cf_checkpoint_bytes(const cf_sim *sim, size_t *bytes); /* exact size o
 /* Write the state into buf (at least cf_checkpoint_bytes); *written = bytes used (optional). */
 cf_status cf_checkpoint_save(const cf_sim *sim, void *buf, size_t bytes, size_t *written);
 cf_status cf_checkpoint_restore(cf_sim *sim, const void *buf, size_t bytes);
+
+/* TRACING: where two builds part. The state hash at points inside the relaxations, and one copy
+ * of the full state at a chosen point, handed out as data: the core never calls the caller. The
+ * caller hands the sim a buffer, steps, and drains it after each cf_step:
+ *
+ *     cf_trace_record rec[CAP];  cf_trace_set(sim, rec, CAP, 100);
+ *     while (cf_step(sim) == CF_OK) { recs = cf_trace_take(sim, &n, &lost); ...n records... }
+ *
+ * A point is counted as cf_result.updates counts the solver's work: paper updates under
+ * solver paper; under flow, flow2, fire, cg and newton, force evaluations after each
+ * relaxation's first (cf_solver says which). Timestep T's count starts at 0 when T begins and
+ * runs on through all of T's relaxations (several under breaks = until_stable). With `every`
+ * = N >= 1, a record is made at the first point of T at which the count reaches each multiple of
+ * N (exactly the multiple under paper; a solver that counts two evaluations per step may pass
+ * one by a point), with the hash computed there and only there: with tracing off the kernel
+ * runs as fast as without it. The timesteps' own ends are the caller's to hash (cf_state_hash
+ * after cf_step); the records hold only the points inside.
+ * A FULL BUFFER is not written past: the records that found it full are counted (cf_trace_take's
+ * *lost), never silently dropped. Size it for one timestep (records are taken after each
+ * cf_step): relaxations x max_updates / every + 1 at most. The records and the capture change
+ * no bit of the run; a checkpoint saves neither (set them again after a restore). */
+typedef struct cf_trace_record {
+    int timestep;     /* T, 1.. */
+    int64_t update;   /* the count of timestep T at this point, >= 1 */
+    uint64_t hash;    /* cf_state_hash of the state here (its `updates`: the run's so far) */
+} cf_trace_record;
+
+/* Records every `every` updates into buf[0..capacity) from the next cf_step on; every = 0 (buf
+ * may then be NULL) turns them off. CF_ERR_ARG for a NULL sim, or a NULL buf with every >= 1;
+ * CF_ERR_RANGE for every < 0, or capacity 0 with every >= 1 (nothing is changed then). Drops
+ * any record not yet taken. */
+cf_status cf_trace_set(cf_sim *sim, cf_trace_record *buf, size_t capacity, int64_t every);
+
+/* The records made since the last take (in the buffer given to cf_trace_set, oldest first):
+ * *count of them, and *lost, the records that found the buffer full (both optional). Empties
+ * the buffer. NULL, with *count and *lost 0, for a NULL sim or with records off. */
+const cf_trace_record *cf_trace_take(cf_sim *sim, size_t *count, uint64_t *lost);
+
+/* A copy of the full state at one point of the run, into the caller's arrays. */
+typedef struct cf_capture {
+    /* Where, set by the caller: timestep T >= 1, and update U >= 1 for the first point of T at
+     * which T's count (as the records count) reaches U, or U = 0 for the end of T (after its
+     * breaks, the state cf_step leaves). A point T never reaches is never taken. */
+    int timestep;
+    int64_t update;
+    /* The caller's arrays: cf_node_count() doubles for x and y, cf_spring_count() for natural
+     * (natural lengths) and broken (1 = broken), in the canonical order. */
+    double *x, *y, *natural;
+    unsigned char *broken;
+    /* Written by the core at the point, which it then sets taken = 1 (0 until then). */
+    int taken;
+    int64_t at_update;      /* T's count there: >= update (U = 0: the count T ended with) */
+    int64_t updates;        /* the run's updates there */
+    int breaks, t_crack, t_peel, t_hcrack; /* as cf_result, there */
+    uint64_t hash;          /* cf_state_hash there */
+} cf_capture;
+
+/* Take *c once its point is reached (c->taken set to 0 here); NULL: no capture. CF_ERR_ARG for a
+ * NULL sim or a NULL array in *c, CF_ERR_RANGE for timestep < 1 or update < 0 (nothing is changed then). */
+cf_status cf_capture_set(cf_sim *sim, cf_capture *c);
 
 /* Names for printing (static strings). */
 const char *cf_status_name(cf_status st);

@@ -145,6 +145,41 @@ static void state_hash(cft *t, const api_env *e)
     CFT_CHECK(t, cf_state_hash(NULL) == 0, "state_hash(NULL)");
 }
 
+/* The tracing switches take NULL for "off" (the header's one exception); each row leaves the
+ * shared sim with tracing off again. */
+static void trace_set(cft *t, const api_env *e)
+{
+    cf_trace_record rec[1];
+    CFT_CHECK(t, cf_trace_set(NULL, rec, 1, 1) == CF_ERR_ARG, "trace_set(NULL sim)");
+    CFT_CHECK(t, cf_trace_set(e->sim, NULL, 1, 1) == CF_ERR_ARG, "trace_set(sim, NULL, 1, 1)");
+    CFT_CHECK(t, cf_trace_set(e->sim, NULL, 0, 0) == CF_OK, "trace_set(sim, NULL, 0, 0): off");
+}
+
+static void trace_take(cft *t, const api_env *e)
+{
+    size_t count = 7;
+    uint64_t lost = 7;
+    CFT_CHECK(t, cf_trace_take(NULL, &count, &lost) == NULL && count == 0 && lost == 0,
+              "trace_take(NULL, &count, &lost)");
+    CFT_CHECK(t, cf_trace_take(NULL, NULL, NULL) == NULL, "trace_take(NULL, NULL, NULL)");
+    (void)cf_trace_take(e->sim, NULL, NULL); /* both outputs optional: no crash */
+}
+
+static void capture_set(cft *t, const api_env *e)
+{
+    double v[1];
+    unsigned char b[1];
+    cf_capture c;
+    memset(&c, 0, sizeof c);
+    c.timestep = 1;
+    c.x = c.y = c.natural = v;
+    c.broken = b;
+    CFT_CHECK(t, cf_capture_set(NULL, &c) == CF_ERR_ARG, "capture_set(NULL, &c)");
+    c.natural = NULL;
+    CFT_CHECK(t, cf_capture_set(e->sim, &c) == CF_ERR_ARG, "capture_set: a NULL array in *c");
+    CFT_CHECK(t, cf_capture_set(e->sim, NULL) == CF_OK, "capture_set(sim, NULL): off");
+}
+
 /* No pointer argument: the row records that the function was looked at. */
 static void no_pointer(cft *t, const api_env *e)
 {
@@ -222,6 +257,9 @@ static const api_row rows[] = {
     {"cf_checkpoint_bytes", checkpoint_bytes},
     {"cf_checkpoint_save", checkpoint_save},
     {"cf_checkpoint_restore", checkpoint_restore},
+    {"cf_trace_set", trace_set},
+    {"cf_trace_take", trace_take},
+    {"cf_capture_set", capture_set},
     {"cf_status_name", status_name},
     {"cf_outcome_name", outcome_name},
 };

@@ -244,9 +244,11 @@ static void test_tripwire(cft *t)
               "to src/core/checkpoint.c (scene_fields), raise CF_CHECKPOINT_VERSION if the bytes "
               "change and CF_SCENE_LAYOUT (clayfilm.h), then update this number",
               (unsigned long)sizeof(cf_scene));
-    CFT_CHECK(t, sizeof(struct cf_sim) == 456, "sizeof(struct cf_sim) = %lu, was 456: a run-state "
-              "field must go into src/core/checkpoint.c (run_fields), then update this number",
-              (unsigned long)sizeof(struct cf_sim));
+    /* the trace settings are the caller's, not run state: no checkpoint holds them (sim.h) */
+    CFT_CHECK(t, sizeof(struct cf_sim) - sizeof(cfi_trace_state) == 456, "sizeof(struct cf_sim) "
+              "= %lu (trace settings excluded), was 456: a run-state field must go into "
+              "src/core/checkpoint.c (run_fields), then update this number",
+              (unsigned long)(sizeof(struct cf_sim) - sizeof(cfi_trace_state)));
 #else
     (void)t;
 #endif

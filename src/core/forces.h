@@ -41,4 +41,12 @@ static inline cf_status cfi_evaluate(cf_sim *sim, double *f2, double *f)
     return cfi_check_force(*f2);
 }
 
+/* A point of the trace (include/clayfilm.h, TRACING): every solver calls it after each update
+ * or evaluation it counts, with n its count so far in this relaxation. One comparison, false
+ * whenever nothing is asked of the point (trace.next is then CFI_NEVER). */
+static inline void cfi_trace_point(cf_sim *sim, int64_t n)
+{
+    if (sim->updates + n >= sim->trace.next) cfi_trace_note(sim, sim->updates + n);
+}
+
 #endif

@@ -22,15 +22,16 @@ static uint64_t mix_double(uint64_t h, double d)
     return mix_u64(h, b.u, 8);
 }
 
-uint64_t cf_state_hash(const cf_sim *sim)
+uint64_t cf_state_hash(const cf_sim *sim) { return sim ? cfi_state_hash_at(sim, sim->updates) : 0; }
+
+uint64_t cfi_state_hash_at(const cf_sim *sim, int64_t updates)
 {
     uint64_t h = FNV_OFFSET;
     int n;
-    if (!sim) return 0;
     h = mix_u64(h, (uint32_t)sim->L, 4);
     h = mix_u64(h, (uint32_t)sim->H, 4);
     h = mix_u64(h, (uint32_t)sim->T, 4);
-    h = mix_u64(h, (uint64_t)sim->updates, 8);
+    h = mix_u64(h, (uint64_t)updates, 8);
     h = mix_u64(h, (uint32_t)sim->n_breaks, 4);
     h = mix_u64(h, (uint32_t)sim->t_crack, 4);
     h = mix_u64(h, (uint32_t)sim->t_peel, 4);

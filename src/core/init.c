@@ -43,6 +43,7 @@ cf_status cf_init(const cf_scene *s, void *mem, size_t bytes, cf_sim **out)
     sim->last_relax.updates = 0;
     sim->last_relax.fmax_first = sim->last_relax.fmax_prev = sim->last_relax.fmax_last = 0.0;
     sim->fmax = 0.0;
+    cfi_trace_off(sim);
     cfi_topology_update(sim, &ok, &ok, &ok);
     *out = sim;
     return CF_OK;

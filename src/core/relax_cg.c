@@ -120,6 +120,7 @@ cf_status cfi_relax_cg(cf_sim *sim)
             t_eval = t;
             prev = f;
             st = cfi_evaluate(sim, &f2, &f);
+            cfi_trace_point(sim, n);
             if (st != CF_OK) break;
             s = dot(count, fx, fy, dx, dy);
             if (f < tol || FABS(s) <= ETA * s0 || (s > 0.0 && t >= tmax)) {

@@ -161,6 +161,7 @@ cf_status cfi_relax_flow(cf_sim *sim)
             restore(sim);
             n++;
             st = cfi_evaluate(sim, &f2, &f);
+            cfi_trace_point(sim, n);
             if (st != CF_OK) break;
             mcap = 1;
             m = 1;
@@ -192,6 +193,7 @@ cf_status cfi_relax_flow(cf_sim *sim)
         prev = f;
         f2_prev = f2;
         st = cfi_evaluate(sim, &f2, &f);
+        cfi_trace_point(sim, n);
         d = (f - prev) / (double)m;
     }
     cfi_relax_end(sim, n, prev, f);

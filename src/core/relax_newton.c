@@ -275,6 +275,7 @@ cf_status cfi_relax_newton(cf_sim *sim)
         n++;
         prev = f;
         st = cfi_evaluate(sim, &f2, &f);
+        cfi_trace_point(sim, n);
         if (st != CF_OK || f < tol) break;
         e_new = energy(sim);
         ff_new = force_sq(sim);
@@ -309,6 +310,7 @@ cf_status cfi_relax_newton(cf_sim *sim)
         prev = f;
         f2 = cfi_forces(sim); /* the forces there again: the same bits as before the step */
         f = SQRT(f2);
+        cfi_trace_point(sim, n);
     }
     cfi_relax_end(sim, n, prev, f);
     return st;

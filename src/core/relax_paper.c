@@ -31,6 +31,7 @@ cf_status cfi_relax_paper(cf_sim *sim)
         n++;
         prev = f;
         st = cfi_evaluate(sim, &f2, &f);
+        cfi_trace_point(sim, n);
     }
     cfi_relax_end(sim, n, prev, f);
     return st;

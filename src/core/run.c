@@ -45,6 +45,7 @@ cf_status cf_step(cf_sim *sim)
     T = sim->T + 1;
     if (T > sim->sc.max_steps) return fail(sim, CF_ERR_STEP_LIMIT);
     sim->T = T;
+    cfi_trace_step_begin(sim);
     if (cfi_drying_apply(sim, T, &saturated)) sim->dirty = 1;
     /* Nothing changed since the last relaxation: the state still satisfies the criterion. */
     if (sim->dirty) {
@@ -59,6 +60,7 @@ cf_status cf_step(cf_sim *sim)
     if (sim->sc.stop == CF_STOP_FIRST && (sim->t_crack || sim->t_peel)) sim->done = 1;
     if (sim->sc.stop == CF_STOP_BOTH && sim->t_crack && sim->t_peel) sim->done = 1;
     if (saturated && !broke) sim->done = 1;
+    cfi_trace_step_end(sim);
     return CF_OK;
 }
 

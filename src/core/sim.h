@@ -15,6 +15,24 @@ typedef struct cf_relax_record {
     double fmax_last;  /* max node force where it stopped */
 } cf_relax_record;
 
+/* What the caller asked to be traced (cf_trace_set, cf_capture_set) and where the current
+ * timestep stands (trace.c). */
+typedef struct cfi_trace_state {
+    int64_t next;         /* the run's update count at which the solvers call cfi_trace_note:
+                           * the nearer of next_record and capture_at (forces.h) */
+    int64_t step_base;    /* the run's update count when the current timestep began */
+    cf_trace_record *records; /* the caller's buffer, capacity records, filled of them */
+    size_t capacity, filled;
+    uint64_t lost;        /* records that found the buffer full since the last take */
+    int64_t every;        /* 0: no records */
+    int64_t next_record;  /* the run's update count of the next record */
+    cf_capture *capture;  /* the caller's, or NULL */
+    int64_t capture_at;   /* the run's update count of a capture inside this timestep */
+} cfi_trace_state;
+
+/* "Never" for the update counts above. */
+#define CFI_NEVER INT64_MAX
+
 struct cf_sim {
     cf_scene sc;       /* a copy of the scene */
     int L, H;
@@ -56,6 +74,7 @@ struct cf_sim {
     int slip_bottom;   /* 1 when vth is finite and slip_site = bottom: the substrate is fixed
                         * and row 1 obeys the sliding rule horizontally (forces.c) */
     int solver_stride; /* doubles from one solver scratch array to the next */
+    cfi_trace_state trace; /* not run state: no checkpoint or hash sees it */
 };
 
 /* The core is built -ffreestanding, which turns off the compiler's builtins: sqrt and fabs
@@ -101,6 +120,17 @@ cf_status cfi_relax_fire(cf_sim *sim);   /* relax_fire.c */
 cf_status cfi_relax_cg(cf_sim *sim);     /* relax_cg.c */
 cf_status cfi_relax_newton(cf_sim *sim); /* relax_newton.c */
 int cfi_newton_scratch_arrays(int L, int H);
+
+/* hash.c: cf_state_hash as if the run's update count were `updates` (inside a relaxation the
+ * count moves on before sim->updates, which its end adds to). */
+uint64_t cfi_state_hash_at(const cf_sim *sim, int64_t updates);
+
+/* trace.c: tracing off (cf_init); where a timestep begins and ends (cf_step); a point inside a
+ * relaxation at which the run's update count is `at` >= trace.next (cfi_trace_point, forces.h). */
+void cfi_trace_off(cf_sim *sim);
+void cfi_trace_step_begin(cf_sim *sim);
+void cfi_trace_step_end(cf_sim *sim);
+void cfi_trace_note(cf_sim *sim, int64_t at);
 
 /* fracture.c: the spring that breaks next, or -1 when no spring exceeds its threshold. */
 int cfi_break_candidate(const cf_sim *sim);
