@@ -30,28 +30,6 @@ static uint64_t fnv(const unsigned char *p, size_t n)
     return h;
 }
 
-/* "a/b/c.ckpt" -> dir "a/b", name "c.ckpt"; "c.ckpt" -> ".", "c.ckpt". */
-static int split_path(const char *path, char *dir, const char **name, char *err, size_t errlen)
-{
-    const char *slash = strrchr(path, '/');
-    if (strlen(path) + 64 >= OUT_PATH_MAX || (slash && !slash[1]) || !path[0]) {
-        snprintf(err, errlen, "checkpoint path '%.200s': not a file name", path);
-        return -1;
-    }
-    if (!slash) {
-        strcpy(dir, ".");
-        *name = path;
-    } else if (slash == path) {
-        strcpy(dir, "/");
-        *name = path + 1;
-    } else {
-        memcpy(dir, path, (size_t)(slash - path));
-        dir[slash - path] = '\0';
-        *name = slash + 1;
-    }
-    return 0;
-}
-
 /* The file's bytes before the checksum line, in one buffer (header, scene text, state). */
 static unsigned char *build_body(const char *scene_path, long every, const cf_scene *s,
                                  const cf_sim *sim, size_t *len, char *err, size_t errlen)
@@ -103,7 +81,7 @@ int ckpt_write(const char *path, const char *scene_path, long every, const cf_sc
     unsigned char *body;
     int rc = -1;
     memset(&o, 0, sizeof o);
-    if (split_path(path, dir, &name, err, errlen)) return -1;
+    if (out_split_path(path, "checkpoint", dir, &name, err, errlen)) return -1;
     body = build_body(scene_path, every, s, sim, &len, err, errlen);
     if (!body) return -1;
     if (out_open(&o, dir, name, err, errlen)) goto done;

@@ -16,6 +16,28 @@ static int fail(char *err, size_t errlen, const char *what, const char *path)
     return -1;
 }
 
+int out_split_path(const char *path, const char *what, char *dir, const char **name, char *err,
+                   size_t errlen)
+{
+    const char *slash = strrchr(path, '/');
+    if (strlen(path) + 64 >= OUT_PATH_MAX || (slash && !slash[1]) || !path[0]) {
+        snprintf(err, errlen, "%s path '%.200s': not a file name", what, path);
+        return -1;
+    }
+    if (!slash) {
+        strcpy(dir, ".");
+        *name = path;
+    } else if (slash == path) {
+        strcpy(dir, "/");
+        *name = path + 1;
+    } else {
+        memcpy(dir, path, (size_t)(slash - path));
+        dir[slash - path] = '\0';
+        *name = slash + 1;
+    }
+    return 0;
+}
+
 int out_dir_usable(const char *dir, char *err, size_t errlen)
 {
     struct stat st;

@@ -15,6 +15,11 @@ typedef struct out_file {
     int pending;              /* 1 while tmp exists and has not been renamed */
 } out_file;
 
+/* "a/b/c.txt" -> dir "a/b", name "c.txt"; "c.txt" -> ".", "c.txt" (dir holds OUT_PATH_MAX
+ * characters). A path that names no file: -1, with "WHAT path '...': not a file name" in err. */
+int out_split_path(const char *path, const char *what, char *dir, const char **name, char *err,
+                   size_t errlen);
+
 /* Fail early (before a long run) when DIR could not be created or written. */
 int out_dir_usable(const char *dir, char *err, size_t errlen);
 
