@@ -119,6 +119,7 @@ int main(int argc, char **argv)
     suite_figures(&t);
     suite_score(&t);
     suite_paper(&t);
+    suite_trace(&t);
     printf("%d passed, %d failed\n", t.passed, t.failed);
     return t.failed == 0 && t.passed > 0 ? 0 : 1;
 }

@@ -76,5 +76,6 @@ void suite_checkpoint(cft *t);
 void suite_figures(cft *t);
 void suite_score(cft *t);
 void suite_paper(cft *t);
+void suite_trace(cft *t);
 
 #endif

@@ -23,15 +23,19 @@
 #include "ledger.h"
 #include "svg.h"
 #include "sweep.h"
+#include "diff.h"      /* clayfilm diff */
+#include "trace_run.h" /* run --trace, --dump-at */
 
 static const char usage_text[] =
     "usage: clayfilm run SCENE [--set KEY=VALUE ...] [--out DIR] [--workspace BYTES]\n"
     "                  [--checkpoint FILE [--checkpoint-every N]]\n"
     "                  [--snapshots T1,T2,...] [--json] [--progress]\n"
+    "                  [--trace FILE [--trace-every N] [--trace-from T]] [--dump-at T[:U] FILE]\n"
     "       clayfilm run --resume FILE [SCENE [--set ...]] [--out DIR] [--checkpoint ...]\n"
     "       clayfilm sweep SPEC --out DIR [-j N | --list | --slurm | --only K]\n"
     "       clayfilm merge SPEC --out DIR\n"
     "       clayfilm strip OUT.svg RUNDIR...\n"
+    "       clayfilm diff TRACE_A TRACE_B | DUMP_A DUMP_B\n"
     "       clayfilm score [--table RESULTS.csv [--spec SPEC]]\n"
     "                      [--crossover RESULTS.csv [--spec SPEC]]\n"
     "                      [--counts FILE [--spec SPEC]]... [--count-field FIELD] [--json]\n"
@@ -69,6 +73,11 @@ static const char usage_text[] =
     "                     given too must be the same scene (else exit 2). Checkpoints go on\n"
     "                     into FILE at its interval unless --checkpoint says otherwise.\n"
     "                     A truncated, corrupted, other-version or other-scene FILE: exit 2\n"
+    "  --trace FILE       write the state hash after every timestep to FILE (a trace);\n"
+    "                     --trace-every N also every N updates inside the relaxations (as\n"
+    "                     `updates` counts them), --trace-from T only from timestep T on\n"
+    "  --dump-at T[:U] FILE  run to timestep T's update U (T alone: its end), write the full\n"
+    "                     state there to FILE (a dump) and stop; not with --out or --json\n"
     "  --help             this text;  --version  the version\n"
     "\n";
 
@@ -82,6 +91,9 @@ static const char usage_commands[] =
     "DIR/results.csv, DIR/phase.txt and DIR/phase.svg (outcome against the last swept key)\n"
     "and DIR/times.svg (t_crack and t_peel against the last swept key).\n"
     "strip: the final films of runs written by `run --out RUNDIR`, stacked in one picture.\n"
+    "diff: where two runs part: two traces, the first timestep and update they differ at and\n"
+    "`dump at: T[:U]`; two dumps, the first node and field and the ulps between them. Exit 0\n"
+    "identical, 1 different, 2 bad input (file:line).\n"
     "score: results against the paper's claims, each part optional: --table, the slip\n"
     "table (L = 20, H = 8, S1 = 0.1, td = 1..80, S2 = 0.04..0.07, vth = 1e-4 and inf: 640\n"
     "cells, any subset; \"both\" agrees only at S2 = 0.05 with slip from td = 75); --crossover,\n"
@@ -113,12 +125,14 @@ typedef struct args {
     const char *snapshots; /* --snapshots T1,T2,...: figure_snapshots.c fills *snaps */
     snap_set *snaps;
     int progress, json;    /* --progress, --json */
+    trace_request trace;   /* --trace, --trace-every, --trace-from, --dump-at: trace_run.c */
 } args;
 
 /* Options followed by a value: parse_args checks the value is there, apply_sets skips it. */
 static const char *const value_options[] = {"--set", "--out", "--workspace", "--checkpoint",
                                             "--checkpoint-every", "--resume", "--snapshots",
-                                            NULL};
+                                            "--trace", "--trace-every", "--trace-from",
+                                            "--dump-at", NULL};
 
 static int takes_value(const char *o)
 {
@@ -197,6 +211,23 @@ static int parse_args(int argc, char **argv, args *a)
             if (snap_parse(NULL, a->snapshots))
                 return usage_error("--snapshots '%s': expected timesteps T1,T2,... (at most 64, "
                                    "each in 0..100000000)", a->snapshots);
+        } else if (!strcmp(o, "--trace")) {
+            a->trace.trace_path = argv[++i];
+            if (!argv[i][0]) return usage_error("%s", "--trace needs a file name");
+        } else if (!strcmp(o, "--trace-every") || !strcmp(o, "--trace-from")) {
+            const int every = !strcmp(o, "--trace-every");
+            size_t n;
+            if (parse_size(argv[++i], &n) || n < 1 || n > 100000000)
+                return usage_error(every ? "--trace-every '%s': expected 1..100000000 updates"
+                                         : "--trace-from '%s': expected 1..100000000 timesteps",
+                                   argv[i]);
+            *(every ? &a->trace.every : &a->trace.from) = (long)n;
+        } else if (!strcmp(o, "--dump-at")) { /* two values: T[:U] FILE */
+            if (i + 2 >= argc) return usage_error("%s", "--dump-at needs T[:U] and a file name");
+            if (dump_parse_point(argv[++i], &a->trace.dump_timestep, &a->trace.dump_update))
+                return usage_error("--dump-at '%s': expected T or T:U (T >= 1, U >= 1)", argv[i]);
+            a->trace.dump_path = argv[++i];
+            if (!argv[i][0]) return usage_error("%s", "--dump-at needs a file name");
         } else if (!strcmp(o, "--progress")) {
             a->progress = 1;
         } else if (!strcmp(o, "--json")) {
@@ -217,6 +248,10 @@ static int parse_args(int argc, char **argv, args *a)
     if (a->snapshots && !a->out) return usage_error("%s", "--snapshots needs --out DIR");
     if (a->checkpoint_every && !a->checkpoint && !a->resume)
         return usage_error("%s", "--checkpoint-every needs --checkpoint FILE");
+    if ((a->trace.every || a->trace.from) && !a->trace.trace_path)
+        return usage_error("%s", "--trace-every and --trace-from need --trace FILE");
+    if (a->trace.dump_path && (a->out || a->json))
+        return usage_error("%s", "--dump-at stops the run part way: not with --out or --json");
     return 0;
 }
 
@@ -244,23 +279,31 @@ static int apply_sets(int argc, char **argv, cf_scene *s)
  * after saying what it was: a numerical fault of the run (EXIT_CF_NUMERIC), or a checkpoint
  * that could not be written (EXIT_CF_OUTPUT: going on would run for hours without the
  * protection asked for; the previous checkpoint is intact and no output file is open yet). */
-static int run_steps(const args *a, const ckpt_plan *ck, cf_sim *sim)
+static int run_steps(const args *a, const ckpt_plan *ck, cf_sim *sim, int *stopped)
 {
     char err[2 * OUT_PATH_MAX + 256];
     progress prog;
-    int code = EXIT_CF_OK;
+    trace_run tr; /* --trace, --dump-at */
+    cf_status st = CF_OK;
+    int code = trace_run_begin(&tr, &a->trace, ck->scene_path, ck->scene, sim, err, sizeof err);
+    *stopped = 0;
     progress_begin(&prog, a->progress);
     snap_take(a->snaps, sim, ck->scene_path); /* --snapshots 0: the film before timestep 1 */
-    while (!cf_done(sim)) {
-        const cf_status st = cf_step(sim);
+    while (code == EXIT_CF_OK && !*stopped && !cf_done(sim)) {
+        st = cf_step(sim);
+        code = trace_run_after_step(&tr, sim, st, stopped, err, sizeof err);
         if (st != CF_OK) {
             cf_result r;
             cf_result_get(sim, &r);
             progress_end(&prog, sim);
+            if (code == EXIT_CF_OK) code = trace_run_end(&tr, sim, st, 0, err, sizeof err);
+            else trace_run_abort(&tr);
+            if (code != EXIT_CF_OK) fprintf(stderr, "clayfilm: %s\n", err);
             fprintf(stderr, "clayfilm: %s: run failed at timestep %d: %s (max node force %.3e)\n",
                     ck->scene_path, r.steps, cf_status_name(st), r.fmax);
             return EXIT_CF_NUMERIC;
         }
+        if (code != EXIT_CF_OK) break;
         if (ckpt_after_step(ck, sim, err, sizeof err)) {
             code = EXIT_CF_OUTPUT;
             break;
@@ -269,6 +312,8 @@ static int run_steps(const args *a, const ckpt_plan *ck, cf_sim *sim)
         progress_step(&prog, sim);
     }
     progress_end(&prog, sim);
+    if (code == EXIT_CF_OK) code = trace_run_end(&tr, sim, st, *stopped, err, sizeof err);
+    else trace_run_abort(&tr);
     if (code != EXIT_CF_OK) fprintf(stderr, "clayfilm: %s\n", err);
     return code;
 }
@@ -302,7 +347,7 @@ static int run(const args *a, int argc, char **argv)
     cf_status st;
     size_t need = 0, bytes;
     void *mem;
-    int code = EXIT_CF_OK;
+    int code = EXIT_CF_OK, stopped = 0;
     ckpt_file resume; /* --resume: the scene, its path and the saved state */
     ckpt_plan ck;
     const char *scene_path = a->scene;
@@ -362,8 +407,10 @@ static int run(const args *a, int argc, char **argv)
         code = EXIT_CF_INPUT;
     } else if (a->resume && snaps_before_resume(a->snaps, sim, a->resume)) {
         code = EXIT_CF_INPUT;
-    } else if ((code = run_steps(a, &ck, sim)) != EXIT_CF_OK) {
+    } else if ((code = run_steps(a, &ck, sim, &stopped)) != EXIT_CF_OK) {
         /* run_steps said what went wrong */
+    } else if (stopped) {
+        /* --dump-at: the run stopped at the dump's point, which it reported */
     } else if (a->out && run_files_write(a->out, scene_path, &s, sim, a->snaps, err, sizeof err)) {
         fprintf(stderr, "clayfilm: %s\n", err);
         code = EXIT_CF_OUTPUT;
@@ -387,6 +434,7 @@ int main(int argc, char **argv)
     if (argc >= 2 && !strcmp(argv[1], "strip")) return strip_main(argc, argv);
     if (argc >= 2 && !strcmp(argv[1], "score")) return score_main(argc, argv);
     if (argc >= 2 && !strcmp(argv[1], "ledger")) return ledger_main(argc, argv);
+    if (argc >= 2 && !strcmp(argv[1], "diff")) return diff_main(argc, argv);
     rc = parse_args(argc, argv, &a);
     if (rc < 0) return fflush(stdout) ? EXIT_CF_OUTPUT : EXIT_CF_OK;
     if (rc > 0) return rc;
