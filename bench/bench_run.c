@@ -52,27 +52,19 @@ static int set(cf_scene *s, const char *kv)
     return 1;
 }
 
-static uint64_t fnv(uint64_t h, const void *p, size_t n)
-{
-    const unsigned char *b = (const unsigned char *)p;
-    size_t i;
-    for (i = 0; i < n; i++) h = (h ^ b[i]) * 0x100000001b3ull;
-    return h;
-}
-
 /* Hash of what cf_state_hash leaves out: forces, spring forces, the last relaxation's record. */
 static uint64_t aux_hash(const cf_sim *sim)
 {
-    uint64_t h = 0xcbf29ce484222325ull;
-    h = fnv(h, sim->fx, (size_t)sim->nodes * sizeof(double));
-    h = fnv(h, sim->fy, (size_t)sim->nodes * sizeof(double));
-    h = fnv(h, sim->sfx, (size_t)sim->springs * sizeof(double));
-    h = fnv(h, sim->sfy, (size_t)sim->springs * sizeof(double));
-    h = fnv(h, &sim->last_relax.updates, sizeof(int64_t));
-    h = fnv(h, &sim->last_relax.fmax_first, sizeof(double));
-    h = fnv(h, &sim->last_relax.fmax_prev, sizeof(double));
-    h = fnv(h, &sim->last_relax.fmax_last, sizeof(double));
-    h = fnv(h, &sim->fmax, sizeof(double));
+    uint64_t h = CF_FNV1A64_INIT;
+    h = cf_fnv1a64(h, sim->fx, (size_t)sim->nodes * sizeof(double));
+    h = cf_fnv1a64(h, sim->fy, (size_t)sim->nodes * sizeof(double));
+    h = cf_fnv1a64(h, sim->sfx, (size_t)sim->springs * sizeof(double));
+    h = cf_fnv1a64(h, sim->sfy, (size_t)sim->springs * sizeof(double));
+    h = cf_fnv1a64(h, &sim->last_relax.updates, sizeof(int64_t));
+    h = cf_fnv1a64(h, &sim->last_relax.fmax_first, sizeof(double));
+    h = cf_fnv1a64(h, &sim->last_relax.fmax_prev, sizeof(double));
+    h = cf_fnv1a64(h, &sim->last_relax.fmax_last, sizeof(double));
+    h = cf_fnv1a64(h, &sim->fmax, sizeof(double));
     return h;
 }
 

@@ -13,14 +13,6 @@
 
 #define REQUIRE(c) do { if (!(c)) { fprintf(stderr, "property failed: %s\n", #c); abort(); } } while (0)
 
-static uint64_t fnv(const unsigned char *p, size_t n)
-{
-    uint64_t h = 0xcbf29ce484222325ull;
-    size_t i;
-    for (i = 0; i < n; i++) h = (h ^ p[i]) * 0x100000001b3ull;
-    return h;
-}
-
 /* The scene the seeds were made from (fuzz/make_checkpoint_seeds.c writes the same one). */
 void fuzz_checkpoint_scene(cf_scene *s);
 void fuzz_checkpoint_scene(cf_scene *s)
@@ -47,7 +39,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         uint64_t h;
         int i;
         for (i = 0; i < 8; i++) b[8 + i] = (unsigned char)((uint64_t)size >> (8 * i));
-        h = fnv(b, size - 8 >= 16 ? size - 8 : 16);
+        h = cf_fnv1a64(CF_FNV1A64_INIT, b, size - 8 >= 16 ? size - 8 : 16);
         if (size >= 24)
             for (i = 0; i < 8; i++) b[size - 8 + i] = (unsigned char)(h >> (8 * i));
     }

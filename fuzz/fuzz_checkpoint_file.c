@@ -16,14 +16,6 @@
 #define REQUIRE(c) do { if (!(c)) { fprintf(stderr, "property failed: %s\n", #c); abort(); } } while (0)
 #define SUM_LINE 27
 
-static uint64_t fnv(const unsigned char *p, size_t n)
-{
-    uint64_t h = 0xcbf29ce484222325ull;
-    size_t i;
-    for (i = 0; i < n; i++) h = (h ^ p[i]) * 0x100000001b3ull;
-    return h;
-}
-
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
@@ -35,7 +27,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     memcpy(b, data, size);
     /* reseal: replace a trailing checksum line (or append one) */
     if (n >= SUM_LINE && !memcmp(b + n - SUM_LINE, "checksum: ", 10)) n -= SUM_LINE;
-    snprintf(line, sizeof line, "checksum: %016" PRIx64 "\n", fnv(b, n));
+    snprintf(line, sizeof line, "checksum: %016" PRIx64 "\n",
+             cf_fnv1a64(CF_FNV1A64_INIT, b, n));
     memcpy(b + n, line, SUM_LINE);
     n += SUM_LINE;
     err[0] = '\0';

@@ -17,9 +17,10 @@
  *  - A function that returns a cf_status returns CF_ERR_ARG for a NULL sim, scene or buffer and
  *    for a NULL required output; an output it was given is set to 0 (or NULL) first
  *    (cf_workspace_bytes, cf_init, cf_checkpoint_bytes, cf_checkpoint_save).
- *  - A function that returns a value returns 0 for a NULL sim (cf_done, cf_node_count,
- *    cf_spring_count, cf_state_hash) or NULL (cf_breaks, cf_crack_widths, cf_positions_x,
- *    cf_positions_y), with its *count set to 0.
+ *  - A function that returns a value returns 0 for a NULL sim (cf_done,
+ *    cf_node_count, cf_spring_count, cf_state_hash) or NULL
+ *    (cf_breaks, cf_crack_widths, cf_positions_x, cf_positions_y), with its *count set to 0;
+ *    cf_fnv1a64 returns h unchanged for NULL bytes.
  *  - cf_result_get(NULL, out) fills *out with the empty result (every field 0, outcome
  *    CF_OUTCOME_NONE); with a NULL out it writes nothing. cf_scene_default(NULL) does nothing.
  *  - Outputs marked "optional" may be NULL, and are then not written: cf_scene_validate's field
@@ -320,6 +321,11 @@ cf_status cf_spring_info(const cf_sim *sim, int k, cf_spring_state *out);
  * L, H, steps, updates, breaks, t_crack, t_peel, t_hcrack, every x then every y (IEEE bits),
  * then one byte per spring (1 = broken). Independent of struct layout and host byte order. */
 uint64_t cf_state_hash(const cf_sim *sim);
+
+/* 64-bit FNV-1a of n bytes, continuing from h (CF_FNV1A64_INIT for a fresh hash): the hash of
+ * the state and of checkpoints, public so that programs using the library hash alike. */
+#define CF_FNV1A64_INIT 0xcbf29ce484222325ull
+uint64_t cf_fnv1a64(uint64_t h, const void *bytes, size_t n);
 
 /* The drying law and its deterministic building blocks (+ - * / only; |error| < 1 ulp on the
  * domain used, checked against libm in verify/). */

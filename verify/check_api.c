@@ -145,6 +145,12 @@ static void state_hash(cft *t, const api_env *e)
     CFT_CHECK(t, cf_state_hash(NULL) == 0, "state_hash(NULL)");
 }
 
+static void fnv1a64(cft *t, const api_env *e)
+{
+    (void)e;
+    CFT_CHECK(t, cf_fnv1a64(42, NULL, 8) == 42, "fnv1a64(42, NULL, 8): want 42 unchanged");
+}
+
 /* No pointer argument: the row records that the function was looked at. */
 static void no_pointer(cft *t, const api_env *e)
 {
@@ -214,6 +220,7 @@ static const api_row rows[] = {
     {"cf_positions_y", positions_y},
     {"cf_spring_info", spring_info},
     {"cf_state_hash", state_hash},
+    {"cf_fnv1a64", fnv1a64},
     {"cf_exp", no_pointer},
     {"cf_log", no_pointer},
     {"cf_dry_length", no_pointer},

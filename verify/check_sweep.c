@@ -2,6 +2,7 @@
  * expansion and numbering, one row per run, a rerun is a no-op, --list and --slurm, the merged
  * results and phase tables, and spec errors that name file, line and key. */
 #define _POSIX_C_SOURCE 200809L
+#include <inttypes.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -229,6 +230,32 @@ static void test_stale_and_failed_rows(cft *t)
                      EXIT_CF_USAGE, "--list with --slurm accepted");
 }
 
+/* cf_fnv1a64 on the published FNV-1a 64 test vectors, whole and in pieces; a row's scene_id is
+ * it over the run's "key=value\n" lines, in spec order. */
+static void test_scene_id_hash(cft *t)
+{
+    static const struct { const char *text; uint64_t want; } vec[] = {
+        {"", 0xcbf29ce484222325ull}, {"a", 0xaf63dc4c8601ec8cull},
+        {"foobar", 0x85944171f73967e8ull}};
+    char want_id[40], ids[4][80];
+    size_t i;
+    for (i = 0; i < sizeof vec / sizeof vec[0]; i++)
+        CFT_CHECK(t, cf_fnv1a64(CF_FNV1A64_INIT, vec[i].text, strlen(vec[i].text)) == vec[i].want,
+                  "FNV-1a 64 of '%s'", vec[i].text);
+    CFT_CHECK(t, cf_fnv1a64(cf_fnv1a64(CF_FNV1A64_INIT, "foo", 3), "bar", 3) ==
+                     0x85944171f73967e8ull, "FNV-1a 64 in two pieces");
+    fresh();
+    write_file(DIR "/grid.spec", spec);
+    CFT_REQUIRE(t, sh("sweep " DIR "/grid.spec --out " DIR "/out --only 3") == 0, "--only 3");
+    /* run 3: S2 = 0.3, td = 2 (the last key fastest), and the single values */
+    snprintf(ids[0], sizeof ids[0], "L=6\nH=2\nstop=first\nS2=0.3\ntd=2\n");
+    snprintf(want_id, sizeof want_id, ",0x%016" PRIx64 "\n",
+             cf_fnv1a64(CF_FNV1A64_INIT, ids[0], strlen(ids[0])));
+    CFT_CHECK(t, slurp(DIR "/out/runs/3.csv") > 0 && strstr(text, want_id) &&
+                     strlen(strstr(text, want_id)) == strlen(want_id),
+              "row 3 does not end with the scene id %s: %s", want_id, text);
+}
+
 void suite_sweep(cft *t)
 {
     cft_run(t, "sweep/stale_and_failed_rows", CFT_QUICK, test_stale_and_failed_rows);
@@ -237,4 +264,5 @@ void suite_sweep(cft *t)
     cft_run(t, "sweep/list_slurm_only", CFT_QUICK, test_list_slurm_only);
     cft_run(t, "sweep/merge_tables", CFT_QUICK, test_merge_tables);
     cft_run(t, "sweep/spec_errors", CFT_QUICK, test_spec_errors);
+    cft_run(t, "sweep/scene_id_hash", CFT_QUICK, test_scene_id_hash);
 }

@@ -19,17 +19,6 @@
 #define CKPT_SUM_LINE 27 /* "checksum: " + 16 hex digits + "\n" */
 #define CKPT_HEADER_MAX (OUT_PATH_MAX + 256)
 
-static uint64_t fnv(const unsigned char *p, size_t n)
-{
-    uint64_t h = 0xcbf29ce484222325ull;
-    size_t i;
-    for (i = 0; i < n; i++) {
-        h ^= p[i];
-        h *= 0x100000001b3ull;
-    }
-    return h;
-}
-
 /* "a/b/c.ckpt" -> dir "a/b", name "c.ckpt"; "c.ckpt" -> ".", "c.ckpt". */
 static int split_path(const char *path, char *dir, const char **name, char *err, size_t errlen)
 {
@@ -111,7 +100,8 @@ int ckpt_write(const char *path, const char *scene_path, long every, const cf_sc
         snprintf(err, errlen, "cannot write the checkpoint '%s'", o.tmp);
         goto done;
     }
-    fprintf(o.f, "%s%016" PRIx64 "\n", CKPT_SUM_TAG, fnv(body, len));
+    fprintf(o.f, "%s%016" PRIx64 "\n", CKPT_SUM_TAG,
+            cf_fnv1a64(CF_FNV1A64_INIT, body, len));
     if (out_finish(&o, err, errlen) || out_commit(&o, dir, err, errlen)) goto done;
     rc = 0;
 done:
@@ -230,7 +220,7 @@ static int parse_owned(unsigned char *raw, size_t n, const char *path, ckpt_file
     }
     if (strncmp(b + n - CKPT_SUM_LINE, CKPT_SUM_TAG, strlen(CKPT_SUM_TAG)) ||
         sscanf(b + n - CKPT_SUM_LINE + strlen(CKPT_SUM_TAG), "%16" SCNx64, &want) != 1 ||
-        want != fnv(raw, n - CKPT_SUM_LINE)) {
+        want != cf_fnv1a64(CF_FNV1A64_INIT, raw, n - CKPT_SUM_LINE)) {
         snprintf(err, errlen, "'%s': corrupted checkpoint (checksum mismatch)", path);
         goto bad;
     }

@@ -20,8 +20,6 @@
 #define CK_MAGIC 0x4b434643u /* "CFCK" read as little-endian bytes */
 #define CK_HEADER 16u
 #define CK_TRAILER 8u
-#define FNV_OFFSET 0xcbf29ce484222325ull
-#define FNV_PRIME 0x100000001b3ull
 
 enum ck_mode { CK_SIZE, CK_SAVE, CK_LOAD, CK_COMPARE };
 
@@ -188,17 +186,6 @@ static int run_fields(ck_cursor *c, cf_sim *sim)
     return 0;
 }
 
-static uint64_t fnv(const unsigned char *p, size_t n)
-{
-    uint64_t h = FNV_OFFSET;
-    size_t i;
-    for (i = 0; i < n; i++) {
-        h ^= p[i];
-        h *= FNV_PRIME;
-    }
-    return h;
-}
-
 cf_status cf_checkpoint_bytes(const cf_sim *sim, size_t *bytes)
 {
     ck_cursor c;
@@ -239,7 +226,7 @@ cf_status cf_checkpoint_save(const cf_sim *sim, void *buf, size_t bytes, size_t 
     sc = sim->sc;
     scene_fields(&c, &sc);
     (void)run_fields(&c, (cf_sim *)sim); /* CK_SAVE only reads the sim */
-    v = fnv(c.out, c.at);
+    v = cf_fnv1a64(CF_FNV1A64_INIT, c.out, c.at);
     io_bits(&c, &v, 8);
     if (written) *written = c.at;
     return CF_OK;
@@ -266,7 +253,8 @@ cf_status cf_checkpoint_restore(cf_sim *sim, const void *buf, size_t bytes)
     if (length != (uint64_t)bytes || bytes < CK_HEADER + CK_TRAILER) return CF_ERR_CKPT_CORRUPT;
     c.at = bytes - CK_TRAILER;
     io_bits(&c, &sum, 8);
-    if (sum != fnv(c.in, bytes - CK_TRAILER)) return CF_ERR_CKPT_CORRUPT;
+    if (sum != cf_fnv1a64(CF_FNV1A64_INIT, c.in, bytes - CK_TRAILER))
+        return CF_ERR_CKPT_CORRUPT;
     /* Intact bytes: the scene first, compared against the sim's, before anything is loaded. */
     c.end = bytes - CK_TRAILER;
     c.at = CK_HEADER;

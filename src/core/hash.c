@@ -1,9 +1,21 @@
-/* hash.c - a canonical 64-bit FNV-1a hash of the state, serialised field by field as
- * little-endian bytes, so it depends on neither struct padding nor host byte order. */
+/* hash.c - 64-bit FNV-1a, and the canonical hash of the state built on it: the state
+ * serialised field by field as little-endian bytes, so it depends on neither struct padding
+ * nor host byte order. */
 #include "sim.h"
 
-#define FNV_OFFSET 0xcbf29ce484222325ull
 #define FNV_PRIME 0x100000001b3ull
+
+uint64_t cf_fnv1a64(uint64_t h, const void *bytes, size_t n)
+{
+    const unsigned char *p = (const unsigned char *)bytes;
+    size_t i;
+    if (!p) return h;
+    for (i = 0; i < n; i++) {
+        h ^= p[i];
+        h *= FNV_PRIME;
+    }
+    return h;
+}
 
 static uint64_t mix_u64(uint64_t h, uint64_t v, int bytes)
 {
@@ -24,7 +36,7 @@ static uint64_t mix_double(uint64_t h, double d)
 
 uint64_t cf_state_hash(const cf_sim *sim)
 {
-    uint64_t h = FNV_OFFSET;
+    uint64_t h = CF_FNV1A64_INIT;
     int n;
     if (!sim) return 0;
     h = mix_u64(h, (uint32_t)sim->L, 4);
