@@ -17,8 +17,8 @@
  *  - A function that returns a cf_status returns CF_ERR_ARG for a NULL sim, scene or buffer and
  *    for a NULL required output; an output it was given is set to 0 (or NULL) first
  *    (cf_workspace_bytes, cf_init, cf_checkpoint_bytes, cf_checkpoint_save).
- *  - A function that returns a value returns 0 for a NULL sim (cf_done,
- *    cf_node_count, cf_spring_count, cf_state_hash) or NULL
+ *  - A function that returns a value returns 0 for a NULL sim or scene (cf_done,
+ *    cf_node_count, cf_spring_count, cf_state_hash, cf_dry_saturated_timestep) or NULL
  *    (cf_breaks, cf_crack_widths, cf_positions_x, cf_positions_y), with its *count set to 0;
  *    cf_fnv1a64 returns h unchanged for NULL bytes.
  *  - cf_result_get(NULL, out) fills *out with the empty result (every field 0, outcome
@@ -335,6 +335,11 @@ double cf_dry_length(double b, double r, int n); /* d_n = exp(b (r^-n - 1) / ln 
 double cf_dry_min(double b, double r);            /* d_min = exp(-b / ln r) */
 /* The first n with d_n - d_min < tol (the saturation step of one layer); at most 10^7. */
 int cf_dry_saturation_step(double b, double r, double tol);
+/* The first timestep at which the whole film is saturated, under the scene's dry_schedule
+ * (docs/model.md, Drying): the lowest drying layer has reached cf_dry_saturation_step. No run
+ * ends by drying before it; a run with stop = dried ends at the first timestep from it on that
+ * breaks nothing. 0 for a NULL scene or one cf_scene_validate rejects. */
+int64_t cf_dry_saturated_timestep(const cf_scene *s);
 
 /* Checkpoints: the complete state of a run as portable bytes (little-endian, field by field,
  * IEEE bits of doubles), so a run can be stopped and continued, on this host or another, with

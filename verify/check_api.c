@@ -145,6 +145,12 @@ static void state_hash(cft *t, const api_env *e)
     CFT_CHECK(t, cf_state_hash(NULL) == 0, "state_hash(NULL)");
 }
 
+static void dry_saturated_timestep(cft *t, const api_env *e)
+{
+    (void)e;
+    CFT_CHECK(t, cf_dry_saturated_timestep(NULL) == 0, "dry_saturated_timestep(NULL)");
+}
+
 static void fnv1a64(cft *t, const api_env *e)
 {
     (void)e;
@@ -226,6 +232,7 @@ static const api_row rows[] = {
     {"cf_dry_length", no_pointer},
     {"cf_dry_min", no_pointer},
     {"cf_dry_saturation_step", no_pointer},
+    {"cf_dry_saturated_timestep", dry_saturated_timestep},
     {"cf_checkpoint_bytes", checkpoint_bytes},
     {"cf_checkpoint_save", checkpoint_save},
     {"cf_checkpoint_restore", checkpoint_restore},

@@ -450,6 +450,43 @@ static void test_sweep_figures(cft *t)
                   "phase.svg: not one cell per run");
 }
 
+/* cf_dry_saturated_timestep against real runs that break nothing (S1 = S2 = 1e6): such a run
+ * ends at the very timestep the film saturates, under either schedule, with and without the
+ * adhesion springs drying, whether td divides the layer's saturation step or not. */
+static void test_saturated_timestep(cft *t)
+{
+    static const struct { int H, td, adhesion, front; double dry_tol; } c[] = {
+        {3, 1, 0, 0, 1e-7}, {4, 3, 0, 0, 1e-7}, {3, 2, 1, 0, 1e-7}, {3, 1, 0, 1, 1e-7},
+        {3, 4, 0, 1, 1e-7}, {3, 4, 1, 1, 1e-7}, {2, 157, 0, 1, 1e-7}, {3, 5, 0, 1, 1e-3},
+        {1, 7, 0, 0, 1e-3}};
+    size_t i;
+    for (i = 0; i < sizeof c / sizeof c[0]; i++) {
+        cf_scene s;
+        cft_sim w;
+        cf_result r;
+        cf_scene_default(&s);
+        s.L = 5;
+        s.H = c[i].H;
+        s.td = c[i].td;
+        s.adhesion_dries = c[i].adhesion;
+        s.dry_schedule = c[i].front ? CF_DRY_FRONT : CF_DRY_LAG;
+        s.dry_tol = c[i].dry_tol;
+        s.S1 = s.S2 = 1e6;
+        s.fixed_updates = 1;
+        CFT_REQUIRE(t, cft_sim_open(&w, &s) != NULL, "case %d: cf_init", (int)i);
+        CFT_CHECK(t, cf_run(w.sim) == CF_OK, "case %d: the run failed", (int)i);
+        cf_result_get(w.sim, &r);
+        CFT_CHECK(t, r.breaks == 0 && (int64_t)r.steps == cf_dry_saturated_timestep(&s),
+                  "case %d (H %d, td %d, adhesion_dries %d, %s): the run saturated at timestep "
+                  "%d (%d breaks), cf_dry_saturated_timestep says %ld", (int)i, s.H, s.td,
+                  s.adhesion_dries, c[i].front ? "front" : "lag", r.steps, r.breaks,
+                  (long)cf_dry_saturated_timestep(&s));
+        cft_sim_close(&w);
+        s.b = -1.0;
+        CFT_CHECK(t, cf_dry_saturated_timestep(&s) == 0, "an invalid scene gave a timestep");
+    }
+}
+
 /* The progress line appears with --progress on a run over a second, and never otherwise. */
 static void test_progress(cft *t)
 {
@@ -489,4 +526,5 @@ void suite_figures(cft *t)
     cft_run(t, "figures/json_path_bytes", CFT_QUICK, test_json_path_bytes);
     cft_run(t, "figures/sweep_times_and_phase", CFT_QUICK, test_sweep_figures);
     cft_run(t, "figures/progress_and_options", CFT_QUICK, test_progress);
+    cft_run(t, "figures/saturated_timestep", CFT_QUICK, test_saturated_timestep);
 }

@@ -31,6 +31,23 @@ int cf_dry_saturation_step(double b, double r, double tol)
     return n;
 }
 
+/* The lowest drying layer is the last to saturate; its step is lag_step or front_step below,
+ * solved for the first T >= 1 at which it reaches n_sat. */
+int64_t cf_dry_saturated_timestep(const cf_scene *s)
+{
+    int64_t n_sat, q, td;
+    if (!s || cf_scene_validate(s, 0, 0) != CF_OK) return 0;
+    n_sat = cf_dry_saturation_step(s->b, s->r, s->dry_tol);
+    q = s->H - (s->adhesion_dries ? 0 : 1); /* layers above the lowest one */
+    td = s->td;
+    if (n_sat == 0) return 1;
+    if (s->dry_schedule != CF_DRY_FRONT) return n_sat + q * td;
+    /* front: a sweep of C = (q + 1) td timesteps gives the lowest layer its td steps at the end
+     * of the sweep, so a whole number of sweeps ends on n_sat = a td exactly */
+    if (n_sat % td == 0) return (n_sat / td) * (q + 1) * td;
+    return (n_sat / td) * (q + 1) * td + q * td + n_sat % td;
+}
+
 /* Drying step of layer p (1..H) at timestep T, lag schedule: the top layer is at T, each layer
  * below lags t_d timesteps; layer 0 (the adhesion springs, when they dry) lags once more. */
 static int lag_step(const cf_sim *sim, int p, int T)
