@@ -13,6 +13,7 @@
 #include "exit_codes.h"
 #include "runner.h"
 #include "scene_file.h"
+#include "summary.h"
 
 #define TMP_ROOT CFT_TMP
 #define BIG 65536
@@ -129,6 +130,113 @@ static void test_help_version(cft *t)
     CFT_CHECK(t, !strcmp(buf, "clayfilm " CF_VERSION_STRING "\n"), "--version: %s", buf);
 }
 
+/* --help holds the key list and the summary fields, made from their tables. */
+static void test_help_lists(cft *t)
+{
+    static char help[BIG];
+    char dir[256], want[512], val[64];
+    const char *p;
+    cf_scene d;
+    int i;
+    fresh("cli-help-lists", dir, sizeof dir);
+    CFT_REQUIRE(t, run_cli(dir, "--help") == 0, "--help did not exit 0");
+    slurp(dir, "stdout.txt", help, sizeof help);
+    cf_scene_default(&d);
+    for (i = 0; i < scene_key_count(); i++) {
+        char lhs[128];
+        scene_value_text(&d, i, val, sizeof val);
+        snprintf(lhs, sizeof lhs, "\n  %s = ", scene_key_name(i));
+        CFT_CHECK(t, strstr(help, lhs) && strstr(help, scene_key_help(i)),
+                  "--help lacks the key %s or its help '%s'", scene_key_name(i),
+                  scene_key_help(i));
+    }
+    for (i = 0; i < summary_field_count; i++) {
+        snprintf(want, sizeof want, "\n  %-15s %s\n", summary_fields[i].name,
+                 summary_fields[i].meaning);
+        CFT_CHECK(t, strstr(help, want) != NULL, "--help lacks the summary field line '%s'",
+                  want + 1);
+    }
+    p = strstr(help, "\nscene keys");
+    CFT_REQUIRE(t, p != NULL, "--help has no scene key list");
+    for (i = (int)(p - help); help[i]; i++) { /* the lists fit a terminal */
+        int len = 0;
+        while (help[i + len] && help[i + len] != '\n') len++;
+        CFT_CHECK(t, len <= 80, "--help line of %d characters: %.*s", len, len, help + i);
+        i += len;
+        if (!help[i]) break;
+    }
+}
+
+/* man/clayfilm.1's SUMMARY FIELDS: the summary table's fields, in order, with their meaning. */
+static void test_man_summary(cft *t)
+{
+    static char man[1 << 17];
+    char want[512];
+    const char *p, *end;
+    FILE *f = fopen("man/clayfilm.1", "rb");
+    size_t n;
+    int i;
+    CFT_REQUIRE(t, f != NULL, "cannot open man/clayfilm.1");
+    n = fread(man, 1, sizeof man - 1, f);
+    fclose(f);
+    man[n] = '\0';
+    p = strstr(man, "\n.SH SUMMARY FIELDS\n");
+    CFT_REQUIRE(t, p != NULL, "man/clayfilm.1 has no SUMMARY FIELDS section");
+    end = strstr(p + 1, "\n.SH ");
+    CFT_REQUIRE(t, end != NULL, "SUMMARY FIELDS is the last section");
+    for (i = 0; i < summary_field_count; i++) {
+        const char *m, *q;
+        size_t k = 0;
+        snprintf(want, sizeof want, "\n.TP\n.B %s\n", summary_fields[i].name);
+        q = strstr(p, want);
+        CFT_CHECK(t, q && q < end, "SUMMARY FIELDS lacks %s after the fields before it",
+                  summary_fields[i].name);
+        if (!q || q > end) continue;
+        q += strlen(want);
+        for (m = q; *m && *m != '\n' && k + 1 < sizeof want; m++) /* \- is a minus */
+            if (!(m[0] == '\\' && m[1] == '-')) want[k++] = *m;
+        want[k] = '\0';
+        CFT_CHECK(t, !strcmp(want, summary_fields[i].meaning), "SUMMARY FIELDS: %s says \"%s\", "
+                  "the table \"%s\"", summary_fields[i].name, want, summary_fields[i].meaning);
+        p = q;
+    }
+}
+
+/* A misspelt command names the commands and the nearest one. */
+static void test_unknown_command(cft *t)
+{
+    char dir[256];
+    fresh("cli-command", dir, sizeof dir);
+    CFT_CHECK(t, run_cli(dir, "swep x") == EXIT_CF_USAGE, "swep: not a usage error");
+    slurp(dir, "stderr.txt", buf, sizeof buf);
+    CFT_CHECK(t, strstr(buf, "unknown command 'swep' (did you mean 'sweep'?") &&
+                     strstr(buf, "run, sweep, merge, strip, score"), "swep: %s", buf);
+    CFT_CHECK(t, run_cli(dir, "mrege x") == EXIT_CF_USAGE && slurp(dir, "stderr.txt", buf,
+                                                                     sizeof buf) > 0 &&
+                     strstr(buf, "(did you mean 'merge'?"), "mrege: %s", buf);
+    CFT_CHECK(t, run_cli(dir, "frobnicate x") == EXIT_CF_USAGE &&
+                     slurp(dir, "stderr.txt", buf, sizeof buf) > 0 && !strstr(buf, "did you") &&
+                     strstr(buf, "run, sweep, merge, strip, score"), "frobnicate: %s", buf);
+    CFT_CHECK(t, run_cli(dir, "") == EXIT_CF_USAGE && slurp(dir, "stderr.txt", buf, sizeof buf) &&
+                     strstr(buf, "run, sweep, merge, strip, score"), "no command: %s", buf);
+}
+
+/* A scene file without a key is bad input: nothing runs, nothing is written. */
+static void test_empty_scene(cft *t)
+{
+    char dir[256], path[512];
+    FILE *f;
+    fresh("cli-empty", dir, sizeof dir);
+    snprintf(path, sizeof path, "%s/empty.scene", dir);
+    f = fopen(path, "wb");
+    CFT_REQUIRE(t, f != NULL, "cannot write %s", path);
+    fputs("# a scene that forgot its keys\n\n", f);
+    fclose(f);
+    expect_failure(t, dir, "run " CFT_TMP "/cli-empty/empty.scene --out " CFT_TMP "/cli-empty/out",
+                   EXIT_CF_INPUT, "scene file '" CFT_TMP "/cli-empty/empty.scene' sets no key",
+                   NULL);
+}
+
 static void test_usage_errors(cft *t)
 {
     char dir[256];
@@ -167,7 +275,7 @@ static void test_unknown_key_file(cft *t)
     fputs("L = 12\nH = 3\nwibble = 1\n", f);
     fclose(f);
     expect_failure(t, dir, "run " CFT_TMP "/cli-unknown/bad.scene --out " CFT_TMP "/cli-unknown/out",
-                   EXIT_CF_INPUT, "bad.scene:3: key 'wibble'", "unknown key");
+                   EXIT_CF_INPUT, "bad.scene:3: unknown key 'wibble'", NULL);
 }
 
 static void test_workspace(cft *t)
@@ -218,6 +326,13 @@ static void test_output_errors(cft *t)
                    EXIT_CF_OUTPUT, CFT_TMP "/cli-output/no", NULL);
 }
 
+static int lines_of(const char *s)
+{
+    int n = 0;
+    for (; *s; s++) n += *s == '\n';
+    return n;
+}
+
 /* Lines of s that begin a CSV data row (everything after the header). */
 static int data_rows(const char *s)
 {
@@ -232,17 +347,21 @@ static void test_good_run(cft *t)
     char dir[256], err[512], ev_a[BIG];
     const char *p, *scene_part;
     cf_scene want, got;
-    int breaks = -1;
+    int breaks = -1, i;
     fresh("cli-good", dir, sizeof dir);
     CFT_REQUIRE(t, run_cli(dir, "run scenes/small.scene --out " CFT_TMP "/cli-good/out") == 0,
                 "good run failed: %s", (slurp(dir, "stderr.txt", buf, sizeof buf), buf));
     slurp(dir, "stdout.txt", out_a, sizeof out_a);
     CFT_CHECK(t, !strncmp(out_a, "scene: scenes/small.scene\nstatus: ok\n", 37), "stdout: %s",
               out_a);
-    CFT_CHECK(t, strstr(out_a, "\noutcome: ") && strstr(out_a, "\nt_crack: ") &&
-                     strstr(out_a, "\nt_peel: ") && strstr(out_a, "\nwidths: ") &&
-                     strstr(out_a, "\nfmax: ") && strstr(out_a, "\nhash: 0x"),
-              "summary keys missing: %s", out_a);
+    for (p = out_a, i = 0; i < summary_field_count; i++) { /* the table's fields, in order */
+        char key[64];
+        snprintf(key, sizeof key, "%s%s:", i ? "\n" : "", summary_fields[i].name);
+        p = p ? strstr(p, key) : NULL;
+        CFT_CHECK(t, p != NULL, "summary line '%s' missing or out of order: %s", key, out_a);
+    }
+    CFT_CHECK(t, lines_of(out_a) == summary_field_count, "%d summary lines for %d fields",
+              lines_of(out_a), summary_field_count);
     p = strstr(out_a, "\nbreaks: ");
     CFT_CHECK(t, p && sscanf(p, "\nbreaks: %d", &breaks) == 1, "no breaks line");
     slurp(dir, "out/events.csv", ev_a, sizeof ev_a);
@@ -292,6 +411,10 @@ static void test_set_applies(cft *t)
 void suite_cli(cft *t)
 {
     cft_run(t, "cli/help_version", CFT_QUICK, test_help_version);
+    cft_run(t, "cli/help_lists_keys_and_fields", CFT_QUICK, test_help_lists);
+    cft_run(t, "cli/man_page_summary_fields", CFT_QUICK, test_man_summary);
+    cft_run(t, "cli/unknown_command_suggests", CFT_QUICK, test_unknown_command);
+    cft_run(t, "cli/scene_file_without_keys", CFT_QUICK, test_empty_scene);
     cft_run(t, "cli/usage_errors", CFT_QUICK, test_usage_errors);
     cft_run(t, "cli/bad_values", CFT_QUICK, test_bad_values);
     cft_run(t, "cli/unknown_key_in_file", CFT_QUICK, test_unknown_key_file);

@@ -487,18 +487,76 @@ static void test_saturated_timestep(cft *t)
     }
 }
 
-/* The progress line appears with --progress on a run over a second, and never otherwise. */
+/* The lines of --progress-every 0 on stderr: one per timestep, then the last again ended by a
+ * newline, each "timestep T of >= N (P%, ...)" with N where drying saturates the film and P of
+ * N, or "(dried: ...)" from N on; with stop = first the line says the run may end sooner. */
+static void check_progress_lines(cft *t, int L, int H, int stop_first)
+{
+    char args[512], err[256], want[128];
+    const char *p;
+    cf_scene s;
+    int64_t n;
+    int steps = -1, lines = 0, last = 0;
+    cf_scene_default(&s);
+    CFT_REQUIRE(t, scene_load("scenes/small.scene", &s, err, sizeof err) == 0, "%s", err);
+    s.L = L;
+    s.H = H;
+    if (stop_first) s.stop = CF_STOP_FIRST;
+    n = cf_dry_saturated_timestep(&s);
+    snprintf(args, sizeof args, "run scenes/small.scene --set L=%d --set H=%d%s --progress-every 0",
+             L, H, stop_first ? " --set stop=first" : "");
+    CFT_REQUIRE(t, cli(args) == 0, "%s failed", args);
+    slurp_to(DIR "/stdout.txt", other);
+    CFT_REQUIRE(t, (p = strstr(other, "\nsteps: ")) && sscanf(p, "\nsteps: %d", &steps) == 1,
+                "no steps in the summary");
+    slurp(DIR "/stderr.txt");
+    for (p = strchr(text, '\r'); p; p = strchr(p + 1, '\r')) {
+        int step = -1, of = -1, pct = -1;
+        lines++;
+        if (sscanf(p, "\rtimestep %d of >= %d", &step, &of) != 2) {
+            CFT_CHECK(t, 0, "%s: not a progress line: %.80s", args, p + 1);
+            break;
+        }
+        CFT_CHECK(t, of == n, "%s: 'of >= %d', drying saturates at %ld", args, of, (long)n);
+        CFT_CHECK(t, step == last + 1 || (step == steps && last == steps),
+                  "%s: timestep %d after %d", args, step, last);
+        last = step;
+        snprintf(want, sizeof want, "of >= %d%s (", of,
+                 stop_first ? " (sooner at the first crack or peel)" : "");
+        CFT_CHECK(t, !strncmp(strstr(p, "of >= "), want, strlen(want)), "%s: %.100s", args, p + 1);
+        p = strstr(p, want) ? strstr(p, want) + strlen(want) : p;
+        if (step < n)
+            CFT_CHECK(t, sscanf(p, "%d%%, ", &pct) == 1 && pct == (int)(100 * step / n) &&
+                             (strstr(p, " left),") || strstr(p, "estimating")),
+                      "%s: timestep %d: %.60s", args, step, p);
+        else
+            CFT_CHECK(t, !strncmp(p, "dried: ", 7), "%s: timestep %d: %.60s", args, step, p);
+    }
+    CFT_CHECK(t, lines == steps + 1 && last == steps, "%s: %d progress lines for %d timesteps",
+              args, lines, steps);
+    CFT_CHECK(t, text[0] && text[strlen(text) - 1] == '\n', "%s: the last line is not ended",
+              args);
+}
+
+/* The progress line appears with --progress on a run over a second, and never otherwise;
+ * --progress-every forces its pace, so its lines are checked however fast the machine is. */
 static void test_progress(cft *t)
 {
     struct timespec t0, t1;
     double took;
-    fresh(); /* without --progress (and no tty) stderr stays empty: test_run_files checks it */
+    fresh();
+    check_progress_lines(t, 6, 2, 0);
+    check_progress_lines(t, 12, 3, 1);
+    CFT_CHECK(t, cli("run scenes/small.scene --progress-every x") == EXIT_CF_USAGE &&
+                     cli("run scenes/small.scene --progress-every -1") == EXIT_CF_USAGE,
+              "--progress-every takes seconds >= 0 only");
+    /* without --progress (and no tty) stderr stays empty: test_run_files checks it */
     clock_gettime(CLOCK_MONOTONIC, &t0);
-    CFT_REQUIRE(t, cli("run scenes/small.scene --set H=5 --set L=16 --progress") == 0, "run failed");
+    CFT_REQUIRE(t, cli("run scenes/small.scene --set stop=first --progress") == 0, "run failed");
     clock_gettime(CLOCK_MONOTONIC, &t1);
     took = (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec);
     slurp(DIR "/stderr.txt");
-    if (took > 1.5) /* the line only appears after a second: a very fast machine shows none */
+    if (took > 1.5) /* the default pace shows a line only after a second */
         CFT_CHECK(t, strstr(text, "\rtimestep ") && strstr(text, " updates, ") &&
                          strstr(text, " breaks, ") && text[strlen(text) - 1] == '\n',
                   "--progress line after %.1f s: '%s'", took, text);

@@ -19,17 +19,19 @@ static int parse(const char *text, cf_scene *s, char *err)
     return scene_parse_text(text, "t.scene", s, err, ERRLEN);
 }
 
+/* Key by key, through the key table: struct padding is not part of a scene, and the canonical
+ * spelling (%.17g for doubles) is the same exactly when the values are. */
 static int scenes_equal(const cf_scene *a, const cf_scene *b)
 {
-    /* Field by field: struct padding is not part of a scene. vth may be inf, so == is right. */
-    return a->magic == b->magic && a->L == b->L && a->H == b->H && a->S1 == b->S1 &&
-           a->S2 == b->S2 && a->td == b->td && a->b == b->b && a->r == b->r &&
-           a->dry_tol == b->dry_tol && a->dt == b->dt && a->ftol == b->ftol &&
-           a->criterion == b->criterion && a->breaks == b->breaks &&
-           a->adhesion_dries == b->adhesion_dries && a->tension_only == b->tension_only &&
-           a->tie_tol == b->tie_tol && a->vth == b->vth && a->slip_ky == b->slip_ky &&
-           a->slip_rule == b->slip_rule && a->stop == b->stop && a->max_steps == b->max_steps &&
-           a->max_updates == b->max_updates && a->solver == b->solver;
+    char va[64], vb[64];
+    int i;
+    if (a->magic != b->magic) return 0;
+    for (i = 0; i < scene_key_count(); i++) {
+        scene_value_text(a, i, va, sizeof va);
+        scene_value_text(b, i, vb, sizeof vb);
+        if (strcmp(va, vb)) return 0;
+    }
+    return 1;
 }
 
 static void test_good(cft *t)
@@ -120,6 +122,125 @@ static void test_inf_and_comments(cft *t)
     CFT_CHECK(t, parse("# only\n\n   \n", &s, err) == 0, "comment-only text rejected: %s", err);
 }
 
+/* A scene file that sets no key (empty, blank, comments only) is an error, not the default
+ * film; a text (a checkpoint's or a summary's scene) may still be empty. */
+static void test_file_sets_no_key(cft *t)
+{
+    static const char *const bodies[] = {"", "\n\n", "# nothing here\n  # nor here\n"};
+    cf_scene s;
+    char err[ERRLEN];
+    size_t i;
+    mkdir(CFT_TMP, 0777);
+    for (i = 0; i < sizeof bodies / sizeof bodies[0]; i++) {
+        FILE *f = fopen(CFT_TMP "/scene-test-empty.scene", "wb");
+        CFT_REQUIRE(t, f != NULL, "cannot create " CFT_TMP "/scene-test-empty.scene");
+        fputs(bodies[i], f);
+        fclose(f);
+        cf_scene_default(&s);
+        err[0] = '\0';
+        CFT_CHECK(t, scene_load(CFT_TMP "/scene-test-empty.scene", &s, err, sizeof err) != 0,
+                  "scene file %d (no key) accepted", (int)i);
+        CFT_CHECK(t, strstr(err, "scene file '" CFT_TMP "/scene-test-empty.scene' sets no key"),
+                  "message: %s", err);
+        f = fopen(CFT_TMP "/scene-test-empty.scene", "rb");
+        CFT_REQUIRE(t, f != NULL, "cannot reopen the scene");
+        CFT_CHECK(t, scene_read(f, "x.scene", &s, err, sizeof err) != 0 &&
+                         strstr(err, "'x.scene' sets no key"), "scene_read: %s", err);
+        fclose(f);
+    }
+    remove(CFT_TMP "/scene-test-empty.scene");
+}
+
+/* An unknown key names the nearest keys: ties closest character first, case ignored, and no
+ * guess for a word nothing resembles. */
+static void test_unknown_suggests(cft *t)
+{
+    static const struct { const char *key, *want; } c[] = {
+        {"S3", "unknown key 'S3' (did you mean 'S2' or 'S1'?)"},
+        {"l", "unknown key 'l' (did you mean 'L'?)"},
+        {"max_step", "(did you mean 'max_steps'?)"},
+        {"critrion", "(did you mean 'criterion'?)"},
+        {"dryschedule", "(did you mean 'dry_schedule'?)"},
+        {"wibble", "unknown key 'wibble' (scenes/default.scene lists every key)"},
+        {"x", "unknown key 'x' (scenes/default.scene lists every key)"}};
+    cf_scene s;
+    char err[ERRLEN];
+    size_t i;
+    for (i = 0; i < sizeof c / sizeof c[0]; i++) {
+        cf_scene_default(&s);
+        err[0] = '\0';
+        CFT_CHECK(t, scene_set(&s, c[i].key, "1", err, sizeof err) != 0 && strstr(err, c[i].want),
+                  "%s: want \"%s\", got \"%s\"", c[i].key, c[i].want, err);
+    }
+}
+
+/* The text of the troff source without its escapes (\- is a minus, \e a backslash). */
+static void unescape(const char *in, char *out, size_t n)
+{
+    size_t k = 0;
+    for (; *in && k + 1 < n; in++) {
+        if (in[0] == '\\' && (in[1] == '-' || in[1] == 'e')) {
+            out[k++] = in[1] == '-' ? '-' : '\\';
+            in++;
+        } else {
+            out[k++] = *in;
+        }
+    }
+    out[k] = '\0';
+}
+
+/* man/clayfilm.1's SCENE KEYS names exactly the table's keys, in its order, each with the
+ * default of cf_scene_default() and its line of help. */
+static void test_man_keys(cft *t)
+{
+    static char man[1 << 17];
+    char line[512], want[512], key[64], val[128], dflt[64], err[ERRLEN];
+    const char *p, *end;
+    cf_scene d, probe;
+    FILE *f = fopen("man/clayfilm.1", "rb");
+    size_t n;
+    int i;
+    CFT_REQUIRE(t, f != NULL, "cannot open man/clayfilm.1");
+    n = fread(man, 1, sizeof man - 1, f);
+    fclose(f);
+    man[n] = '\0';
+    p = strstr(man, "\n.SH SCENE KEYS\n");
+    CFT_REQUIRE(t, p != NULL, "man/clayfilm.1 has no SCENE KEYS section");
+    end = strstr(p + 1, "\n.SH ");
+    CFT_REQUIRE(t, end != NULL, "SCENE KEYS is the last section");
+    cf_scene_default(&d);
+    for (i = 0; i < scene_key_count(); i++) {
+        const char *b = strstr(p, "\n.TP\n.B \""), *e;
+        CFT_REQUIRE(t, b && b < end, "SCENE KEYS ends before key %s", scene_key_name(i));
+        b += 9;
+        e = strchr(b, '\n');
+        CFT_REQUIRE(t, e && (size_t)(e - b) < sizeof line, "SCENE KEYS: a long line");
+        memcpy(line, b, (size_t)(e - b));
+        line[e - b] = '\0';
+        unescape(line, want, sizeof want);
+        CFT_CHECK(t, sscanf(want, "%63s = %127[^\"]\"", key, val) == 2, "entry: %s", want);
+        CFT_CHECK(t, !strcmp(key, scene_key_name(i)), "SCENE KEYS entry %d is '%s', the table "
+                  "has '%s' there", i + 1, key, scene_key_name(i));
+        probe = d;
+        scene_value_text(&d, i, dflt, sizeof dflt);
+        CFT_CHECK(t, scene_set(&probe, scene_key_name(i), val, err, sizeof err) == 0 &&
+                         scenes_equal(&probe, &d),
+                  "SCENE KEYS: %s = %s, but the default is %s", key, val, dflt);
+        b = e + 1;
+        e = strchr(b, '\n');
+        CFT_REQUIRE(t, e && (size_t)(e - b) < sizeof line, "SCENE KEYS: no help line");
+        memcpy(line, b, (size_t)(e - b));
+        line[e - b] = '\0';
+        unescape(line, want, sizeof want);
+        scene_key_line(i, line, sizeof line);
+        CFT_CHECK(t, !strcmp(want, line), "SCENE KEYS: %s says \"%s\", the table \"%s\"", key,
+                  want, line);
+        p = e;
+    }
+    CFT_CHECK(t, !strstr(p, "\n.TP\n.B \"") || strstr(p, "\n.TP\n.B \"") > end,
+              "SCENE KEYS lists more keys than the table");
+}
+
 /* scene_write must print a scene file that reads back to the identical scene. */
 static void test_roundtrip(cft *t)
 {
@@ -183,7 +304,8 @@ static void test_check(cft *t)
     CFT_CHECK(t, scene_check(&s, "x.scene", err, sizeof err) != 0, "no magic passed");
 }
 
-/* scenes/default.scene must list every key, once, at exactly cf_scene_default()'s value. */
+/* scenes/default.scene must list every key of the table, once (scene_load refuses a key twice
+ * and any other), at exactly cf_scene_default()'s value. */
 static void test_default_file(cft *t)
 {
     cf_scene s, d;
@@ -201,8 +323,12 @@ static void test_default_file(cft *t)
     fclose(f);
     text[n] = '\0';
     for (i = 0; i < scene_key_count(); i++) {
+        const char *at;
         snprintf(pat, sizeof pat, "\n%s = ", scene_key_name(i));
-        CFT_CHECK(t, strstr(text, pat) != NULL, "default.scene lacks key %s", scene_key_name(i));
+        at = strstr(text, pat);
+        CFT_CHECK(t, at != NULL, "default.scene lacks key %s", scene_key_name(i));
+        CFT_CHECK(t, !at || !strstr(at + 1, pat), "default.scene sets %s twice",
+                  scene_key_name(i));
     }
     cf_scene_default(&s);
     CFT_CHECK(t, scene_load("scenes/small.scene", &s, err, sizeof err) == 0, "%s", err);
@@ -246,4 +372,7 @@ void suite_scene(cft *t)
     cft_run(t, "scene/check", CFT_QUICK, test_check);
     cft_run(t, "scene/default_file", CFT_QUICK, test_default_file);
     cft_run(t, "scene/load_errors", CFT_QUICK, test_load_errors);
+    cft_run(t, "scene/file_sets_no_key", CFT_QUICK, test_file_sets_no_key);
+    cft_run(t, "scene/unknown_key_suggests", CFT_QUICK, test_unknown_suggests);
+    cft_run(t, "scene/man_page_keys", CFT_QUICK, test_man_keys);
 }

@@ -136,7 +136,8 @@ static void test_merge_tables(cft *t)
 static void test_spec_errors(cft *t)
 {
     static const struct { const char *body, *needle; } bad[] = {
-        {"L = 6\nwibble = 1, 2\n", ":2: key 'wibble'"},
+        {"L = 6\nwibble = 1, 2\n", ":2: unknown key 'wibble'"},
+        {"L = 6\nS3 = 0.1, 0.2\n", ":2: unknown key 'S3' (did you mean 'S2' or 'S1'?)"},
         {"L = 6\ntd = 5..2\n", ":2: key 'td': bad range"},
         {"L = 6\nS2 = 0.1, -1\n", ":2: key 'S2'"},
         {"L = 6\nL = 7\n", "given twice"},

@@ -1,8 +1,10 @@
-/* main.c - build/clayfilm: runs one scene file and reports the result. The command line, the
+/* main.c - build/clayfilm: the table of commands, and the command `run`. argv is read once:
+ * argv[1] names the command, whose function reads the rest; `run` parses its options into one
+ * struct (run_options, from the table run_option_defs) and then runs. The command line, the
  * exit codes (exit_codes.h) and the all-or-nothing output rule are documented in usage_text
  * and usage_commands. */
 #define _POSIX_C_SOURCE 200809L
-#include <errno.h>
+#include <stddef.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -13,20 +15,19 @@
 #include "exit_codes.h"
 #include "figure_snapshots.h"
 #include "figure_strip.h"
-#include "json.h"
 #include "output.h"
 #include "progress.h"
-#include "report.h"
 #include "run_files.h"
 #include "scene_file.h"
 #include "score.h"
-#include "svg.h"
+#include "summary.h"
 #include "sweep.h"
+#include "text.h"
 
 static const char usage_text[] =
     "usage: clayfilm run SCENE [--set KEY=VALUE ...] [--out DIR] [--workspace BYTES]\n"
     "                  [--checkpoint FILE [--checkpoint-every N]]\n"
-    "                  [--snapshots T1,T2,...] [--json] [--progress]\n"
+    "                  [--snapshots T1,T2,...] [--json] [--progress] [--progress-every S]\n"
     "       clayfilm run --resume FILE [SCENE [--set ...]] [--out DIR] [--checkpoint ...]\n"
     "       clayfilm sweep SPEC --out DIR [-j N | --list | --slurm | --only K]\n"
     "       clayfilm merge SPEC --out DIR\n"
@@ -37,8 +38,9 @@ static const char usage_text[] =
     "       clayfilm --help | --version\n"
     "\n"
     "Runs the spring-network model of a drying clay film on the scene file SCENE\n"
-    "(`key = value` lines, # comments; scenes/default.scene lists every key with its\n"
-    "default and range) and prints the result as `key: value` lines on stdout.\n"
+    "(`key = value` lines, # comments; the keys are listed below, scenes/default.scene\n"
+    "gives each with its range) and prints the result as `key: value` lines on stdout\n"
+    "(the summary fields below).\n"
     "\n"
     "  --set KEY=VALUE    override one scene key after SCENE is read; repeatable,\n"
     "                     applied in order; the result is validated again\n"
@@ -54,8 +56,12 @@ static const char usage_text[] =
     "                     (else exit 2): the copies live in memory only, so a resumed run\n"
     "                     cannot draw the film before its checkpoint\n"
     "  --json             print the summary on stdout as one JSON object instead\n"
-    "  --progress         a progress line on stderr (timestep, updates, breaks, elapsed) once\n"
-    "                     a run takes over a second; the default when stderr is a terminal\n"
+    "  --progress         a progress line on stderr (timestep T of >= N, where drying\n"
+    "                     saturates, with the share done and the time left; updates,\n"
+    "                     breaks, elapsed) once a run takes over a second; the default when\n"
+    "                     stderr is a terminal\n"
+    "  --progress-every S the progress line after S seconds and then every S seconds\n"
+    "                     (0: after every timestep); implies --progress\n"
     "  --workspace BYTES  hand cf_init exactly BYTES of workspace instead of the size\n"
     "                     cf_workspace_bytes reports (to test the too-small error)\n"
     "  --checkpoint FILE  every N timesteps (--checkpoint-every N, default 100) and at the\n"
@@ -95,37 +101,85 @@ static const char usage_commands[] =
     "exit codes:\n"
     "  0  success\n"
     "  1  usage error (bad arguments)\n"
-    "  2  bad input (scene file unreadable, bad key, value or range, workspace too small)\n"
+    "  2  bad input (unreadable scene, bad key, value or range, workspace too small)\n"
     "  3  numerical failure (NaN, divergence, update limit, timestep limit)\n"
     "  4  output error (cannot write DIR or stdout)\n"
     "On any error nothing is written to DIR and the problem is reported on stderr.\n";
 
-/* The options of `run`. Add a new option in three places: a field here, its name in
- * value_options (if it takes a value), and its case in parse_args. */
-typedef struct args {
+static int run_main(int argc, char **argv);
+
+/* The commands: argv[1] picks one, which gets all of argv. */
+typedef struct command {
+    const char *name;
+    int (*main)(int argc, char **argv);
+} command;
+
+static const command commands[] = {
+    {"run", run_main},     {"sweep", sweep_main}, {"merge", sweep_main},
+    {"strip", strip_main}, {"score", score_main},
+};
+#define COMMAND_COUNT ((int)(sizeof commands / sizeof commands[0]))
+
+static const char *command_name(int i, const void *ctx)
+{
+    (void)ctx;
+    return commands[i].name;
+}
+
+/* The options of `run`. A new option is a field here and a line in run_option_defs. */
+#define RUN_MAX_SETS 1024
+
+typedef struct run_options {
     const char *scene;
     const char *out;
+    const char *sets[RUN_MAX_SETS]; /* --set KEY=VALUE, in order */
+    int nsets;
+    size_t workspace;               /* --workspace BYTES; have_workspace: given */
     int have_workspace;
-    size_t workspace;
     const char *checkpoint, *resume; /* checkpoint.c */
     long checkpoint_every;
-    const char *snapshots; /* --snapshots T1,T2,...: figure_snapshots.c fills *snaps */
+    const char *snapshots;          /* --snapshots T1,T2,...: figure_snapshots.c fills snaps */
     snap_set *snaps;
-    int progress, json;    /* --progress, --json */
-} args;
+    int json, progress;
+    double progress_every;          /* --progress-every S; < 0: not given */
+    int help, version;
+} run_options;
 
-/* Options followed by a value: parse_args checks the value is there, apply_sets skips it. */
-static const char *const value_options[] = {"--set", "--out", "--workspace", "--checkpoint",
-                                            "--checkpoint-every", "--resume", "--snapshots",
-                                            NULL};
+/* How an option's value is read, and the type of its field in run_options. */
+typedef enum option_kind {
+    OPT_FLAG,      /* no value; int set to 1 */
+    OPT_TEXT,      /* const char *, not empty, at most once */
+    OPT_SET,       /* appended to sets[] */
+    OPT_BYTES,     /* size_t, a whole number; sets have_workspace */
+    OPT_TIMESTEPS, /* long, 1..100000000 */
+    OPT_SECONDS,   /* double, 0..86400 */
+    OPT_SNAPSHOTS  /* const char *, a list snap_parse accepts */
+} option_kind;
 
-static int takes_value(const char *o)
-{
-    int i;
-    for (i = 0; value_options[i]; i++)
-        if (!strcmp(o, value_options[i])) return 1;
-    return 0;
-}
+typedef struct option_def {
+    const char *name;
+    option_kind kind;
+    size_t field; /* offsetof in run_options */
+} option_def;
+
+#define FIELD(f) offsetof(run_options, f)
+
+static const option_def run_option_defs[] = {
+    {"--set", OPT_SET, FIELD(sets)},
+    {"--out", OPT_TEXT, FIELD(out)},
+    {"--workspace", OPT_BYTES, FIELD(workspace)},
+    {"--checkpoint", OPT_TEXT, FIELD(checkpoint)},
+    {"--checkpoint-every", OPT_TIMESTEPS, FIELD(checkpoint_every)},
+    {"--resume", OPT_TEXT, FIELD(resume)},
+    {"--snapshots", OPT_SNAPSHOTS, FIELD(snapshots)},
+    {"--json", OPT_FLAG, FIELD(json)},
+    {"--progress", OPT_FLAG, FIELD(progress)},
+    {"--progress-every", OPT_SECONDS, FIELD(progress_every)},
+    {"--help", OPT_FLAG, FIELD(help)},
+    {"-h", OPT_FLAG, FIELD(help)},
+    {"--version", OPT_FLAG, FIELD(version)},
+};
+#define RUN_OPTION_COUNT ((int)(sizeof run_option_defs / sizeof run_option_defs[0]))
 
 static int usage_error(const char *fmt, const char *what)
 {
@@ -135,106 +189,115 @@ static int usage_error(const char *fmt, const char *what)
     return EXIT_CF_USAGE;
 }
 
-static int parse_size(const char *text, size_t *out)
+static int print_help(void)
 {
-    char *end;
-    unsigned long long v;
-    if (text[0] < '0' || text[0] > '9') return -1; /* strtoull would accept and negate "-1" */
-    errno = 0;
-    v = strtoull(text, &end, 10);
-    if (*end || errno == ERANGE || v > SIZE_MAX) return -1;
-    *out = (size_t)v;
-    return 0;
+    fputs(usage_text, stdout);
+    fputs(usage_commands, stdout);
+    fputs("\nscene keys, with their defaults (scenes/default.scene gives their ranges):\n",
+          stdout);
+    scene_write_help(stdout);
+    fputs("\nsummary fields (`run` prints them as `key: value` lines, --json as one object; a\n"
+          "sweep's results.csv has those from status to hash as columns):\n", stdout);
+    summary_write_help(stdout);
+    return fflush(stdout) ? EXIT_CF_OUTPUT : EXIT_CF_OK;
 }
 
-/* Syntax only; --set values are applied later, in order, by apply_sets. -1 means exit 0. */
-static int parse_args(int argc, char **argv, args *a)
+/* One option and its value (argv[*i + 1], *i advanced past it) into o; 0, or an exit code
+ * after a message. */
+static int take_option(const option_def *d, int argc, char **argv, int *i, run_options *o)
 {
-    int i;
-    memset(a, 0, sizeof *a);
-    for (i = 1; i < argc; i++) {
-        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
-            fputs(usage_text, stdout);
-            fputs(usage_commands, stdout);
-            return -1;
-        }
-        if (!strcmp(argv[i], "--version")) {
-            printf("clayfilm %s\n", CF_VERSION_STRING);
-            return -1;
-        }
+    unsigned char *field = (unsigned char *)o + d->field;
+    const char *v;
+    unsigned long long n;
+    if (d->kind == OPT_FLAG) {
+        *(int *)(void *)field = 1;
+        return 0;
     }
-    if (argc < 2) return usage_error("%s", "missing command");
-    if (strcmp(argv[1], "run")) return usage_error("unknown command '%s' (the command is run)", argv[1]);
+    if (*i + 1 >= argc) return usage_error("%s needs an argument", d->name);
+    v = argv[++*i];
+    switch (d->kind) {
+    case OPT_SET:
+        if (!strchr(v, '=') || v[0] == '=') return usage_error("--set '%s': expected KEY=VALUE", v);
+        if (o->nsets == RUN_MAX_SETS) return usage_error("%s", "more than 1024 --set options");
+        o->sets[o->nsets++] = v;
+        return 0;
+    case OPT_TEXT:
+    case OPT_SNAPSHOTS: {
+        const char **slot = (const char **)(void *)field;
+        if (*slot && d->kind == OPT_TEXT) return usage_error("%s given twice", d->name);
+        if (!v[0]) return usage_error("%s needs a file or directory name", d->name);
+        if (d->kind == OPT_SNAPSHOTS && snap_parse(NULL, v))
+            return usage_error("--snapshots '%s': expected timesteps T1,T2,... (at most 64, "
+                               "each in 0..100000000)", v);
+        *slot = v;
+        return 0;
+    }
+    case OPT_BYTES:
+        if (text_whole(v, SIZE_MAX, &n))
+            return usage_error("--workspace '%s': expected a number of bytes", v);
+        o->workspace = (size_t)n;
+        o->have_workspace = 1;
+        return 0;
+    case OPT_TIMESTEPS:
+        if (text_whole(v, 100000000, &n) || n < 1)
+            return usage_error("--checkpoint-every '%s': expected 1..100000000 timesteps", v);
+        *(long *)(void *)field = (long)n;
+        return 0;
+    case OPT_SECONDS: {
+        char *end;
+        const double s = strtod(v, &end);
+        if (v[0] < '0' || v[0] > '9' || *end || !(s >= 0.0 && s <= 86400.0))
+            return usage_error("--progress-every '%s': expected seconds in 0..86400", v);
+        *(double *)(void *)field = s;
+        return 0;
+    }
+    default: return 0;
+    }
+}
+
+/* argv[2..] of `run` into o, once; then the rules between options. 0, -1 when --help or
+ * --version answered (exit 0), or an exit code after a message. */
+static int parse_run_options(int argc, char **argv, run_options *o)
+{
+    int i, k, rc;
+    memset(o, 0, sizeof *o);
+    o->progress_every = -1.0;
     for (i = 2; i < argc; i++) {
-        const char *o = argv[i];
-        if (takes_value(o) && i + 1 >= argc) return usage_error("%s needs an argument", o);
-        if (!strcmp(o, "--set")) {
-            const char *kv = argv[++i];
-            if (!strchr(kv, '=') || kv[0] == '=')
-                return usage_error("--set '%s': expected KEY=VALUE", kv);
-        } else if (!strcmp(o, "--out")) {
-            if (a->out) return usage_error("%s given twice", o);
-            a->out = argv[++i];
-            if (!a->out[0]) return usage_error("%s", "--out needs a directory name");
-        } else if (!strcmp(o, "--workspace")) {
-            if (parse_size(argv[++i], &a->workspace))
-                return usage_error("--workspace '%s': expected a number of bytes", argv[i]);
-            a->have_workspace = 1;
-        } else if (!strcmp(o, "--checkpoint") || !strcmp(o, "--resume")) {
-            const char **dst = o[2] == 'c' ? &a->checkpoint : &a->resume;
-            if (*dst) return usage_error("%s given twice", o);
-            *dst = argv[++i];
-            if (!**dst) return usage_error("%s needs a file name", o);
-        } else if (!strcmp(o, "--checkpoint-every")) {
-            size_t n;
-            if (parse_size(argv[++i], &n) || n < 1 || n > 100000000)
-                return usage_error("--checkpoint-every '%s': expected 1..100000000 timesteps",
-                                   argv[i]);
-            a->checkpoint_every = (long)n;
-        } else if (!strcmp(o, "--snapshots")) {
-            a->snapshots = argv[++i];
-            if (snap_parse(NULL, a->snapshots))
-                return usage_error("--snapshots '%s': expected timesteps T1,T2,... (at most 64, "
-                                   "each in 0..100000000)", a->snapshots);
-        } else if (!strcmp(o, "--progress")) {
-            a->progress = 1;
-        } else if (!strcmp(o, "--json")) {
-            a->json = 1;
-        } else if (o[0] == '-' && o[1]) {
-            return usage_error("unknown option '%s'", o);
-        } else if (a->scene) {
-            return usage_error("more than one scene file ('%s')", o);
+        const char *a = argv[i];
+        for (k = 0; k < RUN_OPTION_COUNT && strcmp(a, run_option_defs[k].name); k++) continue;
+        if (k < RUN_OPTION_COUNT) {
+            if ((rc = take_option(&run_option_defs[k], argc, argv, &i, o)) != 0) return rc;
+        } else if (a[0] == '-' && a[1]) {
+            return usage_error("unknown option '%s'", a);
+        } else if (o->scene) {
+            return usage_error("more than one scene file ('%s')", a);
         } else {
-            a->scene = o;
+            o->scene = a;
         }
     }
-    if (!a->scene && !a->resume) return usage_error("%s", "run needs a scene file");
-    if (!a->scene && a->resume)
-        for (i = 2; i < argc; i++)
-            if (!strcmp(argv[i], "--set"))
-                return usage_error("%s", "--set with --resume needs a SCENE to apply it to");
-    if (a->snapshots && !a->out) return usage_error("%s", "--snapshots needs --out DIR");
-    if (a->checkpoint_every && !a->checkpoint && !a->resume)
+    if (o->help) return print_help() == EXIT_CF_OK ? -1 : EXIT_CF_OUTPUT;
+    if (o->version) {
+        printf("clayfilm %s\n", CF_VERSION_STRING);
+        return -1;
+    }
+    if (!o->scene && !o->resume) return usage_error("%s", "run needs a scene file");
+    if (!o->scene && o->nsets)
+        return usage_error("%s", "--set with --resume needs a SCENE to apply it to");
+    if (o->snapshots && !o->out) return usage_error("%s", "--snapshots needs --out DIR");
+    if (o->checkpoint_every && !o->checkpoint && !o->resume)
         return usage_error("%s", "--checkpoint-every needs --checkpoint FILE");
     return 0;
 }
 
-static int apply_sets(int argc, char **argv, cf_scene *s)
+static int apply_sets(const run_options *o, cf_scene *s)
 {
     char err[2 * OUT_PATH_MAX + 256];
     int i;
-    for (i = 2; i + 1 < argc; i++) {
-        const char *kv;
-        if (strcmp(argv[i], "--set")) {
-            if (takes_value(argv[i])) i++;
-            continue;
-        }
-        kv = argv[++i];
-        if (scene_set_pair(s, kv, err, sizeof err)) {
-            fprintf(stderr, "clayfilm: --set %s: %s\n", kv, err);
+    for (i = 0; i < o->nsets; i++)
+        if (scene_set_pair(s, o->sets[i], err, sizeof err)) {
+            fprintf(stderr, "clayfilm: --set %s: %s\n", o->sets[i], err);
             return -1;
         }
-    }
     return 0;
 }
 
@@ -243,13 +306,13 @@ static int apply_sets(int argc, char **argv, cf_scene *s)
  * after saying what it was: a numerical fault of the run (EXIT_CF_NUMERIC), or a checkpoint
  * that could not be written (EXIT_CF_OUTPUT: going on would run for hours without the
  * protection asked for; the previous checkpoint is intact and no output file is open yet). */
-static int run_steps(const args *a, const ckpt_plan *ck, cf_sim *sim)
+static int run_steps(const run_options *o, const ckpt_plan *ck, cf_sim *sim)
 {
     char err[2 * OUT_PATH_MAX + 256];
     progress prog;
     int code = EXIT_CF_OK;
-    progress_begin(&prog, a->progress);
-    snap_take(a->snaps, sim, ck->scene_path); /* --snapshots 0: the film before timestep 1 */
+    progress_begin(&prog, o->progress, o->progress_every, ck->scene, sim);
+    snap_take(o->snaps, sim, ck->scene_path); /* --snapshots 0: the film before timestep 1 */
     while (!cf_done(sim)) {
         const cf_status st = cf_step(sim);
         if (st != CF_OK) {
@@ -264,7 +327,7 @@ static int run_steps(const args *a, const ckpt_plan *ck, cf_sim *sim)
             code = EXIT_CF_OUTPUT;
             break;
         }
-        snap_take(a->snaps, sim, ck->scene_path);
+        snap_take(o->snaps, sim, ck->scene_path);
         progress_step(&prog, sim);
     }
     progress_end(&prog, sim);
@@ -293,7 +356,7 @@ static int snaps_before_resume(const snap_set *snaps, const cf_sim *sim, const c
     return -1;
 }
 
-static int run(const args *a, int argc, char **argv)
+static int run(const run_options *o)
 {
     char err[2 * OUT_PATH_MAX + 256];
     cf_scene s;
@@ -304,26 +367,27 @@ static int run(const args *a, int argc, char **argv)
     int code = EXIT_CF_OK;
     ckpt_file resume; /* --resume: the scene, its path and the saved state */
     ckpt_plan ck;
-    const char *scene_path = a->scene;
+    summary_values summary;
+    const char *scene_path = o->scene;
 
     err[0] = '\0';
     cf_scene_default(&s);
     memset(&resume, 0, sizeof resume);
-    if (a->resume && ckpt_read(a->resume, &resume, err, sizeof err)) {
+    if (o->resume && ckpt_read(o->resume, &resume, err, sizeof err)) {
         fprintf(stderr, "clayfilm: %s\n", err);
         return EXIT_CF_INPUT;
     }
-    if (a->resume && !a->scene) {
+    if (o->resume && !o->scene) {
         s = resume.scene;
         scene_path = resume.scene_path;
-    } else if (scene_load(a->scene, &s, err, sizeof err) || apply_sets(argc, argv, &s) ||
+    } else if (scene_load(o->scene, &s, err, sizeof err) || apply_sets(o, &s) ||
                scene_check(&s, "scene after --set", err, sizeof err)) {
         if (err[0]) fprintf(stderr, "clayfilm: %s\n", err); /* apply_sets printed its own */
         ckpt_free(&resume);
         return EXIT_CF_INPUT;
     }
-    ck.path = a->checkpoint ? a->checkpoint : a->resume;
-    ck.every = a->checkpoint_every ? a->checkpoint_every : a->resume && !a->checkpoint
+    ck.path = o->checkpoint ? o->checkpoint : o->resume;
+    ck.every = o->checkpoint_every ? o->checkpoint_every : o->resume && !o->checkpoint
                                                                ? resume.every : 100;
     ck.scene_path = scene_path;
     ck.scene = &s;
@@ -335,12 +399,12 @@ static int run(const args *a, int argc, char **argv)
         return EXIT_CF_INPUT;
     }
     /* Check the output directory before a run that may take hours, not after it. */
-    if (a->out && out_dir_usable(a->out, err, sizeof err)) {
+    if (o->out && out_dir_usable(o->out, err, sizeof err)) {
         fprintf(stderr, "clayfilm: %s\n", err);
         ckpt_free(&resume);
         return EXIT_CF_OUTPUT;
     }
-    bytes = a->have_workspace ? a->workspace : need;
+    bytes = o->have_workspace ? o->workspace : need;
     mem = malloc(bytes ? bytes : 1);
     if (!mem) {
         fprintf(stderr, "clayfilm: cannot allocate a workspace of %lu bytes\n",
@@ -356,42 +420,68 @@ static int run(const args *a, int argc, char **argv)
     } else if (st != CF_OK) {
         fprintf(stderr, "clayfilm: %s: cf_init failed: %s\n", scene_path, cf_status_name(st));
         code = EXIT_CF_INPUT;
-    } else if (a->resume && ckpt_restore(a->resume, sim, &resume, err, sizeof err)) {
+    } else if (o->resume && ckpt_restore(o->resume, sim, &resume, err, sizeof err)) {
         fprintf(stderr, "clayfilm: %s\n", err);
         code = EXIT_CF_INPUT;
-    } else if (a->resume && snaps_before_resume(a->snaps, sim, a->resume)) {
+    } else if (o->resume && snaps_before_resume(o->snaps, sim, o->resume)) {
         code = EXIT_CF_INPUT;
-    } else if ((code = run_steps(a, &ck, sim)) != EXIT_CF_OK) {
+    } else if ((code = run_steps(o, &ck, sim)) != EXIT_CF_OK) {
         /* run_steps said what went wrong */
-    } else if (a->out && run_files_write(a->out, scene_path, &s, sim, a->snaps, err, sizeof err)) {
+    } else if (o->out && run_files_write(o->out, scene_path, &s, sim, o->snaps, err, sizeof err)) {
         fprintf(stderr, "clayfilm: %s\n", err);
         code = EXIT_CF_OUTPUT;
-    } else if ((a->json ? json_write_summary(stdout, scene_path, sim)
-                        : report_summary(stdout, scene_path, sim)) || fflush(stdout)) {
-        fprintf(stderr, "clayfilm: cannot write the summary to stdout\n");
-        code = EXIT_CF_OUTPUT;
+    } else {
+        summary_of_sim(&summary, scene_path, sim);
+        if ((o->json ? summary_write_json(stdout, &summary)
+                     : summary_write_text(stdout, &summary)) || fflush(stdout)) {
+            fprintf(stderr, "clayfilm: cannot write the summary to stdout\n");
+            code = EXIT_CF_OUTPUT;
+        }
     }
     ckpt_free(&resume);
     free(mem);
     return code;
 }
 
-int main(int argc, char **argv)
+static int run_main(int argc, char **argv)
 {
-    args a;
-    snap_set snaps; /* the --snapshots copies, filled during the run */
-    int rc;
-    if (argc >= 2 && (!strcmp(argv[1], "sweep") || !strcmp(argv[1], "merge")))
-        return sweep_main(argc, argv);
-    if (argc >= 2 && !strcmp(argv[1], "strip")) return strip_main(argc, argv);
-    if (argc >= 2 && !strcmp(argv[1], "score")) return score_main(argc, argv);
-    rc = parse_args(argc, argv, &a);
+    static run_options o; /* static: the --set list */
+    snap_set snaps;       /* the --snapshots copies, filled during the run */
+    int rc = parse_run_options(argc, argv, &o);
     if (rc < 0) return fflush(stdout) ? EXIT_CF_OUTPUT : EXIT_CF_OK;
     if (rc > 0) return rc;
     memset(&snaps, 0, sizeof snaps);
-    if (a.snapshots) snap_parse(&snaps, a.snapshots); /* checked by parse_args */
-    a.snaps = &snaps;
-    rc = run(&a, argc, argv);
+    if (o.snapshots) snap_parse(&snaps, o.snapshots); /* checked by parse_run_options */
+    o.snaps = &snaps;
+    rc = run(&o);
     snap_free(&snaps);
     return rc;
+}
+
+int main(int argc, char **argv)
+{
+    char near[128], all[256] = "";
+    int i;
+    for (i = 0; i < COMMAND_COUNT; i++)
+        snprintf(all + strlen(all), sizeof all - strlen(all), "%s%s", i ? ", " : "",
+                 commands[i].name);
+    if (argc < 2) {
+        fprintf(stderr, "clayfilm: missing command (the commands are %s)\n", all);
+        fprintf(stderr, "(clayfilm --help for usage)\n");
+        return EXIT_CF_USAGE;
+    }
+    if (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h")) return print_help();
+    if (!strcmp(argv[1], "--version")) {
+        printf("clayfilm %s\n", CF_VERSION_STRING);
+        return fflush(stdout) ? EXIT_CF_OUTPUT : EXIT_CF_OK;
+    }
+    for (i = 0; i < COMMAND_COUNT; i++)
+        if (!strcmp(argv[1], commands[i].name)) return commands[i].main(argc, argv);
+    if (text_suggest(argv[1], command_name, NULL, COMMAND_COUNT, near, sizeof near))
+        fprintf(stderr, "clayfilm: unknown command '%s' (did you mean %s? the commands are "
+                "%s)\n", argv[1], near, all);
+    else
+        fprintf(stderr, "clayfilm: unknown command '%s' (the commands are %s)\n", argv[1], all);
+    fprintf(stderr, "(clayfilm --help for usage)\n");
+    return EXIT_CF_USAGE;
 }

@@ -1,4 +1,4 @@
-/* report.h - what a finished run prints: the `key: value` summary and the break history CSV. */
+/* report.h - the break history of a finished run as CSV (its summary: summary.h). */
 #ifndef CF_REPORT_H
 #define CF_REPORT_H
 
@@ -6,11 +6,9 @@
 
 #include "clayfilm.h"
 
-/* The summary lines, `scene: PATH` and `status: ok` first. Returns 0, or -1 on a stream error. */
-int report_summary(FILE *f, const char *scene_path, const cf_sim *sim);
-
 /* events.csv: header `timestep,kind,spring,i,j,strain,updates`, one row per break, oldest first;
- * kind is h/v/a, (i,j) is node a = j*L + i of the spring (L of the scene). Returns 0, or -1 on a stream error. */
+ * kind is h/v/a, (i,j) is node a = j*L + i of the spring (L of the scene). Returns 0, or -1 on
+ * a stream error. */
 int report_events(FILE *f, const cf_sim *sim, int L);
 
 #endif

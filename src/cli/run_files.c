@@ -6,11 +6,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "json.h"
 #include "output.h"
 #include "report.h"
 #include "scene_file.h"
 #include "state_files.h"
+#include "summary.h"
 #include "svg.h"
 
 #define FIXED_FILES 7
@@ -25,14 +25,16 @@ typedef struct run_ctx {
 /* Write file number k (0..FIXED_FILES-1) to f. */
 static int write_fixed(int k, FILE *f, const run_ctx *c)
 {
+    summary_values v;
+    summary_of_sim(&v, c->scene_path, c->sim);
     switch (k) {
     case 0: return report_events(f, c->sim, c->s->L);
     case 1:
-        if (report_summary(f, c->scene_path, c->sim)) return -1;
+        if (summary_write_text(f, &v)) return -1;
         fprintf(f, "\n# The exact scene of this run (a valid scene file):\n");
         scene_write(f, c->s);
         return ferror(f) ? -1 : 0;
-    case 2: return json_write_summary(f, c->scene_path, c->sim);
+    case 2: return summary_write_json(f, &v);
     case 3: return state_write_nodes(f, c->final);
     case 4: return state_write_springs(f, c->final);
     case 5: return state_write_lammps(f, c->final);

@@ -10,15 +10,16 @@
 #include <stdlib.h>
 #include <string.h>
 
-enum kind { K_INT, K_I64, K_DBL, K_DBL_INF, K_BOOL, K_ENUM };
+#include "text.h"
 
-/* Key ids in canonical (struct) order; keys[] below follows the same order. */
-enum key_id {
-    KEY_L, KEY_H, KEY_S1, KEY_S2, KEY_TD, KEY_B, KEY_R, KEY_DRY_TOL, KEY_DT, KEY_FTOL,
-    KEY_CRITERION, KEY_BREAKS, KEY_ADHESION_DRIES, KEY_TENSION_ONLY, KEY_TIE_TOL, KEY_VTH,
-    KEY_SLIP_KY, KEY_SLIP_RULE, KEY_STOP, KEY_MAX_STEPS, KEY_MAX_UPDATES, KEY_SOLVER,
-    KEY_FIXED_UPDATES, KEY_DRY_SCHEDULE, KEY_SLIP_SITE, KEY_PEEL_RULE, KEY_FLOW_M,
-    KEY_SUBSTRATE_K, KEY_K, KEY_COUNT
+/* The type of a key's field: how its text parses and which C type holds it. */
+enum kind {
+    K_INT,     /* int */
+    K_I64,     /* int64_t */
+    K_DBL,     /* double, finite */
+    K_DBL_INF, /* double, finite or +inf */
+    K_BOOL,    /* int, 0 or 1 (also no/yes, false/true) */
+    K_ENUM     /* int32_t holding a header enum; spelt by its names */
 };
 
 /* Enum spellings, indexed by the enum value (the header's enums count from 0). */
@@ -33,23 +34,60 @@ static const char *const site_names[] = {"substrate", "bottom", NULL};
 static const char *const peel_names[] = {"all", "side", NULL};
 
 typedef struct key_def {
-    const char *name;
+    const char *name;         /* the cf_scene field's name */
     enum kind kind;
+    size_t offset;            /* of the field in cf_scene */
     const char *const *names; /* K_ENUM only */
+    const char *help;         /* one line, for --help, the man page and messages */
 } key_def;
 
-static const key_def keys[KEY_COUNT] = {
-    {"L", K_INT, NULL}, {"H", K_INT, NULL}, {"S1", K_DBL, NULL}, {"S2", K_DBL, NULL},
-    {"td", K_INT, NULL}, {"b", K_DBL, NULL}, {"r", K_DBL, NULL}, {"dry_tol", K_DBL, NULL},
-    {"dt", K_DBL, NULL}, {"ftol", K_DBL, NULL}, {"criterion", K_ENUM, crit_names},
-    {"breaks", K_ENUM, break_names}, {"adhesion_dries", K_BOOL, NULL},
-    {"tension_only", K_BOOL, NULL}, {"tie_tol", K_DBL, NULL}, {"vth", K_DBL_INF, NULL},
-    {"slip_ky", K_DBL, NULL}, {"slip_rule", K_ENUM, slip_names}, {"stop", K_ENUM, stop_names},
-    {"max_steps", K_INT, NULL}, {"max_updates", K_I64, NULL}, {"solver", K_ENUM, solver_names},
-    {"fixed_updates", K_I64, NULL}, {"dry_schedule", K_ENUM, schedule_names},
-    {"slip_site", K_ENUM, site_names}, {"peel_rule", K_ENUM, peel_names},
-    {"flow_m", K_INT, NULL}, {"substrate_k", K_DBL, NULL}, {"k", K_DBL, NULL},
+/* The C type each kind keeps its value in; KEY refuses to compile a field of another size. */
+#define SIZE_K_INT sizeof(int)
+#define SIZE_K_I64 sizeof(int64_t)
+#define SIZE_K_DBL sizeof(double)
+#define SIZE_K_DBL_INF sizeof(double)
+#define SIZE_K_BOOL sizeof(int)
+#define SIZE_K_ENUM sizeof(int32_t)
+#define FIELD_SIZE(f) sizeof(((cf_scene *)0)->f)
+#define KEY(f, kind, names, help)                                                           \
+    {#f, kind, offsetof(cf_scene, f) * sizeof(char[FIELD_SIZE(f) == SIZE_##kind ? 1 : -1]),   \
+     names, help}
+
+/* Every scene key, in canonical order: the order scene_write prints them. */
+static const key_def keys[] = {
+    KEY(L, K_INT, NULL, "nodes per row"),
+    KEY(H, K_INT, NULL, "sample rows above the substrate (the thickness)"),
+    KEY(S1, K_DBL, NULL, "breaking strain of every non-adhesion spring"),
+    KEY(S2, K_DBL, NULL, "breaking strain of the adhesion springs"),
+    KEY(td, K_INT, NULL, "timesteps a layer's drying lags the layer above"),
+    KEY(b, K_DBL, NULL, "drying rate b of d_n = exp(b (r^-n - 1) / ln r)"),
+    KEY(r, K_DBL, NULL, "drying ratio r of d_n = exp(b (r^-n - 1) / ln r)"),
+    KEY(dry_tol, K_DBL, NULL, "a layer is saturated once d_n - d_min < dry_tol"),
+    KEY(dt, K_DBL, NULL, "relaxation step: an update moves a node by F dt^2"),
+    KEY(ftol, K_DBL, NULL, "force tolerance of the relaxation criterion"),
+    KEY(criterion, K_ENUM, crit_names, "when a relaxation stops"),
+    KEY(breaks, K_ENUM, break_names, "one break per timestep, or break and relax until none"),
+    KEY(adhesion_dries, K_BOOL, NULL, "1: adhesion springs dry too, td behind row 1"),
+    KEY(tension_only, K_BOOL, NULL, "1: springs break stretched only; 0: compressed too"),
+    KEY(tie_tol, K_DBL, NULL, "relative strain within which break candidates tie"),
+    KEY(vth, K_DBL_INF, NULL, "slip threshold on |Fx|; inf: no slip"),
+    KEY(slip_ky, K_DBL, NULL, "vertical stiffness of a sliding node, in units of k"),
+    KEY(slip_rule, K_ENUM, slip_names, "a sliding node moves under Fx, or under Fx less vth"),
+    KEY(stop, K_ENUM, stop_names, "when a run ends: dried, first completion, or both"),
+    KEY(max_steps, K_INT, NULL, "timestep cap; a run needing more fails (exit 3)"),
+    KEY(max_updates, K_I64, NULL, "update cap of one relaxation (exit 3 beyond it)"),
+    KEY(solver, K_ENUM, solver_names, "relaxation solver"),
+    KEY(fixed_updates, K_I64, NULL, "0: relax until the criterion holds; N: N updates"),
+    KEY(dry_schedule, K_ENUM, schedule_names,
+        "which layers shrink: every started one, or the front"),
+    KEY(slip_site, K_ENUM, site_names, "which row slides: the substrate, or row 1 on it"),
+    KEY(peel_rule, K_ENUM, peel_names, "peeled: no adhesion spring holds, or one side lifts"),
+    KEY(flow_m, K_INT, NULL, "solvers flow, flow2: largest step, in paper updates"),
+    KEY(substrate_k, K_DBL, NULL, "springs joining the substrate nodes (0: none)"),
+    KEY(k, K_DBL, NULL, "stiffness of every spring: the force scale"),
 };
+
+#define KEY_COUNT ((int)(sizeof keys / sizeof keys[0]))
 
 /* A parsed value: integers (ints, bools, enums) in i, doubles in d. */
 typedef struct value {
@@ -61,6 +99,22 @@ int scene_key_count(void) { return KEY_COUNT; }
 
 const char *scene_key_name(int i) { return i >= 0 && i < KEY_COUNT ? keys[i].name : NULL; }
 
+const char *scene_key_help(int i) { return i >= 0 && i < KEY_COUNT ? keys[i].help : NULL; }
+
+const char *scene_key_spelling(int i, int value_index)
+{
+    int k;
+    if (i < 0 || i >= KEY_COUNT || keys[i].kind != K_ENUM || value_index < 0) return NULL;
+    for (k = 0; k < value_index && keys[i].names[k]; k++) continue;
+    return keys[i].names[k];
+}
+
+static const char *key_name_at(int i, const void *ctx)
+{
+    (void)ctx;
+    return scene_key_name(i);
+}
+
 static int find_key(const char *name)
 {
     int i;
@@ -71,80 +125,60 @@ static int find_key(const char *name)
 
 static void put(cf_scene *s, int id, value v)
 {
-    switch (id) {
-    case KEY_L: s->L = (int)v.i; break;
-    case KEY_H: s->H = (int)v.i; break;
-    case KEY_S1: s->S1 = v.d; break;
-    case KEY_S2: s->S2 = v.d; break;
-    case KEY_TD: s->td = (int)v.i; break;
-    case KEY_B: s->b = v.d; break;
-    case KEY_R: s->r = v.d; break;
-    case KEY_DRY_TOL: s->dry_tol = v.d; break;
-    case KEY_DT: s->dt = v.d; break;
-    case KEY_FTOL: s->ftol = v.d; break;
-    case KEY_CRITERION: s->criterion = (cf_criterion)v.i; break;
-    case KEY_BREAKS: s->breaks = (cf_break_mode)v.i; break;
-    case KEY_ADHESION_DRIES: s->adhesion_dries = (int)v.i; break;
-    case KEY_TENSION_ONLY: s->tension_only = (int)v.i; break;
-    case KEY_TIE_TOL: s->tie_tol = v.d; break;
-    case KEY_VTH: s->vth = v.d; break;
-    case KEY_SLIP_KY: s->slip_ky = v.d; break;
-    case KEY_SLIP_RULE: s->slip_rule = (cf_slip_rule)v.i; break;
-    case KEY_STOP: s->stop = (cf_stop)v.i; break;
-    case KEY_MAX_STEPS: s->max_steps = (int)v.i; break;
-    case KEY_MAX_UPDATES: s->max_updates = (int64_t)v.i; break;
-    case KEY_FIXED_UPDATES: s->fixed_updates = (int64_t)v.i; break;
-    case KEY_DRY_SCHEDULE: s->dry_schedule = (cf_dry_schedule)v.i; break;
-    case KEY_SLIP_SITE: s->slip_site = (cf_slip_site)v.i; break;
-    case KEY_PEEL_RULE: s->peel_rule = (cf_peel_rule)v.i; break;
-    case KEY_FLOW_M: s->flow_m = (int)v.i; break;
-    case KEY_SUBSTRATE_K: s->substrate_k = v.d; break;
-    case KEY_K: s->k = v.d; break;
-    default: s->solver = (cf_solver)v.i; break;
+    unsigned char *field = (unsigned char *)s + keys[id].offset;
+    switch (keys[id].kind) {
+    case K_INT:
+    case K_BOOL: {
+        const int x = (int)v.i;
+        memcpy(field, &x, sizeof x);
+        break;
+    }
+    case K_I64: {
+        const int64_t x = (int64_t)v.i;
+        memcpy(field, &x, sizeof x);
+        break;
+    }
+    case K_ENUM: {
+        const int32_t x = (int32_t)v.i;
+        memcpy(field, &x, sizeof x);
+        break;
+    }
+    default: memcpy(field, &v.d, sizeof v.d); break;
     }
 }
 
 static value get(const cf_scene *s, int id)
 {
+    const unsigned char *field = (const unsigned char *)s + keys[id].offset;
     value v;
     v.i = 0;
     v.d = 0.0;
-    switch (id) {
-    case KEY_L: v.i = s->L; break;
-    case KEY_H: v.i = s->H; break;
-    case KEY_S1: v.d = s->S1; break;
-    case KEY_S2: v.d = s->S2; break;
-    case KEY_TD: v.i = s->td; break;
-    case KEY_B: v.d = s->b; break;
-    case KEY_R: v.d = s->r; break;
-    case KEY_DRY_TOL: v.d = s->dry_tol; break;
-    case KEY_DT: v.d = s->dt; break;
-    case KEY_FTOL: v.d = s->ftol; break;
-    case KEY_CRITERION: v.i = s->criterion; break;
-    case KEY_BREAKS: v.i = s->breaks; break;
-    case KEY_ADHESION_DRIES: v.i = s->adhesion_dries; break;
-    case KEY_TENSION_ONLY: v.i = s->tension_only; break;
-    case KEY_TIE_TOL: v.d = s->tie_tol; break;
-    case KEY_VTH: v.d = s->vth; break;
-    case KEY_SLIP_KY: v.d = s->slip_ky; break;
-    case KEY_SLIP_RULE: v.i = s->slip_rule; break;
-    case KEY_STOP: v.i = s->stop; break;
-    case KEY_MAX_STEPS: v.i = s->max_steps; break;
-    case KEY_MAX_UPDATES: v.i = s->max_updates; break;
-    case KEY_FIXED_UPDATES: v.i = s->fixed_updates; break;
-    case KEY_DRY_SCHEDULE: v.i = s->dry_schedule; break;
-    case KEY_SLIP_SITE: v.i = s->slip_site; break;
-    case KEY_PEEL_RULE: v.i = s->peel_rule; break;
-    case KEY_FLOW_M: v.i = s->flow_m; break;
-    case KEY_SUBSTRATE_K: v.d = s->substrate_k; break;
-    case KEY_K: v.d = s->k; break;
-    default: v.i = s->solver; break;
+    switch (keys[id].kind) {
+    case K_INT:
+    case K_BOOL: {
+        int x;
+        memcpy(&x, field, sizeof x);
+        v.i = x;
+        break;
+    }
+    case K_I64: {
+        int64_t x;
+        memcpy(&x, field, sizeof x);
+        v.i = x;
+        break;
+    }
+    case K_ENUM: {
+        int32_t x;
+        memcpy(&x, field, sizeof x);
+        v.i = x;
+        break;
+    }
+    default: memcpy(&v.d, field, sizeof v.d); break;
     }
     return v;
 }
 
-/* The canonical spelling of a field's value, as scene_write prints it. */
-static void format_value(const cf_scene *s, int id, char *buf, size_t n)
+void scene_value_text(const cf_scene *s, int id, char *buf, size_t n)
 {
     value v = get(s, id);
     switch (keys[id].kind) {
@@ -238,18 +272,6 @@ static int parse_value(int id, const char *text, value *v, char *err, size_t err
     return -1;
 }
 
-/* Strip leading and trailing white space (CR included, for files written on Windows). */
-static char *trim(char *p)
-{
-    char *e;
-    while (*p == ' ' || *p == '\t' || *p == '\r' || *p == '\f' || *p == '\v') p++;
-    e = p + strlen(p);
-    while (e > p && (e[-1] == ' ' || e[-1] == '\t' || e[-1] == '\r' || e[-1] == '\f' ||
-                     e[-1] == '\v'))
-        *--e = '\0';
-    return p;
-}
-
 /* Type check, then range check on a copy: a rejected value leaves *s as it was. The range check
  * only reports this key; a failure elsewhere (a cross-field rule) is left to the final check. */
 static int set_by_id(cf_scene *s, int id, const char *text, char *err, size_t errlen)
@@ -283,11 +305,15 @@ int scene_set(cf_scene *s, const char *key, const char *value_text, char *err, s
     }
     strcpy(kbuf, key);
     strcpy(vbuf, value_text);
-    k = trim(kbuf);
-    v = trim(vbuf);
+    k = text_trim(kbuf);
+    v = text_trim(vbuf);
     id = find_key(k);
     if (id < 0) {
-        msg(err, errlen, "key '%s': unknown key (the keys are listed in scenes/default.scene)", k);
+        char near[128];
+        if (text_suggest(k, key_name_at, NULL, KEY_COUNT, near, sizeof near))
+            msg(err, errlen, "unknown key '%s' (did you mean %s?)", k, near);
+        else
+            msg(err, errlen, "unknown key '%s' (scenes/default.scene lists every key)", k);
         return -1;
     }
     return set_by_id(s, id, v, err, errlen);
@@ -316,7 +342,7 @@ static int pair_of_line(const char *name, int lineno, char *line, scene_pair_fn 
 {
     char *hash = strchr(line, '#'), *eq, *key, *val;
     if (hash) *hash = '\0';
-    line = trim(line);
+    line = text_trim(line);
     if (!*line) return 0;
     eq = strchr(line, '=');
     if (!eq) {
@@ -324,8 +350,8 @@ static int pair_of_line(const char *name, int lineno, char *line, scene_pair_fn 
         return -1;
     }
     *eq = '\0';
-    key = trim(line);
-    val = trim(eq + 1);
+    key = text_trim(line);
+    val = text_trim(eq + 1);
     if (!*key) {
         msg(err, errlen, "%s:%d: no key before '= %s'", name, lineno, val);
         return -1;
@@ -451,7 +477,7 @@ static int check_scene(const cf_scene *s, const char *name, const int *line_of, 
             field ? ", field " : "", field ? field : "");
         return -1;
     }
-    format_value(s, id, val, sizeof val);
+    scene_value_text(s, id, val, sizeof val);
     if (line_of && line_of[id]) snprintf(where, sizeof where, ":%d", line_of[id]);
     msg(err, errlen, "%s%s: key '%s': value %s out of range (must be %s)", name, where, field, val,
         why ? why : "?");
@@ -473,12 +499,25 @@ int scene_parse_text(const char *text, const char *name, cf_scene *s, char *err,
     return check_scene(s, name, r.line_of, err, errlen);
 }
 
+/* A scene file that sets no key is a mistake (an empty or truncated file, the wrong file):
+ * running the defaults from it would hide that. scenes/default.scene holds the defaults. */
+static int sets_a_key(const reader *r, const char *name, char *err, size_t errlen)
+{
+    int i;
+    for (i = 0; i < KEY_COUNT; i++)
+        if (r->line_of[i]) return 0;
+    msg(err, errlen, "scene file '%s' sets no key (scenes/default.scene lists every key with "
+        "its default)", name);
+    return -1;
+}
+
 int scene_load(const char *path, cf_scene *s, char *err, size_t errlen)
 {
     reader r;
     memset(&r, 0, sizeof r);
     r.s = s;
     if (scene_file_pairs(path, scene_pair, &r, err, errlen)) return -1;
+    if (sets_a_key(&r, path, err, errlen)) return -1;
     return check_scene(s, path, r.line_of, err, errlen);
 }
 
@@ -488,7 +527,70 @@ int scene_read(FILE *f, const char *name, cf_scene *s, char *err, size_t errlen)
     memset(&r, 0, sizeof r);
     r.s = s;
     if (scene_stream_pairs(f, name, scene_pair, &r, err, errlen)) return -1;
+    if (sets_a_key(&r, name, err, errlen)) return -1;
     return check_scene(s, name, r.line_of, err, errlen);
+}
+
+/* The shortest %g spelling that reads back to the same double (1e-07, not the %.17g of
+ * scene_write), for the eyes of a reader of --help. */
+static void brief_value(const cf_scene *s, int id, char *buf, size_t n)
+{
+    const value v = get(s, id);
+    int digits;
+    if (keys[id].kind != K_DBL && keys[id].kind != K_DBL_INF) {
+        scene_value_text(s, id, buf, n);
+        return;
+    }
+    for (digits = 1; digits < 17; digits++) {
+        snprintf(buf, n, "%.*g", digits, v.d);
+        if (strtod(buf, NULL) == v.d) return;
+    }
+    scene_value_text(s, id, buf, n);
+}
+
+/* An enum key's spellings, "(a, b, c)". */
+static void spellings(int id, char *buf, size_t n)
+{
+    int k;
+    snprintf(buf, n, "(");
+    for (k = 0; keys[id].names[k]; k++) {
+        const size_t used = strlen(buf);
+        snprintf(buf + used, n - used, "%s%s", k ? ", " : "", keys[id].names[k]);
+    }
+    snprintf(buf + strlen(buf), n - strlen(buf), ")");
+}
+
+void scene_key_line(int id, char *buf, size_t n)
+{
+    char names[128];
+    if (keys[id].kind != K_ENUM) {
+        snprintf(buf, n, "%s", keys[id].help);
+        return;
+    }
+    spellings(id, names, sizeof names);
+    snprintf(buf, n, "%s %s", keys[id].help, names);
+}
+
+void scene_write_help(FILE *f)
+{
+    char val[64], names[128];
+    cf_scene d;
+    int id;
+    cf_scene_default(&d);
+    for (id = 0; id < KEY_COUNT; id++) {
+        char lhs[96];
+        brief_value(&d, id, val, sizeof val);
+        snprintf(lhs, sizeof lhs, "%s = %s", keys[id].name, val);
+        fprintf(f, "  %-24s %s", lhs, keys[id].help);
+        if (keys[id].kind == K_ENUM) { /* on a line of their own when the line would pass 80 */
+            spellings(id, names, sizeof names);
+            if (27 + strlen(keys[id].help) + 1 + strlen(names) > 80)
+                fprintf(f, "\n%27s%s", "", names);
+            else
+                fprintf(f, " %s", names);
+        }
+        fputc('\n', f);
+    }
 }
 
 void scene_write(FILE *f, const cf_scene *s)
@@ -496,7 +598,7 @@ void scene_write(FILE *f, const cf_scene *s)
     char val[64];
     int id;
     for (id = 0; id < KEY_COUNT; id++) {
-        format_value(s, id, val, sizeof val);
+        scene_value_text(s, id, val, sizeof val);
         fprintf(f, "%s = %s\n", keys[id].name, val);
     }
 }

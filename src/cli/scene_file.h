@@ -12,7 +12,8 @@
 #define SCENE_MAX_FILE_BYTES (1L << 20) /* scene_load refuses larger files */
 #define SCENE_MAX_LINE 1024             /* longest line, newline excluded */
 
-/* Set one field from text, checking type then range. err gets "key 'K': <problem>". */
+/* Set one field from text, checking type then range. err gets "key 'K': <problem>", or for a
+ * key that does not exist "unknown key 'K' (did you mean 'N'?)". */
 int scene_set(cf_scene *s, const char *key, const char *value, char *err, size_t errlen);
 
 /* scene_set on one `KEY=VALUE` argument (as --set takes it); err as scene_set's, or "'TEXT':
@@ -24,7 +25,8 @@ int scene_set_pair(cf_scene *s, const char *kv, char *err, size_t errlen);
  * appear once. On error *s may be partly changed. */
 int scene_parse_text(const char *text, const char *name, cf_scene *s, char *err, size_t errlen);
 
-/* scene_parse_text on the contents of a file of at most SCENE_MAX_FILE_BYTES. */
+/* scene_parse_text on the contents of a file of at most SCENE_MAX_FILE_BYTES, which must set
+ * at least one key: "scene file 'PATH' sets no key" otherwise. */
 int scene_load(const char *path, cf_scene *s, char *err, size_t errlen);
 
 /* scene_load on an open stream (messages name it `name`): the same reader, for callers that
@@ -51,8 +53,22 @@ int scene_check(const cf_scene *s, const char *name, char *err, size_t errlen);
  * infinite): the output is itself a scene file that reproduces *s exactly. */
 void scene_write(FILE *f, const cf_scene *s);
 
-/* The keys, in canonical order: scene_key_name(i) for i = 0..scene_key_count()-1. */
+/* The keys, one table (scene_file.c), in canonical order: key i = 0..scene_key_count()-1 has
+ * its name, one line of help, and for an enum key the spelling of each value 0, 1, ... (NULL
+ * past the last, and for other keys). Every function here reads the same table. */
 int scene_key_count(void);
 const char *scene_key_name(int i);
+const char *scene_key_help(int i);
+const char *scene_key_spelling(int i, int value);
+
+/* The canonical spelling of key i's value in *s, as scene_write prints it. */
+void scene_value_text(const cf_scene *s, int i, char *buf, size_t n);
+
+/* Key i's line of help: its help, and for an enum key its spellings in parentheses, ", "
+ * between them (what --help prints and the man page's SCENE KEYS holds). */
+void scene_key_line(int i, char *buf, size_t n);
+
+/* --help's list of keys: `key = default` and its line of help, one line each, indented. */
+void scene_write_help(FILE *f);
 
 #endif

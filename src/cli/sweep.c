@@ -19,6 +19,7 @@
 #include "figure_times.h"
 #include "output.h"
 #include "scene_file.h"
+#include "summary.h"
 #include "svg.h"
 
 typedef struct sweep_key {
@@ -34,10 +35,6 @@ typedef struct sweep {
     long runs;
     sweep_key keys[SWEEP_MAX_KEYS];
 } sweep;
-
-static const char result_header[] =
-    "status,outcome,t_crack,t_peel,t_hcrack,breaks,pieces,cracks_top,cracks_through,"
-    "cracks_half,cracks_pieces,steps,updates,hash,scene_id";
 
 /* A row is done only for the scene it was computed from. */
 typedef enum row_state { ROW_MISSING, ROW_STALE, ROW_OK, ROW_FAILED } row_state;
@@ -240,7 +237,8 @@ static void write_header(FILE *f, const sweep *w)
     fprintf(f, "run");
     for (i = 0; i < w->nkeys; i++)
         if (swept(w, i)) fprintf(f, ",%s", w->keys[i].name);
-    fprintf(f, ",%s\n", result_header);
+    summary_write_csv_header(f, NULL, NULL);
+    fprintf(f, ",scene_id\n");
 }
 
 /* Run one grid point and write its row; the row records a numerical failure as its status. */
@@ -249,7 +247,7 @@ static int run_one(const sweep *w, const char *dir, long run)
     char err[3 * OUT_PATH_MAX], name[32], runs_dir[OUT_PATH_MAX];
     cf_scene s;
     cf_sim *sim;
-    cf_result r;
+    summary_values v;
     cf_status st;
     size_t bytes;
     void *mem;
@@ -266,7 +264,6 @@ static int run_one(const sweep *w, const char *dir, long run)
     st = cf_init(&s, mem, bytes, &sim);
     if (st == CF_OK) st = cf_run(sim);
     if (st != CF_OK) code = EXIT_CF_NUMERIC;
-    if (sim) cf_result_get(sim, &r);
     snprintf(runs_dir, sizeof runs_dir, "%s/runs", dir);
     snprintf(name, sizeof name, "%ld.csv", run);
     memset(&o, 0, sizeof o);
@@ -278,13 +275,9 @@ static int run_one(const sweep *w, const char *dir, long run)
     fprintf(o.f, "%ld", run);
     for (i = 0; i < w->nkeys; i++)
         if (swept(w, i)) fprintf(o.f, ",%s", w->keys[i].values[value_index(w, i, run)]);
-    if (st == CF_OK) /* a failed run records its status only: no partial state as a result */
-        fprintf(o.f, ",ok,%s,%d,%d,%d,%d,%d,%d,%d,%d,%d,%d,%" PRId64 ",0x%016" PRIx64,
-                cf_outcome_name(r.outcome), r.t_crack, r.t_peel, r.t_hcrack, r.breaks, r.pieces,
-                r.cracks_top, r.cracks_through, r.cracks_half, r.cracks_pieces, r.steps,
-                r.updates, r.hash);
-    else
-        fprintf(o.f, ",%s,,,,,,,,,,,,,", cf_status_name(st));
+    if (st == CF_OK) summary_of_sim(&v, w->spec, sim);
+    else v.status = cf_status_name(st);
+    summary_write_csv_row(o.f, &v);
     fprintf(o.f, ",0x%016" PRIx64 "\n", scene_id(w, run));
     free(mem);
     if (out_finish(&o, err, sizeof err) || out_commit(&o, runs_dir, err, sizeof err)) {
