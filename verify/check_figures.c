@@ -12,8 +12,10 @@
 #include <time.h>
 
 #include "exit_codes.h"
+#include "figure_times.h"
 #include "json_check.h"
 #include "runner.h"
+#include "csv.h"
 #include "scene_file.h"
 #include "xml_check.h"
 
@@ -226,6 +228,8 @@ static void test_run_files(cft *t)
         CFT_CHECK(t, xml_count(text, "line", "slip") == 0, "final.svg: slip marks without slip");
         CFT_CHECK(t, xml_count(text, "circle", "node") == nodes - s.L, "final.svg: nodes");
         CFT_CHECK(t, xml_count(text, "g", "legend") == 1 && strstr(text, "spring strain"), "legend");
+        CFT_CHECK(t, !strstr(text, "substrate slip") && !xml_count(text, "line", "legend-slip"),
+                  "final.svg: a slip legend in a picture without slip");
     }
     /* step_T.svg: the breaks of timesteps 1..T only */
     slurp_to(DIR "/out/events.csv", other);
@@ -265,6 +269,7 @@ static void test_slip_marks(cft *t)
         CFT_CHECK(t, xml_count(text, "line", "slip") == moved, "%d slip marks, %d nodes moved",
                   xml_count(text, "line", "slip"), moved);
         CFT_CHECK(t, strstr(text, "largest substrate slip") != NULL, "no slip caption");
+        CFT_CHECK(t, xml_count(text, "line", "legend-slip") == 1, "no slip mark in the legend");
     }
 }
 
@@ -338,21 +343,27 @@ static void test_strip(cft *t)
     CFT_CHECK(t, slurp(DIR "/x.svg") < 0, "a failed strip wrote its picture");
     CFT_CHECK(t, cli("strip /nonexistent-dir/x.svg " DIR "/h2") == EXIT_CF_OUTPUT, "strip to a bad path");
     /* malformed rows: trailing garbage, broken not 0/1, an over-long line (a valid row padded
-     * with leading zeros: it must not be split into two rows) */
+     * with leading zeros past the reader's limit: it must not be split into two rows) */
     {
-        static char zeros[1500];
+        static char zeros[CSV_MAX_LINE + 2];
         memset(zeros, '0', sizeof zeros - 1);
-        strip_rejects(t, "nodes.csv", 2, -1, "junk", 0, DIR "/bad/nodes.csv:2: malformed row");
-        strip_rejects(t, "nodes.csv", 3, -1, ",0", 0, DIR "/bad/nodes.csv:3: malformed row");
-        strip_rejects(t, "springs.csv", 2, -1, ",7", 0, DIR "/bad/springs.csv:2: malformed row");
-        strip_rejects(t, "springs.csv", 4, -1, " x", 0, DIR "/bad/springs.csv:4: malformed row");
-        strip_rejects(t, "springs.csv", 2, 7, "2", 1, DIR "/bad/springs.csv:2: malformed row");
-        strip_rejects(t, "springs.csv", 3, 7, "1", 0, DIR "/bad/springs.csv:3: malformed row");
+        strip_rejects(t, "nodes.csv", 2, -1, "junk", 0,
+                      DIR "/bad/nodes.csv:2: column 'y': '0junk' is not a finite number");
+        strip_rejects(t, "nodes.csv", 3, -1, ",0", 0, DIR "/bad/nodes.csv:3: 6 fields, the header has 5");
+        strip_rejects(t, "springs.csv", 2, -1, ",7", 0,
+                      DIR "/bad/springs.csv:2: 10 fields, the header has 9");
+        strip_rejects(t, "springs.csv", 4, -1, " x", 0,
+                      DIR "/bad/springs.csv:4: column 'break_timestep': '0 x' is not");
+        strip_rejects(t, "springs.csv", 2, 7, "2", 1,
+                      DIR "/bad/springs.csv:2: column 'broken': '2' is not a whole number in [0, 1]");
+        strip_rejects(t, "springs.csv", 3, 7, "1", 0, DIR "/bad/springs.csv:3: column 'broken': '10'");
+        strip_rejects(t, "springs.csv", 3, 1, "x", 1, DIR "/bad/springs.csv:3: column 'kind': 'x'");
         strip_rejects(t, "nodes.csv", 3, 3, zeros, 0,
-                      DIR "/bad/nodes.csv:3: line longer than 1022 characters");
+                      DIR "/bad/nodes.csv:3: line longer than 4096 characters");
         strip_rejects(t, "springs.csv", 3, 4, zeros, 0,
-                      DIR "/bad/springs.csv:3: line longer than 1022 characters");
-        strip_rejects(t, "nodes.csv", 2, 0, "x", 1, DIR "/bad/nodes.csv:2: malformed row");
+                      DIR "/bad/springs.csv:3: line longer than 4096 characters");
+        strip_rejects(t, "nodes.csv", 2, 0, "x", 1, DIR "/bad/nodes.csv:2: column 'index': 'x'");
+        strip_rejects(t, "nodes.csv", 3, 0, "9", 1, DIR "/bad/nodes.csv:3: node 9 at row 0, column 1");
         /* the untouched copy is accepted: the edits are what is rejected */
         (void)system("cp " DIR "/h2/nodes.csv " DIR "/h2/springs.csv " DIR "/bad/");
         CFT_CHECK(t, cli("strip " DIR "/bad.svg " DIR "/bad") == 0, "strip of the unedited copy");
@@ -444,10 +455,69 @@ static void test_sweep_figures(cft *t)
         CFT_CHECK(t, strstr(text, ">td<") && strstr(text, "S2 = 0.01") && strstr(text, "S2 = 0.05"),
                   "times.svg: axis or legend labels");
     }
-    if (svg_ok(t, DIR "/out/phase.svg"))
+    if (svg_ok(t, DIR "/out/phase.svg")) {
+        static const char *const swatch[] = {"legend-c", "legend-p", "legend-b", "legend-n",
+                                             "legend-E"};
+        double width = 0.0, height = 0.0;
+        size_t i;
         CFT_CHECK(t, xml_count(text, "rect", "cell-c") + xml_count(text, "rect", "cell-p") +
                              xml_count(text, "rect", "cell-b") + xml_count(text, "rect", "cell-n") == 6,
                   "phase.svg: not one cell per run");
+        CFT_CHECK(t, sscanf(strstr(text, "<svg "), "<svg xmlns=\"http://www.w3.org/2000/svg\" "
+                            "width=\"%lf\" height=\"%lf\"", &width, &height) == 2,
+                  "phase.svg: no size");
+        for (i = 0; i < sizeof swatch / sizeof swatch[0]; i++) { /* inside the picture */
+            char pat[64];
+            double x = -1, y = -1, w = 0, h = 0;
+            snprintf(pat, sizeof pat, "<rect class=\"%s\"", swatch[i]);
+            p = strstr(text, pat);
+            CFT_CHECK(t, xml_count(text, "rect", swatch[i]) == 1 && p &&
+                             sscanf(p + strlen(pat), " x=\"%lf\" y=\"%lf\" width=\"%lf\" "
+                                    "height=\"%lf\"", &x, &y, &w, &h) == 4 && x >= 0 && y >= 0 &&
+                             x + w <= width && y + h <= height,
+                      "phase.svg: swatch %s missing or outside the %gx%g picture (%g,%g %gx%g)",
+                      swatch[i], width, height, x, y, w, h);
+        }
+    }
+}
+
+/* times.svg of two groups with equal completion times (a hand-made results.csv, the S2 = 0.02
+ * curve under the 0.03 one): every point of both stays visible, at a position of its own, and
+ * a crack time equal to a peel time shows inside the open square. */
+static void test_times_equal_series(cft *t)
+{
+    static const char header[] = "run,S2,td,status,outcome,t_crack,t_peel,t_hcrack,breaks,"
+                                 "pieces,cracks_top,cracks_through,cracks_half,cracks_pieces,"
+                                 "steps,updates,hash,scene_id\n";
+    char err[256], seen[16][32];
+    const char *p;
+    int n = 0, i, j, dup = 0;
+    FILE *f;
+    fresh();
+    f = fopen(DIR "/results.csv", "wb");
+    CFT_REQUIRE(t, f != NULL, "cannot write the fixture");
+    fputs(header, f);
+    for (i = 0; i < 6; i++)
+        fprintf(f, "%d,%s,%d,ok,both,%d,%d,0,5,2,1,1,1,1,9,99,0x1,0x2\n", i, i < 3 ? "0.02" : "0.03",
+                1 + i % 3, 5 + i % 3, 5 + i % 3);
+    fclose(f);
+    CFT_REQUIRE(t, times_write(DIR, err, sizeof err) == 0, "times_write: %s", err);
+    CFT_REQUIRE(t, svg_ok(t, DIR "/times.svg"), "times.svg");
+    CFT_CHECK(t, xml_count(text, "circle", "tc") == 6 && xml_count(text, "rect", "tp") == 6,
+              "times.svg: %d crack and %d peel points, want 6 and 6",
+              xml_count(text, "circle", "tc"), xml_count(text, "rect", "tp"));
+    for (p = strstr(text, "<circle class=\"tc\""); p && n < 16;
+         p = strstr(p + 1, "<circle class=\"tc\"")) {
+        double cx, cy;
+        if (sscanf(p, "<circle class=\"tc\" cx=\"%lf\" cy=\"%lf\"", &cx, &cy) == 2)
+            snprintf(seen[n++], sizeof seen[0], "%.2f,%.2f", cx, cy);
+    }
+    for (i = 0; i < n; i++)
+        for (j = i + 1; j < n; j++) dup += !strcmp(seen[i], seen[j]);
+    CFT_CHECK(t, n == 6 && dup == 0, "times.svg: %d of %d crack points drawn on another", dup, n);
+    CFT_CHECK(t, !strstr(text, "class=\"tp\"") || !strstr(strstr(text, "class=\"tp\""),
+                                                          "fill=\"white\""),
+              "times.svg: a filled square hides the crack point inside it");
 }
 
 /* cf_dry_saturated_timestep against real runs that break nothing (S1 = S2 = 1e6): such a run
@@ -583,6 +653,7 @@ void suite_figures(cft *t)
     cft_run(t, "figures/strip", CFT_QUICK, test_strip);
     cft_run(t, "figures/json_path_bytes", CFT_QUICK, test_json_path_bytes);
     cft_run(t, "figures/sweep_times_and_phase", CFT_QUICK, test_sweep_figures);
+    cft_run(t, "figures/times_equal_series_visible", CFT_QUICK, test_times_equal_series);
     cft_run(t, "figures/progress_and_options", CFT_QUICK, test_progress);
     cft_run(t, "figures/saturated_timestep", CFT_QUICK, test_saturated_timestep);
 }

@@ -9,11 +9,12 @@
 #include <sys/stat.h>
 #include <sys/wait.h>
 
+#include "csv.h"
 #include "exit_codes.h"
 #include "runner.h"
 
 #define DIR CFT_TMP "/sweep"
-#define BIG 16384
+#define BIG (1 << 17)
 
 static char text[BIG];
 
@@ -257,6 +258,89 @@ static void test_scene_id_hash(cft *t)
               "row 3 does not end with the scene id %s: %s", want_id, text);
 }
 
+/* Merge alone, on the landed sweep goldens: their rows put back as row files give the landed
+ * results.csv and phase table byte for byte (the header, the rows as read and copied on, the
+ * scene ids of the spec, the letters and their changes). */
+static void test_merge_landed_goldens(cft *t)
+{
+    static const char *const names[] = {"slip_table", "s2_crossover_td1", "slip_table_full"};
+    static char want[1 << 17];
+    char path[512], cmd[1024];
+    size_t i;
+    fresh();
+    for (i = 0; i < sizeof names / sizeof names[0]; i++) {
+        FILE *in, *out;
+        char line[4096];
+        long run = -1, n;
+        int rc;
+        snprintf(path, sizeof path, "golden/sweeps/%s.results.csv", names[i]);
+        in = fopen(path, "rb");
+        CFT_REQUIRE(t, in != NULL, "cannot open %s", path);
+        snprintf(path, sizeof path, DIR "/%s", names[i]);
+        mkdir(path, 0777);
+        snprintf(path, sizeof path, DIR "/%s/runs", names[i]);
+        mkdir(path, 0777);
+        while (fgets(line, sizeof line, in))
+            if (run++ >= 0) {
+                snprintf(path, sizeof path, DIR "/%s/runs/%ld.csv", names[i], run - 1);
+                out = fopen(path, "wb");
+                CFT_REQUIRE(t, out != NULL, "cannot write %s", path);
+                fputs(line, out);
+                fclose(out);
+            }
+        fclose(in);
+        snprintf(cmd, sizeof cmd, "merge golden/sweeps/%s.spec --out " DIR "/%s", names[i],
+                 names[i]);
+        rc = sh(cmd);
+        CFT_CHECK(t, rc == 0, "%s: merge exited %d", names[i], rc);
+        snprintf(path, sizeof path, "golden/sweeps/%s.results.csv", names[i]);
+        in = fopen(path, "rb");
+        n = in ? (long)fread(want, 1, sizeof want - 1, in) : -1;
+        if (in) fclose(in);
+        want[n > 0 ? n : 0] = '\0';
+        snprintf(path, sizeof path, DIR "/%s/results.csv", names[i]);
+        CFT_CHECK(t, slurp(path) == n && !strcmp(text, want), "%s: results.csv differs from the "
+                  "golden", names[i]);
+        snprintf(path, sizeof path, "golden/sweeps/%s.phase", names[i]);
+        in = fopen(path, "rb");
+        n = in ? (long)fread(want, 1, sizeof want - 1, in) : -1;
+        if (in) fclose(in);
+        want[n > 0 ? n : 0] = '\0';
+        snprintf(path, sizeof path, DIR "/%s/phase.txt", names[i]);
+        CFT_CHECK(t, slurp(path) == n && !strcmp(text, want), "%s: phase.txt differs from the "
+                  "golden:\n%s", names[i], text);
+    }
+}
+
+/* A swept scene key named like a summary field (breaks) leaves no two columns of one name:
+ * the key keeps its name before status (what score reads as keys), the result is
+ * result_breaks; the rows still merge, and times.svg is still drawn from them. */
+static void test_header_unambiguous(cft *t)
+{
+    char err[256];
+    csv_reader r;
+    int i, j, status;
+    fresh();
+    write_file(DIR "/breaks.spec", "L = 6\nH = 2\nstop = first\nS2 = 0.01, 0.3\n"
+                                   "breaks = one, until_stable\n");
+    CFT_REQUIRE(t, sh("sweep " DIR "/breaks.spec --out " DIR "/out -j 2") == 0 &&
+                       sh("merge " DIR "/breaks.spec --out " DIR "/out") == 0,
+                "sweep + merge of a spec sweeping breaks failed");
+    CFT_REQUIRE(t, csv_open(&r, DIR "/out/results.csv", NULL, err, sizeof err) == 0, "%s", err);
+    status = csv_column(&r, "status", 0);
+    for (i = 0; i < r.columns; i++)
+        for (j = i + 1; j < r.columns; j++)
+            CFT_CHECK(t, strcmp(r.name[i], r.name[j]), "column '%s' twice (%d and %d)", r.name[i],
+                      i + 1, j + 1);
+    CFT_CHECK(t, status > 0 && csv_column(&r, "breaks", 0) > 0 &&
+                     csv_column(&r, "breaks", 0) < status &&
+                     csv_column(&r, "result_breaks", 0) > status,
+              "the key breaks before status, the result as result_breaks after it");
+    for (i = 0; i < 4; i++) CFT_CHECK(t, csv_next(&r, err, sizeof err) == 1, "row %d: %s", i, err);
+    csv_close(&r);
+    CFT_CHECK(t, slurp(DIR "/out/times.svg") > 0 && strstr(text, "</svg>"), "no times.svg");
+}
+
 void suite_sweep(cft *t)
 {
     cft_run(t, "sweep/stale_and_failed_rows", CFT_QUICK, test_stale_and_failed_rows);
@@ -266,4 +350,6 @@ void suite_sweep(cft *t)
     cft_run(t, "sweep/merge_tables", CFT_QUICK, test_merge_tables);
     cft_run(t, "sweep/spec_errors", CFT_QUICK, test_spec_errors);
     cft_run(t, "sweep/scene_id_hash", CFT_QUICK, test_scene_id_hash);
+    cft_run(t, "sweep/merge_landed_goldens", CFT_QUICK, test_merge_landed_goldens);
+    cft_run(t, "sweep/header_unambiguous", CFT_QUICK, test_header_unambiguous);
 }

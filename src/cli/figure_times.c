@@ -6,16 +6,17 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "csv.h"
 #include "output.h"
 #include "svg.h"
 
 #define MAX_ROWS 100000
 #define MAX_GROUPS 8       /* curves beyond these share the last colour */
-#define MAX_FIELDS 64
 #define PW 560.0           /* plot area */
 #define PH 320.0
 #define LEFT 70.0
 #define TOP 40.0
+#define DODGE 3.0          /* px between the curves of neighbouring groups */
 
 typedef struct row {
     double x;
@@ -36,21 +37,6 @@ typedef struct table {
 static const char *const palette[MAX_GROUPS] = {"#d62728", "#1f77b4", "#2ca02c", "#9467bd",
                                                  "#ff7f0e", "#8c564b", "#e377c2", "#17becf"};
 
-static int split(char *line, char **field)
-{
-    int n = 0;
-    char *p = line;
-    line[strcspn(line, "\r\n")] = '\0';
-    for (;;) {
-        char *c = strchr(p, ',');
-        if (n == MAX_FIELDS) return -1;
-        field[n++] = p;
-        if (!c) return n;
-        *c = '\0';
-        p = c + 1;
-    }
-}
-
 static int find_group(table *t, const char *name)
 {
     int g;
@@ -64,49 +50,50 @@ static int find_group(table *t, const char *name)
     return t->ngroups++;
 }
 
+/* results.csv into t: the x key is the last column before `status` (the last swept key), the
+ * group of a row its values of the keys before that. */
 static int load(table *t, const char *path, char *err, size_t errlen)
 {
-    char line[4096], head[4096], *hf[MAX_FIELDS], *f[MAX_FIELDS];
-    int nh, status = -1, i;
-    long lineno = 1;
-    FILE *in = fopen(path, "r");
+    static csv_reader r; /* static: its line buffers are too large for a deep stack */
+    int status, tc, tp, i, got = 0;
     memset(t, 0, sizeof *t);
-    if (!in) return snprintf(err, errlen, "cannot open '%s'", path), -1;
-    if (!fgets(head, sizeof head, in) || (nh = split(head, hf)) < 0) nh = 0;
-    for (i = 0; i < nh; i++)
-        if (!strcmp(hf[i], "status")) status = i;
-    if (status < 1 || status + 3 >= nh || strcmp(hf[status + 2], "t_crack") ||
-        strcmp(hf[status + 3], "t_peel")) {
-        fclose(in);
-        return snprintf(err, errlen, "%s:1: not a sweep results header", path), -1;
+    if (csv_open(&r, path, NULL, err, errlen)) return -1;
+    if (csv_column_need(&r, "status", 1, &status, err, errlen) ||
+        csv_column_need(&r, "t_crack", status + 1, &tc, err, errlen) ||
+        csv_column_need(&r, "t_peel", status + 1, &tp, err, errlen)) {
+        csv_close(&r);
+        return -1;
     }
-    snprintf(t->xkey, sizeof t->xkey, "%s", status >= 2 ? hf[status - 1] : "run");
+    snprintf(t->xkey, sizeof t->xkey, "%s", status >= 2 ? r.name[status - 1] : "run");
     t->rows = malloc(sizeof *t->rows * MAX_ROWS);
     if (!t->rows) {
-        fclose(in);
+        csv_close(&r);
         return snprintf(err, errlen, "out of memory"), -1;
     }
     t->numeric = 1;
-    while (fgets(line, sizeof line, in) && t->nrows < MAX_ROWS) {
+    while (t->nrows < MAX_ROWS && (got = csv_next(&r, err, errlen)) > 0) {
         char name[256] = "", *end;
-        row *r = &t->rows[t->nrows];
+        row *w = &t->rows[t->nrows];
+        const int ok = !strcmp(csv_text(&r, status), "ok");
+        long v[2] = {0, 0};
         size_t used = 0;
-        lineno++;
-        if (split(line, f) != nh) {
-            fclose(in);
-            return snprintf(err, errlen, "%s:%ld: expected %d fields", path, lineno, nh), -1;
-        }
         for (i = 1; i < status - 1 && used + 1 < sizeof name; i++)
             used += (size_t)snprintf(name + used, sizeof name - used, "%s%s = %s",
-                                     i > 1 ? ", " : "", hf[i], f[i]);
-        r->group = find_group(t, name);
-        r->x = strtod(f[status >= 2 ? status - 1 : 0], &end);
-        if (*end || r->x != r->x || r->x - r->x != 0.0) t->numeric = 0;
-        r->t[0] = strcmp(f[status], "ok") ? 0 : atoi(f[status + 2]);
-        r->t[1] = strcmp(f[status], "ok") ? 0 : atoi(f[status + 3]);
+                                     i > 1 ? ", " : "", r.name[i], csv_text(&r, i));
+        w->group = find_group(t, name);
+        w->x = strtod(csv_text(&r, status >= 2 ? status - 1 : 0), &end);
+        if (*end || w->x != w->x || w->x - w->x != 0.0) t->numeric = 0;
+        if (ok && (csv_long(&r, tc, 0, 2147483647L, &v[0], err, errlen) ||
+                   csv_long(&r, tp, 0, 2147483647L, &v[1], err, errlen))) {
+            csv_close(&r);
+            return -1;
+        }
+        w->t[0] = (int)v[0];
+        w->t[1] = (int)v[1];
         t->nrows++;
     }
-    fclose(in);
+    csv_close(&r);
+    if (got < 0) return -1;
     if (!t->numeric) /* categorical x: position in the group's order */
         for (i = 0; i < (int)t->nrows; i++) {
             long k, pos = 0;
@@ -144,7 +131,7 @@ static void write_svg(FILE *o, const table *t, const char *title)
     ymax = step * (double)(long)(ymax / step + 0.999999);
     fprintf(o, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" "
                "width=\"%.0f\" height=\"%.0f\" font-family=\"sans-serif\" font-size=\"11\">\n<title>",
-            LEFT + PW + 20.0, TOP + PH + 70.0 + 16.0 * (t->ngroups + 1));
+            LEFT + PW + 20.0, TOP + PH + 70.0 + 16.0 * (t->ngroups + 1 + (t->ngroups > 1)));
     svg_escape(o, title);
     fprintf(o, "</title>\n<rect width=\"100%%\" height=\"100%%\" fill=\"white\"/>\n"
                "<text x=\"%.1f\" y=\"20\" font-size=\"13\">", LEFT);
@@ -173,22 +160,23 @@ static void write_svg(FILE *o, const table *t, const char *title)
     for (g = 0; g < t->ngroups; g++)
         for (k = 0; k < 2; k++) {
             const char *cls = k ? "tp" : "tc";
+            const double dodge = DODGE * ((double)g - 0.5 * (double)(t->ngroups - 1));
             fprintf(o, "<polyline fill=\"none\" stroke=\"%s\" stroke-width=\"1.5\"%s points=\"",
                     palette[g], k ? " stroke-dasharray=\"5,3\"" : "");
             for (i = 0; i < t->nrows; i++) {
                 const row *r = &t->rows[i];
                 if (r->group != g || r->t[k] <= 0) continue;
-                fprintf(o, "%.2f,%.2f ", LEFT + PW * (r->x - xmin) / (xmax - xmin),
+                fprintf(o, "%.2f,%.2f ", LEFT + PW * (r->x - xmin) / (xmax - xmin) + dodge,
                         TOP + PH - PH * r->t[k] / ymax);
             }
             fprintf(o, "\"/>\n");
             for (i = 0; i < t->nrows; i++) {
                 const row *r = &t->rows[i];
-                const double x = LEFT + PW * (r->x - xmin) / (xmax - xmin),
+                const double x = LEFT + PW * (r->x - xmin) / (xmax - xmin) + dodge,
                              y = TOP + PH - PH * r->t[k] / ymax;
                 if (r->group != g || r->t[k] <= 0) continue;
                 if (k) fprintf(o, "<rect class=\"%s\" x=\"%.2f\" y=\"%.2f\" width=\"6\" height=\"6\" "
-                                  "fill=\"white\" stroke=\"%s\"/>\n", cls, x - 3.0, y - 3.0, palette[g]);
+                                  "fill=\"none\" stroke=\"%s\"/>\n", cls, x - 3.0, y - 3.0, palette[g]);
                 else fprintf(o, "<circle class=\"%s\" cx=\"%.2f\" cy=\"%.2f\" r=\"3\" fill=\"%s\"/>\n",
                              cls, x, y, palette[g]);
             }
@@ -196,6 +184,11 @@ static void write_svg(FILE *o, const table *t, const char *title)
     v = TOP + PH + 52.0;
     fprintf(o, "<text x=\"%.1f\" y=\"%.1f\">solid, circles: t_crack (a crack through the film); "
                "dashed, squares: t_peel (peeled off); never = no point</text>\n", LEFT, v);
+    if (t->ngroups > 1) {
+        v += 16.0;
+        fprintf(o, "<text x=\"%.1f\" y=\"%.1f\">each colour is drawn %g px right of the one "
+                   "above it, so that equal values stay visible</text>\n", LEFT, v, DODGE);
+    }
     for (g = 0; g < t->ngroups; g++) {
         v += 16.0;
         fprintf(o, "<rect x=\"%.1f\" y=\"%.1f\" width=\"14\" height=\"4\" fill=\"%s\"/>\n"

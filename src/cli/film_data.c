@@ -1,9 +1,12 @@
-/* film_data.c - film_data from a live simulation or from the CSV files of a finished run. */
+/* film_data.c - film_data from a live simulation, or from the CSV files of a finished run
+ * (read with csv.c, the reader of the CLI's own CSV files). */
 #define _POSIX_C_SOURCE 200809L
 #include "film_data.h"
 
 #include <stdlib.h>
 #include <string.h>
+
+#include "csv.h"
 
 static int alloc_film(film_data *f, int nodes, int springs)
 {
@@ -67,125 +70,133 @@ int film_from_sim(film_data *f, const cf_sim *sim, const char *label)
     return 0;
 }
 
-/* Rows of a CSV file with a fixed header, read with a callback per data line. */
-typedef int (*row_fn)(film_data *f, const char *line, long lineno);
+#define NODES_HEADER "index,row,column,x,y"
+#define SPRINGS_HEADER "index,kind,a,b,natural,length,strain,broken,break_timestep"
+#define MAX_NODES 100000000L
+#define MAX_SPRINGS 300000000L
 
-#define CSV_LINE 1024 /* longest line, its newline included, of nodes.csv and springs.csv */
-
-/* One line of in into line[CSV_LINE]: 1, 0 at the end of the file, or -1 (a message naming path
- * and lineno in err) when the line does not fit: it is never split into two rows. */
-static int csv_line(FILE *in, char *line, const char *path, long lineno, char *err, size_t errlen)
+/* DIR/NAME opened with its header checked. */
+static int open_state(csv_reader *r, const char *dir, const char *name, const char *header,
+                      char *err, size_t errlen)
 {
-    size_t n;
-    if (!fgets(line, CSV_LINE, in)) return 0;
-    n = strlen(line);
-    if (n + 1 == CSV_LINE && line[n - 1] != '\n') {
-        snprintf(err, errlen, "%s:%ld: line longer than %d characters", path, lineno, CSV_LINE - 2);
-        return -1;
-    }
-    return 1;
-}
-
-/* The row's fields ended at line + used: only the end of the line may follow. */
-static int row_end(const char *line, int used)
-{
-    return used > 0 && (!strcmp(line + used, "\n") || !line[used]);
-}
-
-static int read_csv(film_data *f, const char *dir, const char *name, const char *header, row_fn fn,
-                    char *err, size_t errlen)
-{
-    char path[4096], line[CSV_LINE];
-    long lineno = 1;
-    int got;
-    FILE *in;
+    char path[4096];
+    FILE *f;
     snprintf(path, sizeof path, "%s/%s", dir, name);
-    if (!(in = fopen(path, "r"))) {
+    if (!(f = fopen(path, "rb"))) {
         snprintf(err, errlen, "%s: cannot open (did `clayfilm run --out %s` finish?)", path, dir);
         return -1;
     }
-    if ((got = csv_line(in, line, path, 1, err, errlen)) < 0) {
-        fclose(in);
+    fclose(f);
+    if (csv_open(r, path, NULL, err, errlen)) return -1;
+    if (csv_header_is(r, header, err, errlen)) {
+        csv_close(r);
         return -1;
     }
-    if (!got || strcmp(line, header)) {
-        snprintf(err, errlen, "%s:1: expected the header %.*s", path, (int)strlen(header) - 1, header);
-        fclose(in);
-        return -1;
-    }
-    while ((got = csv_line(in, line, path, lineno + 1, err, errlen)) > 0) {
-        lineno++;
-        if (fn(f, line, lineno)) {
-            snprintf(err, errlen, "%s:%ld: malformed row (expected %.*s)", path, lineno,
-                     (int)strlen(header) - 1, header);
-            fclose(in);
-            return -1;
-        }
-    }
-    if (got < 0) {
-        fclose(in);
-        return -1;
-    }
-    fclose(in);
     return 0;
 }
 
-/* nodes.csv rows must come in index order 0..nodes-1. */
-static int node_row(film_data *f, const char *line, long lineno)
+/* The lattice of nodes.csv: its rows counted, and the largest row and column. */
+static int lattice_size(csv_reader *r, const char *dir, long *nodes, long *max_row,
+                        long *max_col, char *err, size_t errlen)
 {
-    int idx, row, col, used = 0;
-    double x, y;
-    if (sscanf(line, "%d,%d,%d,%lf,%lf%n", &idx, &row, &col, &x, &y, &used) != 5 ||
-        !row_end(line, used))
-        return -1;
-    if (idx != lineno - 2 || idx >= f->nodes || row < 0 || col < 0 || col >= f->L ||
-        idx != row * f->L + col)
-        return -1;
-    f->x[idx] = x;
-    f->y[idx] = y;
-    return 0;
-}
-
-static int spring_row(film_data *f, const char *line, long lineno)
-{
-    film_spring *s;
-    char kind;
-    int idx, used = 0;
-    if (lineno - 2 >= f->springs) return -1;
-    s = &f->sp[lineno - 2];
-    if (sscanf(line, "%d,%c,%d,%d,%lf,%lf,%lf,%d,%d%n", &idx, &kind, &s->a, &s->b, &s->natural,
-               &s->length, &s->strain, &s->broken, &s->break_step, &used) != 9 ||
-        !row_end(line, used) || (s->broken != 0 && s->broken != 1) || s->break_step < 0)
-        return -1;
-    s->kind = kind == 'h' ? CF_SPRING_HORIZONTAL : kind == 'v' ? CF_SPRING_VERTICAL
-            : kind == 'a' ? CF_SPRING_ADHESION : -1;
-    if (idx != lineno - 2 || s->kind < 0 || s->a < 0 || s->b < 0 || s->a >= f->nodes ||
-        s->b >= f->nodes)
-        return -1;
-    if (s->broken) f->breaks++;
-    return 0;
-}
-
-/* Count the data rows of DIR/NAME, and for nodes.csv the largest row and column. -1 if the
- * file cannot be opened, -2 (message in err) if a line is too long. */
-static long count_rows(const char *dir, const char *name, int *max_row, int *max_col, char *err,
-                       size_t errlen)
-{
-    char path[4096], line[CSV_LINE];
-    long n = 0;
+    long v;
     int got;
-    FILE *in;
-    snprintf(path, sizeof path, "%s/%s", dir, name);
-    if (!(in = fopen(path, "r"))) return -1;
-    while ((got = csv_line(in, line, path, n + 1, err, errlen)) > 0) {
-        int idx, row, col;
-        if (n++ && max_row && sscanf(line, "%d,%d,%d", &idx, &row, &col) == 3) {
-            if (row > *max_row) *max_row = row;
-            if (col > *max_col) *max_col = col;
+    *nodes = 0;
+    *max_row = *max_col = -1;
+    if (open_state(r, dir, "nodes.csv", NODES_HEADER, err, errlen)) return -1;
+    while ((got = csv_next(r, err, errlen)) > 0) {
+        if (++*nodes > MAX_NODES) {
+            csv_close(r);
+            return csv_error(r, err, errlen, "more than %ld nodes", MAX_NODES);
         }
+        if (csv_long(r, 1, 0, CF_MAX_SIDE, &v, err, errlen)) break;
+        if (v > *max_row) *max_row = v;
+        if (csv_long(r, 2, 0, CF_MAX_SIDE - 1, &v, err, errlen)) break;
+        if (v > *max_col) *max_col = v;
     }
-    fclose(in);
-    return got < 0 ? -2 : n - 1;
+    csv_close(r);
+    return got == 0 ? 0 : -1;
+}
+
+/* nodes.csv into f: rows in index order 0..nodes-1, each at its (row, column). */
+static int read_nodes(csv_reader *r, film_data *f, const char *dir, char *err, size_t errlen)
+{
+    long idx, row, col, n = 0;
+    int got;
+    if (open_state(r, dir, "nodes.csv", NODES_HEADER, err, errlen)) return -1;
+    while ((got = csv_next(r, err, errlen)) > 0) {
+        if (csv_long(r, 0, 0, f->nodes - 1, &idx, err, errlen) ||
+            csv_long(r, 1, 0, f->H, &row, err, errlen) ||
+            csv_long(r, 2, 0, f->L - 1, &col, err, errlen) ||
+            csv_double(r, 3, &f->x[n], err, errlen) || csv_double(r, 4, &f->y[n], err, errlen))
+            break;
+        if (idx != n || idx != row * f->L + col) {
+            got = csv_error(r, err, errlen, "node %ld at row %ld, column %ld: expected node %ld "
+                            "in index order, index = row L + column", idx, row, col, n);
+            break;
+        }
+        n++;
+    }
+    csv_close(r);
+    return got == 0 ? 0 : -1;
+}
+
+/* springs.csv into f: rows in index order, every field in its range. */
+static int read_springs(csv_reader *r, film_data *f, const char *dir, char *err, size_t errlen)
+{
+    long idx, a, b, broken, when, n = 0;
+    int got;
+    if (open_state(r, dir, "springs.csv", SPRINGS_HEADER, err, errlen)) return -1;
+    while ((got = csv_next(r, err, errlen)) > 0) {
+        film_spring *s = &f->sp[n];
+        const char *kind = csv_text(r, 1);
+        if (n >= f->springs) {
+            got = csv_error(r, err, errlen, "more springs than the %d of the lattice", f->springs);
+            break;
+        }
+        if (csv_long(r, 0, 0, f->springs - 1, &idx, err, errlen) ||
+            csv_long(r, 2, 0, f->nodes - 1, &a, err, errlen) ||
+            csv_long(r, 3, 0, f->nodes - 1, &b, err, errlen) ||
+            csv_double(r, 4, &s->natural, err, errlen) ||
+            csv_double(r, 5, &s->length, err, errlen) ||
+            csv_double(r, 6, &s->strain, err, errlen) ||
+            csv_long(r, 7, 0, 1, &broken, err, errlen) ||
+            csv_long(r, 8, 0, 2147483647L, &when, err, errlen))
+            break;
+        if (idx != n) {
+            got = csv_error(r, err, errlen, "spring %ld: expected spring %ld (index order)", idx, n);
+            break;
+        }
+        if (strlen(kind) != 1 || !strchr("hva", kind[0])) {
+            got = csv_error(r, err, errlen, "column 'kind': '%s' is not h, v or a", kind);
+            break;
+        }
+        s->kind = kind[0] == 'h' ? CF_SPRING_HORIZONTAL : kind[0] == 'v' ? CF_SPRING_VERTICAL
+                                                                          : CF_SPRING_ADHESION;
+        s->a = (int)a;
+        s->b = (int)b;
+        s->broken = (int)broken;
+        s->break_step = (int)when;
+        f->breaks += s->broken;
+        n++;
+    }
+    csv_close(r);
+    return got == 0 ? 0 : -1;
+}
+
+/* Rows of springs.csv, checked only as CSV (the values are read by read_springs). */
+static int count_springs(csv_reader *r, const char *dir, long *springs, char *err, size_t errlen)
+{
+    int got;
+    *springs = 0;
+    if (open_state(r, dir, "springs.csv", SPRINGS_HEADER, err, errlen)) return -1;
+    while ((got = csv_next(r, err, errlen)) > 0)
+        if (++*springs > MAX_SPRINGS) {
+            got = csv_error(r, err, errlen, "more than %ld springs", MAX_SPRINGS);
+            break;
+        }
+    csv_close(r);
+    return got == 0 ? 0 : -1;
 }
 
 /* Caption: DIR, then the outcome and completion times from DIR/summary.txt when present (the
@@ -214,18 +225,14 @@ static void make_label(film_data *f, const char *dir)
 
 int film_load_dir(film_data *f, const char *dir, char *err, size_t errlen)
 {
-    int max_row = -1, max_col = -1, k;
-    long nodes, springs;
+    static csv_reader r; /* static: its line buffers are too large for a deep stack */
+    long nodes, springs, max_row, max_col;
+    int k;
     memset(f, 0, sizeof *f);
-    nodes = count_rows(dir, "nodes.csv", &max_row, &max_col, err, errlen);
-    springs = nodes == -2 ? -2 : count_rows(dir, "springs.csv", NULL, NULL, err, errlen);
-    if (nodes == -2 || springs == -2) return -1; /* a line too long: err names it */
-    if (nodes < 0 || springs < 0) {
-        snprintf(err, errlen, "%s: no nodes.csv or springs.csv (written by `clayfilm run --out`)", dir);
+    if (lattice_size(&r, dir, &nodes, &max_row, &max_col, err, errlen) ||
+        count_springs(&r, dir, &springs, err, errlen))
         return -1;
-    }
-    if (max_row < 1 || max_col < 1 || nodes != (long)(max_row + 1) * (max_col + 1) ||
-        nodes > 100000000L || springs > 300000000L) {
+    if (max_row < 1 || max_col < 1 || nodes != (max_row + 1) * (max_col + 1)) {
         snprintf(err, errlen, "%s/nodes.csv: not a (H+1) x L lattice", dir);
         return -1;
     }
@@ -233,11 +240,9 @@ int film_load_dir(film_data *f, const char *dir, char *err, size_t errlen)
         snprintf(err, errlen, "%s: out of memory", dir);
         return -1;
     }
-    f->L = max_col + 1;
-    f->H = max_row;
-    if (read_csv(f, dir, "nodes.csv", "index,row,column,x,y\n", node_row, err, errlen) ||
-        read_csv(f, dir, "springs.csv", "index,kind,a,b,natural,length,strain,broken,break_timestep\n",
-                 spring_row, err, errlen)) {
+    f->L = (int)max_col + 1;
+    f->H = (int)max_row;
+    if (read_nodes(&r, f, dir, err, errlen) || read_springs(&r, f, dir, err, errlen)) {
         film_free(f);
         return -1;
     }

@@ -150,6 +150,15 @@ static double draw_slip(FILE *f, const panel *p, double *magnify)
     return most;
 }
 
+/* 1 when a substrate node of fd has left its rest position (i, 0): there is slip to draw. */
+static int has_slip(const film_data *fd)
+{
+    int n;
+    for (n = 0; n < fd->L; n++)
+        if (fd->x[n] != (double)n || fd->y[n] != 0.0) return 1;
+    return 0;
+}
+
 static void draw_nodes(FILE *f, const panel *p)
 {
     const film_data *fd = p->fd;
@@ -185,8 +194,9 @@ static void draw_panel(FILE *f, const panel *p)
     fprintf(f, "</text>\n</g>\n");
 }
 
-/* The strain scale as a gradient bar with its end values, and the marks' meanings. */
-static void draw_legend(FILE *f, double oy)
+/* The strain scale as a gradient bar with its end values, and the marks' meanings; the slip
+ * mark's only when some panel shows slip. */
+static void draw_legend(FILE *f, double oy, int slip)
 {
     const double x0 = MARGIN, bar = 160.0;
     int i;
@@ -208,12 +218,16 @@ static void draw_legend(FILE *f, double oy)
     fprintf(f, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"black\" "
                "stroke-width=\"1.5\"/>\n", x0 + bar + 30.0, oy + 17.0, x0 + bar + 30.0, oy + 29.0);
     fprintf(f, "<text x=\"%.1f\" y=\"%.1f\">broken spring</text>\n", x0 + bar + 36.0, oy + 27.0);
-    fprintf(f, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#1a9641\" "
-               "stroke-width=\"2\"/>\n", x0 + bar + 120.0, oy + 23.0, x0 + bar + 140.0, oy + 23.0);
-    fprintf(f, "<text x=\"%.1f\" y=\"%.1f\">substrate slip</text>\n", x0 + bar + 146.0, oy + 27.0);
     fprintf(f, "<rect x=\"%.1f\" y=\"%.1f\" width=\"20\" height=\"10\" fill=\"#c8a070\"/>\n",
-            x0 + bar + 225.0, oy + 18.0);
-    fprintf(f, "<text x=\"%.1f\" y=\"%.1f\">substrate (row 0)</text>\n", x0 + bar + 250.0, oy + 27.0);
+            x0 + bar + 120.0, oy + 18.0);
+    fprintf(f, "<text x=\"%.1f\" y=\"%.1f\">substrate (row 0)</text>\n", x0 + bar + 145.0, oy + 27.0);
+    if (slip) {
+        fprintf(f, "<line class=\"legend-slip\" x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" "
+                   "stroke=\"#1a9641\" stroke-width=\"2\"/>\n", x0 + bar + 250.0, oy + 23.0,
+                x0 + bar + 270.0, oy + 23.0);
+        fprintf(f, "<text x=\"%.1f\" y=\"%.1f\">substrate slip</text>\n", x0 + bar + 276.0,
+                oy + 27.0);
+    }
     fprintf(f, "</g>\n");
 }
 
@@ -221,11 +235,12 @@ int svg_write_strip(FILE *f, const film_data *films, int count, const char *titl
 {
     double width = MIN_WIDTH, height = 0.0;
     panel p;
-    int i;
+    int i, slip = 0;
     for (i = 0; i < count; i++) {
         panel_init(&p, &films[i], height);
         if (p.width > width) width = p.width;
         height += p.height;
+        slip |= has_slip(&films[i]);
     }
     height += LEGEND;
     fprintf(f, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
@@ -239,7 +254,7 @@ int svg_write_strip(FILE *f, const film_data *films, int count, const char *titl
         draw_panel(f, &p);
         height += p.height;
     }
-    draw_legend(f, height);
+    draw_legend(f, height, slip);
     fprintf(f, "</svg>\n");
     return ferror(f) ? -1 : 0;
 }

@@ -10,7 +10,7 @@
  *  - slip: each substrate node displaced from its rest position (i, 0) gets a green line in the
  *    substrate band from its rest x along its displacement (class "slip"), magnified by a power
  *    of ten so the largest is 0.05 to 0.5 spacings long; the caption gives the largest slip and
- *    the magnification.
+ *    the magnification; the legend names the slip mark only when some panel has slip.
  * One lattice spacing is 24 px for lattices up to 50 x 33 spacings, smaller for larger ones so
  * that a panel stays about 1200 px wide and 800 px high. */
 #ifndef CF_SVG_H

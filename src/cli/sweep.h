@@ -5,7 +5,13 @@
  * A sweep spec is a scene file in which any value may be a list: `S2 = 0.04, 0.05, 0.06` or an
  * integer range `td = 1..80` (or `1..80:5` with a step). Runs are numbered 0..N-1 with the last
  * swept key varying fastest. Run K writes DIR/runs/K.csv (written to a temporary file, then
- * renamed); a run whose file exists is done, so a rerun or a resume is a no-op for it. */
+ * renamed); a run whose file exists is done, so a rerun or a resume is a no-op for it. A spec
+ * that sets no key is an error (its one run would be the default scene).
+ *
+ * The jobs, a file each: the spec and its grid (sweep_spec.c), the row files (sweep_rows.c),
+ * the local process pool (sweep_pool.c), the job lists for GNU parallel and SLURM
+ * (sweep_jobs.c), the merge into tables (sweep_merge.c) and its figures (figure_phase.c,
+ * figure_times.c); this command line in sweep.c. */
 #ifndef CF_SWEEP_H
 #define CF_SWEEP_H
 
