@@ -143,8 +143,8 @@ static int usage(const char *msg, const char *what)
 static int known_count_field(const char *name)
 {
     int i;
-    for (i = 0; score_count_fields[i].name; i++)
-        if (!strcmp(score_count_fields[i].name, name)) return 1;
+    for (i = 0; score_count_fields[i]; i++)
+        if (!strcmp(score_count_fields[i], name)) return 1;
     return 0;
 }
 

@@ -16,13 +16,8 @@
 #define SUMMARY_MAX_BYTES (256 * 1024) /* a summary is a few KB: widths of every crack */
 #define COUNT_MAX 1000000000L
 
-const score_count_field score_count_fields[] = {
-    {"cracks_top", "openings in the top row"},
-    {"cracks_through", "clusters of broken springs reaching every row"},
-    {"cracks_half", "clusters of broken springs reaching half the rows"},
-    {"cracks_pieces", "pieces of at least 2H nodes, minus one"},
-    {"pieces", "pieces"},
-    {NULL, NULL}};
+const char *const score_count_fields[] = {"cracks_top", "cracks_through", "cracks_half",
+                                          "cracks_pieces", "pieces", NULL};
 
 const char *score_outcome_name(score_outcome o)
 {

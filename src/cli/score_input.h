@@ -65,11 +65,8 @@ int score_read_any(const char *path, const char *spec, const score_needs *needs,
 /* "peel", "crack", "both", "none" or "failed". */
 const char *score_outcome_name(score_outcome o);
 
-/* The count fields a summary and results.csv carry, with what each counts; ends with
- * {NULL, NULL}. */
-typedef struct score_count_field {
-    const char *name, *meaning;
-} score_count_field;
-extern const score_count_field score_count_fields[];
+/* The summary fields (summary.h, which says what each counts) that --count-field accepts;
+ * ends with NULL. */
+extern const char *const score_count_fields[];
 
 #endif

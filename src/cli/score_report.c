@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "json.h"
+#include "summary.h"
 
 /* A row's letters: the paper's (p peel, c crack, x crack or both), ours (p c b n, E a failed
  * run, ? missing) and the marks (^ under a cell that is there and misses). */
@@ -61,10 +62,8 @@ static void row_says(int row, char *out, size_t n)
 
 static const char *count_meaning(const char *field)
 {
-    int i;
-    for (i = 0; score_count_fields[i].name; i++)
-        if (!strcmp(score_count_fields[i].name, field)) return score_count_fields[i].meaning;
-    return "?";
+    const summary_field *d = summary_field_named(field);
+    return d ? d->meaning : "?";
 }
 
 static void print_table(FILE *f, const score_table *t)
