@@ -237,6 +237,94 @@ static void test_empty_scene(cft *t)
                    NULL);
 }
 
+/* A path the tutorial writes to, or passes on: "tut/..." or /dev/null after the quotes, a ';'
+ * after it and a $PWD/ in front are dropped. 1 when it stays in the working folder. */
+static int inside_tut(const char *word)
+{
+    char w[512];
+    size_t n;
+    snprintf(w, sizeof w, "%s", word[0] == '"' ? word + 1 : word);
+    n = strlen(w);
+    if (n && w[n - 1] == ';') w[--n] = '\0';
+    if (n && w[n - 1] == '"') w[n - 1] = '\0';
+    if (!strncmp(w, "$PWD/", 5)) memmove(w, w + 5, strlen(w + 5) + 1);
+    return !strcmp(w, "/dev/null") || !strncmp(w, "tut/", 4) || !strcmp(w, "tut");
+}
+
+/* docs/tutorial.md: its commands write under tut/ only (every --out, redirection, strip
+ * picture and tool directory, and no other absolute path), and before its first step it
+ * names the optional tools that later steps use. */
+static void test_tutorial_folder(cft *t)
+{
+    static char doc[1 << 16];
+    static const char *const optional[] = {"python3", "pandas", "gnuplot", "chromium"};
+    static const char *const writes[] = {"--out", ">", "--user-data-dir=", "--screenshot=",
+                                         "DESTDIR=", "TMPDIR="};
+    char line[2048];
+    const char *first_step, *p;
+    FILE *f = fopen("docs/tutorial.md", "rb");
+    size_t n;
+    int in_sh = 0, commands = 0;
+    CFT_REQUIRE(t, f != NULL, "cannot open docs/tutorial.md");
+    n = fread(doc, 1, sizeof doc - 1, f);
+    fclose(f);
+    doc[n] = '\0';
+    first_step = strstr(doc, "\n## 1.");
+    CFT_REQUIRE(t, first_step != NULL, "docs/tutorial.md has no '## 1.'");
+    for (n = 0; n < sizeof optional / sizeof optional[0]; n++) {
+        const char *used = strstr(first_step, optional[n]), *said = strstr(doc, optional[n]);
+        CFT_CHECK(t, !used || (said && said < first_step),
+                  "the tutorial uses %s but does not say before its first step that it is "
+                  "optional", optional[n]);
+    }
+    CFT_CHECK(t, strstr(doc, "optional") && strstr(doc, "optional") < first_step,
+              "the tutorial says which tools are optional only after its first step");
+    for (p = doc; *p; p += strlen(line) + (p[strlen(line)] == '\n')) {
+        char *word, *save = NULL, prev[512] = "";
+        size_t len = strcspn(p, "\n");
+        if (len >= sizeof line) len = sizeof line - 1;
+        memcpy(line, p, len);
+        line[len] = '\0';
+        if (!strncmp(line, "```", 3)) {
+            in_sh = !in_sh && !strcmp(line, "```sh");
+            continue;
+        }
+        if (!in_sh) continue;
+        commands++;
+        {
+            char copy[2048];
+            snprintf(copy, sizeof copy, "%s", line);
+            int quoted = 0; /* inside a '...' program (awk, python3): not a path */
+            for (word = strtok_r(copy, " \t", &save); word; word = strtok_r(NULL, " \t", &save)) {
+                size_t k;
+                const char *bare = word[0] == '"' ? word + 1 : word, *q;
+                int quotes = 0;
+                for (q = word; *q; q++) quotes += *q == '\'';
+                if (quoted || quotes) {
+                    quoted ^= quotes & 1;
+                    prev[0] = '\0';
+                    continue;
+                }
+                CFT_CHECK(t, bare[0] != '/' || inside_tut(word),
+                          "tutorial: '%s' names a path outside its folder: %s", word, line);
+                for (k = 0; k < sizeof writes / sizeof writes[0]; k++) {
+                    const size_t wl = strlen(writes[k]);
+                    if (writes[k][wl - 1] == '=' && !strncmp(word, writes[k], wl))
+                        CFT_CHECK(t, inside_tut(word + wl), "tutorial: %s outside tut/: %s",
+                                  writes[k], line);
+                    if (writes[k][wl - 1] != '=' && !strcmp(prev, writes[k]))
+                        CFT_CHECK(t, inside_tut(word), "tutorial: %s %s outside tut/: %s",
+                                  writes[k], word, line);
+                }
+                if (!strcmp(prev, "strip"))
+                    CFT_CHECK(t, inside_tut(word), "tutorial: strip writes %s: %s", word, line);
+                snprintf(prev, sizeof prev, "%s", word);
+            }
+        }
+    }
+    CFT_CHECK(t, commands > 10, "tutorial: %d command lines found", commands);
+}
+
 static void test_usage_errors(cft *t)
 {
     char dir[256];
@@ -415,6 +503,7 @@ void suite_cli(cft *t)
     cft_run(t, "cli/man_page_summary_fields", CFT_QUICK, test_man_summary);
     cft_run(t, "cli/unknown_command_suggests", CFT_QUICK, test_unknown_command);
     cft_run(t, "cli/scene_file_without_keys", CFT_QUICK, test_empty_scene);
+    cft_run(t, "cli/tutorial_stays_in_its_folder", CFT_QUICK, test_tutorial_folder);
     cft_run(t, "cli/usage_errors", CFT_QUICK, test_usage_errors);
     cft_run(t, "cli/bad_values", CFT_QUICK, test_bad_values);
     cft_run(t, "cli/unknown_key_in_file", CFT_QUICK, test_unknown_key_file);

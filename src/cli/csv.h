@@ -9,8 +9,9 @@
  * number of fields is an error, never cut or split into two rows.
  *
  * The reader allocates nothing: a csv_reader holds the header, the current line (as read and
- * split) and the field pointers in fixed arrays, so the caller can place it on the stack (about
- * 13 KB) or in static memory. Reading goes one row at a time, so a file of any length is read in that space.
+ * split) and the field pointers in fixed arrays, three lines' worth, so the caller can place it
+ * on the stack or in static memory. Reading goes one row at a time, so a file of any length is
+ * read in that space.
  *
  *     csv_reader r;
  *     int col_x;
@@ -52,9 +53,8 @@ int csv_open(csv_reader *r, const char *path, const char *header_text, char *err
  * with "path:1: expected the header NAMES" in err. */
 int csv_header_is(const csv_reader *r, const char *names, char *err, size_t errlen);
 
-/* Index of the first column named `name` at or after column `from`, or -1. A name may appear
- * twice (results.csv has the scene key `breaks` and the result `breaks`): search from past the
- * first to find the second. */
+/* Index of the first column named `name` at or after column `from`, or -1 (a name that appears
+ * twice is found the second time by searching from past the first). */
 int csv_column(const csv_reader *r, const char *name, int from);
 
 /* csv_column, or -1 with "path:1: no column 'NAME'" in err. */

@@ -20,6 +20,7 @@ static double now(void)
 void progress_begin(progress *p, int force, double every, const cf_scene *s, const cf_sim *sim)
 {
     cf_result r;
+    int i;
     cf_result_get(sim, &r);
     memset(p->updates, 0, sizeof p->updates);
     p->updates[r.steps % RING] = r.updates;
@@ -31,6 +32,9 @@ void progress_begin(progress *p, int force, double every, const cf_scene *s, con
     p->first_step = r.steps;
     p->total = cf_dry_saturated_timestep(s);
     p->stop = s->stop;
+    p->fixed = s->fixed_updates > 0;
+    for (i = 0; i < PROGRESS_WINDOW; i++) /* (1 / r)^(i + 1): the fall over a window of i + 1 */
+        p->dry_fall[i] = (i ? p->dry_fall[i - 1] : 1.0) / s->r;
     p->start = p->last = p->on ? now() : 0.0;
 }
 
@@ -43,8 +47,10 @@ static void time_left(double seconds, char *buf, size_t n)
     else snprintf(buf, n, "about %.1f h left", seconds / 3600.0);
 }
 
-/* The updates still to come before timestep `total`: the last window's updates, times the
- * ratio q of the last window to the one before (at most 1) for each window left. */
+/* The updates still to come before timestep `total`: the last window's updates, times q for
+ * each window left, q the ratio of the last window to the one before or the fall drying alone
+ * gives, 1 / r a timestep, if that is faster (early windows grow while springs break); 1 with
+ * fixed_updates, where every timestep costs the same. */
 static double updates_left(const progress *p, const cf_result *r)
 {
     const int64_t steps = (int64_t)r->steps - p->first_step;
@@ -57,6 +63,8 @@ static double updates_left(const progress *p, const cf_result *r)
                                        p->updates[(r->steps - 2 * w) % RING])
                             : last;
     q = before > 0.0 && last < before ? last / before : 1.0;
+    if (p->fixed) q = 1.0;
+    else if (q > p->dry_fall[w - 1]) q = p->dry_fall[w - 1];
     windows = (p->total - r->steps) / w;
     for (k = 0, each = last; k < windows && k < 100000 && each >= 0.5; k++) {
         each *= q;

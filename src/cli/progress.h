@@ -6,9 +6,11 @@
  * run ends by drying before it, and one with stop = dried ends at the first timestep from it on
  * that breaks nothing, hence ">= N"; with stop = first or both the line adds that the run may
  * end sooner. The percentage is of N. The time left is the work left to N at the pace so far:
- * a timestep's work is its relaxation updates, which fall as drying slows (by about 1 / r a
- * timestep), so the updates of the last window of timesteps and their ratio to the window
- * before are carried forward to N. Past N the line says the film has dried instead.
+ * a timestep's work is its relaxation updates, which fall as drying slows, by 1 / r a timestep
+ * or faster, so the updates of the last window of timesteps are carried forward to N falling
+ * at that rate (or at the faster one the last windows show). It is an estimate: layers that
+ * start drying late (a large td) add work it does not foresee. Past N the line says the film
+ * has dried instead.
  *
  * The line is shown when stderr is a terminal or when forced (--progress): after the run has
  * taken a second, at most five times a second (short runs print nothing), or with
@@ -35,6 +37,8 @@ typedef struct progress {
     int64_t first_updates; /* and the updates then */
     int64_t total;     /* the timestep drying saturates at; 0 if unknown */
     int32_t stop;      /* the scene's cf_stop */
+    int fixed;         /* fixed_updates > 0: every timestep costs the same */
+    double dry_fall[PROGRESS_WINDOW]; /* (1 / r)^k, k = 1..PROGRESS_WINDOW */
     int64_t updates[PROGRESS_WINDOW * 2 + 1]; /* updates after each of the last timesteps,
                                                  timestep T at T % the length */
 } progress;

@@ -221,7 +221,7 @@ static int read_inputs(score_state *s, char *err, size_t errlen)
 int score_main(int argc, char **argv)
 {
     static char err[ERR_MAX];
-    score_state *s = calloc(1, sizeof *s); /* about 200 KB: every cell and point */
+    score_state *s = calloc(1, sizeof *s); /* every cell and point: too large for the stack */
     int json = 0, code = EXIT_CF_OK;
     if (!s) {
         fprintf(stderr, "clayfilm score: out of memory\n");

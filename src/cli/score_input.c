@@ -82,7 +82,7 @@ static int is_list(const char *value) { return strchr(value, ',') || strstr(valu
 static int base_scene(const csv_reader *r, int first_key, int end_key, const char *spec,
                       cf_scene *base, char *err, size_t errlen)
 {
-    static spec_keys s; /* static: 64 values of up to 1 KB; score is single-threaded */
+    static spec_keys s; /* static: too large for the stack; score is single-threaded */
     char problem[1024];
     int i;
     cf_scene_default(base);
@@ -109,7 +109,7 @@ static int base_scene(const csv_reader *r, int first_key, int end_key, const cha
 int score_read_results(const char *path, const char *spec, const score_needs *needs,
                        score_row_fn fn, void *ctx, char *err, size_t errlen)
 {
-    static csv_reader r; /* static: about 8 KB of line buffers */
+    static csv_reader r; /* static: its line buffers are too large for a deep stack */
     char problem[1024];
     score_row row;
     cf_scene base;

@@ -3,7 +3,8 @@
  *
  * results.csv (written by `clayfilm merge`): the header is `run`, then the keys the spec varies,
  * then `status,outcome,t_crack,...`; the key columns are those between `run` and the first
- * `status` (the scene key `breaks` can be one of them and the result `breaks` comes later).
+ * `status` (a result column that shares a swept key's name is written result_NAME, so a key
+ * column keeps its name).
  * Each row's scene is the library's defaults, then the spec's single values (the keys it does
  * not vary), then the row's key columns. Without a spec, every key a part needs must be a
  * column: a value nobody wrote down is not guessed.

@@ -103,7 +103,7 @@ void score_verdict(const score_state *s, score_verdict_t *v)
     if (!s->crossover.path) add(v, "no cross-over scored");
     else
         for (k = 0; k < PAPER_CROSSOVER_COUNT; k++) {
-            static score_transitions tr; /* static: 32 KB of intervals */
+            static score_transitions tr; /* static: the intervals are too large for the stack */
             score_crossover_rule(s->crossover.point[k], s->crossover.n[k], &paper_crossovers[k],
                                  &tr);
             if (tr.inside) continue;
