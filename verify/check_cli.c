@@ -100,6 +100,17 @@ static int out_extra(const char *dir)
     return n;
 }
 
+/* DIR/NAME with the text body; 0, or -1 when it cannot be written. */
+static int write_scene(const char *dir, const char *name, const char *body)
+{
+    char path[1024];
+    FILE *f;
+    snprintf(path, sizeof path, "%s/%s", dir, name);
+    if (!(f = fopen(path, "wb"))) return -1;
+    fputs(body, f);
+    return fclose(f) ? -1 : 0;
+}
+
 /* The common checks of a failed run: code, stderr naming the problem, --out untouched. */
 static void expect_failure(cft *t, const char *dir, const char *args, int code,
                            const char *needle1, const char *needle2)
@@ -167,38 +178,99 @@ static void test_help_lists(cft *t)
     }
 }
 
-/* man/clayfilm.1's SUMMARY FIELDS: the summary table's fields, in order, with their meaning. */
-static void test_man_summary(cft *t)
+/* man/clayfilm.1's section NAME: [*begin, *end), the text from its .SH line to the next. */
+static int man_section(cft *t, const char *name, const char **begin, const char **end)
 {
     static char man[1 << 17];
-    char want[512];
-    const char *p, *end;
+    char head[64];
     FILE *f = fopen("man/clayfilm.1", "rb");
     size_t n;
-    int i;
-    CFT_REQUIRE(t, f != NULL, "cannot open man/clayfilm.1");
+    if (!f) {
+        CFT_CHECK(t, 0, "cannot open man/clayfilm.1");
+        return -1;
+    }
     n = fread(man, 1, sizeof man - 1, f);
     fclose(f);
     man[n] = '\0';
-    p = strstr(man, "\n.SH SUMMARY FIELDS\n");
-    CFT_REQUIRE(t, p != NULL, "man/clayfilm.1 has no SUMMARY FIELDS section");
-    end = strstr(p + 1, "\n.SH ");
-    CFT_REQUIRE(t, end != NULL, "SUMMARY FIELDS is the last section");
+    snprintf(head, sizeof head, "\n.SH %s\n", name);
+    *begin = strstr(man, head);
+    *end = *begin ? strstr(*begin + 1, "\n.SH ") : NULL;
+    CFT_CHECK(t, *begin && *end, "man/clayfilm.1: no section %s, or it is the last", name);
+    return *begin && *end ? 0 : -1;
+}
+
+/* The line at p (up to its newline) without troff's escapes (\- is a minus, \e a backslash);
+ * returns the start of the next line, or NULL at the end. */
+static const char *man_line(const char *p, char *out, size_t n)
+{
+    size_t k = 0;
+    for (; *p && *p != '\n'; p++)
+        if (k + 1 < n) {
+            if (p[0] == '\\' && (p[1] == '-' || p[1] == 'e')) {
+                out[k++] = p[1] == '-' ? '-' : '\\';
+                p++;
+            } else {
+                out[k++] = *p;
+            }
+        }
+    out[k] = '\0';
+    return *p ? p + 1 : NULL;
+}
+
+/* SCENE KEYS names exactly the key table's keys, in its order, each with the default of
+ * cf_scene_default() (read back through the table) and its line of help. */
+static void test_man_keys(cft *t)
+{
+    char line[512], help[512], key[64], val[128], dflt[64], got[64], err[512];
+    const char *p, *end;
+    cf_scene d, probe;
+    int i;
+    if (man_section(t, "SCENE KEYS", &p, &end)) return;
+    cf_scene_default(&d);
+    for (i = 0; i < scene_key_count(); i++) {
+        const char *b = strstr(p, "\n.TP\n.B \"");
+        CFT_REQUIRE(t, b && b < end, "SCENE KEYS ends before key %s", scene_key_name(i));
+        b = man_line(b + 9, line, sizeof line);
+        CFT_REQUIRE(t, b && sscanf(line, "%63s = %127[^\"]\"", key, val) == 2, "entry: %s", line);
+        CFT_CHECK(t, !strcmp(key, scene_key_name(i)), "SCENE KEYS entry %d is '%s', the table "
+                  "has '%s' there", i + 1, key, scene_key_name(i));
+        probe = d;
+        scene_value_text(&d, i, dflt, sizeof dflt);
+        got[0] = '\0';
+        if (scene_set(&probe, scene_key_name(i), val, err, sizeof err) == 0)
+            scene_value_text(&probe, i, got, sizeof got);
+        CFT_CHECK(t, !strcmp(got, dflt), "SCENE KEYS: %s = %s, but the default is %s", key, val,
+                  dflt);
+        p = man_line(b, help, sizeof help);
+        scene_key_line(i, line, sizeof line);
+        CFT_CHECK(t, !strcmp(help, line), "SCENE KEYS: %s says \"%s\", the table \"%s\"", key,
+                  help, line);
+        CFT_REQUIRE(t, p != NULL, "SCENE KEYS: the man page ends");
+        p--; /* at the newline before the next entry */
+    }
+    p = strstr(p, "\n.TP\n.B \"");
+    CFT_CHECK(t, !p || p > end, "SCENE KEYS lists more keys than the table");
+}
+
+/* SUMMARY FIELDS: the summary table's fields, in order, with their meaning. */
+static void test_man_summary(cft *t)
+{
+    char want[512], text_of[512];
+    const char *p, *end;
+    int i;
+    if (man_section(t, "SUMMARY FIELDS", &p, &end)) return;
     for (i = 0; i < summary_field_count; i++) {
-        const char *m, *q;
-        size_t k = 0;
+        const char *q;
         snprintf(want, sizeof want, "\n.TP\n.B %s\n", summary_fields[i].name);
         q = strstr(p, want);
         CFT_CHECK(t, q && q < end, "SUMMARY FIELDS lacks %s after the fields before it",
                   summary_fields[i].name);
         if (!q || q > end) continue;
-        q += strlen(want);
-        for (m = q; *m && *m != '\n' && k + 1 < sizeof want; m++) /* \- is a minus */
-            if (!(m[0] == '\\' && m[1] == '-')) want[k++] = *m;
-        want[k] = '\0';
-        CFT_CHECK(t, !strcmp(want, summary_fields[i].meaning), "SUMMARY FIELDS: %s says \"%s\", "
-                  "the table \"%s\"", summary_fields[i].name, want, summary_fields[i].meaning);
-        p = q;
+        man_line(q + strlen(want), text_of, sizeof text_of);
+        CFT_CHECK(t, !strcmp(text_of, summary_fields[i].meaning), "SUMMARY FIELDS: %s says "
+                  "\"%s\", the table \"%s\"", summary_fields[i].name, text_of,
+                  summary_fields[i].meaning);
+        p = q + 1;
     }
 }
 
@@ -219,22 +291,6 @@ static void test_unknown_command(cft *t)
                      strstr(buf, "run, sweep, merge, strip, score"), "frobnicate: %s", buf);
     CFT_CHECK(t, run_cli(dir, "") == EXIT_CF_USAGE && slurp(dir, "stderr.txt", buf, sizeof buf) &&
                      strstr(buf, "run, sweep, merge, strip, score"), "no command: %s", buf);
-}
-
-/* A scene file without a key is bad input: nothing runs, nothing is written. */
-static void test_empty_scene(cft *t)
-{
-    char dir[256], path[512];
-    FILE *f;
-    fresh("cli-empty", dir, sizeof dir);
-    snprintf(path, sizeof path, "%s/empty.scene", dir);
-    f = fopen(path, "wb");
-    CFT_REQUIRE(t, f != NULL, "cannot write %s", path);
-    fputs("# a scene that forgot its keys\n\n", f);
-    fclose(f);
-    expect_failure(t, dir, "run " CFT_TMP "/cli-empty/empty.scene --out " CFT_TMP "/cli-empty/out",
-                   EXIT_CF_INPUT, "scene file '" CFT_TMP "/cli-empty/empty.scene' sets no key",
-                   NULL);
 }
 
 /* A path the tutorial writes to, or passes on: "tut/..." or /dev/null after the quotes, a ';'
@@ -352,18 +408,23 @@ static void test_bad_values(cft *t)
                    EXIT_CF_INPUT, "none.scene", "cannot open");
 }
 
-static void test_unknown_key_file(cft *t)
+/* Bad scene files: exit 2 naming the file, the line and the key, nothing written. A file
+ * without any key is one of them: nothing runs. */
+static void test_bad_scene_files(cft *t)
 {
-    char dir[256], path[512];
-    FILE *f;
-    fresh("cli-unknown", dir, sizeof dir);
-    snprintf(path, sizeof path, "%s/bad.scene", dir);
-    f = fopen(path, "wb");
-    CFT_REQUIRE(t, f != NULL, "cannot write %s", path);
-    fputs("L = 12\nH = 3\nwibble = 1\n", f);
-    fclose(f);
-    expect_failure(t, dir, "run " CFT_TMP "/cli-unknown/bad.scene --out " CFT_TMP "/cli-unknown/out",
-                   EXIT_CF_INPUT, "bad.scene:3: unknown key 'wibble'", NULL);
+    static const struct { const char *body, *needle; } c[] = {
+        {"L = 12\nH = 3\nwibble = 1\n", "bad.scene:3: unknown key 'wibble'"},
+        {"# a scene that forgot its keys\n\n",
+         "scene file '" CFT_TMP "/cli-bad-scene/bad.scene' sets no key"}};
+    char dir[256];
+    size_t i;
+    fresh("cli-bad-scene", dir, sizeof dir);
+    for (i = 0; i < sizeof c / sizeof c[0]; i++) {
+        CFT_REQUIRE(t, write_scene(dir, "bad.scene", c[i].body) == 0, "cannot write %s/bad.scene",
+                    dir);
+        expect_failure(t, dir, "run " CFT_TMP "/cli-bad-scene/bad.scene --out " CFT_TMP
+                       "/cli-bad-scene/out", EXIT_CF_INPUT, c[i].needle, NULL);
+    }
 }
 
 static void test_workspace(cft *t)
@@ -500,13 +561,13 @@ void suite_cli(cft *t)
 {
     cft_run(t, "cli/help_version", CFT_QUICK, test_help_version);
     cft_run(t, "cli/help_lists_keys_and_fields", CFT_QUICK, test_help_lists);
+    cft_run(t, "cli/man_page_scene_keys", CFT_QUICK, test_man_keys);
     cft_run(t, "cli/man_page_summary_fields", CFT_QUICK, test_man_summary);
     cft_run(t, "cli/unknown_command_suggests", CFT_QUICK, test_unknown_command);
-    cft_run(t, "cli/scene_file_without_keys", CFT_QUICK, test_empty_scene);
     cft_run(t, "cli/tutorial_stays_in_its_folder", CFT_QUICK, test_tutorial_folder);
     cft_run(t, "cli/usage_errors", CFT_QUICK, test_usage_errors);
     cft_run(t, "cli/bad_values", CFT_QUICK, test_bad_values);
-    cft_run(t, "cli/unknown_key_in_file", CFT_QUICK, test_unknown_key_file);
+    cft_run(t, "cli/bad_scene_files", CFT_QUICK, test_bad_scene_files);
     cft_run(t, "cli/workspace_too_small", CFT_QUICK, test_workspace);
     cft_run(t, "cli/numeric_failure_keeps_old_files", CFT_QUICK, test_numeric_keeps_old);
     cft_run(t, "cli/output_errors", CFT_QUICK, test_output_errors);

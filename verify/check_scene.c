@@ -174,73 +174,6 @@ static void test_unknown_suggests(cft *t)
     }
 }
 
-/* The text of the troff source without its escapes (\- is a minus, \e a backslash). */
-static void unescape(const char *in, char *out, size_t n)
-{
-    size_t k = 0;
-    for (; *in && k + 1 < n; in++) {
-        if (in[0] == '\\' && (in[1] == '-' || in[1] == 'e')) {
-            out[k++] = in[1] == '-' ? '-' : '\\';
-            in++;
-        } else {
-            out[k++] = *in;
-        }
-    }
-    out[k] = '\0';
-}
-
-/* man/clayfilm.1's SCENE KEYS names exactly the table's keys, in its order, each with the
- * default of cf_scene_default() and its line of help. */
-static void test_man_keys(cft *t)
-{
-    static char man[1 << 17];
-    char line[512], want[512], key[64], val[128], dflt[64], err[ERRLEN];
-    const char *p, *end;
-    cf_scene d, probe;
-    FILE *f = fopen("man/clayfilm.1", "rb");
-    size_t n;
-    int i;
-    CFT_REQUIRE(t, f != NULL, "cannot open man/clayfilm.1");
-    n = fread(man, 1, sizeof man - 1, f);
-    fclose(f);
-    man[n] = '\0';
-    p = strstr(man, "\n.SH SCENE KEYS\n");
-    CFT_REQUIRE(t, p != NULL, "man/clayfilm.1 has no SCENE KEYS section");
-    end = strstr(p + 1, "\n.SH ");
-    CFT_REQUIRE(t, end != NULL, "SCENE KEYS is the last section");
-    cf_scene_default(&d);
-    for (i = 0; i < scene_key_count(); i++) {
-        const char *b = strstr(p, "\n.TP\n.B \""), *e;
-        CFT_REQUIRE(t, b && b < end, "SCENE KEYS ends before key %s", scene_key_name(i));
-        b += 9;
-        e = strchr(b, '\n');
-        CFT_REQUIRE(t, e && (size_t)(e - b) < sizeof line, "SCENE KEYS: a long line");
-        memcpy(line, b, (size_t)(e - b));
-        line[e - b] = '\0';
-        unescape(line, want, sizeof want);
-        CFT_CHECK(t, sscanf(want, "%63s = %127[^\"]\"", key, val) == 2, "entry: %s", want);
-        CFT_CHECK(t, !strcmp(key, scene_key_name(i)), "SCENE KEYS entry %d is '%s', the table "
-                  "has '%s' there", i + 1, key, scene_key_name(i));
-        probe = d;
-        scene_value_text(&d, i, dflt, sizeof dflt);
-        CFT_CHECK(t, scene_set(&probe, scene_key_name(i), val, err, sizeof err) == 0 &&
-                         scenes_equal(&probe, &d),
-                  "SCENE KEYS: %s = %s, but the default is %s", key, val, dflt);
-        b = e + 1;
-        e = strchr(b, '\n');
-        CFT_REQUIRE(t, e && (size_t)(e - b) < sizeof line, "SCENE KEYS: no help line");
-        memcpy(line, b, (size_t)(e - b));
-        line[e - b] = '\0';
-        unescape(line, want, sizeof want);
-        scene_key_line(i, line, sizeof line);
-        CFT_CHECK(t, !strcmp(want, line), "SCENE KEYS: %s says \"%s\", the table \"%s\"", key,
-                  want, line);
-        p = e;
-    }
-    CFT_CHECK(t, !strstr(p, "\n.TP\n.B \"") || strstr(p, "\n.TP\n.B \"") > end,
-              "SCENE KEYS lists more keys than the table");
-}
-
 /* scene_write must print a scene file that reads back to the identical scene. */
 static void test_roundtrip(cft *t)
 {
@@ -374,5 +307,4 @@ void suite_scene(cft *t)
     cft_run(t, "scene/load_errors", CFT_QUICK, test_load_errors);
     cft_run(t, "scene/file_sets_no_key", CFT_QUICK, test_file_sets_no_key);
     cft_run(t, "scene/unknown_key_suggests", CFT_QUICK, test_unknown_suggests);
-    cft_run(t, "scene/man_page_keys", CFT_QUICK, test_man_keys);
 }

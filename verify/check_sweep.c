@@ -272,7 +272,7 @@ static void test_merge_landed_goldens(cft *t)
         FILE *in, *out;
         char line[4096];
         long run = -1, n;
-        int rc;
+        int rc, k;
         snprintf(path, sizeof path, "golden/sweeps/%s.results.csv", names[i]);
         in = fopen(path, "rb");
         CFT_REQUIRE(t, in != NULL, "cannot open %s", path);
@@ -293,22 +293,17 @@ static void test_merge_landed_goldens(cft *t)
                  names[i]);
         rc = sh(cmd);
         CFT_CHECK(t, rc == 0, "%s: merge exited %d", names[i], rc);
-        snprintf(path, sizeof path, "golden/sweeps/%s.results.csv", names[i]);
-        in = fopen(path, "rb");
-        n = in ? (long)fread(want, 1, sizeof want - 1, in) : -1;
-        if (in) fclose(in);
-        want[n > 0 ? n : 0] = '\0';
-        snprintf(path, sizeof path, DIR "/%s/results.csv", names[i]);
-        CFT_CHECK(t, slurp(path) == n && !strcmp(text, want), "%s: results.csv differs from the "
-                  "golden", names[i]);
-        snprintf(path, sizeof path, "golden/sweeps/%s.phase", names[i]);
-        in = fopen(path, "rb");
-        n = in ? (long)fread(want, 1, sizeof want - 1, in) : -1;
-        if (in) fclose(in);
-        want[n > 0 ? n : 0] = '\0';
-        snprintf(path, sizeof path, DIR "/%s/phase.txt", names[i]);
-        CFT_CHECK(t, slurp(path) == n && !strcmp(text, want), "%s: phase.txt differs from the "
-                  "golden:\n%s", names[i], text);
+        for (k = 0; k < 2; k++) { /* results.csv, then phase.txt */
+            snprintf(path, sizeof path, "golden/sweeps/%s.%s", names[i], k ? "phase" : "results.csv");
+            in = fopen(path, "rb");
+            n = in ? (long)fread(want, 1, sizeof want - 1, in) : -1;
+            if (in) fclose(in);
+            want[n > 0 ? n : 0] = '\0';
+            snprintf(path, sizeof path, DIR "/%s/%s", names[i], k ? "phase.txt" : "results.csv");
+            CFT_CHECK(t, n > 0 && slurp(path) == n && !strcmp(text, want),
+                      "%s differs from golden/sweeps/%s.%s", path, names[i],
+                      k ? "phase" : "results.csv");
+        }
     }
 }
 
