@@ -18,10 +18,10 @@ FUZZ_FLAGS       = -std=c99 -g -O1 -ffp-contract=off -fno-omit-frame-pointer \
                    -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all \
                    -Iinclude -Isrc/core -Isrc/cli
 FUZZ_OPTS        = -max_len=4096 -timeout=10 -rss_limit_mb=1024 -print_final_stats=1
-FUZZ_SCENE_SRC   = fuzz/fuzz_scene.c src/cli/scene_file.c $(CORE_SRC)
+FUZZ_SCENE_SRC   = fuzz/fuzz_scene.c src/cli/scene_file.c src/cli/text.c $(CORE_SRC)
 FUZZ_CKPT_SRC    = fuzz/fuzz_checkpoint.c $(CORE_SRC)
 FUZZ_FILE_SRC    = fuzz/fuzz_checkpoint_file.c src/cli/checkpoint.c src/cli/output.c \
-                   src/cli/scene_file.c $(CORE_SRC)
+                   src/cli/scene_file.c src/cli/text.c $(CORE_SRC)
 
 fuzz-build: $(FUZZ_B)/fuzz_scene $(FUZZ_B)/fuzz_checkpoint $(FUZZ_B)/fuzz_checkpoint_file \
             $(FUZZ_B)/corpus-scene/.seeded $(FUZZ_B)/corpus-checkpoint/.seeded \

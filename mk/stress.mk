@@ -8,7 +8,7 @@
 STRESS_B    ?= $(B)/stress
 STRESS_OPT  ?= -O3 -march=native
 STRESS_PROG  = stress_dt stress_extremes stress_ulp stress_long
-STRESS_UTIL  = verify/stress/stress_util.c src/cli/scene_file.c
+STRESS_UTIL  = verify/stress/stress_util.c src/cli/scene_file.c src/cli/text.c
 
 $(STRESS_B)/%: verify/stress/%.c $(STRESS_UTIL) verify/stress/stress_util.h $(STRESS_B)/libclayfilm.a
 	$(CC) $(ALLCFLAGS) $(STRESS_OPT) -Isrc/core -Isrc/cli -Iverify/stress $< $(STRESS_UTIL) \
