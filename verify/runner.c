@@ -33,6 +33,10 @@ void cft_run(cft *t, const char *name, cft_tier tier, void (*fn)(cft *))
     double t0;
     if (tier > t->tier) return;
     if (t->filter && !strstr(name, t->filter)) return;
+    if (t->list) {
+        printf("%-5s %s\n", tier == CFT_QUICK ? "quick" : "full", name);
+        return;
+    }
     t->current_failed = 0;
     t0 = now_seconds();
     fn(t);
@@ -74,23 +78,27 @@ const char *cft_clayfilm(void)
 static void usage(void)
 {
     puts("usage: cftest [--tier quick|full] [--filter SUBSTRING] [--list]\n"
-         "Runs the clayfilm test suites from the repository root; ends with 'N passed, N failed'.");
+         "Runs the clayfilm test suites from the repository root; ends with 'N passed, N failed'.\n"
+         "--list prints TIER NAME for each test (of every tier unless --tier is given), runs none.");
 }
 
 int main(int argc, char **argv)
 {
     cft t;
-    int i;
+    int i, tier_given = 0;
     memset(&t, 0, sizeof t);
     t.tier = CFT_QUICK;
     for (i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--tier") && i + 1 < argc) {
             const char *v = argv[++i];
+            tier_given = 1;
             if (!strcmp(v, "quick")) t.tier = CFT_QUICK;
             else if (!strcmp(v, "full")) t.tier = CFT_FULL;
             else { fprintf(stderr, "cftest: --tier takes quick or full, not '%s'\n", v); return 2; }
         } else if (!strcmp(argv[i], "--filter") && i + 1 < argc) {
             t.filter = argv[++i];
+        } else if (!strcmp(argv[i], "--list")) {
+            t.list = 1;
         } else if (!strcmp(argv[i], "--help")) {
             usage();
             return 0;
@@ -100,6 +108,7 @@ int main(int argc, char **argv)
             return 2;
         }
     }
+    if (t.list && !tier_given) t.tier = CFT_FULL; /* --list alone lists every tier */
     suite_drying(&t);
     suite_verlet(&t);
     suite_convergence(&t);
@@ -118,6 +127,7 @@ int main(int argc, char **argv)
     suite_checkpoint(&t);
     suite_figures(&t);
     suite_score(&t);
+    if (t.list) return 0;
     printf("%d passed, %d failed\n", t.passed, t.failed);
     return t.failed == 0 && t.passed > 0 ? 0 : 1;
 }

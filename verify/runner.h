@@ -15,6 +15,7 @@ typedef struct cft {
     int passed, failed;
     int current_failed; /* assertions failed in the running test */
     int verbose;
+    int list;           /* --list: print "TIER NAME" for each test instead of running it */
 } cft;
 
 /* Run fn as test `name` if it belongs to the tier and matches the filter. */
