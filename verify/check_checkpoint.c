@@ -20,21 +20,14 @@
 #include "checkpoint.h"
 #include "exit_codes.h"
 #include "runner.h"
-#include "scene_file.h"
 #include "sim.h"
+#include "util.h"
 
 #define TMP CFT_TMP
 #define BIG (1 << 20)
 
 static unsigned char ua[BIG], ub[BIG]; /* core bytes */
 static char buf_a[BIG], buf_b[BIG];    /* CLI files */
-
-static int load(const char *path, cf_scene *s)
-{
-    char err[512];
-    cf_scene_default(s);
-    return scene_load(path, s, err, sizeof err);
-}
 
 static int run_to_end(cf_sim *sim)
 {
@@ -44,7 +37,7 @@ static int run_to_end(cf_sim *sim)
 }
 
 /* Same break history, field by field (the events.csv of both runs would be the same bytes). */
-static int same_history(const cf_sim *a, const cf_sim *b)
+static int identical_history(const cf_sim *a, const cf_sim *b)
 {
     int na, nb, i;
     const cf_break_event *ea = cf_breaks(a, &na), *eb = cf_breaks(b, &nb);
@@ -98,7 +91,7 @@ static void roundtrip_of(cft *t, const char *path, const cf_scene *scene, const 
                          !memcmp(&r2.fmax, &r0.fmax, sizeof(double)),
                   "%s: stopped at %d: hash %016llx, straight %016llx", path, T,
                   (unsigned long long)r2.hash, (unsigned long long)r0.hash);
-        CFT_CHECK(t, same_history(w0.sim, w2.sim), "%s: stopped at %d: break history differs",
+        CFT_CHECK(t, identical_history(w0.sim, w2.sim), "%s: stopped at %d: break history differs",
                   path, T);
         cft_sim_close(&w2);
     }
@@ -109,7 +102,7 @@ static void roundtrip_of(cft *t, const char *path, const cf_scene *scene, const 
 static void roundtrip_scene(cft *t, const char *path, const int *stops, int nstops)
 {
     cf_scene s;
-    CFT_REQUIRE(t, load(path, &s) == 0, "cannot load %s", path);
+    CFT_REQUIRE(t, cft_load_scene(path, &s) == 0, "cannot load %s", path);
     roundtrip_of(t, path, &s, stops, nstops);
 }
 
@@ -139,7 +132,7 @@ static void test_roundtrip_dirty(cft *t)
 {
     static const int stops[] = {14, 18};
     cf_scene s;
-    CFT_REQUIRE(t, load("scenes/small.scene", &s) == 0, "load");
+    CFT_REQUIRE(t, cft_load_scene("scenes/small.scene", &s) == 0, "load");
     s.b = 10.0;
     s.r = 100.0;
     s.dry_tol = 1e-300;
@@ -180,7 +173,7 @@ static void test_rejects(cft *t)
     cft_sim w;
     size_t n, i;
     int flips_bad = 0, cuts_bad = 0, T;
-    CFT_REQUIRE(t, load("golden/small_force.scene", &s) == 0, "load");
+    CFT_REQUIRE(t, cft_load_scene("golden/small_force.scene", &s) == 0, "load");
     CFT_REQUIRE(t, cft_sim_open(&w, &s) != NULL, "init");
     for (T = 0; T < 40; T++) cf_step(w.sim);
     n = save(t, w.sim, ua);
@@ -254,43 +247,19 @@ static void test_tripwire(cft *t)
 
 /* ---- the CLI ---------------------------------------------------------------------------- */
 
+/* A shell command made from fmt with the CLI under test and a, b: its exit status. */
 static int sh(const char *fmt, const char *a, const char *b)
 {
     char cmd[2048];
-    int rc;
     snprintf(cmd, sizeof cmd, fmt, cft_clayfilm(), a, b);
-    rc = system(cmd);
-    return rc != -1 && WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+    return cft_exit_status(system(cmd));
 }
 
-static long slurp(const char *path, char *b, size_t cap)
-{
-    size_t n;
-    FILE *f = fopen(path, "rb");
-    b[0] = '\0';
-    if (!f) return -1;
-    n = fread(b, 1, cap - 1, f);
-    fclose(f);
-    b[n] = '\0';
-    return (long)n;
-}
-
-static int spit(const char *path, const char *b, size_t n)
-{
-    FILE *f = fopen(path, "wb");
-    if (!f) return -1;
-    if (fwrite(b, 1, n, f) != n) n = 0;
-    return fclose(f) == 0 && n ? 0 : -1;
-}
-
+/* An empty scratch directory CFT_TMP/name into dir ("" when it cannot be made). */
 static void dir_for(const char *name, char *dir, size_t n)
 {
-    char cmd[600];
-    mkdir("build", 0777);
-    mkdir(TMP, 0777);
     snprintf(dir, n, "%s/%s", TMP, name);
-    snprintf(cmd, sizeof cmd, "rm -rf '%s' && mkdir -p '%s'", dir, dir);
-    if (system(cmd) != 0) dir[0] = '\0';
+    if (cft_fresh_dir(dir)) dir[0] = '\0';
 }
 
 /* `run --resume BAD` exits 2 with the message; nothing on stdout, no --out files. */
@@ -302,7 +271,7 @@ static void expect_rejected(cft *t, const char *dir, const char *file, const cha
     snprintf(args, sizeof args, "--resume %s %s --out %s/out-bad", file, extra, dir);
     rc = sh("%s run %s >%s/so.txt 2>&1", args, dir);
     snprintf(path, sizeof path, "%s/so.txt", dir);
-    slurp(path, buf_b, sizeof buf_b);
+    cft_slurp(path, buf_b, sizeof buf_b);
     CFT_CHECK(t, rc == EXIT_CF_INPUT, "resume %s %s: exit %d, want %d", file, extra, rc,
               EXIT_CF_INPUT);
     CFT_CHECK(t, strstr(buf_b, needle) != NULL, "resume %s: output lacks \"%s\": %s", file, needle,
@@ -322,7 +291,7 @@ static void test_cli_rejects(cft *t)
     snprintf(bad, sizeof bad, "%s/bad.ckpt", dir);
     CFT_REQUIRE(t, sh("%s run scenes/small.scene --checkpoint %s --checkpoint-every 1 "
                       ">%s/so.txt 2>&1", ck, dir) == 0, "checkpointed run failed");
-    n = slurp(ck, buf_a, sizeof buf_a);
+    n = cft_slurp(ck, buf_a, sizeof buf_a);
     CFT_REQUIRE(t, n > 100 && !strncmp(buf_a, "clayfilm checkpoint 1\n", 22), "checkpoint file");
     CFT_CHECK(t, sh("%s run --resume %s >%s/so.txt 2>&1", ck, dir) == 0, "resume of a good one");
     /* a flipped byte in the scene text, one in the state, the last one */
@@ -330,19 +299,19 @@ static void test_cli_rejects(cft *t)
     p = strstr(buf_b, "S1 = ");
     CFT_REQUIRE(t, p != NULL, "no S1 in the checkpoint");
     p[5] ^= 1;
-    spit(bad, buf_b, (size_t)n);
+    cft_write_bytes(bad, buf_b, (size_t)n);
     expect_rejected(t, dir, bad, "", "corrupted checkpoint (checksum mismatch)");
     memcpy(buf_b, buf_a, (size_t)n);
     buf_b[n - 200] ^= 0x40;
-    spit(bad, buf_b, (size_t)n);
+    cft_write_bytes(bad, buf_b, (size_t)n);
     expect_rejected(t, dir, bad, "", "checksum mismatch");
-    spit(bad, buf_a, (size_t)n - 300);
+    cft_write_bytes(bad, buf_a, (size_t)n - 300);
     expect_rejected(t, dir, bad, "", "truncated");
-    spit(bad, buf_a, 10);
+    cft_write_bytes(bad, buf_a, 10);
     expect_rejected(t, dir, bad, "", "not a clayfilm checkpoint");
     memcpy(buf_b, buf_a, (size_t)n);
     buf_b[20] = '7'; /* "clayfilm checkpoint 7" */
-    spit(bad, buf_b, (size_t)n);
+    cft_write_bytes(bad, buf_b, (size_t)n);
     expect_rejected(t, dir, bad, "", "format version 7");
     expect_rejected(t, dir, ck, "golden/small_force.scene", "another scene");
     expect_rejected(t, dir, ck, "scenes/small.scene --set S2=0.051", "another scene");
@@ -363,7 +332,7 @@ static void test_cli_rejects(cft *t)
         CFT_CHECK(t, rc == EXIT_CF_OUTPUT, "unwritable checkpoint: exit %d, want %d", rc,
                   EXIT_CF_OUTPUT);
         snprintf(path, sizeof path, "%s/so.txt", dir);
-        slurp(path, buf_b, sizeof buf_b);
+        cft_slurp(path, buf_b, sizeof buf_b);
         CFT_CHECK(t, strstr(buf_b, "checkpoint at timestep 3: cannot create") != NULL,
                   "unwritable checkpoint: message: %s", buf_b);
         CFT_CHECK(t, strstr(buf_b, "hash:") == NULL, "unwritable checkpoint: a summary: %s", buf_b);
@@ -402,8 +371,8 @@ static int same_dir(const char *a, const char *b, char *why, size_t n)
     for (i = 0; i < na; i++) {
         snprintf(pa, sizeof pa, "%.300s/%.63s", a, names[i]);
         snprintf(pb, sizeof pb, "%.300s/%.63s", b, names[i]);
-        la = slurp(pa, buf_a, sizeof buf_a);
-        lb = slurp(pb, buf_b, sizeof buf_b);
+        la = cft_slurp(pa, buf_a, sizeof buf_a);
+        lb = cft_slurp(pb, buf_b, sizeof buf_b);
         if (la < 0 || la != lb || memcmp(buf_a, buf_b, (size_t)la)) {
             snprintf(why, n, "%.63s differs (%ld bytes, %ld in %.300s)", names[i], lb, la, a);
             return 0;
@@ -424,7 +393,7 @@ static void test_resume_snapshots(cft *t)
     dir_for("ckpt-snap", dir, sizeof dir);
     CFT_REQUIRE(t, dir[0], "scratch dir");
     snprintf(ck, sizeof ck, "%s/t20.ckpt", dir);
-    CFT_REQUIRE(t, load("scenes/small.scene", &s) == 0, "scene");
+    CFT_REQUIRE(t, cft_load_scene("scenes/small.scene", &s) == 0, "scene");
     CFT_REQUIRE(t, cft_sim_open(&w, &s) != NULL, "init");
     for (k = 0; k < 20 && !cf_done(w.sim); k++) CFT_REQUIRE(t, cf_step(w.sim) == CF_OK, "step");
     CFT_REQUIRE(t, k == 20 && ckpt_write(ck, "scenes/small.scene", 100, &s, w.sim, err, sizeof err) == 0,
@@ -446,7 +415,7 @@ static void test_resume_snapshots(cft *t)
     snprintf(path, sizeof path, "%s/resumed/step_20.svg", dir);
     CFT_CHECK(t, access(path, F_OK) == 0, "no step_20.svg (the checkpoint's own timestep)");
     snprintf(path, sizeof path, "%s/resumed.err", dir);
-    slurp(path, buf_b, sizeof buf_b);
+    cft_slurp(path, buf_b, sizeof buf_b);
     CFT_CHECK(t, strstr(buf_b, "the run ended at timestep 159, before reaching timestep 5000: "
                                "no step_5000.svg") != NULL, "past-the-end message: %s", buf_b);
     /* the checkpoint at the end (timestep 159): any earlier snapshot is refused */
@@ -455,13 +424,6 @@ static void test_resume_snapshots(cft *t)
 }
 
 /* ---- SIGKILL (full tier) ---------------------------------------------------------------- */
-
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 /* The timestep a checkpoint holds (-1: unreadable or invalid), through the CLI's reader. */
 static int checkpoint_step(const char *ck)
@@ -517,7 +479,7 @@ static int run_and_kill(const char *scene, const char *ck, const char *out, doub
 
 static int file_equals(const char *path, const char *want)
 {
-    slurp(path, buf_b, sizeof buf_b);
+    cft_slurp(path, buf_b, sizeof buf_b);
     return !strcmp(buf_b, want);
 }
 
@@ -538,12 +500,12 @@ static void test_sigkill(cft *t)
     int k, f, nfiles, killed = 0, killed_by_step = 0, steps_total;
     dir_for("ckpt-kill", dir, sizeof dir);
     CFT_REQUIRE(t, dir[0], "scratch dir");
-    t0 = now();
+    t0 = cft_now();
     CFT_REQUIRE(t, sh("%s run %s --out %s/straight >/dev/null 2>&1", scene, dir) == 0,
                 "straight run failed");
-    full = now() - t0;
+    full = cft_now() - t0;
     snprintf(sa, sizeof sa, "%s/straight/summary.txt", dir);
-    slurp(sa, buf_a, sizeof buf_a);
+    cft_slurp(sa, buf_a, sizeof buf_a);
     CFT_REQUIRE(t, strstr(buf_a, "steps: ") != NULL, "straight summary");
     steps_total = atoi(strstr(buf_a, "steps: ") + 7);
     CFT_REQUIRE(t, steps_total >= 4, "straight run of %d timesteps", steps_total);
@@ -564,7 +526,7 @@ static void test_sigkill(cft *t)
         remove(ck);
         for (f = 0; f < nfiles; f++) { /* an earlier good run's files, which a kill must not touch */
             snprintf(sb, sizeof sb, "%.400s/%.63s", out, files[f]);
-            spit(sb, "OLD\n", 4);
+            cft_write_bytes(sb, "OLD\n", 4);
         }
         r = run_and_kill(scene, ck, out, delay, target);
         CFT_REQUIRE(t, r >= 0, "fork/wait failed");
@@ -581,7 +543,7 @@ static void test_sigkill(cft *t)
         for (f = 0; f < nfiles; f++) {
             snprintf(sa, sizeof sa, "%.256s/straight/%.63s", dir, files[f]);
             snprintf(sb, sizeof sb, "%.400s/%.63s", out, files[f]);
-            slurp(sa, buf_a, sizeof buf_a);
+            cft_slurp(sa, buf_a, sizeof buf_a);
             CFT_CHECK(t, file_equals(sb, "OLD\n") || file_equals(sb, buf_a),
                       "seed %u: kill %d: --out/%s is neither the old file nor the complete new one",
                       seed, k, files[f]);

@@ -1,22 +1,23 @@
-/* check_convergence.c - suite "convergence": the two termination criteria of cfi_relax (spec
- * section 3) at ftol = 1e-7, instrumented: where a relaxation stops, that it stops at the first
- * update where its criterion holds and not before, that the update cap is an error, and that an
- * unstable step is reported as divergence (white box, through sim.h).
+/* check_convergence.c - suite "convergence": the termination rules of cfi_relax
+ * (docs/model.md, Relaxation), instrumented: where a relaxation stops, that it stops at the
+ * first update where its rule holds and not before, that the update cap is an error, and that
+ * an unstable step is reported as divergence. The paper's two criteria at ftol = 1e-7, and the
+ * two readings that change the stop (docs/model.md, Open choices): criterion = stagnation_rel
+ * (the change of fmax relative to fmax) and fixed_updates = N (exactly N updates, the criterion
+ * ignored). White box, through sim.h.
  *
- * Every relaxation here starts from the state after drying step 1: the top row's horizontal
- * springs at d_1, every other spring at natural length 1, the undeformed unit lattice. */
-#include "runner.h"
-#include "forces.h" /* white-box: the kernel, and sim.h */
-
+ * Every relaxation of the paper's criteria starts from the state after drying step 1: the top
+ * row's horizontal springs at d_1, every other spring at natural length 1, the undeformed unit
+ * lattice. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "forces.h" /* white-box: the kernel, and sim.h */
+#include "runner.h"
+#include "util.h"
+
 #define FTOL 1e-7
-
-static int verbose(const cft *t) { return t->verbose || getenv("CFT_VERBOSE") != 0; }
-
-static int same_bits(double a, double b) { return memcmp(&a, &b, sizeof a) == 0; }
 
 /* A sim after drying step 1, set by hand: top-row horizontal springs at d_1. */
 static double g_top = 0.0; /* natural length of the top row; 0 means d_1 */
@@ -25,10 +26,7 @@ static cf_sim *make_dried1(cft_sim *sb, int L, int H, double dt, cf_criterion cr
                            int64_t max_updates)
 {
     cf_scene s;
-    int i;
-    cf_scene_default(&s);
-    s.L = L;
-    s.H = H;
+    cft_film_scene(&s, L, H);
     s.ftol = FTOL;
     s.criterion = crit;
     s.max_updates = max_updates;
@@ -36,39 +34,8 @@ static cf_sim *make_dried1(cft_sim *sb, int L, int H, double dt, cf_criterion cr
     /* dt in the private copy: the white-box divergence checks use steps that
      * cf_scene_validate refuses (dt^2 * 8 >= 2) */
     sb->sim->sc.dt = dt;
-    for (i = 0; i < L - 1; i++)
-        sb->sim->l0[(H - 1) * (L - 1) + i] = g_top > 0.0 ? g_top : cf_dry_length(s.b, s.r, 1);
+    cft_dry_top_row(sb->sim, g_top > 0.0 ? g_top : cf_dry_length(s.b, s.r, 1));
     return sb->sim;
-}
-
-/* Max over sample nodes of |net force|, recomputed from positions and natural lengths with an
- * order-free formula (per node, over its springs, k (|d| - l) d / |d| via hypot). Independent of
- * the core's force arrays and of sim->fmax. */
-static double max_force_from_positions(const cf_sim *sim)
-{
-    const int L = sim->L, nn = sim->nodes;
-    double *gx = calloc((size_t)nn, sizeof *gx), *gy = calloc((size_t)nn, sizeof *gy);
-    double fmax = 0.0;
-    int s, n;
-    if (!gx || !gy) { free(gx); free(gy); return HUGE_VAL; }
-    for (s = 0; s < sim->springs; s++) {
-        cf_spring_state st;
-        double dx, dy, len, c;
-        cf_spring_info(sim, s, &st);
-        if (st.broken) continue;
-        dx = sim->x[st.b] - sim->x[st.a];
-        dy = sim->y[st.b] - sim->y[st.a];
-        len = hypot(dx, dy);
-        c = (len - st.natural) / len;
-        gx[st.a] += c * dx;
-        gy[st.a] += c * dy;
-        gx[st.b] -= c * dx;
-        gy[st.b] -= c * dy;
-    }
-    for (n = L; n < nn; n++) fmax = fmax > hypot(gx[n], gy[n]) ? fmax : hypot(gx[n], gy[n]);
-    free(gx);
-    free(gy);
-    return fmax;
 }
 
 /* Replay of a relaxation from the initial state of `sim` (which must not have moved yet):
@@ -108,13 +75,13 @@ static void replay(cft *t, const char *what, const cf_sim *done, int64_t n)
         }
         prev = f;
     }
-    CFT_CHECK(t, same_bits(done->last_relax.fmax_last, f), "%s: fmax_last %.17g, replay %.17g",
+    CFT_CHECK(t, cft_same_bits(done->last_relax.fmax_last, f), "%s: fmax_last %.17g, replay %.17g",
               what, done->last_relax.fmax_last, f);
     if (n > 0)
-        CFT_CHECK(t, same_bits(done->last_relax.fmax_prev, prev), "%s: fmax_prev %.17g, replay "
+        CFT_CHECK(t, cft_same_bits(done->last_relax.fmax_prev, prev), "%s: fmax_prev %.17g, replay "
                   "%.17g", what, done->last_relax.fmax_prev, prev);
     for (i = 0; i < c->nodes; i++)
-        if (!same_bits(c->x[i], done->x[i]) || !same_bits(c->y[i], done->y[i])) {
+        if (!cft_same_bits(c->x[i], done->x[i]) || !cft_same_bits(c->y[i], done->y[i])) {
             cft_fail(t, __FILE__, __LINE__, "%s: replayed node %d at (%.17g, %.17g), cfi_relax "
                      "left (%.17g, %.17g)", what, i, c->x[i], c->y[i], done->x[i], done->y[i]);
             break;
@@ -145,11 +112,11 @@ static void check_stop(cft *t, int L, int H, double dt, cf_criterion crit, int64
                 (long long)n);
     CFT_CHECK(t, s1->updates == n, "%s: sim->updates %lld, last_relax.updates %lld", what,
               (long long)s1->updates, (long long)n);
-    CFT_CHECK(t, same_bits(s1->fmax, s1->last_relax.fmax_last), "%s: sim->fmax != fmax_last",
+    CFT_CHECK(t, cft_same_bits(s1->fmax, s1->last_relax.fmax_last), "%s: sim->fmax != fmax_last",
               what);
 
     /* the max force recomputed from the positions, not from the core's arrays */
-    fmax = max_force_from_positions(s1);
+    fmax = cft_max_force_from_positions(s1);
     *n_out = n;
     *f_out = fmax;
     if (crit == CF_CRIT_FORCE) {
@@ -190,10 +157,10 @@ static void test_force_criterion_large_step(cft *t)
     int64_t n;
     double f;
     check_stop(t, 4, 2, 0.3, CF_CRIT_FORCE, &n, &f);
-    if (verbose(t)) printf("    force, L4 H2, dt 0.3: %lld updates, max force %.3g\n",
+    if (t->verbose) printf("    force, L4 H2, dt 0.3: %lld updates, max force %.3g\n",
                            (long long)n, f);
     check_stop(t, 6, 3, 0.3, CF_CRIT_FORCE, &n, &f);
-    if (verbose(t)) printf("    force, L6 H3, dt 0.3: %lld updates, max force %.3g\n",
+    if (t->verbose) printf("    force, L6 H3, dt 0.3: %lld updates, max force %.3g\n",
                            (long long)n, f);
 }
 
@@ -202,7 +169,7 @@ static void test_force_criterion_paper_dt(cft *t)
     int64_t n;
     double f;
     check_stop(t, 3, 2, 0.005, CF_CRIT_FORCE, &n, &f);
-    if (verbose(t)) printf("    force, L3 H2, dt 0.005: %lld updates, max force %.3g\n",
+    if (t->verbose) printf("    force, L3 H2, dt 0.005: %lld updates, max force %.3g\n",
                            (long long)n, f);
 }
 
@@ -211,7 +178,7 @@ static void test_stagnation_criterion(cft *t)
     int64_t n;
     double f;
     check_stop(t, 4, 2, 0.005, CF_CRIT_STAGNATION, &n, &f);
-    if (verbose(t)) printf("    stagnation, L4 H2, dt 0.005: %lld updates, max force left %.3g\n",
+    if (t->verbose) printf("    stagnation, L4 H2, dt 0.005: %lld updates, max force left %.3g\n",
                            (long long)n, f);
 }
 
@@ -234,7 +201,7 @@ static void test_stagnation_criterion_wider(cft *t)
     int64_t n;
     double f;
     check_stop(t, 8, 4, 0.005, CF_CRIT_STAGNATION, &n, &f);
-    if (verbose(t)) printf("    stagnation, L8 H4, dt 0.005: %lld updates, max force left %.3g\n",
+    if (t->verbose) printf("    stagnation, L8 H4, dt 0.005: %lld updates, max force left %.3g\n",
                            (long long)n, f);
 }
 
@@ -335,7 +302,7 @@ static void check_diverges(cft *t, double dt)
                  sim->last_relax.fmax_prev <= CF_FORCE_LIMIT, "dt %g: stopped at fmax %g (one "
               "update before: %g), not where it first crossed %g", dt, sim->last_relax.fmax_last,
               sim->last_relax.fmax_prev, CF_FORCE_LIMIT);
-    if (verbose(t))
+    if (t->verbose)
         printf("    dt %g: cfi_relax %s after %lld updates (fmax %.3g, before %.3g)\n", dt,
                cf_status_name(st), (long long)sim->last_relax.updates,
                sim->last_relax.fmax_last, sim->last_relax.fmax_prev);
@@ -360,7 +327,7 @@ static void test_unstable_capped(cft *t)
     st = cfi_relax(sim);
     CFT_CHECK(t, st != CF_OK, "dt 0.75: cfi_relax returned ok after %lld updates with fmax %g",
               (long long)sim->last_relax.updates, sim->last_relax.fmax_last);
-    if (verbose(t)) printf("    dt 0.75, force, cap 20000: %s, fmax %.3g\n", cf_status_name(st),
+    if (t->verbose) printf("    dt 0.75, force, cap 20000: %s, fmax %.3g\n", cf_status_name(st),
                            sim->last_relax.fmax_last);
     cft_sim_close(&sb);
 }
@@ -398,11 +365,80 @@ static void test_stable_below_limit(cft *t)
     st = cfi_relax(sim);
     CFT_CHECK(t, st == CF_OK, "dt 0.49 (dt^2 = 0.2401 < 2/8): cfi_relax returned %s",
               cf_status_name(st));
-    CFT_CHECK(t, max_force_from_positions(sim) < FTOL, "dt 0.49: max force %.3g",
-              max_force_from_positions(sim));
-    if (verbose(t)) printf("    dt 0.49, force, L20 H8: %lld updates\n",
+    CFT_CHECK(t, cft_max_force_from_positions(sim) < FTOL, "dt 0.49: max force %.3g",
+              cft_max_force_from_positions(sim));
+    if (t->verbose) printf("    dt 0.49, force, L20 H8: %lld updates\n",
                            (long long)sim->last_relax.updates);
     cft_sim_close(&sb);
+}
+
+/* ---- criterion = stagnation_rel ----------------------------------------------------------- */
+
+static void test_relative_stagnation(cft *t)
+{
+    cf_scene s;
+    cf_status st;
+    cf_relax_record rec, abs_rec;
+    int64_t n, n_abs;
+    cft_small_film(&s);
+    n_abs = cft_t1_updates(&s, &st, &abs_rec);
+    CFT_REQUIRE(t, n_abs > 0 && st == CF_OK, "absolute stagnation: %lld updates, %s",
+                (long long)n_abs, cf_status_name(st));
+    s.criterion = CF_CRIT_STAGNATION_REL;
+    s.ftol = 1e-5; /* relative: the stop is |df| < 1e-5 fmax, about 1e-7 at fmax 1e-2 */
+    n = cft_t1_updates(&s, &st, &rec);
+    CFT_REQUIRE(t, n > 0 && st == CF_OK, "relative: %lld updates, %s", (long long)n,
+                cf_status_name(st));
+    CFT_CHECK(t, fabs(rec.fmax_last - rec.fmax_prev) < s.ftol * rec.fmax_prev,
+              "stopped at |df| = %g, not below ftol fmax(k-1) = %g",
+              fabs(rec.fmax_last - rec.fmax_prev), s.ftol * rec.fmax_prev);
+    /* the first k: a cap of n - 1 updates must be reached before the criterion holds */
+    s.max_updates = n - 1;
+    CFT_CHECK(t, cft_t1_updates(&s, &st, &rec) == n - 1 && st == CF_ERR_UPDATE_LIMIT,
+              "the relative criterion held before update %lld (%s)", (long long)n,
+              cf_status_name(st));
+    /* and the reading differs from the absolute one at the same ftol */
+    s.max_updates = 1000000000;
+    s.criterion = CF_CRIT_STAGNATION;
+    CFT_CHECK(t, cft_t1_updates(&s, &st, &rec) != n, "relative and absolute stop at the same k %lld",
+              (long long)n);
+}
+
+/* ---- fixed_updates ------------------------------------------------------------------------ */
+
+static void test_fixed_updates(cft *t)
+{
+    cf_scene s;
+    cf_status st;
+    cf_relax_record rec;
+    cft_sim w;
+    cf_sim *sim;
+    int i;
+    cft_small_film(&s);
+    s.fixed_updates = 777; /* far fewer than the criterion needs at T = 1 */
+    CFT_CHECK(t, cft_t1_updates(&s, &st, &rec) == 777 && st == CF_OK, "%lld updates, %s",
+              (long long)rec.updates, cf_status_name(st));
+    s.fixed_updates = 300000; /* more than the criterion needs: the criterion must be ignored */
+    CFT_CHECK(t, cft_t1_updates(&s, &st, &rec) == 300000 && st == CF_OK, "%lld updates, %s",
+              (long long)rec.updates, cf_status_name(st));
+    /* a whole run: every relaxation is exactly N updates, also the ones after a break */
+    cft_small_film(&s);
+    s.fixed_updates = 2000;
+    s.breaks = CF_BREAK_UNTIL_STABLE;
+    s.max_steps = 12;
+    sim = cft_sim_open(&w, &s);
+    CFT_REQUIRE(t, sim != 0, "no workspace");
+    for (i = 0; i < 12; i++) {
+        const int64_t before = sim->updates;
+        const int nb = sim->n_breaks;
+        st = cf_step(sim);
+        CFT_REQUIRE(t, st == CF_OK, "T=%d: %s", sim->T, cf_status_name(st));
+        CFT_CHECK(t, sim->updates - before == 2000 * (int64_t)(1 + sim->n_breaks - nb),
+                  "T=%d: %lld updates for %d breaks", sim->T, (long long)(sim->updates - before),
+                  sim->n_breaks - nb);
+        if (cf_done(sim)) break;
+    }
+    cft_sim_close(&w);
 }
 
 void suite_convergence(cft *t)
@@ -416,6 +452,8 @@ void suite_convergence(cft *t)
     cft_run(t, "convergence/unstable_dt0.75_never_ok", CFT_QUICK, test_unstable_capped);
     cft_run(t, "convergence/slip_stiffness_diverges", CFT_QUICK, test_slip_stiffness_diverges);
     cft_run(t, "convergence/stable_at_dt0.49", CFT_QUICK, test_stable_below_limit);
+    cft_run(t, "convergence/stagnation_rel_first_k", CFT_QUICK, test_relative_stagnation);
+    cft_run(t, "convergence/fixed_updates", CFT_QUICK, test_fixed_updates);
     cft_run(t, "convergence/force_criterion_paper_dt", CFT_FULL, test_force_criterion_paper_dt);
     cft_run(t, "convergence/stagnation_L8H4", CFT_FULL, test_stagnation_criterion_wider);
 }

@@ -5,13 +5,14 @@
  * libm is the independent oracle here: glibc's exp and log are accurate to well under 1 ulp, so
  * "within 1 ulp of libm" bounds cf_exp/cf_log's own error by about 1.5 ulp in the worst case and
  * catches any wrong coefficient, reduction or scaling step (those cost many ulps). */
-#include "runner.h"
-#include "sim.h"
-
 #include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include "runner.h"
+#include "sim.h"
+#include "util.h"
 
 #define B_PAPER 0.05
 #define R_PAPER 1.1
@@ -51,11 +52,9 @@ static void stats_add(ulp_stats *s, double x, double got, double want)
 }
 
 /* Figures are printed when CFT_VERBOSE is set in the environment (or on a failure). */
-static int verbose(const cft *t) { return t->verbose || getenv("CFT_VERBOSE") != 0; }
-
 static void stats_report(cft *t, const char *what, const ulp_stats *s)
 {
-    if (verbose(t) || s->worse)
+    if (t->verbose || s->worse)
         printf("    %s: %ld points, %ld exact, %ld at 1 ulp, %ld worse (max %lld ulp at %.17g)\n",
                what, s->n, s->exact, s->one, s->worse, (long long)s->max, s->worst_x);
 }
@@ -105,13 +104,6 @@ static void sweep_log_linear(cft *t, const char *what, double lo, double hi, lon
               "at x = %.17g", what, s.worse, (long long)s.max, s.worst_x);
 }
 
-/* Random bit patterns: a fixed-seed 64-bit LCG (Knuth's MMIX constants). */
-static uint64_t lcg_next(uint64_t *s)
-{
-    *s = *s * 6364136223846793005ull + 1442695040888963407ull;
-    return *s;
-}
-
 static double from_bits(uint64_t u)
 {
     double d;
@@ -141,7 +133,7 @@ static void test_exp_full_range(cft *t)
     /* random doubles of every magnitude below the overflow threshold */
     memset(&s, 0, sizeof s);
     for (i = 0; i < 1000000; i++) {
-        double x = from_bits(lcg_next(&seed));
+        double x = from_bits(cft_lcg_next(&seed));
         if (x != x || fabs(x) > 709.78) continue;
         stats_add(&s, x, cf_exp(x), exp(x));
     }
@@ -190,7 +182,7 @@ static void test_log_full_range(cft *t)
     sweep_log_linear(t, "[0.25, 4]", 0.25, 4.0, 2000000);
     memset(&s, 0, sizeof s);
     for (i = 0; i < 1000000; i++) {
-        const double x = from_bits(lcg_next(&seed) >> 1); /* positive: sign bit clear */
+        const double x = from_bits(cft_lcg_next(&seed) >> 1); /* positive: sign bit clear */
         if (x != x || x == HUGE_VAL || x == 0.0) continue;
         stats_add(&s, x, cf_log(x), log(x));
     }
@@ -256,7 +248,7 @@ static void test_dry_length_vs_libm(cft *t)
         CFT_CHECK(t, u <= 1, "d_%d = %.17g, libm %.17g (%lld ulp)", n, d,
                   libm_dry(B_PAPER, R_PAPER, n), (long long)u);
     }
-    if (verbose(t)) printf("    d_n (b 0.05, r 1.1), n = 0..400: max %lld ulp (n = %d)\n",
+    if (t->verbose) printf("    d_n (b 0.05, r 1.1), n = 0..400: max %lld ulp (n = %d)\n",
                            (long long)worst, worst_n);
     /* Other parameters the scene accepts. There the law itself is ill-conditioned: an argument
      * a = b (r^-n - 1) / ln r carries a rounding error of order |a| eps, which exp turns into a
@@ -281,7 +273,7 @@ static void test_dry_length_vs_libm(cft *t)
                 CFT_CHECK(t, u <= allow, "d_%d(b %g, r %g) = %.17g, long double %.17Lg: %.2f ulp "
                           "> %.2f allowed", n, b, r, d, w, u, allow);
             }
-            if (verbose(t)) printf("    d_n (b %g, r %g), n = 0..400: max %.2f ulp from the long "
+            if (t->verbose) printf("    d_n (b %g, r %g), n = 0..400: max %.2f ulp from the long "
                                    "double law (allowed %.2f)\n", b, r, worst_u, allow);
         }
     /* d_min against exp(-b / ln r) */
@@ -324,7 +316,7 @@ static void test_dry_monotone(cft *t)
     }
     /* the decrement d_n - d_n+1 ~ 0.028 r^-n exceeds a few ulps of 0.6 up to n ~ 300 */
     CFT_CHECK(t, strict_until >= 300, "d_n stops decreasing strictly at n = %d", strict_until + 1);
-    if (verbose(t)) printf("    d_n strictly decreasing for n <= %d\n", strict_until);
+    if (t->verbose) printf("    d_n strictly decreasing for n <= %d\n", strict_until);
 }
 
 /* First n with d_n - d_min < tol, evaluated with libm only. */
@@ -365,11 +357,6 @@ static void test_dry_saturation(cft *t)
 
 /* ---- the layer front through cfi_drying_apply (white box) ------------------------------- */
 
-static int make_sim(cft_sim *sb, const cf_scene *s)
-{
-    return cft_sim_open(sb, s) != NULL;
-}
-
 /* Which layer a spring belongs to, from the spec: layer p = horizontal springs of row p and
  * vertical springs from row p up; the adhesion springs (row 0 -> 1) are "layer 0". Computed from
  * cf_spring_info (end nodes), not from the core's index arithmetic. */
@@ -387,13 +374,11 @@ static void check_front(cft *t, int L, int H, int td, int adhesion_dries, double
     cf_sim *sim;
     int T, s, sat_step, last_T, sat_seen = 0;
     double *prev;
-    cf_scene_default(&sc);
-    sc.L = L;
-    sc.H = H;
+    cft_film_scene(&sc, L, H);
     sc.td = td;
     sc.adhesion_dries = adhesion_dries;
     sc.dry_tol = dry_tol;
-    CFT_REQUIRE(t, make_sim(&sb, &sc), "cf_init failed");
+    CFT_REQUIRE(t, cft_sim_open(&sb, &sc), "cf_init failed");
     sim = sb.sim;
     prev = malloc((size_t)sim->springs * sizeof *prev);
     CFT_REQUIRE(t, prev != 0, "malloc");
@@ -455,6 +440,110 @@ static void test_front_paper_tol(cft *t)
     check_front(t, 3, 8, 2, 0, 1e-7);
 }
 
+/* ---- dry_schedule = front ----------------------------------------------------------------- */
+
+/* The drying step of each layer p = lowest..H read back from the natural lengths. */
+static int step_of_length(const cf_scene *s, double l)
+{
+    int n;
+    for (n = 0; n < 2000; n++)
+        if (cf_dry_length(s->b, s->r, n) == l) return n;
+    return -1;
+}
+
+static int layer_length_step(const cf_sim *sim, int p)
+{
+    const int L = sim->L;
+    const double l = p >= 1 ? sim->l0[(p - 1) * (L - 1)] : sim->l0[sim->n_horizontal];
+    return step_of_length(&sim->sc, l);
+}
+
+static void test_front_schedule(cft *t)
+{
+    /* H = 3, td = 2: the front spends 2 timesteps at each of layers 3, 2, 1, then starts again */
+    static const int want[12][3] = { /* steps of layers 3, 2, 1 after T = 1..12 */
+        {1, 0, 0}, {2, 0, 0}, {2, 1, 0}, {2, 2, 0}, {2, 2, 1}, {2, 2, 2},
+        {3, 2, 2}, {4, 2, 2}, {4, 3, 2}, {4, 4, 2}, {4, 4, 3}, {4, 4, 4}};
+    cf_scene s;
+    cft_sim w;
+    cf_sim *sim;
+    int T, p, sat;
+    cft_small_film(&s);
+    s.td = 2;
+    s.dry_schedule = CF_DRY_FRONT;
+    sim = cft_sim_open(&w, &s);
+    CFT_REQUIRE(t, sim != 0, "no workspace");
+    for (T = 1; T <= 12; T++) {
+        int changed = cfi_drying_apply(sim, T, &sat), i, ok = 1;
+        for (p = 3; p >= 1; p--) {
+            const int got = layer_length_step(sim, p);
+            CFT_CHECK(t, got == want[T - 1][3 - p], "T=%d layer %d at step %d, want %d", T, p,
+                      got, want[T - 1][3 - p]);
+        }
+        /* every spring of a layer has the layer's length (vertical ones of p < H included) */
+        for (i = 0; i < sim->springs; i++) {
+            cf_spring_kind k = cfi_spring_kind_of(sim, i);
+            int a, b, row;
+            cfi_spring_nodes(sim, i, &a, &b);
+            row = a / sim->L;
+            if (k == CF_SPRING_ADHESION) { ok &= sim->l0[i] == 1.0; continue; }
+            ok &= step_of_length(&s, sim->l0[i]) == want[T - 1][3 - row];
+        }
+        CFT_CHECK(t, ok, "T=%d: a spring's length is not its layer's", T);
+        CFT_CHECK(t, changed && !sat, "T=%d: changed %d saturated %d", T, changed, sat);
+    }
+    /* saturation is reported at the first T at which the lowest layer (the last of a sweep)
+     * reaches the saturation step, and every layer has then reached it */
+    for (T = 13; T < 2000; T++) {
+        const int before = layer_length_step(sim, 1) >= sim->layer_step_sat;
+        cfi_drying_apply(sim, T, &sat);
+        CFT_REQUIRE(t, !before, "T=%d: layer 1 saturated earlier but not reported", T);
+        if (layer_length_step(sim, 1) >= sim->layer_step_sat) break;
+        CFT_REQUIRE(t, !sat, "T=%d: saturated before layer 1 is", T);
+    }
+    CFT_CHECK(t, sat && layer_length_step(sim, 3) >= sim->layer_step_sat &&
+                     layer_length_step(sim, 2) >= sim->layer_step_sat,
+              "T=%d: saturated %d with layers at %d %d %d", T, sat, layer_length_step(sim, 3),
+              layer_length_step(sim, 2), layer_length_step(sim, 1));
+    /* the lag schedule (default) at the same T differs: every started layer shrinks */
+    cft_sim_close(&w);
+    cft_small_film(&s);
+    s.td = 2;
+    sim = cft_sim_open(&w, &s);
+    CFT_REQUIRE(t, sim != 0, "no workspace");
+    cfi_drying_apply(sim, 8, &sat);
+    CFT_CHECK(t, layer_length_step(sim, 3) == 8 && layer_length_step(sim, 2) == 6 &&
+                     layer_length_step(sim, 1) == 4,
+              "lag schedule at T=8: %d %d %d", layer_length_step(sim, 3),
+              layer_length_step(sim, 2), layer_length_step(sim, 1));
+    cft_sim_close(&w);
+}
+
+/* With adhesion_dries the adhesion springs are one more layer at the end of the sweep. */
+static void test_front_with_adhesion(cft *t)
+{
+    cf_scene s;
+    cft_sim w;
+    cf_sim *sim;
+    int sat, nh;
+    cft_small_film(&s);
+    s.dry_schedule = CF_DRY_FRONT;
+    s.adhesion_dries = 1;
+    sim = cft_sim_open(&w, &s);
+    CFT_REQUIRE(t, sim != 0, "no workspace");
+    nh = sim->n_horizontal;
+    cfi_drying_apply(sim, 3, &sat); /* td = 1: layers 3, 2, 1 have one step, adhesion none */
+    CFT_CHECK(t, layer_length_step(sim, 1) == 1 && sim->l0[nh] == 1.0, "T=3: %d, adhesion %g",
+              layer_length_step(sim, 1), sim->l0[nh]);
+    cfi_drying_apply(sim, 4, &sat);
+    CFT_CHECK(t, step_of_length(&s, sim->l0[nh]) == 1 && layer_length_step(sim, 3) == 1,
+              "T=4: adhesion at %d, top at %d", step_of_length(&s, sim->l0[nh]),
+              layer_length_step(sim, 3));
+    cfi_drying_apply(sim, 5, &sat);
+    CFT_CHECK(t, layer_length_step(sim, 3) == 2, "T=5: top at %d", layer_length_step(sim, 3));
+    cft_sim_close(&w);
+}
+
 void suite_drying(cft *t)
 {
     cft_run(t, "drying/exp_drying_range_1ulp", CFT_QUICK, test_exp_drying_range);
@@ -466,6 +555,8 @@ void suite_drying(cft *t)
     cft_run(t, "drying/saturation_step_157", CFT_QUICK, test_dry_saturation);
     cft_run(t, "drying/layer_front_td_lag", CFT_QUICK, test_front_small);
     cft_run(t, "drying/layer_front_paper_tol", CFT_QUICK, test_front_paper_tol);
+    cft_run(t, "drying/front_schedule", CFT_QUICK, test_front_schedule);
+    cft_run(t, "drying/front_with_adhesion", CFT_QUICK, test_front_with_adhesion);
     cft_run(t, "drying/exp_full_domain_1ulp", CFT_FULL, test_exp_full_range);
     cft_run(t, "drying/log_full_domain_1ulp", CFT_FULL, test_log_full_range);
 }

@@ -2,27 +2,23 @@
  * sizing and alignment, scene validation (every field, its range and its name), status codes
  * (CF_ERR_ARG, CF_ERR_RANGE, CF_ERR_WORKSPACE, CF_ERR_STEP_LIMIT, CF_ERR_UPDATE_LIMIT,
  * CF_ERR_DONE), determinism (two workspaces, different alignments, garbage-filled memory: the
- * same bits), whole runs with each relaxation criterion, the stop rules, and slip of the
- * substrate nodes. Mostly black box; sim.h is used to look at forces and the relaxation record.
+ * same bits), whole runs with each relaxation criterion, the stop rules, and the keys that
+ * select the readings of the paper. Mostly black box; sim.h is used to look at forces and the
+ * relaxation record.
  *
  * Scenes: "small" is L = 12, H = 3 with the defaults (criterion stagnation, one break per
  * timestep, no slip): a whole run is 159 timesteps and 2.4e6 updates. The force criterion at
  * the paper's dt = 0.005 needs ~7e6 updates per timestep on it (minutes per run), so the whole
  * force-criterion run uses dt = 0.2 (updates scale as 1/dt^2; 2.5e6 updates in all). "tiny"
  * is L = 8, H = 1, which cracks through at T = 7 (7e5 updates): the cheap run for the quick tier. */
-#include "runner.h"
-#include "forces.h" /* white-box: the kernel, and sim.h */
-
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-static void small_scene(cf_scene *s)
-{
-    cf_scene_default(s);
-    s->L = 12;
-    s->H = 3;
-}
+#include "forces.h" /* white-box: the kernel, and sim.h */
+#include "runner.h"
+#include "scene_file.h"
+#include "util.h"
 
 /* A workspace of exactly cf_workspace_bytes() bytes starting `offset` bytes into a buffer that
  * is filled with `fill` and has GUARD canary bytes on either side. */
@@ -67,17 +63,6 @@ static void ws_close(ws *w)
     w->sim = 0;
 }
 
-static int steps_to(cf_sim *sim, int T)
-{
-    while (sim->T < T && !cf_done(sim)) {
-        const cf_status st = cf_step(sim);
-        if (st != CF_OK) return (int)st;
-    }
-    return 0;
-}
-
-static int same_double(double a, double b) { return memcmp(&a, &b, sizeof a) == 0; }
-
 /* Two sims must be in the same state bit for bit: result, history, positions, broken set. */
 static void check_same_state(cft *t, const char *what, const cf_sim *a, const cf_sim *b)
 {
@@ -93,7 +78,7 @@ static void check_same_state(cft *t, const char *what, const cf_sim *a, const cf
                      ra.t_hcrack == rb.t_hcrack && ra.outcome == rb.outcome &&
                      ra.pieces == rb.pieces && ra.cracks_top == rb.cracks_top &&
                      ra.cracks_through == rb.cracks_through && ra.cracks_half == rb.cracks_half &&
-                     ra.cracks_pieces == rb.cracks_pieces && same_double(ra.fmax, rb.fmax),
+                     ra.cracks_pieces == rb.cracks_pieces && cft_same_bits(ra.fmax, rb.fmax),
               "%s: results differ (steps %d/%d updates %lld/%lld breaks %d/%d)", what, ra.steps,
               rb.steps, (long long)ra.updates, (long long)rb.updates, ra.breaks, rb.breaks);
     ea = cf_breaks(a, &na);
@@ -101,7 +86,7 @@ static void check_same_state(cft *t, const char *what, const cf_sim *a, const cf
     CFT_CHECK(t, na == nb, "%s: %d vs %d breaks", what, na, nb);
     for (k = 0; k < na && k < nb; k++)
         CFT_CHECK(t, ea[k].timestep == eb[k].timestep && ea[k].spring == eb[k].spring &&
-                         same_double(ea[k].strain, eb[k].strain) && ea[k].updates == eb[k].updates,
+                         cft_same_bits(ea[k].strain, eb[k].strain) && ea[k].updates == eb[k].updates,
                   "%s: break %d differs: T %d/%d spring %d/%d", what, k, ea[k].timestep,
                   eb[k].timestep, ea[k].spring, eb[k].spring);
     CFT_CHECK(t, cf_node_count(a) == cf_node_count(b) &&
@@ -127,7 +112,7 @@ static void test_workspace_size(cft *t)
     unsigned char *buf;
     cf_sim *sim = (cf_sim *)&need; /* must be overwritten with NULL on failure */
     int off;
-    small_scene(&s);
+    cft_small_film(&s);
     CFT_REQUIRE(t, cf_workspace_bytes(&s, &need) == CF_OK && need > sizeof(cf_sim), "workspace "
                 "bytes %lu", (unsigned long)need);
     buf = (unsigned char *)malloc(need + 16);
@@ -154,14 +139,12 @@ static void test_workspace_size(cft *t)
         ws w;
         cf_scene tiny;
         cf_status st;
-        cf_scene_default(&tiny);
-        tiny.L = 6;
-        tiny.H = 1;
+        cft_film_scene(&tiny, 6, 1);
         tiny.S1 = 0.03;
         st = ws_open(&w, off == 5 ? &s : &tiny, off, 0xa5);
         CFT_CHECK(t, st == CF_OK, "offset %d, exactly need bytes: %s", off, cf_status_name(st));
         if (st == CF_OK) {
-            CFT_CHECK(t, steps_to(w.sim, off == 5 ? 4 : 1) == 0, "offset %d: steps failed", off);
+            CFT_CHECK(t, cft_step_to(w.sim, off == 5 ? 4 : 1) == 0, "offset %d: steps failed", off);
             CFT_CHECK(t, w.sim->n_breaks > 0, "offset %d: no break, the history was not written",
                       off);
             CFT_CHECK(t, ws_guards_intact(&w), "offset %d: bytes outside the workspace changed", off);
@@ -175,9 +158,7 @@ static void test_workspace_large(cft *t)
 {
     cf_scene s;
     size_t a = 0, b = 0;
-    cf_scene_default(&s);
-    s.L = CF_MAX_SIDE;
-    s.H = CF_MAX_SIDE - 1;
+    cft_film_scene(&s, CF_MAX_SIDE, CF_MAX_SIDE - 1);
     CFT_CHECK(t, cf_workspace_bytes(&s, &a) == CF_OK, "L=4096 H=4095: not CF_OK");
     s.H = 1;
     s.L = 2;
@@ -373,9 +354,7 @@ static void test_other_header(cft *t)
 /* The tiny film L = 8, H = 1 cracks through at T = 7 (about 7e5 updates in all). */
 static void tiny_scene(cf_scene *s)
 {
-    cf_scene_default(s);
-    s->L = 8;
-    s->H = 1;
+    cft_film_scene(s, 8, 1);
 }
 
 static void stop_first_then_done(cft *t, cf_scene *s)
@@ -409,7 +388,7 @@ static void stop_first_then_done(cft *t, cf_scene *s)
      * stop=first changes when the run ends, nothing else */
     s->stop = CF_STOP_DRIED;
     CFT_REQUIRE(t, ws_open(&ref, s, 0, 0) == CF_OK, "cf_init");
-    CFT_CHECK(t, steps_to(ref.sim, T) == 0, "stepping stop=dried");
+    CFT_CHECK(t, cft_step_to(ref.sim, T) == 0, "stepping stop=dried");
     CFT_CHECK(t, !cf_done(ref.sim), "stop=dried done at T=%d", T);
     check_same_state(t, "stop=first vs stop=dried at the first completion", w.sim, ref.sim);
     if (t->verbose)
@@ -429,7 +408,7 @@ static void test_done_and_stop_first(cft *t)
 static void test_done_and_stop_first_small(cft *t)
 {
     cf_scene s;
-    small_scene(&s);
+    cft_small_film(&s);
     stop_first_then_done(t, &s);
 }
 
@@ -475,7 +454,7 @@ static void test_update_limit(cft *t)
     cf_scene s;
     ws w;
     cf_status st;
-    small_scene(&s);
+    cft_small_film(&s);
     s.max_updates = 10;
     CFT_REQUIRE(t, ws_open(&w, &s, 0, 0) == CF_OK, "cf_init");
     st = cf_step(w.sim);
@@ -499,40 +478,21 @@ static void test_determinism_quick(cft *t)
     cf_scene s;
     ws a, b;
     cf_result r1, r2;
-    small_scene(&s);
+    cft_small_film(&s);
     CFT_REQUIRE(t, ws_open(&a, &s, 0, 0x00) == CF_OK, "cf_init a");
     CFT_REQUIRE(t, ws_open(&b, &s, 3, 0xff) == CF_OK, "cf_init b");
-    CFT_CHECK(t, steps_to(a.sim, 5) == 0 && steps_to(b.sim, 5) == 0, "stepping failed");
+    CFT_CHECK(t, cft_step_to(a.sim, 5) == 0 && cft_step_to(b.sim, 5) == 0, "stepping failed");
     CFT_CHECK(t, a.sim->n_breaks >= 2, "only %d breaks by T=5: the check would be weak",
               a.sim->n_breaks);
     check_same_state(t, "offset 0 zeroed vs offset 3 0xff-filled, T=5", a.sim, b.sim);
     /* the hash sees one more timestep */
     cf_result_get(a.sim, &r1);
-    CFT_CHECK(t, steps_to(a.sim, 6) == 0, "step 6");
+    CFT_CHECK(t, cft_step_to(a.sim, 6) == 0, "step 6");
     cf_result_get(a.sim, &r2);
     CFT_CHECK(t, r1.hash != r2.hash, "hash unchanged by a timestep");
     CFT_CHECK(t, r2.hash == cf_state_hash(a.sim), "cf_result_get hash != cf_state_hash");
     ws_close(&a);
     ws_close(&b);
-}
-
-static double max_substrate_dx(const cf_sim *sim)
-{
-    const double *x = cf_positions_x(sim);
-    double m = 0.0;
-    int i;
-    for (i = 0; i < sim->L; i++)
-        if (fabs(x[i] - (double)i) > m) m = fabs(x[i] - (double)i);
-    return m;
-}
-
-static int substrate_exact(const cf_sim *sim)
-{
-    const double *x = cf_positions_x(sim), *y = cf_positions_y(sim);
-    int i;
-    for (i = 0; i < sim->L; i++)
-        if (!same_double(x[i], (double)i) || !same_double(y[i], 0.0)) return 0;
-    return 1;
 }
 
 /* ---- whole runs, each criterion -------------------------------------------------------- */
@@ -575,7 +535,7 @@ static void whole_run(cft *t, const char *what, cf_scene *s, int twice)
     if (s->criterion == CF_CRIT_STAGNATION)
         CFT_CHECK(t, r.t_crack > 0 || r.t_peel > 0, "%s: neither crack nor peel", what);
     if (!w.sim->slip)
-        CFT_CHECK(t, substrate_exact(w.sim), "%s: no slip, but the substrate is not exactly at "
+        CFT_CHECK(t, cft_substrate_at_rest(w.sim), "%s: no slip, but the substrate is not exactly at "
                   "(i, 0) after the run", what);
     if (s->criterion == CF_CRIT_FORCE)
         CFT_CHECK(t, w.sim->last_relax.fmax_last < s->ftol, "%s: force criterion ended with "
@@ -595,14 +555,14 @@ static void whole_run(cft *t, const char *what, cf_scene *s, int twice)
 static void test_run_stagnation(cft *t)
 {
     cf_scene s;
-    small_scene(&s);
+    cft_small_film(&s);
     whole_run(t, "L12 H3 stagnation", &s, 1);
 }
 
 static void test_run_force(cft *t)
 {
     cf_scene s;
-    small_scene(&s);
+    cft_small_film(&s);
     s.criterion = CF_CRIT_FORCE;
     s.dt = 0.2;
     whole_run(t, "L12 H3 force dt=0.2", &s, 0);
@@ -618,9 +578,9 @@ static void test_dried_needs_quiet_step(cft *t)
     ws w;
     int Tb, n, k;
     double dmin, lo, hi;
-    small_scene(&s);
+    cft_small_film(&s);
     CFT_REQUIRE(t, ws_open(&w, &s, 0, 0) == CF_OK, "cf_init");
-    CFT_REQUIRE(t, steps_to(w.sim, 45) == 0, "first run");
+    CFT_REQUIRE(t, cft_step_to(w.sim, 45) == 0, "first run");
     CFT_REQUIRE(t, w.sim->n_breaks > 0, "no breaks");
     Tb = w.sim->history[w.sim->n_breaks - 1].timestep;
     ws_close(&w);
@@ -647,7 +607,7 @@ static void test_stop_both(cft *t)
     cf_scene s;
     ws w;
     cf_result r;
-    small_scene(&s);
+    cft_small_film(&s);
     s.S2 = 0.01; /* cracks at T=5, peels at T=17 */
     s.stop = CF_STOP_BOTH;
     CFT_REQUIRE(t, ws_open(&w, &s, 0, 0) == CF_OK, "cf_init");
@@ -662,7 +622,7 @@ static void test_stop_both(cft *t)
               "outcome %s", cf_outcome_name(r.outcome));
     ws_close(&w);
     /* stop=first on the peel-first scene ends at t_peel */
-    small_scene(&s);
+    cft_small_film(&s);
     s.S1 = 1.0;
     s.S2 = 0.02;
     s.stop = CF_STOP_FIRST;
@@ -676,103 +636,54 @@ static void test_stop_both(cft *t)
     ws_close(&w);
 }
 
-/* ---- slip ------------------------------------------------------------------------------ */
+/* ---- the keys of the readings (docs/model.md, open choices) ------------------------------ */
 
-/* The gate at the current state: a substrate node's horizontal force is zero while the
- * adhesion spring pulls it by at most vth, the full pull (gate) or pull - sign vth (Coulomb)
- * otherwise. Returns how many nodes are above the threshold. */
-static int check_gate(cft *t, cf_sim *sim)
+/* The keys that select a reading of the paper: their defaults are the behaviour without them, a
+ * scene file sets each, and a bad value is refused naming the key (file:line and the allowed
+ * range from the reader, the field from cf_scene_validate). */
+static void test_keys(cft *t)
 {
-    const int nh = sim->n_horizontal;
-    const double vth = sim->sc.vth;
-    int i, above = 0;
-    cfi_forces(sim);
-    for (i = 0; i < sim->L; i++) {
-        const double pull = sim->sfx[nh + i];
-        double want;
-        if (fabs(pull) <= vth) want = 0.0;
-        else if (sim->sc.slip_rule == CF_SLIP_COULOMB) want = pull > 0.0 ? pull - vth : pull + vth;
-        else want = pull;
-        if (fabs(pull) > vth) above++;
-        CFT_CHECK(t, same_double(sim->fx[i], want), "substrate node %d: pull %.6e, vth %g: fx "
-                  "%.17g, want %.17g", i, pull, vth, sim->fx[i], want);
-    }
-    return above;
-}
-
-static void slip_run(cft *t, cf_slip_rule rule, int L, int H, int steps)
-{
-    cf_scene s;
-    ws w, ref;
-    int above;
+    cf_scene s, d;
+    char err[512];
+    const char *field = 0, *why = 0;
+    cf_scene_default(&d);
+    CFT_CHECK(t, d.fixed_updates == 0 && d.dry_schedule == CF_DRY_LAG &&
+                     d.slip_site == CF_SLIP_SUBSTRATE && d.peel_rule == CF_PEEL_ALL &&
+                     d.criterion == CF_CRIT_STAGNATION,
+              "defaults are not the behaviour before the readings");
     cf_scene_default(&s);
-    s.L = L;
-    s.H = H;
-    s.vth = 1e-4;
-    s.slip_rule = rule;
-    CFT_REQUIRE(t, ws_open(&w, &s, 0, 0) == CF_OK, "cf_init");
-    CFT_REQUIRE(t, w.sim->slip == 1, "vth = 1e-4 does not switch slip on");
-    CFT_CHECK(t, steps_to(w.sim, steps) == 0, "stepping failed");
-    above = check_gate(t, w.sim);
-    CFT_CHECK(t, max_substrate_dx(w.sim) > 1e-6, "%s, vth 1e-4: substrate nodes moved at most "
-              "%.3e horizontally in %d timesteps", rule == CF_SLIP_GATE ? "gate" : "coulomb",
-              max_substrate_dx(w.sim), w.sim->T);
-    if (t->verbose)
-        printf("    %s: T=%d max |x_i - i| = %.3e, %d of %d nodes above vth now\n",
-               rule == CF_SLIP_GATE ? "gate" : "coulomb", w.sim->T, max_substrate_dx(w.sim), above,
-               w.sim->L);
-    /* no slip: the same scene with vth = inf differs and keeps the substrate exactly in place */
-    s.vth = HUGE_VAL;
-    CFT_REQUIRE(t, ws_open(&ref, &s, 0, 0) == CF_OK, "cf_init");
-    CFT_REQUIRE(t, ref.sim->slip == 0, "vth = inf leaves slip on");
-    CFT_CHECK(t, steps_to(ref.sim, steps) == 0, "stepping failed");
-    CFT_CHECK(t, substrate_exact(ref.sim), "vth = inf: a substrate node is not at exactly (i, 0)");
-    CFT_CHECK(t, cf_state_hash(ref.sim) != cf_state_hash(w.sim), "slip made no difference");
-    ws_close(&w);
-    ws_close(&ref);
-}
-
-/* L = 8, H = 1: the substrate starts to slide at T = 2 (L = 12, H = 3: at T = 3). */
-static void test_slip_gate(cft *t) { slip_run(t, CF_SLIP_GATE, 8, 1, 3); }
-static void test_slip_coulomb(cft *t) { slip_run(t, CF_SLIP_COULOMB, 8, 1, 3); }
-
-
-/* Slip on, but vth above every force: the substrate may move vertically (harmonic hold) but
- * never horizontally, and x stays bit for bit i. */
-static void test_slip_never_exceeded(cft *t)
-{
-    cf_scene s;
-    ws w;
-    int i, moved_y = 0;
-    tiny_scene(&s);
-    s.vth = 1e300;
-    CFT_REQUIRE(t, ws_open(&w, &s, 0, 0) == CF_OK, "cf_init");
-    CFT_REQUIRE(t, w.sim->slip == 1, "finite vth does not switch slip on");
-    CFT_CHECK(t, steps_to(w.sim, 3) == 0, "stepping failed");
-    for (i = 0; i < w.sim->L; i++) {
-        CFT_CHECK(t, same_double(w.sim->x[i], (double)i), "vth 1e300: substrate node %d moved to "
-                  "x = %.17g", i, w.sim->x[i]);
-        if (w.sim->y[i] != 0.0) moved_y = 1;
-    }
-    CFT_CHECK(t, moved_y, "slip on but no substrate node moved vertically (harmonic hold unused?)");
-    CFT_CHECK(t, check_gate(t, w.sim) == 0, "a force above 1e300");
-    ws_close(&w);
-}
-
-/* A whole run with slip: the substrate ends displaced and the gate holds at the end (the
- * no-slip whole runs check the substrate stays exactly in place). */
-static void test_slip_whole_run(cft *t)
-{
-    cf_scene s;
-    ws w;
-    small_scene(&s);
-    s.vth = 1e-4;
-    CFT_REQUIRE(t, ws_open(&w, &s, 0, 0) == CF_OK, "cf_init");
-    CFT_REQUIRE(t, cf_run(w.sim) == CF_OK, "slip run failed");
-    CFT_CHECK(t, max_substrate_dx(w.sim) > 1e-6, "slip run: substrate moved at most %.3e",
-              max_substrate_dx(w.sim));
-    check_gate(t, w.sim);
-    ws_close(&w);
+    CFT_REQUIRE(t, scene_parse_text("criterion = stagnation_rel\nfixed_updates = 5000\n"
+                                    "dry_schedule = front\nslip_site = bottom\npeel_rule = side\n",
+                                    "r.scene", &s, err, sizeof err) == 0,
+                "parse: %s", err);
+    CFT_CHECK(t, s.criterion == CF_CRIT_STAGNATION_REL && s.fixed_updates == 5000 &&
+                     s.dry_schedule == CF_DRY_FRONT && s.slip_site == CF_SLIP_BOTTOM &&
+                     s.peel_rule == CF_PEEL_SIDE,
+              "parsed values wrong");
+    cf_scene_default(&s);
+    CFT_CHECK(t, scene_parse_text("dry_schedule = wave\n", "r.scene", &s, err, sizeof err) != 0 &&
+                     strstr(err, "r.scene:1") && strstr(err, "dry_schedule") && strstr(err, "front"),
+              "bad enum: '%s'", err);
+    CFT_CHECK(t, scene_parse_text("fixed_updates = -1\n", "r.scene", &s, err, sizeof err) != 0 &&
+                     strstr(err, "fixed_updates") && strstr(err, "[0, 1000000000]"),
+              "bad fixed_updates: '%s'", err);
+    cf_scene_default(&s);
+    s.peel_rule = (cf_peel_rule)7;
+    CFT_CHECK(t, cf_scene_validate(&s, &field, &why) == CF_ERR_RANGE && !strcmp(field, "peel_rule"),
+              "peel_rule 7: field '%s'", field);
+    cf_scene_default(&s);
+    s.slip_site = -1;
+    CFT_CHECK(t, cf_scene_validate(&s, &field, &why) == CF_ERR_RANGE && !strcmp(field, "slip_site"),
+              "slip_site -1: field '%s'", field);
+    cf_scene_default(&s);
+    s.criterion = (cf_criterion)3;
+    CFT_CHECK(t, cf_scene_validate(&s, &field, &why) == CF_ERR_RANGE && !strcmp(field, "criterion"),
+              "criterion 3: field '%s'", field);
+    cf_scene_default(&s);
+    s.fixed_updates = 1000000001;
+    CFT_CHECK(t, cf_scene_validate(&s, &field, &why) == CF_ERR_RANGE &&
+                     !strcmp(field, "fixed_updates"),
+              "fixed_updates 1e9+1: field '%s'", field);
 }
 
 void suite_engine(cft *t)
@@ -786,13 +697,10 @@ void suite_engine(cft *t)
     cft_run(t, "engine/max_steps_limit", CFT_QUICK, test_step_limit);
     cft_run(t, "engine/max_updates_limit", CFT_QUICK, test_update_limit);
     cft_run(t, "engine/determinism_5_steps", CFT_QUICK, test_determinism_quick);
-    cft_run(t, "engine/slip_gate_moves_substrate", CFT_QUICK, test_slip_gate);
-    cft_run(t, "engine/slip_never_exceeded", CFT_QUICK, test_slip_never_exceeded);
-    cft_run(t, "engine/slip_coulomb_moves_substrate", CFT_QUICK, test_slip_coulomb);
+    cft_run(t, "engine/reading_keys", CFT_QUICK, test_keys);
     cft_run(t, "engine/stop_first_L12H3_then_done", CFT_FULL, test_done_and_stop_first_small);
     cft_run(t, "engine/run_L12H3_stagnation_twice", CFT_FULL, test_run_stagnation);
     cft_run(t, "engine/run_L12H3_force_dt0.2", CFT_FULL, test_run_force);
     cft_run(t, "engine/stop_both_and_peel_first", CFT_FULL, test_stop_both);
     cft_run(t, "engine/dried_needs_a_quiet_timestep", CFT_FULL, test_dried_needs_quiet_step);
-    cft_run(t, "engine/slip_whole_run", CFT_FULL, test_slip_whole_run);
 }

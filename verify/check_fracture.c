@@ -17,24 +17,13 @@
  * left one of a pair whose strains agree to within tie_tol; CF_BREAK_ONE breaks at most one
  * spring per timestep and CF_BREAK_UNTIL_STABLE more than one in some timestep, leaving no
  * candidate behind. */
-#include "runner.h"
-#include "sim.h"
-
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-static void scene_of(cf_scene *s, int L, int H)
-{
-    cf_scene_default(s);
-    s->L = L;
-    s->H = H;
-}
-
-/* Canonical indices (clayfilm.h). */
-static int node_of(int L, int i, int j) { return j * L + i; }
-static int h_index(int L, int i, int j) { return (j - 1) * (L - 1) + i; }          /* (i,j)-(i+1,j) */
-static int v_index(int L, int H, int i, int j) { return H * (L - 1) + j * L + i; } /* (i,j)-(i,j+1) */
+#include "runner.h"
+#include "sim.h"
+#include "util.h"
 
 /* The mirror image of spring s under i -> L-1-i. */
 static int mirror_of(const cf_sim *sim, int s)
@@ -42,10 +31,10 @@ static int mirror_of(const cf_sim *sim, int s)
     const int L = sim->L;
     if (s < sim->n_horizontal) {
         const int j = s / (L - 1) + 1, i = s % (L - 1);
-        return h_index(L, L - 2 - i, j);
+        return cft_h_index(L, L - 2 - i, j);
     } else {
         const int v = s - sim->n_horizontal, j = v / L, i = v % L;
-        return v_index(L, sim->H, L - 1 - i, j);
+        return cft_v_index(L, sim->H, L - 1 - i, j);
     }
 }
 
@@ -57,12 +46,6 @@ static void set_strain(cf_sim *sim, int s, double e)
 
 static double strain(const cf_sim *sim, int s) { return cfi_spring_strain(sim, s); }
 
-static void break_by_hand(cf_sim *sim, int s)
-{
-    sim->broken[s] = 1;
-    sim->k[s] = 0.0;
-}
-
 /* ---- thresholds ------------------------------------------------------------------------ */
 
 static void test_undeformed_no_candidate(cft *t)
@@ -70,7 +53,7 @@ static void test_undeformed_no_candidate(cft *t)
     cf_scene s;
     cft_sim w;
     cf_sim *sim;
-    scene_of(&s, 7, 3);
+    cft_film_scene(&s, 7, 3);
     sim = cft_sim_open(&w, &s);
     CFT_REQUIRE(t, sim, "cf_init failed");
     CFT_CHECK(t, cfi_break_candidate(sim) == -1, "undeformed film has candidate %d",
@@ -92,17 +75,17 @@ static void test_thresholds(cft *t)
     cft_sim w;
     cf_sim *sim;
     int adh, hor, ver, cand;
-    scene_of(&s, L, H);
+    cft_film_scene(&s, L, H);
     sim = cft_sim_open(&w, &s);
     CFT_REQUIRE(t, sim, "cf_init failed");
-    adh = v_index(L, H, 2, 0);
-    hor = h_index(L, L - 2, H);
-    ver = v_index(L, H, 0, H - 1);
+    adh = cft_v_index(L, H, 2, 0);
+    hor = cft_h_index(L, L - 2, H);
+    ver = cft_v_index(L, H, 0, H - 1);
     CFT_REQUIRE(t, cfi_spring_kind_of(sim, adh) == CF_SPRING_ADHESION, "set-up: adhesion index");
     CFT_REQUIRE(t, cfi_spring_kind_of(sim, ver) == CF_SPRING_VERTICAL, "set-up: vertical index");
 
     /* 1. adhesion at 0.07: above S2, below S1 -> it is the candidate (S2 applies to it) */
-    sim->y[node_of(L, 2, 0)] = -0.07;
+    sim->y[cft_node(L, 2, 0)] = -0.07;
     CFT_REQUIRE(t, fabs(strain(sim, adh) - 0.07) < 1e-12, "set-up: adhesion strain %.17g",
                 strain(sim, adh));
     cand = cfi_break_candidate(sim);
@@ -110,7 +93,7 @@ static void test_thresholds(cft *t)
               "want %d", cand, adh);
 
     /* 2. a horizontal spring at 0.09 > adhesion 0.07 but < S1: not a candidate */
-    sim->x[node_of(L, L - 1, H)] = (double)(L - 1) + 0.09;
+    sim->x[cft_node(L, L - 1, H)] = (double)(L - 1) + 0.09;
     CFT_REQUIRE(t, fabs(strain(sim, hor) - 0.09) < 1e-12, "set-up: horizontal strain %.17g",
                 strain(sim, hor));
     cand = cfi_break_candidate(sim);
@@ -118,7 +101,7 @@ static void test_thresholds(cft *t)
               cand, adh);
 
     /* 3. a vertical spring at 0.09 < S1: not a candidate either */
-    sim->y[node_of(L, 0, H)] = (double)H + 0.09;
+    sim->y[cft_node(L, 0, H)] = (double)H + 0.09;
     CFT_REQUIRE(t, fabs(strain(sim, ver) - 0.09) < 1e-12, "set-up: vertical strain %.17g",
                 strain(sim, ver));
     cand = cfi_break_candidate(sim);
@@ -126,29 +109,29 @@ static void test_thresholds(cft *t)
               cand, adh);
 
     /* 4. the horizontal spring at 0.15 > S1: the highest candidate breaks */
-    sim->x[node_of(L, L - 1, H)] = (double)(L - 1) + 0.15;
+    sim->x[cft_node(L, L - 1, H)] = (double)(L - 1) + 0.15;
     CFT_REQUIRE(t, fabs(strain(sim, hor) - 0.15) < 1e-12, "set-up: horizontal strain");
     cand = cfi_break_candidate(sim);
     CFT_CHECK(t, cand == hor, "horizontal at 0.15 > S1 and highest: candidate %d, want %d", cand, hor);
 
     /* 5. the vertical spring at 0.2: now the highest */
-    sim->y[node_of(L, 0, H)] = (double)H + 0.2;
+    sim->y[cft_node(L, 0, H)] = (double)H + 0.2;
     cand = cfi_break_candidate(sim);
     CFT_CHECK(t, cand == ver, "vertical at 0.2: candidate %d, want %d", cand, ver);
 
     /* 6. an adhesion spring above both: 0.3 */
-    sim->y[node_of(L, 2, 0)] = -0.3;
+    sim->y[cft_node(L, 2, 0)] = -0.3;
     cand = cfi_break_candidate(sim);
     CFT_CHECK(t, cand == adh, "adhesion at 0.3: candidate %d, want %d", cand, adh);
 
     /* 7. broken springs are never candidates: break them one by one, highest first */
-    break_by_hand(sim, adh);
+    cft_break_by_hand(sim, adh);
     cand = cfi_break_candidate(sim);
     CFT_CHECK(t, cand == ver, "adhesion broken: candidate %d, want %d", cand, ver);
-    break_by_hand(sim, ver);
+    cft_break_by_hand(sim, ver);
     cand = cfi_break_candidate(sim);
     CFT_CHECK(t, cand == hor, "vertical broken too: candidate %d, want %d", cand, hor);
-    break_by_hand(sim, hor);
+    cft_break_by_hand(sim, hor);
     cand = cfi_break_candidate(sim);
     CFT_CHECK(t, cand == -1, "all three broken: candidate %d, want -1", cand);
     cft_sim_close(&w);
@@ -163,32 +146,32 @@ static void test_threshold_strict(cft *t)
     cft_sim w;
     cf_sim *sim;
     int hor, adh, cand;
-    scene_of(&s, L, H);
+    cft_film_scene(&s, L, H);
     s.S1 = 0.125;
     s.S2 = 0.125;
     sim = cft_sim_open(&w, &s);
     CFT_REQUIRE(t, sim, "cf_init failed");
-    hor = h_index(L, 0, 1);
-    adh = v_index(L, H, 4, 0);
+    hor = cft_h_index(L, 0, 1);
+    adh = cft_v_index(L, H, 4, 0);
     /* move every node of columns 1.. of row 1 right: only spring (0,1)-(1,1) stretches in row 1 */
     {
         int i;
-        for (i = 1; i < L; i++) sim->x[node_of(L, i, 1)] += 0.125;
-        for (i = 1; i < L; i++) sim->x[node_of(L, i, 2)] += 0.125;
-        for (i = 1; i < L; i++) sim->x[node_of(L, i, 0)] += 0.125; /* keep adhesion vertical */
+        for (i = 1; i < L; i++) sim->x[cft_node(L, i, 1)] += 0.125;
+        for (i = 1; i < L; i++) sim->x[cft_node(L, i, 2)] += 0.125;
+        for (i = 1; i < L; i++) sim->x[cft_node(L, i, 0)] += 0.125; /* keep adhesion vertical */
     }
     CFT_REQUIRE(t, strain(sim, hor) == 0.125, "set-up: strain %.17g, want exactly 0.125",
                 strain(sim, hor));
     cand = cfi_break_candidate(sim);
-    CFT_CHECK(t, cand != hor && cand != h_index(L, 0, 2), "strain == S1 is a candidate (%d): the "
+    CFT_CHECK(t, cand != hor && cand != cft_h_index(L, 0, 2), "strain == S1 is a candidate (%d): the "
               "rule is strain > S1", cand);
     CFT_CHECK(t, cand == -1, "candidate %d, want -1", cand);
-    sim->y[node_of(L, 4, 0)] = -0.125;
+    sim->y[cft_node(L, 4, 0)] = -0.125;
     CFT_REQUIRE(t, strain(sim, adh) == 0.125, "set-up: adhesion strain %.17g", strain(sim, adh));
     cand = cfi_break_candidate(sim);
     CFT_CHECK(t, cand == -1, "adhesion strain == S2 is a candidate (%d)", cand);
     /* one ulp-ish above: a candidate */
-    sim->x[node_of(L, 0, 1)] -= 0x1p-40;
+    sim->x[cft_node(L, 0, 1)] -= 0x1p-40;
     cand = cfi_break_candidate(sim);
     CFT_CHECK(t, cand == hor, "strain 0.125 + 2^-40 > S1: candidate %d, want %d", cand, hor);
     cft_sim_close(&w);
@@ -203,15 +186,15 @@ static void test_tension_only(cft *t)
     cft_sim w;
     cf_sim *sim;
     int hor, adh, cand;
-    scene_of(&s, L, H);
+    cft_film_scene(&s, L, H);
     sim = cft_sim_open(&w, &s);
     CFT_REQUIRE(t, sim, "cf_init failed");
     CFT_REQUIRE(t, sim->sc.tension_only == 1, "default tension_only is not 1");
-    hor = h_index(L, L - 2, H);
-    adh = v_index(L, H, 1, 0);
+    hor = cft_h_index(L, L - 2, H);
+    adh = cft_v_index(L, H, 1, 0);
 
     /* a horizontal spring compressed to -0.15 (|e| > S1) */
-    sim->x[node_of(L, L - 1, H)] = (double)(L - 1) - 0.15;
+    sim->x[cft_node(L, L - 1, H)] = (double)(L - 1) - 0.15;
     CFT_REQUIRE(t, fabs(strain(sim, hor) + 0.15) < 1e-12, "set-up: strain %.17g", strain(sim, hor));
     cand = cfi_break_candidate(sim);
     CFT_CHECK(t, cand == -1, "tension_only = 1: compressed spring is candidate %d", cand);
@@ -221,8 +204,8 @@ static void test_tension_only(cft *t)
 
     /* a compressed adhesion spring at -0.07: |e| > S2 */
     sim->sc.tension_only = 1;
-    sim->x[node_of(L, L - 1, H)] = (double)(L - 1);
-    sim->y[node_of(L, 1, 0)] = 0.07;
+    sim->x[cft_node(L, L - 1, H)] = (double)(L - 1);
+    sim->y[cft_node(L, 1, 0)] = 0.07;
     CFT_REQUIRE(t, fabs(strain(sim, adh) + 0.07) < 1e-12, "set-up: adhesion strain");
     cand = cfi_break_candidate(sim);
     CFT_CHECK(t, cand == -1, "tension_only = 1: compressed adhesion is candidate %d", cand);
@@ -231,14 +214,14 @@ static void test_tension_only(cft *t)
     CFT_CHECK(t, cand == adh, "tension_only = 0: candidate %d, want compressed adhesion %d", cand, adh);
 
     /* both: |-0.15| > |-0.07| -> the horizontal; and a stretched spring at 0.12 loses to |-0.15| */
-    sim->x[node_of(L, L - 1, H)] = (double)(L - 1) - 0.15;
-    sim->y[node_of(L, 0, H)] = (double)H + 0.12; /* top-left vertical: +0.12 */
+    sim->x[cft_node(L, L - 1, H)] = (double)(L - 1) - 0.15;
+    sim->y[cft_node(L, 0, H)] = (double)H + 0.12; /* top-left vertical: +0.12 */
     cand = cfi_break_candidate(sim);
     CFT_CHECK(t, cand == hor, "|strain| 0.15 vs 0.12 vs 0.07: candidate %d, want %d", cand, hor);
     sim->sc.tension_only = 1;
     cand = cfi_break_candidate(sim);
-    CFT_CHECK(t, cand == v_index(L, H, 0, H - 1), "tension_only = 1: candidate %d, want the "
-              "stretched vertical %d", cand, v_index(L, H, 0, H - 1));
+    CFT_CHECK(t, cand == cft_v_index(L, H, 0, H - 1), "tension_only = 1: candidate %d, want the "
+              "stretched vertical %d", cand, cft_v_index(L, H, 0, H - 1));
     cft_sim_close(&w);
 }
 
@@ -251,13 +234,13 @@ static void test_highest_wins(cft *t)
     cft_sim w;
     cf_sim *sim;
     int far, mid, ver, adh, cand;
-    scene_of(&s, L, H);
+    cft_film_scene(&s, L, H);
     sim = cft_sim_open(&w, &s);
     CFT_REQUIRE(t, sim, "cf_init failed");
-    far = h_index(L, 0, 1);   /* farthest from the centre */
-    mid = h_index(L, 4, 2);   /* the central spring of row 2 */
-    ver = v_index(L, H, 7, 1);
-    adh = v_index(L, H, 3, 0);
+    far = cft_h_index(L, 0, 1);   /* farthest from the centre */
+    mid = cft_h_index(L, 4, 2);   /* the central spring of row 2 */
+    ver = cft_v_index(L, H, 7, 1);
+    adh = cft_v_index(L, H, 3, 0);
     set_strain(sim, far, 0.2);
     set_strain(sim, mid, 0.15);
     set_strain(sim, ver, 0.18);
@@ -282,12 +265,12 @@ static void test_tie_tolerance(cft *t)
     cft_sim w;
     cf_sim *sim;
     int A, B, C, k;
-    scene_of(&s, L, H);
+    cft_film_scene(&s, L, H);
     sim = cft_sim_open(&w, &s);
     CFT_REQUIRE(t, sim, "cf_init failed");
-    A = h_index(L, 0, 2);
-    B = h_index(L, 2, 1);
-    C = h_index(L, 4, 2);
+    A = cft_h_index(L, 0, 2);
+    B = cft_h_index(L, 2, 1);
+    C = cft_h_index(L, 4, 2);
     for (k = 0; k < (int)(sizeof rels / sizeof rels[0]); k++) {
         double eA, eB, rel;
         int cand;
@@ -347,11 +330,11 @@ static void test_mirror_pairs(cft *t)
     int cand, a, b, c;
 
     /* even L */
-    scene_of(&s, 10, 3);
+    cft_film_scene(&s, 10, 3);
     sim = cft_sim_open(&w, &s);
     CFT_REQUIRE(t, sim, "cf_init failed");
-    a = h_index(10, 3, 2);
-    b = h_index(10, 5, 2);
+    a = cft_h_index(10, 3, 2);
+    b = cft_h_index(10, 5, 2);
     CFT_REQUIRE(t, mirror_of(sim, a) == b, "set-up: mirror");
     set_strain(sim, b, 0.2);
     set_strain(sim, a, 0.2);
@@ -365,25 +348,25 @@ static void test_mirror_pairs(cft *t)
     CFT_CHECK(t, cand == a, "even L, right one higher by 1e-12 (inside tie_tol): want %d, got %d",
               a, cand);
     /* a central spring in a higher row at equal strain beats both (distance 0 < 2) */
-    c = h_index(10, 4, 3);
+    c = cft_h_index(10, 4, 3);
     set_strain(sim, c, 0.2);
     cand = cfi_break_candidate(sim);
     CFT_CHECK(t, cand == c, "central spring of row 3 at equal strain: want %d, got %d", c, cand);
     /* same distance in two rows: the lower row */
-    set_strain(sim, h_index(10, 4, 1), 0.2);
+    set_strain(sim, cft_h_index(10, 4, 1), 0.2);
     cand = cfi_break_candidate(sim);
-    CFT_CHECK(t, cand == h_index(10, 4, 1), "central springs of rows 1 and 3 tied: want row 1 %d, "
-              "got %d", h_index(10, 4, 1), cand);
+    CFT_CHECK(t, cand == cft_h_index(10, 4, 1), "central springs of rows 1 and 3 tied: want row 1 %d, "
+              "got %d", cft_h_index(10, 4, 1), cand);
     cft_sim_close(&w);
 
     /* even L: vertical springs of columns 4 and 5 and the adhesion spring of column 4 (all at
      * distance 1); the adhesion spring has the lowest index */
-    scene_of(&s, 10, 3);
+    cft_film_scene(&s, 10, 3);
     sim = cft_sim_open(&w, &s);
     CFT_REQUIRE(t, sim, "cf_init failed");
-    a = v_index(10, 3, 5, 1);
-    b = v_index(10, 3, 4, 1);
-    c = v_index(10, 3, 4, 0);
+    a = cft_v_index(10, 3, 5, 1);
+    b = cft_v_index(10, 3, 4, 1);
+    c = cft_v_index(10, 3, 4, 0);
     set_strain(sim, a, 0.2);
     set_strain(sim, b, 0.2);
     cand = cfi_break_candidate(sim);
@@ -396,23 +379,23 @@ static void test_mirror_pairs(cft *t)
     cft_sim_close(&w);
 
     /* odd L = 9: horizontal springs i = 3 and 4 are a mirror pair at distance 1 */
-    scene_of(&s, 9, 2);
+    cft_film_scene(&s, 9, 2);
     sim = cft_sim_open(&w, &s);
     CFT_REQUIRE(t, sim, "cf_init failed");
-    a = h_index(9, 3, 1);
-    b = h_index(9, 4, 1);
+    a = cft_h_index(9, 3, 1);
+    b = cft_h_index(9, 4, 1);
     CFT_REQUIRE(t, mirror_of(sim, a) == b, "set-up: odd mirror");
     set_strain(sim, b, 0.2);
     set_strain(sim, a, 0.2);
     cand = cfi_break_candidate(sim);
     CFT_CHECK(t, cand == a, "odd L, central pair (3,1)/(4,1): want the left %d, got %d", a, cand);
     /* the pair of row 2 too: lower row first */
-    set_strain(sim, h_index(9, 3, 2), 0.2);
-    set_strain(sim, h_index(9, 4, 2), 0.2);
+    set_strain(sim, cft_h_index(9, 3, 2), 0.2);
+    set_strain(sim, cft_h_index(9, 4, 2), 0.2);
     CFT_CHECK(t, cfi_break_candidate(sim) == a, "odd L, pairs in rows 1 and 2: want %d, got %d", a,
               cfi_break_candidate(sim));
     /* the vertical spring of the central column 4 is at distance 0: it wins */
-    c = v_index(9, 2, 4, 1);
+    c = cft_v_index(9, 2, 4, 1);
     set_strain(sim, c, 0.2);
     cand = cfi_break_candidate(sim);
     CFT_CHECK(t, cand == c, "odd L, central column vertical at equal strain: want %d, got %d", c,
@@ -430,13 +413,13 @@ static void test_undeformed_midpoint(cft *t)
     cft_sim w;
     cf_sim *sim;
     int a, b, n, cand;
-    scene_of(&s, L, H);
+    cft_film_scene(&s, L, H);
     s.S2 = 10.0; /* the tilted adhesion springs (strain sqrt(2) - 1) are no candidates */
     sim = cft_sim_open(&w, &s);
     CFT_REQUIRE(t, sim, "cf_init failed");
     for (n = L; n < sim->nodes; n++) sim->x[n] -= 1.0;
-    a = h_index(L, 3, H);
-    b = h_index(L, 4, H);
+    a = cft_h_index(L, 3, H);
+    b = cft_h_index(L, 4, H);
     set_strain(sim, a, 0.2);
     set_strain(sim, b, 0.2);
     CFT_REQUIRE(t, strain(sim, a) == strain(sim, b), "set-up: equal strains");
@@ -488,7 +471,7 @@ static void first_break_even(cft *t, int L, int H)
     cf_sim *sim;
     const cf_break_event *ev;
     int n, s0, row, i;
-    scene_of(&s, L, H);
+    cft_film_scene(&s, L, H);
     sim = run_to_first_break(t, &w, &s, 30);
     if (!sim) return;
     ev = cf_breaks(sim, &n);
@@ -531,15 +514,15 @@ static void test_first_break_odd(cft *t)
     int n, s0, left, right, row;
     double eL, eR;
     const cf_break_event *ev;
-    scene_of(&s, L, H);
+    cft_film_scene(&s, L, H);
     sim = run_to_first_break(t, &w, &s, 30);
     if (!sim) return;
     ev = cf_breaks(sim, &n);
     s0 = ev[0].spring;
     CFT_REQUIRE(t, s0 >= 0 && s0 < sim->n_horizontal, "first break %d is not horizontal", s0);
     row = s0 / (L - 1) + 1;
-    left = h_index(L, 9, row);
-    right = h_index(L, 10, row);
+    left = cft_h_index(L, 9, row);
+    right = cft_h_index(L, 10, row);
     /* CF_BREAK_ONE: nothing moved after the break, so the strains are those it was chosen on */
     eL = strain(sim, left);
     eR = strain(sim, right);
@@ -572,7 +555,7 @@ static void test_first_asymmetric_break(cft *t)
     cft_sim w;
     cf_sim *sim;
     int k = 0, found = 0;
-    scene_of(&s, 12, 3);
+    cft_film_scene(&s, 12, 3);
     sim = cft_sim_open(&w, &s);
     CFT_REQUIRE(t, sim, "cf_init failed");
     while (!found && sim->T < 60 && !sim->done) {
@@ -606,7 +589,7 @@ static void run_modes(cft *t, cf_break_mode mode, int steps, int *max_per_step, 
     cft_sim w;
     cf_sim *sim;
     int k = 0;
-    scene_of(&s, 12, 3);
+    cft_film_scene(&s, 12, 3);
     s.S2 = 0.03;
     s.breaks = mode;
     *max_per_step = 0;

@@ -13,10 +13,10 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include "runner.h"
+#include "util.h"
 
 #define GOLDEN_DIR "golden"
 #define MAX_NAMES 64
@@ -68,18 +68,6 @@ static void drop_scene_lines(char *s)
     *w = '\0';
 }
 
-static long slurp(const char *path, char *b, size_t cap)
-{
-    size_t n;
-    FILE *f = fopen(path, "rb");
-    b[0] = '\0';
-    if (!f) return -1;
-    n = fread(b, 1, cap - 1, f);
-    b[n] = '\0';
-    fclose(f);
-    return (long)n;
-}
-
 /* Print the first few lines that differ (line by line). */
 static void show_diff(const char *want, const char *got)
 {
@@ -106,7 +94,7 @@ static void test_scene(cft *t)
     int rc;
     CFT_REQUIRE(t, snprintf(path, sizeof path, GOLDEN_DIR "/%s.expected", current) < (int)sizeof path,
                 "name too long");
-    CFT_REQUIRE(t, slurp(path, expected, sizeof expected) > 0, "%s missing or empty: run "
+    CFT_REQUIRE(t, cft_slurp(path, expected, sizeof expected) > 0, "%s missing or empty: run "
                 "`make golden-update` and review the diff", path);
     CFT_REQUIRE(t, snprintf(cmd, sizeof cmd, "'%s' run " GOLDEN_DIR "/%s.scene </dev/null", cli(),
                             current) < (int)sizeof cmd, "command too long");
@@ -119,8 +107,7 @@ static void test_scene(cft *t)
     }
     actual[n] = '\0';
     rc = pclose(p);
-    CFT_CHECK(t, rc != -1 && WIFEXITED(rc) && WEXITSTATUS(rc) == 0, "%s exited with status %d",
-              cmd, rc != -1 && WIFEXITED(rc) ? WEXITSTATUS(rc) : -1);
+    CFT_CHECK(t, cft_exit_status(rc) == 0, "%s exited with status %d", cmd, cft_exit_status(rc));
     drop_scene_lines(actual);
     if (strcmp(actual, expected) != 0) {
         CFT_CHECK(t, 0, "%s: output differs from %s; actual output:", current, path);

@@ -17,16 +17,15 @@
  * force 1e-7 differ from the reference by up to ~4e-6 (L = 20) and ~7e-5 (L = 80), i.e. the
  * position error is about c * fmax with c ~ 40 (L = 20) and ~700 (L = 80). We converge to a much
  * smaller ftol and allow 3 c ftol, with c taken from the README (not from our own output). */
-#include "runner.h"
-#include "sim.h"
-
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-#define REF_DT 0.45
+#include "runner.h"
+#include "sim.h"
+#include "util.h"
 
-static int verbose(const cft *t) { return t->verbose || getenv("CFT_VERBOSE") != 0; }
+#define REF_DT 0.45
 
 typedef struct ref_pos {
     int L, H, nodes;
@@ -166,15 +165,12 @@ static int read_bonds(cft *t, const char *path, const cf_sim *sim, ref_bonds *rb
 static cf_sim *make_setup(cft_sim *sb, int L, int H, double dt)
 {
     cf_scene s;
-    int i;
-    cf_scene_default(&s);
-    s.L = L;
-    s.H = H;
+    cft_film_scene(&s, L, H);
     s.dt = dt;
     s.criterion = CF_CRIT_FORCE;
     s.max_updates = 1000000; /* 15x what L = 80 needs: a broken core fails, not hangs */
     if (!cft_sim_open(sb, &s)) return 0;
-    for (i = 0; i < L - 1; i++) sb->sim->l0[(H - 1) * (L - 1) + i] = cf_dry_length(s.b, s.r, 1);
+    cft_dry_top_row(sb->sim, cf_dry_length(s.b, s.r, 1));
     return sb->sim;
 }
 
@@ -203,7 +199,7 @@ static void relax_and_compare(cft *t, cf_sim *sim, const ref_pos *p, double ftol
               cf_status_name(st));
     CFT_CHECK(t, *diff < allow, "L%d H%d ftol %g: max position difference %.3g > %.3g allowed",
               sim->L, sim->H, ftol, *diff, allow);
-    if (verbose(t))
+    if (t->verbose)
         printf("    L%d H%d dt %g ftol %g: %lld updates in all, max |dx| %.3g (allowed %.3g)\n",
                sim->L, sim->H, sim->sc.dt, ftol, (long long)*updates, *diff, allow);
 }
@@ -237,7 +233,7 @@ static void compare_bonds(cft *t, const cf_sim *sim, const ref_bonds *rb, double
               sim->L, sim->H, *e_ours, *e_ref);
     CFT_CHECK(t, fabs(*smax_ours - *smax_ref) < sallow, "L%d H%d: max strain %.12g, reference "
               "%.12g", sim->L, sim->H, *smax_ours, *smax_ref);
-    if (verbose(t))
+    if (t->verbose)
         printf("    L%d H%d: energy %.12g (reference %.12g, |dE| %.3g), max strain %.12g "
                "(reference %.12g), max |strain or length difference| %.3g\n", sim->L, sim->H,
                *e_ours, *e_ref, fabs(*e_ours - *e_ref), *smax_ours, *smax_ref, *sdiff);
@@ -278,7 +274,7 @@ static void test_L20_H8(cft *t)
     for (n = 0; n < sim->nodes; n++)
         diff = fmax(diff, fmax(fabs(sim->x[n] - sim2->x[n]), fabs(sim->y[n] - sim2->y[n])));
     CFT_CHECK(t, diff < 2.0 * 3.0 * 40.0 * 1e-12, "dt 0.45 and dt 0.3 end %.3g apart", diff);
-    if (verbose(t)) printf("    dt 0.45 vs dt 0.3: max |dx| %.3g\n", diff);
+    if (t->verbose) printf("    dt 0.45 vs dt 0.3: max |dx| %.3g\n", diff);
     cft_sim_close(&sb2);
     cft_sim_close(&sb);
     free(p.x);

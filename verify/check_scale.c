@@ -5,11 +5,12 @@
  * history and hash, for every solver that honours k. A k that reaches only some springs, or the
  * lattice but not the slip hold or the substrate springs, or FIRE's forces but not its time
  * steps, breaks that identity. */
-#include "runner.h"
-#include "scene_file.h"
-
 #include <math.h>
 #include <string.h>
+
+#include "runner.h"
+#include "scene_file.h"
+#include "util.h"
 
 /* The run's result, break history (first 64 events) and final status. */
 typedef struct outcome {
@@ -74,9 +75,7 @@ static void check_same(cft *t, const char *what, const cf_scene *s)
 
 static void small(cf_scene *s, double k)
 {
-    cf_scene_default(s);
-    s->L = 12;
-    s->H = 3;
+    cft_small_film(s);
     s->k = k;
 }
 

@@ -12,59 +12,31 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <sys/wait.h>
 
 #include "csv.h"
 #include "exit_codes.h"
 #include "json_check.h"
 #include "runner.h"
 #include "score.h"
+#include "util.h"
 
 #define DIR CFT_TMP "/score"
 #define BIG 65536
 
 static char out[BIG], errtext[BIG];
 
-static void fresh(void)
-{
-    mkdir("build", 0777);
-    mkdir(CFT_TMP, 0777);
-    (void)system("rm -rf '" DIR "'"); /* quoted: DIR comes from the build directory's name */
-    mkdir(DIR, 0777);
-}
-
-static long slurp(const char *path, char *b)
-{
-    FILE *f = fopen(path, "rb");
-    size_t n;
-    b[0] = 0;
-    if (!f) return -1;
-    n = fread(b, 1, BIG - 1, f);
-    b[n] = 0;
-    fclose(f);
-    return (long)n;
-}
+static void fresh(void) { (void)cft_fresh_dir(DIR); }
 
 /* clayfilm score ARGS; stdout into out[], stderr into errtext[]; the exit code. */
 static int score(const char *args)
 {
     char cmd[4096];
     int rc;
-    snprintf(cmd, sizeof cmd, "%s score %s </dev/null >" DIR "/stdout.txt 2>" DIR "/stderr.txt",
-             cft_clayfilm(), args);
-    rc = system(cmd);
-    slurp(DIR "/stdout.txt", out);
-    slurp(DIR "/stderr.txt", errtext);
-    return rc != -1 && WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-}
-
-static void write_file(const char *path, const char *body)
-{
-    FILE *f = fopen(path, "wb");
-    if (!f) return;
-    fputs(body, f);
-    fclose(f);
+    snprintf(cmd, sizeof cmd, "score %s", args);
+    rc = cft_cli(DIR, cmd);
+    cft_slurp(DIR "/stdout.txt", out, sizeof out);
+    cft_slurp(DIR "/stderr.txt", errtext, sizeof errtext);
+    return rc;
 }
 
 /* The slip table's rule, written out here on its own: slip, S2 in
@@ -160,7 +132,7 @@ static void write_counts(const char *path, int h4, int h8, int h12)
     snprintf(body, sizeof body,
              "run,H,status,outcome,breaks,cracks_top,cracks_through\n"
              "0,4,ok,crack,39,%d,1\n1,8,ok,crack,72,%d,2\n2,12,ok,crack,119,%d,3\n", h4, h8, h12);
-    write_file(path, body);
+    cft_write_text(path, body);
 }
 
 #define TABLE DIR "/table.csv"
@@ -177,9 +149,9 @@ static void write_paper(void)
     table_from_rule(&tab);
     write_table(TABLE, &tab, NULL);
     write_crossover(XO, NULL, NULL);
-    write_file(XO_SPEC, xo_spec);
+    cft_write_text(XO_SPEC, xo_spec);
     write_counts(COUNTS, 9, 7, 6);
-    write_file(COUNTS_SPEC, "L = 80\nH = 4, 8, 12\n");
+    cft_write_text(COUNTS_SPEC, "L = 80\nH = 4, 8, 12\n");
 }
 
 /* The line of out[] that starts (after blanks) with `label` and, from there on, contains `and`;
@@ -294,7 +266,7 @@ static void test_missing_and_outside(cft *t)
                   row ? row : out);
     }
     /* a subset: ten cells */
-    write_file(TABLE, "run,L,H,S1,vth,S2,td,status,outcome\n");
+    cft_write_text(TABLE, "run,L,H,S1,vth,S2,td,status,outcome\n");
     {
         FILE *f = fopen(TABLE, "ab");
         int d;
@@ -332,7 +304,7 @@ static void test_bad_input_exits_2(cft *t)
     size_t i;
     fresh();
     for (i = 0; i < sizeof cases / sizeof cases[0]; i++) {
-        write_file(TABLE, cases[i].body);
+        cft_write_text(TABLE, cases[i].body);
         CFT_CHECK(t, score("--table " TABLE) == EXIT_CF_INPUT, "case %d: exit code", (int)i);
         CFT_CHECK(t, strstr(errtext, cases[i].where) && strstr(errtext, cases[i].what),
                   "case %d: want '%s' and '%s' in: %s", (int)i, cases[i].where, cases[i].what,
@@ -340,7 +312,7 @@ static void test_bad_input_exits_2(cft *t)
         CFT_CHECK(t, out[0] == 0, "case %d: a score was printed: %s", (int)i, out);
     }
     /* a failed run is not bad input */
-    write_file(TABLE, "run,L,H,S1,vth,S2,td,status,outcome\n0,20,8,0.1,inf,0.06,3,diverged,\n");
+    cft_write_text(TABLE, "run,L,H,S1,vth,S2,td,status,outcome\n0,20,8,0.1,inf,0.06,3,diverged,\n");
     CFT_CHECK(t, score("--table " TABLE) == EXIT_CF_OK && strstr(out, "td=3: diverged"),
               "failed row: %s %s", out, errtext);
     /* usage errors */
@@ -386,13 +358,13 @@ static void test_crossover_rule(cft *t)
                   "row %s: verdict %s", slip[i].row, out);
     }
     /* rows at another t_d are left out and counted; a point given twice is bad input */
-    write_file(XO_SPEC, "L = 20\nH = 8\nS1 = 0.1\nvth = 1e-4, inf\nS2 = 0.04..0.08\ntd = 1, 2\n");
-    write_file(XO, "run,vth,S2,td,status,outcome\n0,1e-4,0.06,1,ok,peel\n1,1e-4,0.06,2,ok,crack\n"
+    cft_write_text(XO_SPEC, "L = 20\nH = 8\nS1 = 0.1\nvth = 1e-4, inf\nS2 = 0.04..0.08\ntd = 1, 2\n");
+    cft_write_text(XO, "run,vth,S2,td,status,outcome\n0,1e-4,0.06,1,ok,peel\n1,1e-4,0.06,2,ok,crack\n"
                    "2,1e-4,0.065,1,ok,crack\n");
     CFT_CHECK(t, score("--crossover " XO " --spec " XO_SPEC) == EXIT_CF_OK &&
                      strstr(out, "rows at another td or vth (not scored): 1") &&
                      line_with("ours | pc |", "inside"), "td = 2 row: %s %s", out, errtext);
-    write_file(XO, "run,vth,S2,td,status,outcome\n0,1e-4,0.06,1,ok,peel\n1,1e-4,0.06,1,ok,crack\n");
+    cft_write_text(XO, "run,vth,S2,td,status,outcome\n0,1e-4,0.06,1,ok,peel\n1,1e-4,0.06,1,ok,crack\n");
     CFT_CHECK(t, score("--crossover " XO " --spec " XO_SPEC) == EXIT_CF_INPUT &&
                      strstr(errtext, "xo.csv:3: the point vth=1e-4 td=1 S2=0.06 given twice"),
               "duplicate point: %s", errtext);
@@ -418,19 +390,19 @@ static void test_counts(cft *t)
     CFT_CHECK(t, strstr(out, "counts: cracks_through") &&
                      strstr(out, "total absolute error 16 over 3 of 3 films"), "%s", out);
     /* the scene key `breaks` as a column and the result `breaks` after `status` */
-    write_file(COUNTS, "run,H,breaks,status,outcome,breaks,cracks_top\n0,4,one,ok,crack,39,9\n"
+    cft_write_text(COUNTS, "run,H,breaks,status,outcome,breaks,cracks_top\n0,4,one,ok,crack,39,9\n"
                        "1,8,until_stable,ok,crack,72,7\n2,12,one,ok,crack,119,6\n");
     CFT_CHECK(t, score("--counts " COUNTS " --spec " COUNTS_SPEC) == EXIT_CF_OK &&
                      strstr(out, "total absolute error 0 over 3 of 3 films: exact"),
               "breaks twice: %s %s", out, errtext);
-    write_file(COUNTS, "run,H,breaks,status,outcome,breaks,cracks_top\n0,4,39,ok,crack,39,9\n");
+    cft_write_text(COUNTS, "run,H,breaks,status,outcome,breaks,cracks_top\n0,4,39,ok,crack,39,9\n");
     CFT_CHECK(t, score("--counts " COUNTS " --spec " COUNTS_SPEC) == EXIT_CF_INPUT &&
                      strstr(errtext, "counts.csv:2: key 'breaks'"), "breaks = 39: %s", errtext);
     /* summaries: one printed by `clayfilm run` with its scene file, one summary.txt with the
      * scene inside; a missing film; L = 40 is another film */
-    write_file(DIR "/h4.expected", "status: ok\noutcome: crack\ncracks_top: 9\nhash: 0x1\n");
-    write_file(DIR "/h4.scene", "L = 80\nH = 4\n");
-    write_file(DIR "/h8.txt", "scene: x.scene\nstatus: ok\noutcome: crack\ncracks_top: 7\n\n"
+    cft_write_text(DIR "/h4.expected", "status: ok\noutcome: crack\ncracks_top: 9\nhash: 0x1\n");
+    cft_write_text(DIR "/h4.scene", "L = 80\nH = 4\n");
+    cft_write_text(DIR "/h8.txt", "scene: x.scene\nstatus: ok\noutcome: crack\ncracks_top: 7\n\n"
                               "# The exact scene of this run (a valid scene file):\nL = 80\nH = 8\n");
     CFT_REQUIRE(t, score("--counts " DIR "/h4.expected --spec " DIR "/h4.scene --counts " DIR
                          "/h8.txt") == EXIT_CF_OK, "%s", errtext);
@@ -438,7 +410,7 @@ static void test_counts(cft *t)
                      strstr(out, "H = 12: missing, paper 6") &&
                      strstr(out, "total absolute error 0 over 2 of 3 films: not exact"),
               "summaries: %s", out);
-    write_file(DIR "/h8bad.txt", "status: ok\noutcome: crack\ncracks_top: 7\n\nL = 80\nH = 8\nH = 9\n");
+    cft_write_text(DIR "/h8bad.txt", "status: ok\noutcome: crack\ncracks_top: 7\n\nL = 80\nH = 8\nH = 9\n");
     CFT_CHECK(t, score("--counts " DIR "/h8bad.txt") == EXIT_CF_INPUT &&
                      strstr(errtext, "h8bad.txt:7: key 'H'"), "scene line: %s", errtext);
     CFT_CHECK(t, score("--counts " DIR "/h4.expected") == EXIT_CF_INPUT &&
@@ -446,7 +418,7 @@ static void test_counts(cft *t)
     CFT_CHECK(t, score("--counts " DIR "/h4.expected --spec " DIR "/h4.scene --counts " DIR
                        "/h4.expected --spec " DIR "/h4.scene") == EXIT_CF_INPUT &&
                      strstr(errtext, "the film L=80 H=4 given twice"), "twice: %s", errtext);
-    write_file(DIR "/h4.scene", "L = 40\nH = 4\n");
+    cft_write_text(DIR "/h4.scene", "L = 40\nH = 4\n");
     CFT_CHECK(t, score("--counts " DIR "/h4.expected --spec " DIR "/h4.scene") == EXIT_CF_INPUT &&
                      strstr(errtext, "L = 40 is not the film"), "L = 40: %s", errtext);
 }
@@ -499,7 +471,7 @@ static void test_landed_golden(cft *t)
     char want[64];
     int agree = 0, rows = 0;
     fresh();
-    CFT_REQUIRE(t, slurp("golden/sweeps/slip_table_full.phase", phase) > 0, "no phase table");
+    CFT_REQUIRE(t, cft_slurp("golden/sweeps/slip_table_full.phase", phase, sizeof phase) > 0, "no phase table");
     for (p = phase; (p = strstr(p, "\nvth=")) != NULL; p++) {
         const int slip = !strncmp(p + 5, "1e-4", 4);
         const char *s2 = strstr(p, "S2=0.0"), *bar = strchr(p, '|');
@@ -577,7 +549,7 @@ static void test_csv_reader(cft *t)
     int col, got;
     FILE *f;
     fresh();
-    write_file(DIR "/a.csv", "run,breaks,status,breaks,x\r\n0,one,ok,7,1.5\n1,until_stable,"
+    cft_write_text(DIR "/a.csv", "run,breaks,status,breaks,x\r\n0,one,ok,7,1.5\n1,until_stable,"
                              "diverged,,2e-3");
     CFT_REQUIRE(t, csv_open(&r, DIR "/a.csv", NULL, err, sizeof err) == 0, "%s", err);
     CFT_CHECK(t, r.columns == 5 && csv_column(&r, "breaks", 0) == 1 &&
@@ -626,7 +598,7 @@ static void test_csv_reader(cft *t)
     CFT_CHECK(t, csv_next(&r, err, sizeof err) == 1, "c row 1");
     CFT_CHECK(t, csv_next(&r, err, sizeof err) < 0 && strstr(err, "c.csv:3: NUL byte"), "%s", err);
     csv_close(&r);
-    write_file(DIR "/d.csv", "1,2,3\n4,5,6,7\n");
+    cft_write_text(DIR "/d.csv", "1,2,3\n4,5,6,7\n");
     CFT_REQUIRE(t, csv_open(&r, DIR "/d.csv", "i,j,k", err, sizeof err) == 0, "%s", err);
     CFT_CHECK(t, csv_next(&r, err, sizeof err) == 1 && r.line == 1 && !strcmp(csv_text(&r, 2), "3"),
               "given header: data from line 1");
@@ -649,5 +621,5 @@ void suite_score(cft *t)
     cft_run(t, "score/json", CFT_QUICK, test_json);
     cft_run(t, "score/landed_golden", CFT_QUICK, test_landed_golden);
     cft_run(t, "score/paper_data", CFT_QUICK, test_paper_data);
-    cft_run(t, "csv/reader", CFT_QUICK, test_csv_reader);
+    cft_run(t, "score/csv_reader", CFT_QUICK, test_csv_reader);
 }

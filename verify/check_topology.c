@@ -12,30 +12,19 @@
  * Real runs: t_crack, t_peel and t_hcrack are set at the timestep the condition first holds and
  * never change after; the outcome follows from (t_crack, t_peel); the widths describe the
  * current state. */
-#include "runner.h"
-#include "sim.h"
-
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "runner.h"
+#include "sim.h"
+#include "util.h"
+
 static cf_sim *film(cft_sim *w, int L, int H)
 {
     cf_scene s;
-    cf_scene_default(&s);
-    s.L = L;
-    s.H = H;
+    cft_film_scene(&s, L, H);
     return cft_sim_open(w, &s);
-}
-
-static int node_of(int L, int i, int j) { return j * L + i; }
-static int h_index(int L, int i, int j) { return (j - 1) * (L - 1) + i; }
-static int v_index(int L, int H, int i, int j) { return H * (L - 1) + j * L + i; }
-
-static void brk(cf_sim *sim, int s)
-{
-    sim->broken[s] = 1;
-    sim->k[s] = 0.0;
 }
 
 /* Break the horizontal springs (c, j) for rows j = from..to: a straight vertical cut between
@@ -43,7 +32,7 @@ static void brk(cf_sim *sim, int s)
 static void cut(cf_sim *sim, int c, int from, int to)
 {
     int j;
-    for (j = from; j <= to; j++) brk(sim, h_index(sim->L, c, j));
+    for (j = from; j <= to; j++) cft_break_by_hand(sim, cft_h_index(sim->L, c, j));
 }
 
 /* Shift every sample node right of column c by dx (opens the cuts at c). */
@@ -51,7 +40,7 @@ static void open_at(cf_sim *sim, int c, double dx)
 {
     int i, j;
     for (j = 1; j <= sim->H; j++)
-        for (i = c + 1; i < sim->L; i++) sim->x[node_of(sim->L, i, j)] += dx;
+        for (i = c + 1; i < sim->L; i++) sim->x[cft_node(sim->L, i, j)] += dx;
 }
 
 typedef struct expect {
@@ -152,9 +141,9 @@ static void test_top_run(cft *t)
     cft_sim w;
     cf_sim *sim = film(&w, 10, 4);
     CFT_REQUIRE(t, sim, "cf_init failed");
-    brk(sim, h_index(10, 3, 4));
-    brk(sim, h_index(10, 4, 4));
-    brk(sim, h_index(10, 7, 4));
+    cft_break_by_hand(sim, cft_h_index(10, 3, 4));
+    cft_break_by_hand(sim, cft_h_index(10, 4, 4));
+    cft_break_by_hand(sim, cft_h_index(10, 7, 4));
     /* only the top row: clusters reach 1 row < ceil(4/2) */
     check_topo(t, "top-row openings", sim, ex(1, 0, 0, 0, 2, 0, 0, 0), 2, want);
     cft_sim_close(&w);
@@ -170,7 +159,7 @@ static void test_half_cut(cft *t)
     cut(sim, 4, 3, 4);
     {
         int i;
-        for (i = 5; i < 10; i++) sim->x[node_of(10, i, 4)] += 0.5;
+        for (i = 5; i < 10; i++) sim->x[cft_node(10, i, 4)] += 0.5;
     }
     check_topo(t, "cut through rows 3-4 of 4", sim, ex(1, 0, 0, 0, 1, 0, 1, 0), 1, want);
     cft_sim_close(&w);
@@ -203,10 +192,10 @@ static void staircase(cf_sim *sim, int with_all_steps)
     int j;
     for (j = H; j >= 1; j--) {
         const int c = 2 + (H - j); /* row 4: c = 2, row 3: c = 3, ... row 1: c = 5 */
-        brk(sim, h_index(L, c, j));
+        cft_break_by_hand(sim, cft_h_index(L, c, j));
         /* the step from row j+1 (cut at c-1) down to row j (cut at c): the vertical spring
          * from (c, j) to (c, j+1) */
-        if (j < H && (with_all_steps || j != 2)) brk(sim, v_index(L, H, c, j));
+        if (j < H && (with_all_steps || j != 2)) cft_break_by_hand(sim, cft_v_index(L, H, c, j));
     }
 }
 
@@ -236,11 +225,11 @@ static void test_dual_adjacency(cft *t)
     cf_sim *sim = film(&w, 10, 2);
     CFT_REQUIRE(t, sim, "cf_init failed");
     /* (3,2)-(4,2) and (4,1)-(5,1): their dual edges are x = 3.5 and x = 4.5, no common vertex */
-    brk(sim, h_index(10, 3, 2));
-    brk(sim, h_index(10, 4, 1));
+    cft_break_by_hand(sim, cft_h_index(10, 3, 2));
+    cft_break_by_hand(sim, cft_h_index(10, 4, 1));
     check_topo(t, "diagonal pair", sim, ex(1, 0, 0, 0, 1, 0, 2, 0), 0, 0);
     /* add the vertical (4,1)-(4,2): its dual edge y = 1.5 from x = 3.5 to 4.5 joins both */
-    brk(sim, v_index(10, 2, 4, 1));
+    cft_break_by_hand(sim, cft_v_index(10, 2, 4, 1));
     check_topo(t, "diagonal pair joined by the vertical between", sim, ex(2, 1, 0, 0, 1, 1, 1, 1),
                0, 0);
     cft_sim_close(&w);
@@ -252,9 +241,9 @@ static void test_peeled(cft *t)
     int i;
     cf_sim *sim = film(&w, 10, 4);
     CFT_REQUIRE(t, sim, "cf_init failed");
-    for (i = 0; i < 9; i++) brk(sim, v_index(10, 4, i, 0));
+    for (i = 0; i < 9; i++) cft_break_by_hand(sim, cft_v_index(10, 4, i, 0));
     check_topo(t, "9 of 10 adhesion springs broken", sim, ex(1, 0, 0, 0, 0, 0, 0, 0), 0, 0);
-    brk(sim, v_index(10, 4, 9, 0));
+    cft_break_by_hand(sim, cft_v_index(10, 4, 9, 0));
     /* peeling is not a crack, not a horizontal crack, and no cluster: adhesion springs are in
      * none */
     check_topo(t, "all adhesion springs broken", sim, ex(1, 0, 1, 0, 0, 0, 0, 0), 0, 0);
@@ -271,7 +260,7 @@ static void test_horizontal_crack(cft *t)
     int i;
     cf_sim *sim = film(&w, 10, 4);
     CFT_REQUIRE(t, sim, "cf_init failed");
-    for (i = 0; i < 10; i++) brk(sim, v_index(10, 4, i, 2)); /* rows 2 | 3 */
+    for (i = 0; i < 10; i++) cft_break_by_hand(sim, cft_v_index(10, 4, i, 2)); /* rows 2 | 3 */
     /* two pieces of 20 nodes (>= 8): cracks_pieces counts it; only one piece is on row 1, so no
      * (vertical) crack; broken vertical springs reach no row */
     check_topo(t, "horizontal cut between rows 2 and 3", sim, ex(2, 0, 0, 1, 0, 0, 0, 1), 0, 0);
@@ -280,20 +269,20 @@ static void test_horizontal_crack(cft *t)
      * substrate */
     sim = film(&w, 10, 4);
     CFT_REQUIRE(t, sim, "cf_init failed");
-    for (i = 0; i < 10; i++) brk(sim, v_index(10, 4, i, 1));
+    for (i = 0; i < 10; i++) cft_break_by_hand(sim, cft_v_index(10, 4, i, 1));
     check_topo(t, "horizontal cut between rows 1 and 2", sim, ex(2, 0, 0, 1, 0, 0, 0, 1), 0, 0);
     cft_sim_close(&w);
     /* a partial horizontal cut does not split */
     sim = film(&w, 10, 4);
     CFT_REQUIRE(t, sim, "cf_init failed");
-    for (i = 0; i < 9; i++) brk(sim, v_index(10, 4, i, 1));
+    for (i = 0; i < 9; i++) cft_break_by_hand(sim, cft_v_index(10, 4, i, 1));
     check_topo(t, "9 of 10 verticals 1|2 broken", sim, ex(1, 0, 0, 0, 0, 0, 0, 0), 0, 0);
     cft_sim_close(&w);
     /* a flake: a top corner cut off by a vertical and a horizontal cut */
     sim = film(&w, 10, 4);
     CFT_REQUIRE(t, sim, "cf_init failed");
     cut(sim, 2, 4, 4);
-    for (i = 0; i < 3; i++) brk(sim, v_index(10, 4, i, 3));
+    for (i = 0; i < 3; i++) cft_break_by_hand(sim, cft_v_index(10, 4, i, 3));
     /* the flake has 3 nodes (< 8) */
     check_topo(t, "top-corner flake", sim, ex(2, 0, 0, 1, 1, 0, 0, 0), 0, 0);
     cft_sim_close(&w);
@@ -405,18 +394,14 @@ static void completion_run(cft *t, const char *what, cf_scene *s, int steps, int
 static void test_completion_crack(cft *t)
 {
     cf_scene s;
-    cf_scene_default(&s);
-    s.L = 12;
-    s.H = 3;
+    cft_small_film(&s);
     completion_run(t, "L12 H3 crack", &s, 12, 1, 0, 0);
 }
 
 static void test_completion_peel(cft *t)
 {
     cf_scene s;
-    cf_scene_default(&s);
-    s.L = 12;
-    s.H = 3;
+    cft_small_film(&s);
     s.S2 = 0.01; /* cracks at T = 5, peels at T = 17 */
     completion_run(t, "L12 H3 S2=0.01 crack then peel", &s, 20, 1, 1, 0);
 }
@@ -424,9 +409,7 @@ static void test_completion_peel(cft *t)
 static void test_completion_hcrack(cft *t)
 {
     cf_scene s;
-    cf_scene_default(&s);
-    s.L = 10;
-    s.H = 5;
+    cft_film_scene(&s, 10, 5);
     completion_run(t, "L10 H5 crack and horizontal crack", &s, 18, 1, 0, 1);
 }
 
@@ -440,12 +423,10 @@ static void test_peel_kept(cft *t)
     cft_sim w;
     cf_sim *sim;
     int i, first_break = 0;
-    cf_scene_default(&s);
-    s.L = 12;
-    s.H = 3;
+    cft_small_film(&s);
     sim = cft_sim_open(&w, &s);
     CFT_REQUIRE(t, sim, "cf_init failed");
-    for (i = 0; i < 12; i++) brk(sim, v_index(12, 3, i, 0));
+    for (i = 0; i < 12; i++) cft_break_by_hand(sim, cft_v_index(12, 3, i, 0));
     while (sim->T < 8) {
         CFT_REQUIRE(t, cf_step(sim) == CF_OK, "cf_step T=%d", sim->T);
         if (sim->n_breaks && !first_break) first_break = sim->T;
@@ -489,9 +470,7 @@ static void test_widths_after_step(cft *t)
     cft_sim w;
     cf_sim *sim;
     int c, p, h;
-    cf_scene_default(&s);
-    s.L = 12;
-    s.H = 3;
+    cft_small_film(&s);
     sim = cft_sim_open(&w, &s);
     CFT_REQUIRE(t, sim, "cf_init failed");
     cut(sim, 5, 1, 3);
@@ -500,7 +479,7 @@ static void test_widths_after_step(cft *t)
     check_widths_now(t, "before the first timestep", sim, 0);
     CFT_REQUIRE(t, cf_step(sim) == CF_OK, "cf_step");
     CFT_REQUIRE(t, sim->n_breaks == 0, "set-up: timestep 1 broke a spring");
-    CFT_REQUIRE(t, sim->x[node_of(12, 6, 3)] - sim->x[node_of(12, 5, 3)] != 1.0,
+    CFT_REQUIRE(t, sim->x[cft_node(12, 6, 3)] - sim->x[cft_node(12, 5, 3)] != 1.0,
                 "set-up: the opening did not move");
     check_widths_now(t, "hand-made cut, after timestep 1", sim, 0);
     cft_sim_close(&w);
@@ -515,9 +494,7 @@ static void test_widths_current(cft *t)
     cft_sim w;
     cf_sim *sim;
     int nb, T_last = 0;
-    cf_scene_default(&s);
-    s.L = 12;
-    s.H = 3;
+    cft_small_film(&s);
     sim = cft_sim_open(&w, &s);
     CFT_REQUIRE(t, sim, "cf_init failed");
     /* run until the first opening exists, then two timesteps past the last break */
@@ -529,6 +506,48 @@ static void test_widths_current(cft *t)
     }
     CFT_REQUIRE(t, sim->cracks_top > 0, "no top opening by T=%d", sim->T);
     check_widths_now(t, "L12 H3 run", sim, T_last);
+    cft_sim_close(&w);
+}
+
+/* ---- peel_rule = side --------------------------------------------------------------------- */
+
+static void test_peel_side(cft *t)
+{
+    cf_scene s;
+    cft_sim w;
+    cf_sim *sim;
+    int c, p, h, i, j, rule;
+    for (rule = 0; rule < 2; rule++) {
+        const int side = rule == 1;
+        cft_small_film(&s);
+        s.peel_rule = side ? CF_PEEL_SIDE : CF_PEEL_ALL;
+        sim = cft_sim_open(&w, &s);
+        CFT_REQUIRE(t, sim != 0, "no workspace");
+        /* no crack, every adhesion spring but the rightmost broken: not peeled by either rule */
+        for (i = 0; i < sim->L - 1; i++) cft_break_by_hand(sim, sim->n_horizontal + i);
+        cfi_topology_update(sim, &c, &p, &h);
+        CFT_CHECK(t, !c && !p, "%s: one spring holds: cracked %d peeled %d", side ? "side" : "all",
+                  c, p);
+        /* a straight cut between columns 3 and 4: the left side (columns 0..3) is held by
+         * nothing, the right side by the last adhesion spring */
+        for (j = 1; j <= sim->H; j++) cft_break_by_hand(sim, (j - 1) * (sim->L - 1) + 3);
+        cfi_topology_update(sim, &c, &p, &h);
+        CFT_CHECK(t, c && p == side, "%s: left side lifted: cracked %d peeled %d, want %d",
+                  side ? "side" : "all", c, p, side);
+        /* the last adhesion spring too: peeled by both rules */
+        cft_break_by_hand(sim, sim->n_horizontal + sim->L - 1);
+        cfi_topology_update(sim, &c, &p, &h);
+        CFT_CHECK(t, p == 1, "%s: all adhesion broken, peeled %d", side ? "side" : "all", p);
+        cft_sim_close(&w);
+    }
+    /* a piece above a horizontal crack has no node in row 1: it is not a lifted side */
+    cft_small_film(&s);
+    s.peel_rule = CF_PEEL_SIDE;
+    sim = cft_sim_open(&w, &s);
+    CFT_REQUIRE(t, sim != 0, "no workspace");
+    for (i = 0; i < sim->L; i++) cft_break_by_hand(sim, sim->n_horizontal + 2 * sim->L + i); /* rows 2-3 */
+    cfi_topology_update(sim, &c, &p, &h);
+    CFT_CHECK(t, h && !p && !c, "horizontal crack: hcracked %d peeled %d cracked %d", h, p, c);
     cft_sim_close(&w);
 }
 
@@ -546,6 +565,7 @@ void suite_topology(cft *t)
     cft_run(t, "topology/small_pieces", CFT_QUICK, test_small_piece);
     cft_run(t, "topology/single_row", CFT_QUICK, test_single_row);
     cft_run(t, "topology/outcome_logic", CFT_QUICK, test_outcome);
+    cft_run(t, "topology/peel_side", CFT_QUICK, test_peel_side);
     cft_run(t, "topology/widths_follow_nodes", CFT_QUICK, test_widths_after_step);
     cft_run(t, "topology/widths_of_final_state_run", CFT_FULL, test_widths_current);
     cft_run(t, "topology/t_crack_first_timestep", CFT_FULL, test_completion_crack);

@@ -8,39 +8,22 @@
  * c = (k (len - l)) / len, f = c d (the force on the lower-index end a); per sample node
  * g = ((right - left) + up) - down, a missing spring contributing +0.0. A different order or
  * formula is caught by the bit comparison; a wrong formula also by the order-free checks. */
-#include "runner.h"
-#include "forces.h" /* white-box: the kernel, and sim.h */
-
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-static int verbose(const cft *t) { return t->verbose || getenv("CFT_VERBOSE") != 0; }
-
-static int same_bits(double a, double b) { return memcmp(&a, &b, sizeof a) == 0; }
-
-/* Fixed-seed LCG (Knuth's MMIX constants); uniform in [0, 1) from the top 53 bits. */
-static double lcg_uniform(uint64_t *s)
-{
-    *s = *s * 6364136223846793005ull + 1442695040888963407ull;
-    return (double)(*s >> 11) * (1.0 / 9007199254740992.0);
-}
+#include "forces.h" /* white-box: the kernel, and sim.h */
+#include "runner.h"
+#include "util.h"
 
 static cf_sim *make_sim(cft_sim *sb, int L, int H, double dt)
 {
     cf_scene s;
-    cf_scene_default(&s);
-    s.L = L;
-    s.H = H;
+    cft_film_scene(&s, L, H);
     s.dt = dt;
     s.criterion = CF_CRIT_FORCE;
-    if (!cft_sim_open(sb, &s)) return 0;
-    return sb->sim;
+    return cft_sim_open(sb, &s);
 }
-
-/* Canonical spring indices, from the order documented in clayfilm.h. */
-static int h_index(int L, int i, int j) { return (j - 1) * (L - 1) + i; }          /* (i,j)-(i+1,j) */
-static int v_index(int L, int H, int i, int j) { return H * (L - 1) + j * L + i; } /* (i,j)-(i,j+1) */
 
 /* Force of a spring on end a = (xa, ya) from end b, written from the spec's formula
  * k (|d| - l) d / |d| in the documented evaluation order. */
@@ -80,18 +63,18 @@ static double hand_forces(const cf_sim *sim, const double *x, const double *y, f
             double rx = 0.0, ry = 0.0, lx = 0.0, ly = 0.0, ux = 0.0, uy = 0.0, dx, dy, f2;
             int s;
             if (i < L - 1) {
-                s = h_index(L, i, j);
+                s = cft_h_index(L, i, j);
                 f(x[n], y[n], x[n + 1], y[n + 1], sim->k[s], sim->l0[s], &rx, &ry);
             }
             if (i > 0) {
-                s = h_index(L, i - 1, j);
+                s = cft_h_index(L, i - 1, j);
                 f(x[n - 1], y[n - 1], x[n], y[n], sim->k[s], sim->l0[s], &lx, &ly);
             }
             if (j < H) {
-                s = v_index(L, H, i, j);
+                s = cft_v_index(L, H, i, j);
                 f(x[n], y[n], x[n + L], y[n + L], sim->k[s], sim->l0[s], &ux, &uy);
             }
-            s = v_index(L, H, i, j - 1);
+            s = cft_v_index(L, H, i, j - 1);
             f(x[n - L], y[n - L], x[n], y[n], sim->k[s], sim->l0[s], &dx, &dy);
             fx[n] = ((rx - lx) + ux) - dx;
             fy[n] = ((ry - ly) + uy) - dy;
@@ -102,33 +85,16 @@ static double hand_forces(const cf_sim *sim, const double *x, const double *y, f
     return fmax2;
 }
 
-/* E = sum over intact springs of k (len - l)^2 / 2, from positions alone. */
-static double energy(const cf_sim *sim, const double *x, const double *y)
-{
-    double e = 0.0;
-    int s;
-    for (s = 0; s < sim->springs; s++) {
-        cf_spring_state st;
-        double dx, dy, len;
-        cf_spring_info(sim, s, &st);
-        dx = x[st.b] - x[st.a];
-        dy = y[st.b] - y[st.a];
-        len = sqrt(dx * dx + dy * dy);
-        e += 0.5 * sim->k[s] * (len - sim->l0[s]) * (len - sim->l0[s]);
-    }
-    return e;
-}
-
 /* Perturb every node by up to +-amp (substrate nodes too: they are fixed, not at the origin),
  * and give every spring a natural length in [lo, hi]. */
 static void perturb(cf_sim *sim, uint64_t seed, double amp, double lo, double hi)
 {
     int n, s;
     for (n = 0; n < sim->nodes; n++) {
-        sim->x[n] += amp * (2.0 * lcg_uniform(&seed) - 1.0);
-        sim->y[n] += amp * (2.0 * lcg_uniform(&seed) - 1.0);
+        sim->x[n] += amp * (2.0 * cft_lcg_uniform(&seed) - 1.0);
+        sim->y[n] += amp * (2.0 * cft_lcg_uniform(&seed) - 1.0);
     }
-    for (s = 0; s < sim->springs; s++) sim->l0[s] = lo + (hi - lo) * lcg_uniform(&seed);
+    for (s = 0; s < sim->springs; s++) sim->l0[s] = lo + (hi - lo) * cft_lcg_uniform(&seed);
 }
 
 /* Compare the core's forces with the hand computation: bits for every sample node, the
@@ -142,13 +108,13 @@ static void check_forces_exact(cft *t, cf_sim *sim, const char *what)
     want2 = hand_forces(sim, sim->x, sim->y, spring_force, fx, fy);
     got2 = cfi_forces(sim);
     for (n = sim->L; n < sim->nodes; n++) {
-        if (!same_bits(sim->fx[n], fx[n]) || !same_bits(sim->fy[n], fy[n])) {
+        if (!cft_same_bits(sim->fx[n], fx[n]) || !cft_same_bits(sim->fy[n], fy[n])) {
             if (bad++ < 5)
                 cft_fail(t, __FILE__, __LINE__, "%s: node %d force (%.17g, %.17g), by hand "
                          "(%.17g, %.17g)", what, n, sim->fx[n], sim->fy[n], fx[n], fy[n]);
         }
     }
-    CFT_CHECK(t, same_bits(got2, want2), "%s: cfi_forces returned max f^2 %.17g, by hand %.17g",
+    CFT_CHECK(t, cft_same_bits(got2, want2), "%s: cfi_forces returned max f^2 %.17g, by hand %.17g",
               what, got2, want2);
     free(fx);
     free(fy);
@@ -176,18 +142,18 @@ static void test_forces_L2H1(cft *t)
     cfi_forces(sim);
     /* node 2: right = horizontal, no left, no up (top row), down = adhesion 0 */
     g = ((h_x - 0.0) + 0.0) - a0x;
-    CFT_CHECK(t, same_bits(sim->fx[2], g), "node 2 fx %.17g, want %.17g", sim->fx[2], g);
+    CFT_CHECK(t, cft_same_bits(sim->fx[2], g), "node 2 fx %.17g, want %.17g", sim->fx[2], g);
     g = ((h_y - 0.0) + 0.0) - a0y;
-    CFT_CHECK(t, same_bits(sim->fy[2], g), "node 2 fy %.17g, want %.17g", sim->fy[2], g);
+    CFT_CHECK(t, cft_same_bits(sim->fy[2], g), "node 2 fy %.17g, want %.17g", sim->fy[2], g);
     /* node 3: no right, left = horizontal, down = adhesion 1 */
     g = ((0.0 - h_x) + 0.0) - a1x;
-    CFT_CHECK(t, same_bits(sim->fx[3], g), "node 3 fx %.17g, want %.17g", sim->fx[3], g);
+    CFT_CHECK(t, cft_same_bits(sim->fx[3], g), "node 3 fx %.17g, want %.17g", sim->fx[3], g);
     g = ((0.0 - h_y) + 0.0) - a1y;
-    CFT_CHECK(t, same_bits(sim->fy[3], g), "node 3 fy %.17g, want %.17g", sim->fy[3], g);
+    CFT_CHECK(t, cft_same_bits(sim->fy[3], g), "node 3 fy %.17g, want %.17g", sim->fy[3], g);
     /* the per-spring record: force on end a */
-    CFT_CHECK(t, same_bits(sim->sfx[0], h_x) && same_bits(sim->sfy[0], h_y), "sfx/sfy of spring 0");
-    CFT_CHECK(t, same_bits(sim->sfx[1], a0x) && same_bits(sim->sfy[1], a0y), "sfx/sfy of spring 1");
-    CFT_CHECK(t, same_bits(sim->sfx[2], a1x) && same_bits(sim->sfy[2], a1y), "sfx/sfy of spring 2");
+    CFT_CHECK(t, cft_same_bits(sim->sfx[0], h_x) && cft_same_bits(sim->sfy[0], h_y), "sfx/sfy of spring 0");
+    CFT_CHECK(t, cft_same_bits(sim->sfx[1], a0x) && cft_same_bits(sim->sfy[1], a0y), "sfx/sfy of spring 1");
+    CFT_CHECK(t, cft_same_bits(sim->sfx[2], a1x) && cft_same_bits(sim->sfy[2], a1y), "sfx/sfy of spring 2");
     /* the net force on the sample balances the substrate's reactions (a0, a1 act on the
      * substrate ends): an order-free check of the signs */
     CFT_CHECK(t, fabs((sim->fx[2] + sim->fx[3]) + (a0x + a1x)) < 1e-15 &&
@@ -219,13 +185,13 @@ static void test_forces_four_springs(cft *t)
     gx = ((rx - lx) + ux) - dx;
     gy = ((ry - ly) + uy) - dy;
     cfi_forces(sim);
-    CFT_CHECK(t, same_bits(sim->fx[4], gx), "node (1,1) fx %.17g, want %.17g", sim->fx[4], gx);
-    CFT_CHECK(t, same_bits(sim->fy[4], gy), "node (1,1) fy %.17g, want %.17g", sim->fy[4], gy);
+    CFT_CHECK(t, cft_same_bits(sim->fx[4], gx), "node (1,1) fx %.17g, want %.17g", sim->fx[4], gx);
+    CFT_CHECK(t, cft_same_bits(sim->fy[4], gy), "node (1,1) fy %.17g, want %.17g", sim->fy[4], gy);
     /* the order matters at this level: a different order gives different bits here, so the
      * check above really pins the documented order (if these happened to agree the data
      * would not discriminate) */
-    CFT_CHECK(t, !same_bits(gx, ((rx + ux) - lx) - dx) || !same_bits(gy, ((ry + uy) - ly) - dy) ||
-                 !same_bits(gx, rx - (lx - (ux - dx))) || !same_bits(gy, ry - (ly - (uy - dy))),
+    CFT_CHECK(t, !cft_same_bits(gx, ((rx + ux) - lx) - dx) || !cft_same_bits(gy, ((ry + uy) - ly) - dy) ||
+                 !cft_same_bits(gx, rx - (lx - (ux - dx))) || !cft_same_bits(gy, ry - (ly - (uy - dy))),
               "test data does not discriminate summation orders");
     check_forces_exact(t, sim, "L3H2");
     cft_sim_close(&sb);
@@ -245,7 +211,7 @@ static void check_forces_random(cft *t, int L, int H, uint64_t c)
         CFT_REQUIRE(t, sim, "cf_init");
         perturb(sim, 1000 + c, 0.2, 0.6, 1.1);
         for (s = 0; s < sim->springs; s++)
-            if (lcg_uniform(&seed) < 0.15) { sim->k[s] = 0.0; sim->broken[s] = 1; }
+            if (cft_lcg_uniform(&seed) < 0.15) { sim->k[s] = 0.0; sim->broken[s] = 1; }
         sprintf(what, "random L%d H%d", sim->L, sim->H);
         check_forces_exact(t, sim, what);
         fx = malloc((size_t)sim->nodes * sizeof *fx);
@@ -293,7 +259,7 @@ static void test_broken_spring_no_force(cft *t)
     fx = malloc((size_t)sim->nodes * sizeof *fx);
     fy = malloc((size_t)sim->nodes * sizeof *fy);
     CFT_REQUIRE(t, fx && fy, "malloc");
-    s = h_index(4, 1, 2); /* a middle horizontal spring */
+    s = cft_h_index(4, 1, 2); /* a middle horizontal spring */
     sim->k[s] = 0.0;
     sim->broken[s] = 1;
     cfi_forces(sim);
@@ -330,7 +296,7 @@ static void check_updates(cft *t, int L, int H, double dt, int updates, uint64_t
     CFT_REQUIRE(t, sim, "cf_init");
     if (seed) perturb(sim, seed, 0.1, 0.85, 1.0);
     else
-        for (n = 0; n < L - 1; n++) sim->l0[h_index(L, n, H)] = cf_dry_length(0.05, 1.1, 1);
+        for (n = 0; n < L - 1; n++) sim->l0[cft_h_index(L, n, H)] = cf_dry_length(0.05, 1.1, 1);
     x = malloc((size_t)sim->nodes * sizeof *x);
     y = malloc((size_t)sim->nodes * sizeof *y);
     fx = malloc((size_t)sim->nodes * sizeof *fx);
@@ -357,7 +323,7 @@ static void check_updates(cft *t, int L, int H, double dt, int updates, uint64_t
               (long long)sim->last_relax.updates, updates);
     CFT_CHECK(t, sim->updates == updates, "sim->updates = %lld", (long long)sim->updates);
     for (n = 0; n < sim->nodes; n++) {
-        if (!same_bits(sim->x[n], x[n]) || !same_bits(sim->y[n], y[n])) {
+        if (!cft_same_bits(sim->x[n], x[n]) || !cft_same_bits(sim->y[n], y[n])) {
             if (bad++ < 5)
                 cft_fail(t, __FILE__, __LINE__, "L%d H%d dt %g, %d updates: node %d at "
                          "(%.17g, %.17g), by hand (%.17g, %.17g)", L, H, dt, updates, n,
@@ -368,12 +334,12 @@ static void check_updates(cft *t, int L, int H, double dt, int updates, uint64_t
     for (n = 0; n < L; n++)
         CFT_CHECK(t, sim->x[n] == x[n] && sim->y[n] == y[n], "substrate node %d moved", n);
     /* the record, and the forces left at the final positions */
-    CFT_CHECK(t, same_bits(sim->last_relax.fmax_first, sqrt(first2)), "fmax_first %.17g, want "
+    CFT_CHECK(t, cft_same_bits(sim->last_relax.fmax_first, sqrt(first2)), "fmax_first %.17g, want "
               "%.17g", sim->last_relax.fmax_first, sqrt(first2));
-    CFT_CHECK(t, same_bits(sim->last_relax.fmax_last, sqrt(last2)), "fmax_last %.17g, want %.17g",
+    CFT_CHECK(t, cft_same_bits(sim->last_relax.fmax_last, sqrt(last2)), "fmax_last %.17g, want %.17g",
               sim->last_relax.fmax_last, sqrt(last2));
     for (n = L; n < sim->nodes; n++)
-        CFT_CHECK(t, same_bits(sim->fx[n], fx[n]) && same_bits(sim->fy[n], fy[n]),
+        CFT_CHECK(t, cft_same_bits(sim->fx[n], fx[n]) && cft_same_bits(sim->fy[n], fy[n]),
                   "force at the final positions, node %d", n);
     free(x);
     free(y);
@@ -415,24 +381,20 @@ static void check_slip(cft *t, int L, int H, cf_slip_rule rule, double vth, doub
                        int *pinned, int *moving)
 {
     cf_scene sc;
-    size_t bytes;
-    void *mem;
+    cft_sim w;
     cf_sim *sim;
     double *fx, *fy, want2, got2, dt2;
     double *x0, *y0;
     int i, n;
     cf_status st;
-    cf_scene_default(&sc);
-    sc.L = L;
-    sc.H = H;
+    cft_film_scene(&sc, L, H);
     sc.vth = vth;
     sc.slip_ky = ky;
     sc.slip_rule = rule;
     sc.dt = 0.3;
     sc.criterion = CF_CRIT_FORCE;
-    CFT_REQUIRE(t, cf_workspace_bytes(&sc, &bytes) == CF_OK, "workspace");
-    mem = malloc(bytes);
-    CFT_REQUIRE(t, mem && cf_init(&sc, mem, bytes, &sim) == CF_OK, "cf_init");
+    sim = cft_sim_open(&w, &sc);
+    CFT_REQUIRE(t, sim, "cf_init");
     perturb(sim, 4000 + (uint64_t)L, 0.1, 0.85, 1.0);
     fx = malloc((size_t)sim->nodes * sizeof *fx);
     fy = malloc((size_t)sim->nodes * sizeof *fy);
@@ -441,7 +403,7 @@ static void check_slip(cft *t, int L, int H, cf_slip_rule rule, double vth, doub
     CFT_REQUIRE(t, fx && fy && x0 && y0, "malloc");
     want2 = hand_forces(sim, sim->x, sim->y, spring_force, fx, fy);
     for (i = 0; i < L; i++) {
-        const int s = v_index(L, H, i, 0);
+        const int s = cft_v_index(L, H, i, 0);
         double ax, ay, gx, f2;
         spring_force(sim->x[i], sim->y[i], sim->x[i + L], sim->y[i + L], sim->k[s], sim->l0[s],
                      &ax, &ay);
@@ -458,11 +420,11 @@ static void check_slip(cft *t, int L, int H, cf_slip_rule rule, double vth, doub
     }
     got2 = cfi_forces(sim);
     for (n = 0; n < sim->nodes; n++)
-        CFT_CHECK(t, same_bits(sim->fx[n], fx[n]) && same_bits(sim->fy[n], fy[n]), "slip %s "
+        CFT_CHECK(t, cft_same_bits(sim->fx[n], fx[n]) && cft_same_bits(sim->fy[n], fy[n]), "slip %s "
                   "L%d: node %d force (%.17g, %.17g), by hand (%.17g, %.17g)",
                   rule == CF_SLIP_COULOMB ? "coulomb" : "gate", L, n, sim->fx[n], sim->fy[n],
                   fx[n], fy[n]);
-    CFT_CHECK(t, same_bits(got2, want2), "slip: max f^2 %.17g, by hand %.17g", got2, want2);
+    CFT_CHECK(t, cft_same_bits(got2, want2), "slip: max f^2 %.17g, by hand %.17g", got2, want2);
     /* one update moves the substrate too */
     memcpy(x0, sim->x, (size_t)sim->nodes * sizeof *x0);
     memcpy(y0, sim->y, (size_t)sim->nodes * sizeof *y0);
@@ -472,13 +434,13 @@ static void check_slip(cft *t, int L, int H, cf_slip_rule rule, double vth, doub
     CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT, "slip update: %s", cf_status_name(st));
     dt2 = sim->sc.dt * sim->sc.dt;
     for (n = 0; n < sim->nodes; n++)
-        CFT_CHECK(t, same_bits(sim->x[n], x0[n] + fx[n] * dt2) &&
-                     same_bits(sim->y[n], y0[n] + fy[n] * dt2), "slip update: node %d", n);
+        CFT_CHECK(t, cft_same_bits(sim->x[n], x0[n] + fx[n] * dt2) &&
+                     cft_same_bits(sim->y[n], y0[n] + fy[n] * dt2), "slip update: node %d", n);
     free(fx);
     free(fy);
     free(x0);
     free(y0);
-    free(mem);
+    cft_sim_close(&w);
 }
 
 static void test_slip_forces(cft *t)
@@ -492,7 +454,7 @@ static void test_slip_forces(cft *t)
     }
     CFT_CHECK(t, gp > 0 && gm > 0 && cp > 0 && cm > 0, "the data does not exercise both "
               "branches: gate %d pinned, %d moving; coulomb %d pinned, %d moving", gp, gm, cp, cm);
-    if (verbose(t)) printf("    substrate nodes: gate %d pinned, %d moving; coulomb %d pinned, "
+    if (t->verbose) printf("    substrate nodes: gate %d pinned, %d moving; coulomb %d pinned, "
                            "%d moving\n", gp, gm, cp, cm);
 }
 
@@ -510,7 +472,7 @@ static void test_force_is_minus_gradient(cft *t)
     CFT_REQUIRE(t, sim, "cf_init");
     perturb(sim, 99, 0.15, 0.6, 1.05);
     for (s = 0; s < sim->springs; s++)
-        if (lcg_uniform(&seed) < 0.1) { sim->k[s] = 0.0; sim->broken[s] = 1; }
+        if (cft_lcg_uniform(&seed) < 0.1) { sim->k[s] = 0.0; sim->broken[s] = 1; }
     cfi_forces(sim);
     for (n = sim->L; n < sim->nodes; n++) {
         for (c = 0; c < 2; c++) {
@@ -518,9 +480,9 @@ static void test_force_is_minus_gradient(cft *t)
             const double q0 = q[n], f = c == 0 ? sim->fx[n] : sim->fy[n];
             double ep, em, g;
             q[n] = q0 + h;
-            ep = energy(sim, sim->x, sim->y);
+            ep = cft_energy(sim);
             q[n] = q0 - h;
-            em = energy(sim, sim->x, sim->y);
+            em = cft_energy(sim);
             q[n] = q0;
             g = (ep - em) / (2.0 * h);
             worst = fmax(worst, fabs(f + g));
@@ -530,7 +492,7 @@ static void test_force_is_minus_gradient(cft *t)
         }
     }
     CFT_CHECK(t, fscale > 0.05, "forces too small to test (%g)", fscale);
-    if (verbose(t)) printf("    max |F + grad E| = %.3g (max |F| %.3g)\n", worst, fscale);
+    if (t->verbose) printf("    max |F + grad E| = %.3g (max |F| %.3g)\n", worst, fscale);
     cft_sim_close(&sb);
 }
 
@@ -550,11 +512,11 @@ static int energy_increases(cft *t, double dt, int count, double *e_first, doubl
     perturb(sim, 31337, 0.15, 0.7, 1.0);
     sim->sc.ftol = 1e-300;
     sim->sc.max_updates = 1;
-    prev = *e_first = energy(sim, sim->x, sim->y);
+    prev = *e_first = cft_energy(sim);
     for (u = 0; u < count; u++) {
         const cf_status st = cfi_relax(sim);
         if (st != CF_ERR_UPDATE_LIMIT) { up += count; break; } /* diverged: counts as increase */
-        e = energy(sim, sim->x, sim->y);
+        e = cft_energy(sim);
         /* rounding of E: each term (len - l)^2 / 2 carries an error of about
          * 2 eps len |len - l|, which near a minimum is large relative to E itself; the sum
          * over springs of |len - l| is at most sqrt(2 E springs) */
@@ -575,7 +537,7 @@ static void test_energy_descent(cft *t)
         const int up = energy_increases(t, dts[i], 1500, &e0, &e1);
         CFT_CHECK(t, up == 0, "dt = %g: energy increased in %d of 1500 updates", dts[i], up);
         CFT_CHECK(t, e1 < e0, "dt = %g: energy did not decrease (%.6g -> %.6g)", dts[i], e0, e1);
-        if (verbose(t)) printf("    dt %g: E %.6g -> %.6g after 1500 updates\n", dts[i], e0, e1);
+        if (t->verbose) printf("    dt %g: E %.6g -> %.6g after 1500 updates\n", dts[i], e0, e1);
     }
     /* control: above the limit of this lattice (its largest Hessian eigenvalue is about 3.7,
      * so dt^2 = 0.64 > 2/3.7) the same check must see the energy go up */
@@ -583,7 +545,7 @@ static void test_energy_descent(cft *t)
         double e0 = 0.0, e1 = 0.0; /* set by energy_increases (gcc -O3 cannot see it) */
         const int up = energy_increases(t, 0.8, 1500, &e0, &e1);
         CFT_CHECK(t, up > 0, "dt = 0.8: energy never increased: the descent check has no teeth");
-        if (verbose(t)) printf("    control dt 0.8: energy increased in %d updates\n", up);
+        if (t->verbose) printf("    control dt 0.8: energy increased in %d updates\n", up);
     }
 }
 

@@ -1,5 +1,6 @@
-/* runner.c - main() of build/cftest: parses --tier/--filter, runs every suite, prints a line per
- * test with its time, and closes with "N passed, N failed". Exit 0 only when nothing failed. */
+/* runner.c - main() of build/cftest: parses --tier/--filter/--list, runs every suite of
+ * CFT_SUITES, prints a line per test with its time, and closes with "N passed, N failed". Exit 0
+ * only when nothing failed. It also holds the naming rule of tests (runner.h, cft_run). */
 #define _POSIX_C_SOURCE 200809L /* clock_gettime */
 #include "runner.h"
 
@@ -9,7 +10,21 @@
 #include <time.h>
 #include <unistd.h>
 
-static double now_seconds(void)
+#define CFT_SUITE_ROW(name) {#name, suite_##name},
+const cft_suite cft_suites[] = {CFT_SUITES(CFT_SUITE_ROW)};
+#undef CFT_SUITE_ROW
+const int cft_suite_count = (int)(sizeof cft_suites / sizeof cft_suites[0]);
+
+/* Tests the naming rule lets through although they break it: each is a rename that the owner of
+ * its file still has to make (docs/verification.md, "The runner"). Empty this table; never add
+ * to it. */
+static const struct {
+    const char *file, *name;
+} misnamed_for_now[] = {
+    {"check_sweep.c", "svg/final_state"},
+};
+
+double cft_now(void)
 {
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
@@ -28,24 +43,57 @@ void cft_fail(cft *t, const char *file, int line, const char *fmt, ...)
     fputc('\n', stdout);
 }
 
-void cft_run(cft *t, const char *name, cft_tier tier, void (*fn)(cft *))
+int cft_misnamed(const char *file, const char *suite, const char *name, char *why, size_t n)
 {
+    const char *base = strrchr(file, '/');
+    size_t len, i;
+    base = base ? base + 1 : file;
+    for (i = 0; i < sizeof misnamed_for_now / sizeof misnamed_for_now[0]; i++)
+        if (!strcmp(base, misnamed_for_now[i].file) && !strcmp(name, misnamed_for_now[i].name))
+            return 0;
+    len = strlen(base);
+    if (strncmp(base, "check_", 6) || len < 9 || strcmp(base + len - 2, ".c")) {
+        snprintf(why, n, "registered in %s, not in a verify/check_SUITE.c", file);
+        return 1;
+    }
+    len -= 8; /* the suite's name: base without "check_" and ".c" */
+    if (suite && (strlen(suite) != len || strncmp(suite, base + 6, len))) {
+        snprintf(why, n, "suite_%s registers tests in %s: a suite lives in check_%s.c", suite,
+                 file, suite);
+        return 1;
+    }
+    if (strncmp(name, base + 6, len) || name[len] != '/' || name[len + 1] == '\0') {
+        snprintf(why, n, "registered in %s, so its name must be %.*s/NAME", file, (int)len,
+                 base + 6);
+        return 1;
+    }
+    return 0;
+}
+
+void cft_run_in(cft *t, const char *file, const char *name, cft_tier tier, void (*fn)(cft *))
+{
+    char why[512];
     double t0;
     if (tier > t->tier) return;
     if (t->filter && !strstr(name, t->filter)) return;
+    if (cft_misnamed(file, t->suite, name, why, sizeof why)) {
+        t->failed++;
+        printf("FAIL %-48s misnamed: %s\n", name, why);
+        return;
+    }
     if (t->list) {
         printf("%-5s %s\n", tier == CFT_QUICK ? "quick" : "full", name);
         return;
     }
     t->current_failed = 0;
-    t0 = now_seconds();
+    t0 = cft_now();
     fn(t);
     if (t->current_failed == 0) {
         t->passed++;
-        printf("ok   %-48s %8.3f s\n", name, now_seconds() - t0);
+        printf("ok   %-48s %8.3f s\n", name, cft_now() - t0);
     } else {
         t->failed++;
-        printf("FAIL %-48s %8.3f s (%d failed checks)\n", name, now_seconds() - t0,
+        printf("FAIL %-48s %8.3f s (%d failed checks)\n", name, cft_now() - t0,
                t->current_failed);
     }
     fflush(stdout);
@@ -79,15 +127,18 @@ static void usage(void)
 {
     puts("usage: cftest [--tier quick|full] [--filter SUBSTRING] [--list]\n"
          "Runs the clayfilm test suites from the repository root; ends with 'N passed, N failed'.\n"
-         "--list prints TIER NAME for each test (of every tier unless --tier is given), runs none.");
+         "--list prints TIER NAME for each test (of every tier unless --tier is given), runs none.\n"
+         "CFT_VERBOSE=1 in the environment makes tests print the figures they check.");
 }
 
 int main(int argc, char **argv)
 {
     cft t;
+    const char *verbose = getenv("CFT_VERBOSE");
     int i, tier_given = 0;
     memset(&t, 0, sizeof t);
     t.tier = CFT_QUICK;
+    t.verbose = verbose && verbose[0];
     for (i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--tier") && i + 1 < argc) {
             const char *v = argv[++i];
@@ -109,25 +160,12 @@ int main(int argc, char **argv)
         }
     }
     if (t.list && !tier_given) t.tier = CFT_FULL; /* --list alone lists every tier */
-    suite_drying(&t);
-    suite_verlet(&t);
-    suite_convergence(&t);
-    suite_reference(&t);
-    suite_fracture(&t);
-    suite_topology(&t);
-    suite_engine(&t);
-    suite_api(&t);
-    suite_scene(&t);
-    suite_cli(&t);
-    suite_golden(&t);
-    suite_sweep(&t);
-    suite_solvers(&t);
-    suite_readings(&t);
-    suite_scale(&t);
-    suite_checkpoint(&t);
-    suite_figures(&t);
-    suite_score(&t);
-    if (t.list) return 0;
+    for (i = 0; i < cft_suite_count; i++) {
+        t.suite = cft_suites[i].name;
+        cft_suites[i].run(&t);
+    }
+    t.suite = NULL;
+    if (t.list) return t.failed == 0 ? 0 : 1;
     printf("%d passed, %d failed\n", t.passed, t.failed);
     return t.failed == 0 && t.passed > 0 ? 0 : 1;
 }

@@ -1,8 +1,10 @@
 /* runner.h - the in-house test runner: one binary, tiers, a name filter, time per test, and the
- * closing line "N passed, N failed". Small on purpose: the same suite must run on small targets. */
+ * closing line "N passed, N failed". Small on purpose: the same suite must run on small targets.
+ * Helpers that several test files share are in util.h. */
 #ifndef CF_RUNNER_H
 #define CF_RUNNER_H
 
+#include <stddef.h>
 #include <stdio.h>
 
 #include "clayfilm.h"
@@ -14,12 +16,20 @@ typedef struct cft {
     cft_tier tier;      /* the tier being run: quick runs only quick tests, full runs both */
     int passed, failed;
     int current_failed; /* assertions failed in the running test */
-    int verbose;
+    int verbose;        /* CFT_VERBOSE is set: tests print the figures they check */
     int list;           /* --list: print "TIER NAME" for each test instead of running it */
+    const char *suite;  /* the suite whose tests are being registered */
 } cft;
 
-/* Run fn as test `name` if it belongs to the tier and matches the filter. */
-void cft_run(cft *t, const char *name, cft_tier tier, void (*fn)(cft *));
+/* Run fn as test `name` if it belongs to the tier and matches the filter. The name must follow
+ * the file: a test registered in verify/check_X.c is "X/something" (so --filter X/ runs exactly
+ * that file's tests); one that does not is counted as failed, with the reason, and not run. */
+#define cft_run(t, name, tier, fn) cft_run_in((t), __FILE__, (name), (tier), (fn))
+void cft_run_in(cft *t, const char *file, const char *name, cft_tier tier, void (*fn)(cft *));
+
+/* 0 when test `name`, registered in source `file` while suite `suite` runs (NULL: not known),
+ * follows the naming rule above; otherwise 1 with the reason in why[n]. */
+int cft_misnamed(const char *file, const char *suite, const char *name, char *why, size_t n);
 
 /* Record a failed assertion (used by the macros). */
 void cft_fail(cft *t, const char *file, int line, const char *fmt, ...);
@@ -31,6 +41,9 @@ void cft_fail(cft *t, const char *file, int line, const char *fmt, ...);
 /* CFT_REQUIRE: like CFT_CHECK but returns from the test function on failure. */
 #define CFT_REQUIRE(t, cond, ...) \
     do { if (!(cond)) { cft_fail((t), __FILE__, __LINE__, __VA_ARGS__); return; } } while (0)
+
+/* Seconds on a monotonic clock. */
+double cft_now(void);
 
 /* A simulation in a heap workspace of exactly the size cf_workspace_bytes reports, for tests
  * that need a cf_sim: open returns w->sim, or NULL (w left empty) when the scene is rejected or
@@ -57,24 +70,43 @@ const char *cft_clayfilm(void);
 #define CFT_TMP "build/test-tmp"
 #endif
 
-/* The suites; each registers its tests with cft_run(). One file per suite in verify/. */
-void suite_drying(cft *t);
-void suite_verlet(cft *t);
-void suite_convergence(cft *t);
-void suite_reference(cft *t);
-void suite_fracture(cft *t);
-void suite_topology(cft *t);
-void suite_engine(cft *t);
-void suite_api(cft *t);
-void suite_scene(cft *t);
-void suite_cli(cft *t);
-void suite_golden(cft *t);
-void suite_sweep(cft *t);
-void suite_solvers(cft *t);
-void suite_readings(cft *t);
-void suite_scale(cft *t);
-void suite_checkpoint(cft *t);
-void suite_figures(cft *t);
-void suite_score(cft *t);
+/* The suites, in the order they run: suite X is suite_X() of verify/check_X.c, and its tests are
+ * named X/... (one list: the declarations below and the runner's table are made from it). */
+#define CFT_SUITES(X) \
+    X(drying)         \
+    X(verlet)         \
+    X(convergence)    \
+    X(reference)      \
+    X(fracture)       \
+    X(topology)       \
+    X(engine)         \
+    X(slip)           \
+    X(api)            \
+    X(scene)          \
+    X(cli)            \
+    X(golden)         \
+    X(sweep)          \
+    X(flow)           \
+    X(fire)           \
+    X(cg)             \
+    X(newton)         \
+    X(scale)          \
+    X(checkpoint)     \
+    X(figures)        \
+    X(score)          \
+    X(runner)
+
+#define CFT_DECLARE_SUITE(name) void suite_##name(cft *t);
+CFT_SUITES(CFT_DECLARE_SUITE)
+#undef CFT_DECLARE_SUITE
+
+typedef struct cft_suite {
+    const char *name;
+    void (*run)(cft *t);
+} cft_suite;
+
+/* The table made from CFT_SUITES, and its length. */
+extern const cft_suite cft_suites[];
+extern const int cft_suite_count;
 
 #endif

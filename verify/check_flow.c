@@ -1,0 +1,772 @@
+/* check_flow.c - suite "flow": solvers flow and flow2 (src/core/relax_flow.c) against the
+ * paper's scheme, which is their reference. flow_m = 1 must be the paper's run bit for bit;
+ * longer steps must end each relaxation near where the paper's ends (bounds from
+ * `make bench-solvers`, docs/performance.md) and break the same springs at the same timesteps on
+ * the golden scenes, also with the other readings of the relaxation (stagnation_rel,
+ * fixed_updates, slip on the bottom row); a relaxation the paper stops after one update must be
+ * the paper's exactly; max_updates caps evaluations; a step the solver cannot take is refused on
+ * flow_m with the bound. White box through sim.h (positions, break history, relaxation record). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "runner.h"
+#include "scene_file.h"
+#include "util.h"
+
+/* The paper scheme and `solver` (flow or flow2, flow_m = m) on golden scene `name`, timestep by
+ * timestep. *dx gets the max position difference after any timestep while the histories
+ * agreed; returns 1 when the whole break history (and the number of timesteps) is the paper's.
+ * evals: the flow run's. */
+static int compare_runs_solver(cft *t, const char *name, cf_solver solver, int m, double *dx,
+                               int64_t *evals_paper, int64_t *evals_flow)
+{
+    cf_scene s, f;
+    cft_sim a, b;
+    cf_status sa = CF_OK, sb = CF_OK;
+    int same = 1;
+    *dx = 0.0;
+    if (cft_load_golden(name, &s)) {
+        CFT_CHECK(t, 0, "%s: cannot load", name);
+        return 0;
+    }
+    f = s;
+    f.solver = solver;
+    f.flow_m = m;
+    if (!cft_sim_open(&a, &s) || !cft_sim_open(&b, &f)) {
+        CFT_CHECK(t, 0, "%s: init failed", name);
+        cft_sim_close(&a);
+        return 0;
+    }
+    while (sa == CF_OK && !cf_done(a.sim)) {
+        sa = cf_step(a.sim);
+        if (sb == CF_OK && !cf_done(b.sim))
+            sb = cf_step(b.sim);
+        else
+            same = 0;
+        same = same && sa == CF_OK && sb == CF_OK && cft_same_breaks(a.sim, b.sim);
+        if (same) {
+            const double d = cft_max_dx(a.sim, b.sim);
+            if (d > *dx) *dx = d;
+        }
+    }
+    same = same && sa == CF_OK && sb == CF_OK && cf_done(b.sim) && a.sim->T == b.sim->T;
+    *evals_paper = a.sim->updates;
+    *evals_flow = b.sim->updates;
+    cft_sim_close(&a);
+    cft_sim_close(&b);
+    return same;
+}
+
+static int compare_runs(cft *t, const char *name, int m, double *dx, int64_t *evals_paper,
+                        int64_t *evals_flow)
+{
+    return compare_runs_solver(t, name, CF_SOLVER_FLOW, m, dx, evals_paper, evals_flow);
+}
+
+/* flow_m = 1: every step is a paper update and the stop test is the paper's, so the run is the
+ * paper scheme's bit for bit (hash of golden/small_stagnation.expected). */
+static void test_m1_is_paper(cft *t)
+{
+    cf_scene s;
+    cft_sim r;
+    cf_result res;
+    CFT_REQUIRE(t, cft_load_golden("small_stagnation", &s) == 0, "cannot load small_stagnation");
+    s.solver = CF_SOLVER_FLOW;
+    s.flow_m = 1;
+    CFT_REQUIRE(t, cft_sim_open(&r, &s), "init");
+    CFT_CHECK(t, cf_run(r.sim) == CF_OK, "run failed");
+    cf_result_get(r.sim, &res);
+    CFT_CHECK(t, res.hash == 0x64ea3be28abc2626ull && res.updates == 2409132,
+              "flow_m = 1: hash %016llx, %lld updates; the paper's: 64ea3be28abc2626, 2409132",
+              (unsigned long long)res.hash, (long long)res.updates);
+    cft_sim_close(&r);
+}
+
+/* The first relaxation (T = 1) of the small film: flow with flow_m = 10 must end within the
+ * measured bound of the paper's end (1.1e-5 over the whole run; dx is linear in m, the Euler
+ * error of the longer step) and use about a tenth of its force evaluations. A step of m^2 dt^2
+ * or of dt^2, or a stop threshold not scaled with the step, misses one of the two. */
+static void test_step_scaling(cft *t)
+{
+    cf_scene s, f;
+    cft_sim a, b;
+    double dx, ratio;
+    cft_small_film(&s);
+    f = s;
+    f.solver = CF_SOLVER_FLOW;
+    f.flow_m = 10;
+    CFT_REQUIRE(t, cft_sim_open(&a, &s) && cft_sim_open(&b, &f), "init");
+    CFT_REQUIRE(t, cf_step(a.sim) == CF_OK && cf_step(b.sim) == CF_OK, "step failed");
+    dx = cft_max_dx(a.sim, b.sim);
+    ratio = (double)a.sim->last_relax.updates / (double)b.sim->last_relax.updates;
+    if (t->verbose)
+        printf("    T=1: paper %lld updates, flow:10 %lld steps (ratio %.2f), dx %.3e\n",
+               (long long)a.sim->last_relax.updates, (long long)b.sim->last_relax.updates, ratio,
+               dx);
+    CFT_CHECK(t, dx > 0.0 && dx < 2e-5, "T=1 endpoint dx %.3e, want (0, 2e-5)", dx);
+    CFT_CHECK(t, ratio > 8.0 && ratio < 11.0, "paper/flow evaluations %.2f, want about 10", ratio);
+    cft_sim_close(&a);
+    cft_sim_close(&b);
+}
+
+/* Late in a run the paper's stagnation test stops after a single update; flow's first step is
+ * one paper update, so such relaxations must stay bit-identical: from the same state at T = 135
+ * (both solvers the paper's until then; from T = 136 to the end at T = 159 the paper relaxes
+ * with one update per timestep), every such timestep. */
+static void test_single_update_exact(cft *t)
+{
+    cf_scene s;
+    cft_sim a, b;
+    int steps = 0, single = 0;
+    cft_small_film(&s);
+    CFT_REQUIRE(t, cft_sim_open(&a, &s) && cft_sim_open(&b, &s), "init");
+    while (a.sim->T < 135 && cf_step(a.sim) == CF_OK && cf_step(b.sim) == CF_OK) {}
+    CFT_REQUIRE(t, a.sim->T == 135 && b.sim->T == 135, "did not reach T = 135");
+    b.sim->sc.solver = CF_SOLVER_FLOW; /* white-box: switch solver mid-run */
+    b.sim->sc.flow_m = 1000;
+    while (!cf_done(a.sim) && cf_step(a.sim) == CF_OK && cf_step(b.sim) == CF_OK) {
+        steps++;
+        if (a.sim->last_relax.updates != 1) break;
+        single++;
+        CFT_CHECK(t, b.sim->last_relax.updates == 1 && cft_max_dx(a.sim, b.sim) == 0.0,
+                  "T=%d: paper 1 update, flow %lld steps, dx %.3e", a.sim->T,
+                  (long long)b.sim->last_relax.updates, cft_max_dx(a.sim, b.sim));
+    }
+    CFT_CHECK(t, single >= 20, "only %d single-update relaxations after T = 135 (of %d)", single,
+              steps);
+    cft_sim_close(&a);
+    cft_sim_close(&b);
+}
+
+/* The break history on golden scenes at the default flow_m, and the endpoint error within the
+ * measured bound (docs/performance.md: max dx over every timestep <= 2.3e-4 at flow_m = 100 on
+ * the small and L = 20 scenes). */
+static void check_golden(cft *t, const char *name, int m, double bound, int speedup)
+{
+    double dx;
+    int64_t ep, ef;
+    const int same = compare_runs(t, name, m, &dx, &ep, &ef);
+    if (t->verbose)
+        printf("    %s flow:%d: history %s, dx %.3e, evaluations %lld vs %lld\n", name, m,
+               same ? "same" : "DIFFERS", dx, (long long)ef, (long long)ep);
+    CFT_CHECK(t, same, "%s, flow_m = %d: break history differs from the paper scheme's", name, m);
+    CFT_CHECK(t, dx < bound, "%s, flow_m = %d: endpoint dx %.3e above the bound %.1e", name, m, dx,
+              bound);
+    CFT_CHECK(t, ef * speedup < ep, "%s: flow %lld evaluations, paper %lld: not %dx fewer", name,
+              (long long)ef, (long long)ep, speedup);
+}
+
+static void test_golden_small(cft *t) { check_golden(t, "small_stagnation", 100, 3e-4, 50); }
+
+static void test_golden_quick_set(cft *t)
+{
+    static const char *const names[] = {"small_slip",    "small_until_stable", "small_peel_first",
+                                        "small_options", "l10h5_hcrack",       "l20h8_first"};
+    int i;
+    for (i = 0; i < (int)(sizeof names / sizeof names[0]); i++)
+        check_golden(t, names[i], 100, 1e-3, 50);
+}
+
+/* The paper's crack-count films (golden/paper_L80_H*.scene, hours of paper-scheme CPU in CI)
+ * through flow_m = 100: every count, time and the break total must equal the paper scheme's
+ * golden output (golden/paper_L80_H*.expected, made by `make golden-update`), and the crack
+ * widths agree within 2e-3 spacings (flow's positions are within ~4e-4 of the paper's). */
+static const char *expected_value(const char *text, const char *key, char *buf, size_t n)
+{
+    const size_t klen = strlen(key);
+    const char *p = text;
+    while (p && *p) {
+        if (!strncmp(p, key, klen) && p[klen] == ':' && p[klen + 1] == ' ') {
+            size_t i = 0;
+            p += klen + 2;
+            while (p[i] && p[i] != '\n' && i + 1 < n) {
+                buf[i] = p[i];
+                i++;
+            }
+            buf[i] = '\0';
+            return buf;
+        }
+        p = strchr(p, '\n');
+        if (p) p++;
+    }
+    return NULL;
+}
+
+static void test_paper_l80(cft *t)
+{
+    static const char *const names[] = {"paper_L80_H4", "paper_L80_H8", "paper_L80_H12"};
+    static const char *const keys[] = {"outcome", "t_crack", "t_peel", "t_hcrack", "breaks",
+                                       "pieces", "cracks_top", "cracks_through", "cracks_half",
+                                       "cracks_pieces"};
+    int i, k;
+    for (i = 0; i < 3; i++) {
+        char path[256], text[4096], want[1024], got[64];
+        const double *w;
+        cf_scene s;
+        cf_result r;
+        cft_sim a;
+        FILE *f;
+        size_t len;
+        int n, ok = 1;
+        snprintf(path, sizeof path, "golden/%s.expected", names[i]);
+        f = fopen(path, "r");
+        CFT_REQUIRE(t, f != NULL, "cannot read %s", path);
+        len = fread(text, 1, sizeof text - 1, f);
+        fclose(f);
+        text[len] = '\0';
+        CFT_REQUIRE(t, cft_load_golden(names[i], &s) == 0, "cannot load %s", names[i]);
+        s.solver = CF_SOLVER_FLOW;
+        s.flow_m = 100;
+        CFT_REQUIRE(t, cft_sim_open(&a, &s), "init");
+        CFT_REQUIRE(t, cf_run(a.sim) == CF_OK, "%s: flow run failed", names[i]);
+        cf_result_get(a.sim, &r);
+        for (k = 0; k < (int)(sizeof keys / sizeof keys[0]); k++) {
+            const int v[] = {0, r.t_crack, r.t_peel, r.t_hcrack, r.breaks, r.pieces,
+                             r.cracks_top, r.cracks_through, r.cracks_half, r.cracks_pieces};
+            if (k == 0) snprintf(got, sizeof got, "%s", cf_outcome_name(r.outcome));
+            else snprintf(got, sizeof got, "%d", v[k]);
+            if (!expected_value(text, keys[k], want, sizeof want) || strcmp(want, got)) {
+                cft_fail(t, __FILE__, __LINE__, "%s flow:100: %s %s, the paper scheme's %s",
+                         names[i], keys[k], got, expected_value(text, keys[k], want, sizeof want)
+                                                     ? want : "(missing)");
+                ok = 0;
+            }
+        }
+        w = cf_crack_widths(a.sim, &n);
+        if (expected_value(text, "widths", want, sizeof want)) {
+            char *p = want, *end;
+            int j;
+            for (j = 0; j < n; j++, p = end) {
+                const double e = strtod(p, &end);
+                if (end == p || fabs(e - w[j]) > 2e-3) {
+                    cft_fail(t, __FILE__, __LINE__, "%s flow:100: width %d is %.6f, paper %s",
+                             names[i], j, w[j], end == p ? "(missing)" : "differs by > 2e-3");
+                    ok = 0;
+                    break;
+                }
+            }
+            if (j == n) {
+                strtod(p, &end);
+                CFT_CHECK(t, end == p, "%s: the paper has more widths than flow's %d", names[i], n);
+            }
+        } else {
+            CFT_CHECK(t, n == 0, "%s: flow has %d widths, the paper none", names[i], n);
+        }
+        if (t->verbose && ok)
+            printf("    %s flow:100: %d top openings, %d breaks: the paper scheme's\n", names[i],
+                   r.cracks_top, r.breaks);
+        cft_sim_close(&a);
+    }
+}
+
+/* What flow cannot take is a range error naming the field: a step beyond the monotone-decay
+ * bound for stagnation (8 dt^2 flow_m <= 1: 5000 at dt = 0.005), beyond stability for force,
+ * the relative stagnation reading, fixed updates, slip on the bottom row. */
+static void test_rejects(cft *t)
+{
+    cf_scene s;
+    const char *field, *why;
+    char err[512];
+    cf_scene_default(&s);
+    s.solver = CF_SOLVER_FLOW;
+    s.flow_m = 5000;
+    CFT_CHECK(t, cf_scene_validate(&s, &field, &why) == CF_OK, "flow_m = 5000 rejected: %s", why);
+    s.flow_m = 5001;
+    CFT_CHECK(t, cf_scene_validate(&s, &field, &why) == CF_ERR_RANGE && !strcmp(field, "flow_m"),
+              "flow_m = 5001 (8 dt^2 m > 1) accepted");
+    s.criterion = CF_CRIT_FORCE; /* stable up to 8 dt^2 m < 2 */
+    CFT_CHECK(t, cf_scene_validate(&s, 0, 0) == CF_OK, "force, flow_m = 5001 rejected");
+    s.flow_m = 10000;
+    CFT_CHECK(t, cf_scene_validate(&s, &field, 0) == CF_ERR_RANGE && !strcmp(field, "flow_m"),
+              "force, flow_m = 10000 (8 dt^2 m = 2) accepted");
+    cf_scene_default(&s);
+    s.solver = CF_SOLVER_FLOW;
+    s.vth = 1e-4;
+    s.slip_ky = 10.0; /* bound 12: 3333 */
+    s.flow_m = 3334;
+    CFT_CHECK(t, cf_scene_validate(&s, &field, 0) == CF_ERR_RANGE && !strcmp(field, "flow_m"),
+              "slip_ky = 10, flow_m = 3334 accepted");
+    s.flow_m = 0;
+    CFT_CHECK(t, cf_scene_validate(&s, &field, 0) == CF_ERR_RANGE && !strcmp(field, "flow_m"),
+              "flow_m = 0 accepted");
+    /* the other readings are flow's too (scene.c), with the monotone-decay bound on flow_m
+     * for stagnation_rel and fixed_updates, as for stagnation */
+    cf_scene_default(&s);
+    s.solver = CF_SOLVER_FLOW;
+    s.criterion = CF_CRIT_STAGNATION_REL;
+    CFT_CHECK(t, cf_scene_validate(&s, 0, 0) == CF_OK, "flow with stagnation_rel rejected");
+    s.flow_m = 5001;
+    CFT_CHECK(t, cf_scene_validate(&s, &field, 0) == CF_ERR_RANGE && !strcmp(field, "flow_m"),
+              "stagnation_rel, flow_m = 5001 accepted");
+    s.flow_m = 100;
+    s.criterion = CF_CRIT_FORCE;
+    s.fixed_updates = 10;
+    CFT_CHECK(t, cf_scene_validate(&s, 0, 0) == CF_OK, "flow with fixed_updates rejected");
+    s.flow_m = 5001;
+    CFT_CHECK(t, cf_scene_validate(&s, &field, 0) == CF_ERR_RANGE && !strcmp(field, "flow_m"),
+              "fixed_updates, flow_m = 5001 accepted");
+    s.flow_m = 100;
+    s.criterion = CF_CRIT_STAGNATION;
+    s.fixed_updates = 0;
+    s.slip_site = CF_SLIP_BOTTOM;
+    CFT_CHECK(t, cf_scene_validate(&s, 0, 0) == CF_OK, "flow with slip_site = bottom rejected");
+    /* through the scene file: line and key in the message */
+    cf_scene_default(&s);
+    CFT_CHECK(t,
+              scene_parse_text("solver = flow\nflow_m = 6000\n", "t.scene", &s, err, sizeof err) !=
+                      0 &&
+                  strstr(err, "flow_m") && strstr(err, "<= 1"),
+              "scene file with flow_m = 6000: '%s'", err);
+    cf_scene_default(&s);
+    CFT_CHECK(t,
+              scene_parse_text("solver = flow\nflow_m = 50\n", "t.scene", &s, err, sizeof err) ==
+                      0 &&
+                  s.solver == CF_SOLVER_FLOW && s.flow_m == 50,
+              "solver = flow, flow_m = 50: '%s'", err);
+}
+
+/* Criterion force (equilibrium each timestep) with flow: Euler at a fixed step up to the
+ * stability bound. golden/small_force (dt = 0.2, so 8 dt^2 flow_m < 2 allows flow_m <= 6) must
+ * break the same springs as the paper scheme, with 5x fewer evaluations (6x at best). */
+static void test_force_criterion(cft *t) { check_golden(t, "small_force", 6, 1e-3, 5); }
+
+/* ---- flow2: flow with second-order steps (relax_flow.c) ---------------------------------- */
+
+/* T = 1 of the small film (stagnation): flow2 with flow_m = 100 must end within 1e-7 of the
+ * paper's end point (measured 5.6e-9; flow at the same flow_m: 3.8e-5), with about twice flow's
+ * evaluations (two per step: measured 1672 against 831). Euler steps (c = 0), a wrong c, or a
+ * predictor not from the step's start miss the bound; flow_m = 1 is the paper's run bit for
+ * bit. The workspace grows by 4 node arrays for flow2 only. */
+static void test_flow2_second_order(cft *t)
+{
+    cf_scene s, f, g;
+    cft_sim a, b, c;
+    double dx2, dx1;
+    size_t wp, w2, wf;
+    cf_result res;
+    cft_small_film(&s);
+    f = s;
+    f.solver = CF_SOLVER_FLOW2;
+    f.flow_m = 100;
+    g = f;
+    g.solver = CF_SOLVER_FLOW;
+    CFT_REQUIRE(t, cft_sim_open(&a, &s) && cft_sim_open(&b, &f) && cft_sim_open(&c, &g), "init");
+    CFT_REQUIRE(t, cf_step(a.sim) == CF_OK && cf_step(b.sim) == CF_OK && cf_step(c.sim) == CF_OK,
+                "step failed");
+    dx2 = cft_max_dx(a.sim, b.sim);
+    dx1 = cft_max_dx(a.sim, c.sim);
+    if (t->verbose)
+        printf("    T=1: paper %lld updates; flow2:100 %lld evaluations, dx %.3e; flow:100 %lld, "
+               "dx %.3e\n",
+               (long long)a.sim->last_relax.updates, (long long)b.sim->last_relax.updates, dx2,
+               (long long)c.sim->last_relax.updates, dx1);
+    CFT_CHECK(t, dx2 > 0.0 && dx2 < 1e-7, "flow2:100 T=1 dx %.3e, want (0, 1e-7)", dx2);
+    CFT_CHECK(t, b.sim->last_relax.updates < 3 * c.sim->last_relax.updates,
+              "flow2:100 %lld evaluations, flow:100 %lld: want < 3x",
+              (long long)b.sim->last_relax.updates, (long long)c.sim->last_relax.updates);
+    cft_sim_close(&a);
+    cft_sim_close(&b);
+    cft_sim_close(&c);
+    CFT_REQUIRE(t, cft_load_golden("small_stagnation", &s) == 0, "cannot load small_stagnation");
+    CFT_REQUIRE(t, cf_workspace_bytes(&s, &wp) == CF_OK, "workspace");
+    s.solver = CF_SOLVER_FLOW2;
+    s.flow_m = 1;
+    CFT_REQUIRE(t, cf_workspace_bytes(&s, &w2) == CF_OK, "workspace");
+    CFT_CHECK(t, w2 == wp + 4 * 384, "flow2 workspace %zu, want paper's %zu + 4 * 384 (48 nodes)",
+              w2, wp);
+    cf_scene_default(&g); /* flow's workspace is the paper's: criterion force, 180 nodes */
+    g.criterion = CF_CRIT_FORCE;
+    CFT_REQUIRE(t, cf_workspace_bytes(&g, &wp) == CF_OK, "workspace");
+    g.solver = CF_SOLVER_FLOW;
+    CFT_REQUIRE(t, cf_workspace_bytes(&g, &wf) == CF_OK, "workspace");
+    CFT_CHECK(t, wf == wp, "flow workspace %zu, paper %zu", wf, wp);
+    CFT_REQUIRE(t, cft_sim_open(&a, &s), "init");
+    CFT_CHECK(t, cf_run(a.sim) == CF_OK, "run failed");
+    cf_result_get(a.sim, &res);
+    CFT_CHECK(t, res.hash == 0x64ea3be28abc2626ull, "flow2, flow_m = 1: hash %016llx, paper's "
+                                                     "64ea3be28abc2626",
+              (unsigned long long)res.hash);
+    cft_sim_close(&a);
+}
+
+/* Whole small film: flow2:200 (about the evaluations of flow:100) breaks the paper's springs
+ * at the paper's timesteps with max dx below 3e-5 (measured 9.6e-6; flow:100: 1.25e-4). */
+static void test_flow2_golden_small(cft *t)
+{
+    cf_scene s;
+    double dx;
+    int64_t ep, ef;
+    int same;
+    CFT_REQUIRE(t, cft_load_golden("small_stagnation", &s) == 0, "cannot load");
+    same = compare_runs_solver(t, "small_stagnation", CF_SOLVER_FLOW2, 200, &dx, &ep, &ef);
+    if (t->verbose)
+        printf("    small_stagnation flow2:200: history %s, dx %.3e, evaluations %lld vs %lld\n",
+               same ? "same" : "DIFFERS", dx, (long long)ef, (long long)ep);
+    CFT_CHECK(t, same, "flow2:200: break history differs from the paper scheme's");
+    CFT_CHECK(t, dx < 3e-5, "flow2:200: endpoint dx %.3e above 3e-5", dx);
+    CFT_CHECK(t, ef * 50 < ep, "flow2:200: %lld evaluations, paper %lld: not 50x fewer",
+              (long long)ef, (long long)ep);
+}
+
+/* ---- solvers flow and flow2 with the readings ----------------------------------------------- */
+
+/* The three readings that change the relaxation, on the small film: each is the small scene with
+ * one key changed (vth = 1e-4 for slip on the bottom row; fixed_updates = 3000 with
+ * break-and-relax, so that relaxations after a break are fixed too). */
+enum { RD_REL, RD_FIXED, RD_BOTTOM, RD_N };
+static const char *const rd_name[RD_N] = {"stagnation_rel", "fixed_updates", "slip_site=bottom"};
+
+static void reading_scene(cf_scene *s, int r)
+{
+    cft_small_film(s);
+    if (r == RD_REL) {
+        s->criterion = CF_CRIT_STAGNATION_REL;
+        s->ftol = 1e-5; /* the calibration's (docs/calibration.md) */
+    } else if (r == RD_FIXED) {
+        s->fixed_updates = 3000;
+        s->breaks = CF_BREAK_UNTIL_STABLE;
+    } else {
+        s->vth = 1e-4;
+        s->slip_site = CF_SLIP_BOTTOM;
+    }
+}
+
+typedef struct run_out {
+    cf_status st;
+    uint64_t hash;
+    cf_outcome outcome;
+    int steps, n_breaks;
+    int64_t updates;
+    cf_break_event history[64]; /* the first 64 breaks (the small film has 40-50) */
+} run_out;
+
+/* A whole run of scene s (cf_run); 0 if no workspace. */
+static int whole_run(const cf_scene *s, run_out *o)
+{
+    cft_sim w;
+    cf_sim *sim = cft_sim_open(&w, s);
+    cf_result r;
+    int i;
+    if (!sim) return 0;
+    o->st = cf_run(sim);
+    cf_result_get(sim, &r);
+    o->hash = cf_state_hash(sim);
+    o->outcome = r.outcome;
+    o->steps = sim->T;
+    o->n_breaks = sim->n_breaks;
+    o->updates = sim->updates;
+    for (i = 0; i < sim->n_breaks && i < 64; i++) o->history[i] = sim->history[i];
+    cft_sim_close(&w);
+    return 1;
+}
+
+/* Same breaks (timestep and spring, in order) and as many timesteps. */
+static int same_breaks(const run_out *a, const run_out *b)
+{
+    const int n = a->n_breaks < 64 ? a->n_breaks : 64;
+    return a->n_breaks == b->n_breaks && a->steps == b->steps &&
+           cft_same_events(a->history, n, b->history, n);
+}
+
+/* flow and flow2 with flow_m = 1 take only single paper updates: every reading's whole run must
+ * be the paper scheme's bit for bit (same hash, same update count). flow_m = 10 and 100 (flow)
+ * and 200 (flow2): the paper's break history and outcome on these scenes (measured to hold,
+ * docs/performance.md "flow with the other readings"), with at least 5x fewer evaluations. */
+static void flow_readings(cft *t, cf_stop stop)
+{
+    static const struct { cf_solver solver; int m; } cfg[] = {
+        {CF_SOLVER_FLOW, 1}, {CF_SOLVER_FLOW2, 1}, {CF_SOLVER_FLOW, 10},
+        {CF_SOLVER_FLOW, 100}, {CF_SOLVER_FLOW2, 200}};
+    int r, c;
+    for (r = 0; r < RD_N; r++) {
+        cf_scene s, f;
+        run_out paper, flow;
+        reading_scene(&s, r);
+        s.stop = stop;
+        CFT_REQUIRE(t, whole_run(&s, &paper) && paper.st == CF_OK && paper.n_breaks > 0,
+                    "%s: paper run %s, %d breaks", rd_name[r], cf_status_name(paper.st),
+                    paper.n_breaks);
+        for (c = 0; c < (int)(sizeof cfg / sizeof cfg[0]); c++) {
+            const char *sv = cfg[c].solver == CF_SOLVER_FLOW ? "flow" : "flow2";
+            f = s;
+            f.solver = cfg[c].solver;
+            f.flow_m = cfg[c].m;
+            CFT_REQUIRE(t, whole_run(&f, &flow), "%s: %s:%d refused", rd_name[r], sv, cfg[c].m);
+            CFT_CHECK(t, flow.st == CF_OK, "%s %s:%d: %s", rd_name[r], sv, cfg[c].m,
+                      cf_status_name(flow.st));
+            if (cfg[c].m == 1) {
+                CFT_CHECK(t, flow.hash == paper.hash && flow.updates == paper.updates,
+                          "%s %s:1: hash %016llx updates %lld, the paper's %016llx %lld",
+                          rd_name[r], sv, (unsigned long long)flow.hash, (long long)flow.updates,
+                          (unsigned long long)paper.hash, (long long)paper.updates);
+                continue;
+            }
+            CFT_CHECK(t, flow.outcome == paper.outcome && same_breaks(&flow, &paper),
+                      "%s %s:%d: outcome %s, %d breaks in %d steps; the paper's %s, %d in %d",
+                      rd_name[r], sv, cfg[c].m, cf_outcome_name(flow.outcome), flow.n_breaks,
+                      flow.steps, cf_outcome_name(paper.outcome), paper.n_breaks, paper.steps);
+            CFT_CHECK(t, 5 * flow.updates < paper.updates, "%s %s:%d: %lld evaluations, paper %lld",
+                      rd_name[r], sv, cfg[c].m, (long long)flow.updates, (long long)paper.updates);
+            if (t->verbose)
+                printf("    %s %s:%d: %lld evaluations (paper %lld), same breaks\n", rd_name[r],
+                       sv, cfg[c].m, (long long)flow.updates, (long long)paper.updates);
+        }
+    }
+}
+
+/* Quick: to the first completion (the small film cracks at T = 5-9); full: to the dried state
+ * (about 160 timesteps, 40-50 breaks). */
+static void test_flow_readings(cft *t) { flow_readings(t, CF_STOP_FIRST); }
+static void test_flow_readings_dried(cft *t) { flow_readings(t, CF_STOP_DRIED); }
+
+/* Where one relaxation ends. fixed_updates = 777: flow's steps must add up to exactly 777 paper
+ * updates: at flow_m = 100 the end point is within 2e-6 of the paper's (the Euler error; measured
+ * 8.7e-7), far closer than the paper's own after 770 or 784 updates (7 updates move it by about
+ * 2e-5), and the last step is a single update (fmax_prev is the paper's one update before the
+ * end, within 1e-6 relative). stagnation_rel: the stop is predicted, not overshot: at flow_m = 100
+ * the end point is within 1e-4 of the paper's (measured 4.95e-5, bit-reproducible; the absolute
+ * reading's stop with the same ftol would be 1e-2 away: the bound keeps a factor 2 of margin
+ * and still separates the two by 100x). */
+static void test_flow_relaxation_end(cft *t)
+{
+    cf_scene s, f;
+    cft_sim wp, wf, wq;
+    cf_sim *p, *q, *fl;
+    cf_status sp = CF_OK, sf = CF_OK, sq = CF_OK;
+    double dx, dq;
+    cft_small_film(&s);
+    s.fixed_updates = 777;
+    f = s;
+    f.solver = CF_SOLVER_FLOW;
+    f.flow_m = 100;
+    p = cft_relax_t1(&wp, &s, &sp);
+    fl = cft_relax_t1(&wf, &f, &sf);
+    s.fixed_updates = 770;
+    q = cft_relax_t1(&wq, &s, &sq);
+    CFT_REQUIRE(t, p && fl && q && sp == CF_OK && sf == CF_OK && sq == CF_OK, "fixed: runs");
+    dx = cft_max_dx(p, fl);
+    dq = cft_max_dx(p, q);
+    CFT_CHECK(t, dx < 2e-6 && 5.0 * dx < dq, "fixed 777 at flow_m 100: dx %g (770 updates: %g)",
+              dx, dq);
+    CFT_CHECK(t, fl->last_relax.updates < 40 && fl->last_relax.updates > 7,
+              "fixed 777 at flow_m 100: %lld steps", (long long)fl->last_relax.updates);
+    { /* the last step is one update: its change of fmax is the paper's last one */
+        const double dp = p->last_relax.fmax_last - p->last_relax.fmax_prev;
+        const double df = fl->last_relax.fmax_last - fl->last_relax.fmax_prev;
+        CFT_CHECK(t, fabs(df - dp) < 0.1 * fabs(dp),
+                  "fixed 777: the last step changed fmax by %g, the paper's last update by %g",
+                  df, dp);
+    }
+    if (t->verbose)
+        printf("    fixed 777 flow:100: %lld steps, dx %.3g (paper 770 against 777: %.3g)\n",
+               (long long)fl->last_relax.updates, dx, dq);
+    cft_sim_close(&wp);
+    cft_sim_close(&wf);
+    cft_sim_close(&wq);
+
+    cft_small_film(&s);
+    s.criterion = CF_CRIT_STAGNATION_REL;
+    s.ftol = 1e-5;
+    f = s;
+    f.solver = CF_SOLVER_FLOW;
+    f.flow_m = 100;
+    p = cft_relax_t1(&wp, &s, &sp);
+    fl = cft_relax_t1(&wf, &f, &sf);
+    CFT_REQUIRE(t, p && fl && sp == CF_OK && sf == CF_OK, "rel: runs");
+    dx = cft_max_dx(p, fl);
+    CFT_CHECK(t, dx < 1e-4, "stagnation_rel at flow_m 100: dx %g", dx);
+    if (t->verbose)
+        printf("    rel flow:100: %lld steps (paper %lld updates), dx %.3g\n",
+               (long long)fl->last_relax.updates, (long long)p->last_relax.updates, dx);
+    cft_sim_close(&wp);
+    cft_sim_close(&wf);
+}
+
+/* flow2 and the gate with slip_site = bottom. A row-1 node that holds the max force while pinned
+ * (Fx zeroed, a large Fy from its adhesion spring) makes fmax jump by about vth^2 / (2 fmax) in
+ * the one update at which it starts to slide (often to be pinned again at the next), and the
+ * paper's stagnation test can stop there (relax_flow.c, gate_switch). The scene: the L = 20 slip
+ * table's S2 = 0.04, t_d = 5 run with slip on the bottom row, brought to T = 25 by flow2 itself;
+ * then T = 26 (a cascade of five adhesion breaks) by hand from the same state in two copies,
+ * paper and flow2:200, breaking the paper's candidate in both. The paper stops its relaxations
+ * at such jumps (after the second break, 38564 updates, at a node that slides for one update):
+ * each flow2 relaxation must end within 1e-4 of the paper's (measured 3.8e-5 max; without the
+ * switch check flow2 steps past the stop and ends 4e-2 away), in at least 20x fewer
+ * evaluations (measured 86x: long steps resume after each switch). */
+static void test_flow2_gate_stop(cft *t)
+{
+    cf_scene s;
+    cft_sim wa, wb;
+    cf_sim *a, *b;
+    int T, k, sat;
+    int64_t ea = 0, eb = 0;
+    double worst = 0.0;
+    cf_scene_default(&s);
+    s.S1 = 0.1;
+    s.S2 = 0.04;
+    s.td = 5;
+    s.breaks = CF_BREAK_UNTIL_STABLE;
+    s.vth = 1e-4;
+    s.slip_site = CF_SLIP_BOTTOM;
+    s.solver = CF_SOLVER_FLOW2;
+    s.flow_m = 200;
+    a = cft_sim_open(&wa, &s);
+    b = cft_sim_open(&wb, &s);
+    CFT_REQUIRE(t, a && b, "no workspace");
+    for (T = 1; T < 26; T++)
+        CFT_REQUIRE(t, cf_step(a) == CF_OK && cf_step(b) == CF_OK, "step %d", T);
+    a->sc.solver = CF_SOLVER_PAPER; /* flow2's workspace serves the paper scheme too */
+    a->T = b->T = 26;
+    cfi_drying_apply(a, 26, &sat);
+    cfi_drying_apply(b, 26, &sat);
+    for (k = 0; k < 10; k++) {
+        int c;
+        CFT_REQUIRE(t, cfi_relax(a) == CF_OK && cfi_relax(b) == CF_OK, "relaxation %d", k);
+        worst = fmax(worst, cft_max_dx(a, b));
+        ea += a->last_relax.updates;
+        eb += b->last_relax.updates;
+        c = cfi_break_candidate(a);
+        if (c < 0) break;
+        cfi_break_spring(a, c);
+        cfi_break_spring(b, c);
+    }
+    CFT_CHECK(t, k >= 3, "only %d relaxations at T = 26 (the scene changed?)", k + 1);
+    CFT_CHECK(t, worst < 1e-4, "flow2:200 ended a relaxation %g from the paper's", worst);
+    /* and long steps resume after each switch: at least 20x fewer evaluations */
+    CFT_CHECK(t, 20 * eb < ea, "flow2:200: %lld evaluations, the paper %lld", (long long)eb,
+              (long long)ea);
+    if (t->verbose)
+        printf("    T = 26: %d relaxations, max dx %.3g, evaluations %lld (paper %lld)\n", k + 1,
+               worst, (long long)eb, (long long)ea);
+    cft_sim_close(&wa);
+    cft_sim_close(&wb);
+    /* The other slip settings flow2 treats apart: the gate on the substrate (the same switch
+     * check) and Coulomb on the bottom row (no jump, no check); the small film to its first
+     * completion: the paper's breaks and outcome at flow2:200 (measured). */
+    {
+        static const int rule[2] = {CF_SLIP_GATE, CF_SLIP_COULOMB};
+        static const int site[2] = {CF_SLIP_SUBSTRATE, CF_SLIP_BOTTOM};
+        for (k = 0; k < 2; k++) {
+            cf_scene f;
+            run_out p, q;
+            cft_small_film(&s);
+            s.stop = CF_STOP_FIRST;
+            s.vth = 1e-4;
+            s.slip_rule = (cf_slip_rule)rule[k];
+            s.slip_site = (cf_slip_site)site[k];
+            f = s;
+            f.solver = CF_SOLVER_FLOW2;
+            f.flow_m = 200;
+            CFT_REQUIRE(t, whole_run(&s, &p) && whole_run(&f, &q), "slip case %d: no run", k);
+            CFT_CHECK(t, p.st == CF_OK && q.st == CF_OK && p.outcome == q.outcome &&
+                             same_breaks(&p, &q) && 5 * q.updates < p.updates,
+                      "slip case %d: flow2:200 %s, %d breaks, %lld evaluations; the paper's %s, "
+                      "%d, %lld", k, cf_outcome_name(q.outcome), q.n_breaks,
+                      (long long)q.updates, cf_outcome_name(p.outcome), p.n_breaks,
+                      (long long)p.updates);
+        }
+    }
+}
+
+/* The step bound with the readings: monotone decay (flow_m dt^2 8 <= 1: 5000 at dt = 0.005) for
+ * stagnation_rel and for fixed_updates, also under criterion force (only force alone may go to
+ * stability, < 2), and for slip on the bottom row (stagnation). Refusals name flow_m and the
+ * bound; the readings themselves are accepted by flow and flow2 (no reading is refused). */
+static void test_flow_readings_bounds(cft *t)
+{
+    cf_scene s;
+    const char *field = 0, *why = 0;
+    int sv;
+    for (sv = 0; sv < 2; sv++) {
+        const cf_solver solver = sv ? CF_SOLVER_FLOW2 : CF_SOLVER_FLOW;
+        int r;
+        for (r = 0; r < RD_N; r++) {
+            reading_scene(&s, r);
+            s.solver = solver;
+            s.flow_m = 5000;
+            CFT_CHECK(t, cf_scene_validate(&s, &field, &why) == CF_OK, "%s %d: %s", rd_name[r],
+                      sv, why);
+            s.flow_m = 5001;
+            CFT_CHECK(t, cf_scene_validate(&s, &field, &why) == CF_ERR_RANGE &&
+                             !strcmp(field, "flow_m") && strstr(why, "<= 1") &&
+                             strstr(why, "stagnation_rel") && strstr(why, "fixed_updates"),
+                      "%s %d at 5001: field '%s', '%s'", rd_name[r], sv, field, why);
+        }
+        cft_small_film(&s);
+        s.solver = solver;
+        s.criterion = CF_CRIT_FORCE;
+        s.flow_m = 5001; /* stable: force alone may go there */
+        CFT_CHECK(t, cf_scene_validate(&s, &field, &why) == CF_OK, "force 5001: %s", why);
+        s.fixed_updates = 100; /* but not with a fixed count */
+        CFT_CHECK(t, cf_scene_validate(&s, &field, &why) == CF_ERR_RANGE &&
+                         !strcmp(field, "flow_m"),
+                  "force + fixed_updates at 5001 accepted (field '%s')", field);
+    }
+}
+
+/* max_updates is a hard cap for flow and flow2 too: a relaxation never takes more evaluations
+ * than it allows (flow2's long step costs two, its going back one), and ends CF_OK only with
+ * its criterion met. Caps 1..40 (long steps start within the first few evaluations) and the
+ * last few up to past the uncapped count, for each reading. */
+static void test_flow_update_cap(cft *t)
+{
+    static const struct { cf_solver solver; int m; cf_criterion crit; int64_t fixed; } cases[] = {
+        {CF_SOLVER_FLOW2, 200, CF_CRIT_STAGNATION, 0},
+        {CF_SOLVER_FLOW2, 200, CF_CRIT_STAGNATION_REL, 0},
+        {CF_SOLVER_FLOW2, 200, CF_CRIT_FORCE, 0},
+        {CF_SOLVER_FLOW2, 100, CF_CRIT_STAGNATION, 3000},
+        {CF_SOLVER_FLOW, 100, CF_CRIT_STAGNATION, 0},
+    };
+    size_t i;
+    for (i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        cf_scene s;
+        cf_status st;
+        cf_relax_record rec;
+        int64_t full, cap, over = 0, early = 0;
+        cft_small_film(&s);
+        s.solver = cases[i].solver;
+        s.flow_m = cases[i].m;
+        s.criterion = cases[i].crit;
+        s.fixed_updates = cases[i].fixed;
+        if (s.criterion == CF_CRIT_FORCE) s.ftol = 1e-6;
+        if (s.criterion == CF_CRIT_STAGNATION_REL) s.ftol = 1e-5;
+        full = cft_t1_updates(&s, &st, &rec);
+        CFT_REQUIRE(t, full > 0 && st == CF_OK, "case %d uncapped: %lld, %s", (int)i,
+                    (long long)full, cf_status_name(st));
+        for (cap = 1; cap <= full + 2; cap = cap == 40 && full > 48 ? full - 6 : cap + 1) {
+            int64_t n;
+            s.max_updates = cap;
+            n = cft_t1_updates(&s, &st, &rec);
+            if (n > cap) over++;
+            if (st == CF_OK && n != full) early++;
+            if (st != CF_OK && st != CF_ERR_UPDATE_LIMIT) early++;
+        }
+        if (t->verbose) printf("    case %d: %lld evaluations uncapped\n", (int)i,
+                                          (long long)full);
+        CFT_CHECK(t, over == 0, "case %d: %lld caps exceeded", (int)i, (long long)over);
+        CFT_CHECK(t, early == 0, "case %d: %lld caps gave another end than the uncapped run's or "
+                  "the limit", (int)i, (long long)early);
+    }
+}
+
+void suite_flow(cft *t)
+{
+    cft_run(t, "flow/m1_is_paper_bit_for_bit", CFT_QUICK, test_m1_is_paper);
+    cft_run(t, "flow/step_scaling", CFT_QUICK, test_step_scaling);
+    cft_run(t, "flow/single_update_exact", CFT_FULL, test_single_update_exact);
+    cft_run(t, "flow/rejects", CFT_QUICK, test_rejects);
+    cft_run(t, "flow/golden_small_history", CFT_FULL, test_golden_small);
+    cft_run(t, "flow/golden_quick_set_history", CFT_FULL, test_golden_quick_set);
+    cft_run(t, "flow/force_criterion", CFT_FULL, test_force_criterion);
+    cft_run(t, "flow/paper_L80_counts", CFT_FULL, test_paper_l80);
+    cft_run(t, "flow/flow2_second_order", CFT_QUICK, test_flow2_second_order);
+    cft_run(t, "flow/flow2_golden_small_history", CFT_FULL, test_flow2_golden_small);
+    cft_run(t, "flow/readings", CFT_QUICK, test_flow_readings);
+    cft_run(t, "flow/readings_dried", CFT_FULL, test_flow_readings_dried);
+    cft_run(t, "flow/relaxation_end", CFT_QUICK, test_flow_relaxation_end);
+    cft_run(t, "flow/readings_bounds", CFT_QUICK, test_flow_readings_bounds);
+    cft_run(t, "flow/flow2_gate_stop", CFT_QUICK, test_flow2_gate_stop);
+    cft_run(t, "flow/update_cap", CFT_QUICK, test_flow_update_cap);
+}

@@ -1,0 +1,464 @@
+/* check_newton.c - suite "newton": solver newton (src/core/relax_newton.c), projected-Hessian
+ * Newton with a banded Cholesky factorization, for criterion force only, judged by how close it
+ * comes to what the paper's scheme computes: equilibria of timestep 1 near flow's at its
+ * largest stable step in few evaluations (also for a film taller than wide), whole runs under
+ * criterion force with the paper scheme's break history spring for spring, its rejected steps
+ * and its stop when the forces can fall no further, and the scenes and states it refuses. White
+ * box through sim.h. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "forces.h" /* white-box: the kernel */
+#include "runner.h"
+#include "scene_file.h"
+#include "util.h"
+
+/* Timestep 1 of the default scene (L = 20, H = 8): newton reaches ftol, in few evaluations, and
+ * ends where flow at its largest stable step ends (the paper scheme's end point to 2e-8,
+ * docs/performance.md). At ftol 1e-11: within 1e-9 (measured 1.1e-10; fire 4.2e-10, cg 3.5e-10),
+ * at most 40 evaluations (measured 24). At ftol 1e-7, where the soft modes are not converged and
+ * the direction of approach shows: within 2e-6 of flow's end point (measured 8.7e-7; fire
+ * 2.7e-6, cg 3.5e-6: newton's steps are backward-Euler steps of the paper's flow). A wrong
+ * band index fails the distance and evaluation bounds; a Hessian without the projection does
+ * not (at T = 1 every spring is stretched, where the clip does nothing): newton_small_force's
+ * pinned hash catches that. */
+static void test_newton_equilibrium(cft *t)
+{
+    static const double tols[] = {1e-11, 1e-7}, bounds[] = {1e-9, 2e-6};
+    static const int64_t max_evals[] = {40, 30};
+    const int nodes = 9 * 20;
+    int k;
+    for (k = 0; k < 2; k++) {
+        double *fx = 0, *fy = 0, *nx = 0, *ny = 0, f_flow = 0.0, f = 1.0, dx;
+        const int64_t ef = cft_equilibrium(CF_SOLVER_FLOW, 9999, tols[k], &fx, &fy, &f_flow);
+        const int64_t en = cft_equilibrium(CF_SOLVER_NEWTON, 100, tols[k], &nx, &ny, &f);
+        if (ef < 0 || en < 0) {
+            CFT_CHECK(t, 0, "ftol %.0e: relaxation failed (flow %lld, newton %lld)", tols[k],
+                      (long long)ef, (long long)en);
+        } else {
+            dx = cft_max_distance(nx, ny, fx, fy, 0, nodes);
+            if (t->verbose)
+                printf("    newton ftol %.0e: %lld evaluations (flow:9999 %lld), fmax %.2e, dx "
+                       "from flow %.3e\n",
+                       tols[k], (long long)en, (long long)ef, f, dx);
+            CFT_CHECK(t, f < tols[k], "newton: fmax %.3e not below ftol %.0e", f, tols[k]);
+            CFT_CHECK(t, dx < bounds[k], "newton, ftol %.0e: end point %.3e from flow's (want < "
+                                         "%.0e)", tols[k], dx, bounds[k]);
+            CFT_CHECK(t, en <= max_evals[k], "newton, ftol %.0e: %lld evaluations, want <= %lld",
+                      tols[k], (long long)en, (long long)max_evals[k]);
+        }
+        free(fx);
+        free(fy);
+        free(nx);
+        free(ny);
+    }
+}
+
+/* Whole run of golden/small_force: the paper scheme's break history spring for spring (fire and
+ * cg differ at T = 10 and 11), every relaxation ending below ftol, a pinned hash (the same with
+ * gcc -O0, -O2, -O3 -march=native, clang -O2, aarch64 gcc: docs/performance.md) and at most
+ * 2500 evaluations (measured 1767; fire 32992, cg 14197). With the shift floor MU_MIN at 5e-3 instead of 1e-2 the history differs at T = 24
+ * (a near-tie: 41 for 36), so this test also guards the floor. */
+static void test_newton_small_force(cft *t)
+{
+    static const int times[] = {9, 10, 11, 12, 13, 17, 24};
+    static const int springs[] = {33, 44, 34, 43, 35, 42, 36}; /* the paper scheme's */
+    cf_scene s;
+    cft_sim r;
+    cf_result res;
+    cf_status st = CF_OK;
+    int i, ok, below = 1;
+    CFT_REQUIRE(t, cft_load_golden("small_force", &s) == 0, "cannot load small_force");
+    s.solver = CF_SOLVER_NEWTON;
+    CFT_REQUIRE(t, cft_sim_open(&r, &s), "init");
+    while (st == CF_OK && !cf_done(r.sim)) {
+        st = cf_step(r.sim);
+        if (st == CF_OK && !(r.sim->fmax < s.ftol)) below = 0;
+    }
+    CFT_CHECK(t, st == CF_OK, "newton: run failed: %s", cf_status_name(st));
+    CFT_CHECK(t, below, "newton: a relaxation returned CF_OK with fmax >= ftol");
+    cf_result_get(r.sim, &res);
+    if (t->verbose) printf("    newton: hash %016llx, %lld evaluations, %d breaks\n",
+                           (unsigned long long)res.hash, (long long)res.updates, res.breaks);
+    CFT_CHECK(t, res.hash == 0x8ed479d482be0d2bull, "newton: hash %016llx, pinned %016llx",
+              (unsigned long long)res.hash, 0x8ed479d482be0d2bull);
+    CFT_CHECK(t, res.updates <= 2500, "newton: %lld evaluations, want <= 2500",
+              (long long)res.updates);
+    ok = r.sim->n_breaks == 7 && r.sim->T == 159;
+    for (i = 0; ok && i < 7; i++)
+        ok = r.sim->history[i].timestep == times[i] && r.sim->history[i].spring == springs[i];
+    CFT_CHECK(t, ok, "newton: %d breaks, %d timesteps: not the paper's springs 33, 44, 34, 43, "
+                     "35, 42, 36 at T = 9, 10, 11, 12, 13, 17, 24 in 159 timesteps",
+              r.sim->n_breaks, r.sim->T);
+    cft_sim_close(&r);
+}
+
+/* What newton cannot take (stagnation, slip, fixed_updates: on those keys, also from a scene
+ * file), an evaluation cap (CF_ERR_UPDATE_LIMIT after exactly the cap), a NaN, the workspace (the
+ * band: 4 + ceil(2 H L (2 min(L, H) + 2) / nodes) node arrays, 36 at L = 20 H = 8), and a Hessian
+ * no shift makes positive (white-box: a spring of stiffness -1e13, whose force is still zero at
+ * T = 1, so only the factorization sees it: CF_ERR_DIVERGED after 0 evaluations), and one that a
+ * moderate shift does (k = -1: the factorization fails at mu = 1, newton raises mu and goes on,
+ * and the energy, unbounded below, ends the relaxation with an error, never CF_OK). */
+static void test_newton_rejects(cft *t)
+{
+    cf_scene s;
+    const char *field, *why;
+    char err[512];
+    size_t paper, bytes;
+    cft_sim r;
+    cf_status st;
+    cf_scene_default(&s);
+    s.solver = CF_SOLVER_NEWTON; /* default criterion: stagnation */
+    CFT_CHECK(t, cf_scene_validate(&s, &field, &why) == CF_ERR_RANGE &&
+                     !strcmp(field, "criterion") && strstr(why, "solver fire, cg or newton"),
+              "newton with stagnation accepted");
+    s.criterion = CF_CRIT_STAGNATION_REL;
+    CFT_CHECK(t, cf_scene_validate(&s, &field, 0) == CF_ERR_RANGE && !strcmp(field, "criterion"),
+              "newton with stagnation_rel accepted");
+    s.criterion = CF_CRIT_FORCE;
+    CFT_CHECK(t, cf_scene_validate(&s, 0, 0) == CF_OK, "newton, force rejected");
+    s.vth = 1e-4;
+    CFT_CHECK(t, cf_scene_validate(&s, &field, &why) == CF_ERR_RANGE && !strcmp(field, "vth") &&
+                     strstr(why, "no slip"),
+              "newton with slip accepted");
+    s.slip_site = CF_SLIP_BOTTOM;
+    CFT_CHECK(t, cf_scene_validate(&s, &field, 0) == CF_ERR_RANGE && !strcmp(field, "vth"),
+              "newton with slip on the bottom row accepted");
+    s.vth = HUGE_VAL;
+    s.slip_site = CF_SLIP_SUBSTRATE;
+    s.fixed_updates = 5;
+    CFT_CHECK(t, cf_scene_validate(&s, &field, 0) == CF_ERR_RANGE &&
+                     !strcmp(field, "fixed_updates"),
+              "newton with fixed_updates accepted");
+    s.fixed_updates = 0;
+    s.max_updates = 5; /* T = 1 needs 15 */
+    CFT_REQUIRE(t, cft_sim_open(&r, &s), "init");
+    st = cf_step(r.sim);
+    CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT && r.sim->last_relax.updates == 5,
+              "newton: evaluation cap 5 gave %s after %lld", cf_status_name(st),
+              (long long)r.sim->last_relax.updates);
+    cft_sim_close(&r);
+    s.max_updates = 1000000000;
+    CFT_REQUIRE(t, cft_sim_open(&r, &s), "init");
+    r.sim->x[s.L + 3] = strtod("nan", 0); /* white-box: a NaN position in row 1 */
+    CFT_CHECK(t, cf_step(r.sim) == CF_ERR_NAN, "newton: NaN position not CF_ERR_NAN");
+    cft_sim_close(&r);
+    CFT_REQUIRE(t, cft_sim_open(&r, &s), "init");
+    r.sim->k[r.sim->n_horizontal + 2 * s.L + 5] = -1e13; /* white-box: vertical, row 2 to 3 */
+    st = cf_step(r.sim);
+    CFT_CHECK(t, st == CF_ERR_DIVERGED && r.sim->last_relax.updates == 0,
+              "newton, k = -1e13: %s after %lld evaluations, want diverged after 0",
+              cf_status_name(st), (long long)r.sim->last_relax.updates);
+    cft_sim_close(&r);
+    s.max_updates = 2000;
+    CFT_REQUIRE(t, cft_sim_open(&r, &s), "init");
+    r.sim->k[r.sim->n_horizontal + 2 * s.L + 5] = -1.0;
+    st = cf_step(r.sim);
+    CFT_CHECK(t, st != CF_OK && st != CF_ERR_DONE, "newton, k = -1: %s, want an error",
+              cf_status_name(st));
+    cft_sim_close(&r);
+    cf_scene_default(&s);
+    CFT_CHECK(t, scene_parse_text("solver = newton\n", "t.scene", &s, err, sizeof err) != 0 &&
+                     strstr(err, "criterion") && strstr(err, "solver fire, cg or newton"),
+              "scene file with solver = newton, stagnation: '%s'", err);
+    cf_scene_default(&s);
+    CFT_CHECK(t, scene_parse_text("solver = newton\ncriterion = force\nvth = 1e-4\n", "t.scene", &s,
+                                  err, sizeof err) != 0 && strstr(err, "vth") &&
+                     strstr(err, "newton"),
+              "scene file with solver = newton and slip: '%s'", err);
+    cf_scene_default(&s);
+    CFT_CHECK(t, scene_parse_text("solver = newton\ncriterion = force\n", "t.scene", &s, err,
+                                  sizeof err) == 0 && s.solver == CF_SOLVER_NEWTON,
+              "solver = newton, criterion = force: '%s'", err);
+    s.solver = CF_SOLVER_PAPER;
+    CFT_REQUIRE(t, cf_workspace_bytes(&s, &paper) == CF_OK, "workspace");
+    s.solver = CF_SOLVER_NEWTON;
+    CFT_CHECK(t, cfi_newton_scratch_arrays(20, 8) == 36 && cfi_newton_scratch_arrays(80, 12) == 4 + 48 &&
+                     cfi_newton_scratch_arrays(8, 20) == 39,
+              "newton arrays %d (L20 H8), %d (L80 H12), %d (L8 H20): want 36, 52, 39",
+              cfi_newton_scratch_arrays(20, 8), cfi_newton_scratch_arrays(80, 12),
+              cfi_newton_scratch_arrays(8, 20));
+    CFT_CHECK(t, cf_workspace_bytes(&s, &bytes) == CF_OK && bytes == paper + 36 * 1440,
+              "newton workspace %zu, want paper's %zu + 36 * 1440", bytes, paper);
+}
+
+
+/* A film taller than wide (L = 4, H = 6) numbers its unknowns row by row (the band is then
+ * 2 L + 1 wide, not 2 H + 1): T = 1 at ftol 1e-11 within 1e-9 of flow:9999's end point. */
+static void test_newton_tall_film(cft *t)
+{
+    cf_scene s;
+    cft_sim a, b;
+    double dx;
+    cft_film_scene(&s, 4, 6);
+    s.criterion = CF_CRIT_FORCE;
+    s.ftol = 1e-11;
+    s.solver = CF_SOLVER_FLOW;
+    s.flow_m = 9999;
+    CFT_REQUIRE(t, cft_sim_open(&a, &s), "init");
+    s.solver = CF_SOLVER_NEWTON;
+    CFT_REQUIRE(t, cft_sim_open(&b, &s), "init");
+    CFT_REQUIRE(t, cf_step(a.sim) == CF_OK && cf_step(b.sim) == CF_OK, "step failed");
+    dx = cft_max_dx(a.sim, b.sim);
+    if (t->verbose)
+        printf("    L4 H6: newton %lld evaluations, flow:9999 %lld, dx %.3e\n",
+               (long long)b.sim->last_relax.updates, (long long)a.sim->last_relax.updates, dx);
+    CFT_CHECK(t, b.sim->fmax < 1e-11 && dx < 1e-9 && b.sim->last_relax.updates <= 40,
+              "L4 H6: fmax %.2e, dx %.3e from flow, %lld evaluations (want < 1e-11, < 1e-9, <= 40)",
+              b.sim->fmax, dx, (long long)b.sim->last_relax.updates);
+    cft_sim_close(&a);
+    cft_sim_close(&b);
+}
+
+/* An ftol below what rounding lets the forces reach (T = 1 of the default scene stalls at
+ * fmax 2.6e-15): every step is rejected, mu grows past MU_MAX and newton must stop at once with
+ * CF_ERR_DIVERGED (it ran on to max_updates with mu = inf before), reporting the max force of
+ * the positions it restored, not of the rejected trial. */
+static void test_newton_stall(cft *t)
+{
+    cf_scene s;
+    cft_sim r;
+    cf_status st;
+    double f_restored;
+    cf_scene_default(&s);
+    s.solver = CF_SOLVER_NEWTON;
+    s.criterion = CF_CRIT_FORCE;
+    s.ftol = 1e-15;
+    s.max_updates = 100000;
+    CFT_REQUIRE(t, cft_sim_open(&r, &s), "init");
+    st = cf_step(r.sim);
+    f_restored = sqrt(cfi_forces(r.sim)); /* the forces at the positions it left */
+    if (t->verbose)
+        printf("    ftol 1e-15: %s after %lld evaluations, fmax %.3e (restored point %.3e)\n",
+               cf_status_name(st), (long long)r.sim->last_relax.updates, r.sim->fmax, f_restored);
+    CFT_CHECK(t, st == CF_ERR_DIVERGED, "ftol 1e-15: %s, want CF_ERR_DIVERGED", cf_status_name(st));
+    CFT_CHECK(t, r.sim->last_relax.updates < 1000, "ftol 1e-15: %lld evaluations before giving up",
+              (long long)r.sim->last_relax.updates);
+    CFT_CHECK(t, r.sim->fmax == f_restored, "reported fmax %.17g, at the positions %.17g",
+              r.sim->fmax, f_restored);
+    cft_sim_close(&r);
+}
+
+/* Whole run of the L = 20, H = 8 golden film under criterion force at dt = 0.2 (bench-solvers'
+ * L20H8_force): the paper scheme's 14 breaks, spring for spring (taken from a paper-scheme run,
+ * 10 s; fire differs from T = 12, CG keeps them; docs/performance.md), in at most 30000
+ * evaluations (measured 24754; paper 29647817). */
+static void test_newton_l20h8_force(cft *t)
+{
+    static const int times[] = {11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 25, 32};
+    static const int springs[] = {152, 171, 2, 4, 6, 170, 169, 168, 167, 166, 12, 25, 159, 153};
+    cf_scene s;
+    cft_sim r;
+    int i, ok;
+    CFT_REQUIRE(t, cft_load_golden("l20h8_dried", &s) == 0, "cannot load l20h8_dried");
+    s.criterion = CF_CRIT_FORCE;
+    s.dt = 0.2;
+    s.solver = CF_SOLVER_NEWTON;
+    CFT_REQUIRE(t, cft_sim_open(&r, &s), "init");
+    CFT_CHECK(t, cf_run(r.sim) == CF_OK, "newton: run failed");
+    if (t->verbose)
+        printf("    L20H8 force newton: %lld evaluations, %d breaks, %d timesteps\n",
+               (long long)r.sim->updates, r.sim->n_breaks, r.sim->T);
+    ok = r.sim->n_breaks == 14 && r.sim->T == 164;
+    for (i = 0; ok && i < 14; i++)
+        ok = r.sim->history[i].timestep == times[i] && r.sim->history[i].spring == springs[i];
+    CFT_CHECK(t, ok, "newton: %d breaks in %d timesteps, not the paper scheme's 14 in 164",
+              r.sim->n_breaks, r.sim->T);
+    CFT_CHECK(t, r.sim->updates <= 30000, "newton: %lld evaluations, want <= 30000",
+              (long long)r.sim->updates);
+    cft_sim_close(&r);
+}
+
+/* newton's rejected step (rho <= 0: back to the point before the step, mu <- mu nu, nu <- 2 nu).
+ * Why a special state: K+ is the exact Hessian for stretched springs and stiffer than it for
+ * compressed ones, so over a step of at most DMAX = 0.1 on springs about 1 long the model
+ * errs only at third order: no golden or measured run and no film with displaced (up to 5
+ * spacings), compressed or stretched nodes rejects a step. A spring much shorter than a step
+ * does: near its natural length it has no transverse stiffness in K+, but moved across by h >>
+ * its length it costs k h^2 / 2. The state: a film drying at the edge of the range (b = 7.6793,
+ * r = 3: b / ln r = 6.99; the top layer dries to 0.0095 at T = 1), L = 12, H = 2, breaks until
+ * stable, the sixth relaxation of T = 1 (after top-row springs 13, 19, 15, 16, 17 broke; a
+ * cf_step run breaks the same): the top row is in pieces with springs 0.01 long, and newton
+ * rejects 2 steps, at evaluations 15 and 17 (counted with an instrumented copy of
+ * relax_newton.c: spring 20, 0.0092 long, grew to 0.051, the energy rose by 6.3e-4 where the
+ * model predicted a fall of 1.9e-4).
+ * Checked from outside: the relaxation from that state is redone with every cap c = 1..N (N the
+ * evaluations of the full relaxation), which stops after exactly c evaluations, at the positions
+ * the solver holds then (a rejected trial stops with them already restored). A rejected trial
+ * and the evaluation that restores the forces leave the positions of evaluation c - 1 bit for
+ * bit, so each rejection shows as two caps in a row with the same positions: runs of equal
+ * positions of even length, both evaluations counted (the header), at least one run, and the
+ * restoring evaluation reproduces the force bits of the point it returned to. Cap N - 1:
+ * CF_ERR_UPDATE_LIMIT; cap N: CF_OK below ftol (recomputed from the positions), the full run's
+ * end bit for bit. End point: flow:9999 from the same state ends at the same energy (relative
+ * 1e-8, measured 2.6e-9), row 1 within 5e-5 of it (measured 1.3e-5) and the top row within
+ * 3e-2 (measured 1.5e-2): its pieces hang from row 1 on springs at their natural lengths and
+ * swing freely (nodes 29 and 30 on one spring each, 31-32 a four-bar linkage), so where they
+ * stop depends on the path (spec section 8). Measured on mutants: a newton that accepts every
+ * step (no run), does not count the restoring evaluation, restores one ulp off, or does not
+ * raise mu (stuck: CF_ERR_UPDATE_LIMIT) fails here. */
+static void test_newton_rejected_step(cft *t)
+{
+    static const int first_breaks[] = {13, 19, 15, 16, 17};
+    cf_scene s;
+    cft_sim r, w;
+    cf_sim *sim;
+    double *p = 0, *fl = 0, *sx, *sy, e_newton, e_flow, dx_row1 = 0.0, dx_top = 0.0;
+    int i, sat, nodes, stall = 0, rejections = 0, bad_runs = 0, restore_bits = 1, caps_ok = 1;
+    int64_t c, n_full;
+    cf_status st;
+    cft_film_scene(&s, 12, 2);
+    s.b = 7.6793;
+    s.r = 3.0;
+    s.criterion = CF_CRIT_FORCE;
+    s.breaks = CF_BREAK_UNTIL_STABLE;
+    s.solver = CF_SOLVER_NEWTON;
+    s.max_updates = 20000; /* T = 1 needs at most 1023 a relaxation: a stuck solver fails fast */
+    CFT_REQUIRE(t, cf_scene_validate(&s, 0, 0) == CF_OK, "scene rejected");
+    /* what a real run breaks at T = 1 (the state below is one cf_step passes through) */
+    CFT_REQUIRE(t, cft_sim_open(&w, &s), "init");
+    CFT_CHECK(t, cf_step(w.sim) == CF_OK && w.sim->n_breaks > 5, "T = 1: %d breaks",
+              w.sim->n_breaks);
+    for (i = 0; i < 5 && i < w.sim->n_breaks; i++)
+        CFT_CHECK(t, w.sim->history[i].spring == first_breaks[i] && w.sim->history[i].timestep == 1,
+                  "cf_step: break %d is spring %d at T = %d, want %d at 1", i,
+                  w.sim->history[i].spring, w.sim->history[i].timestep, first_breaks[i]);
+    cft_sim_close(&w);
+    /* white-box: T = 1 by hand as cf_step does it (dry, relax, break, relax, ...) up to the
+     * sixth relaxation */
+    CFT_REQUIRE(t, cft_sim_open(&r, &s), "init");
+    sim = r.sim;
+    nodes = sim->nodes;
+    sim->T = 1;
+    cfi_drying_apply(sim, 1, &sat);
+    for (i = 0; i < 5; i++) {
+        int b;
+        CFT_REQUIRE(t, cfi_relax(sim) == CF_OK, "relaxation %d failed", i);
+        b = cfi_break_candidate(sim);
+        CFT_REQUIRE(t, b == first_breaks[i], "break %d: spring %d, want %d", i, b,
+                    first_breaks[i]);
+        cfi_break_spring(sim, b);
+    }
+    sx = malloc(2 * sizeof(double) * (size_t)nodes);
+    CFT_REQUIRE(t, sx, "out of memory");
+    sy = sx + nodes;
+    memcpy(sx, sim->x, sizeof(double) * (size_t)nodes);
+    memcpy(sy, sim->y, sizeof(double) * (size_t)nodes);
+    st = cfi_relax(sim);
+    n_full = sim->last_relax.updates;
+    CFT_CHECK(t, st == CF_OK && cft_max_force_from_positions(sim) < s.ftol && sim->fmax < s.ftol,
+              "newton: %s, fmax %.3e (from positions %.3e), ftol %.0e", cf_status_name(st),
+              sim->fmax, cft_max_force_from_positions(sim), s.ftol);
+    if (st != CF_OK || n_full < 1 || n_full > 1000) {
+        CFT_CHECK(t, 0, "newton: %lld evaluations", (long long)n_full);
+        free(sx);
+        cft_sim_close(&r);
+        return;
+    }
+    /* positions (x then y) and fmax_last after c evaluations, c = 0..n_full */
+    p = malloc(sizeof(double) * 2 * (size_t)nodes * (size_t)(n_full + 1));
+    fl = malloc(sizeof(double) * (size_t)(n_full + 1));
+    if (!p || !fl) {
+        CFT_CHECK(t, 0, "out of memory");
+        free(p);
+        free(fl);
+        free(sx);
+        cft_sim_close(&r);
+        return;
+    }
+    for (c = 0; c <= n_full; c++) {
+        double *q = p + 2 * (size_t)nodes * (size_t)c;
+        memcpy(sim->x, sx, sizeof(double) * (size_t)nodes);
+        memcpy(sim->y, sy, sizeof(double) * (size_t)nodes);
+        sim->sc.max_updates = c; /* 0 is below the scene's range: set in the private copy */
+        st = cfi_relax(sim);
+        if (st != (c < n_full ? CF_ERR_UPDATE_LIMIT : CF_OK) || sim->last_relax.updates != c) {
+            if (caps_ok) CFT_CHECK(t, 0, "newton, cap %lld: %s after %lld evaluations",
+                                   (long long)c, cf_status_name(st),
+                                   (long long)sim->last_relax.updates);
+            caps_ok = 0;
+        }
+        memcpy(q, sim->x, sizeof(double) * (size_t)nodes);
+        memcpy(q + nodes, sim->y, sizeof(double) * (size_t)nodes);
+        fl[c] = sim->last_relax.fmax_last;
+    }
+    CFT_CHECK(t, sim->fmax < s.ftol && cft_max_force_from_positions(sim) < s.ftol,
+              "newton, cap N: fmax %.3e (from positions %.3e)", sim->fmax,
+              cft_max_force_from_positions(sim));
+    /* runs of caps whose positions are those of the cap before, bit for bit */
+    for (c = 1; c <= n_full + 1; c++) {
+        const int same = c <= n_full && !memcmp(p + 2 * (size_t)nodes * (size_t)c,
+                                                p + 2 * (size_t)nodes * (size_t)(c - 1),
+                                                sizeof(double) * 2 * (size_t)nodes);
+        if (same) {
+            stall++;
+            continue;
+        }
+        if (stall) {
+            const int64_t back = c - 1 - stall; /* the point the trials returned to */
+            if (stall % 2) bad_runs++;
+            rejections += stall / 2;
+            if (memcmp(&fl[c - 1], &fl[back], sizeof(double))) restore_bits = 0;
+            if (t->verbose)
+                printf("    rejected: evaluations %lld..%lld leave the positions of %lld "
+                       "(fmax there %.6e, after the restore %.6e)\n",
+                       (long long)(back + 1), (long long)(c - 1), (long long)back, fl[back],
+                       fl[c - 1]);
+        }
+        stall = 0;
+    }
+    CFT_CHECK(t, rejections >= 1, "newton: no rejected step (no cap stops where the cap before "
+                                  "it stopped): the state no longer exercises the branch, or "
+                                  "every step is accepted");
+    CFT_CHECK(t, bad_runs == 0, "newton: %d runs of equal positions of odd length (a rejected "
+                                "trial or its restoring evaluation not counted)", bad_runs);
+    CFT_CHECK(t, restore_bits, "newton: the evaluation after a rejection does not give the force "
+                               "bits of the point it returned to");
+    CFT_CHECK(t, !memcmp(sim->x, p + 2 * (size_t)nodes * (size_t)n_full,
+                         sizeof(double) * (size_t)nodes) &&
+                     !memcmp(sim->y, p + 2 * (size_t)nodes * (size_t)n_full + nodes,
+                             sizeof(double) * (size_t)nodes),
+              "newton: cap N does not end where the full relaxation ended");
+    /* the same state relaxed by flow at its largest stable step */
+    e_newton = cft_energy(sim);
+    memcpy(sim->x, sx, sizeof(double) * (size_t)nodes);
+    memcpy(sim->y, sy, sizeof(double) * (size_t)nodes);
+    sim->sc.solver = CF_SOLVER_FLOW;
+    sim->sc.flow_m = 9999;
+    sim->sc.max_updates = 1000000; /* needs 10859 */
+    st = cfi_relax(sim);
+    CFT_CHECK(t, st == CF_OK, "flow:9999: %s", cf_status_name(st));
+    e_flow = cft_energy(sim);
+    {
+        const double *nx = p + 2 * (size_t)nodes * (size_t)n_full, *ny = nx + nodes;
+        dx_row1 = cft_max_distance(nx, ny, sim->x, sim->y, sim->L, 2 * sim->L);
+        dx_top = cft_max_distance(nx, ny, sim->x, sim->y, 2 * sim->L, nodes);
+    }
+    if (t->verbose)
+        printf("    newton %lld evaluations, %d rejections; flow:9999 %lld: energy %.10e vs "
+               "%.10e, dx row 1 %.3e, top row %.3e\n",
+               (long long)n_full, rejections, (long long)sim->last_relax.updates, e_newton,
+               e_flow, dx_row1, dx_top);
+    CFT_CHECK(t, fabs(e_newton - e_flow) < 1e-8 * e_flow, "newton: energy %.12e, flow %.12e",
+              e_newton, e_flow);
+    CFT_CHECK(t, dx_row1 < 5e-5 && dx_top < 3e-2, "newton: end point %.3e (row 1), %.3e (top "
+              "row) from flow's (want < 5e-5, < 3e-2)", dx_row1, dx_top);
+    free(p);
+    free(fl);
+    free(sx);
+    cft_sim_close(&r);
+}
+
+void suite_newton(cft *t)
+{
+    cft_run(t, "newton/equilibrium", CFT_QUICK, test_newton_equilibrium);
+    cft_run(t, "newton/small_force", CFT_QUICK, test_newton_small_force);
+    cft_run(t, "newton/rejects", CFT_QUICK, test_newton_rejects);
+    cft_run(t, "newton/tall_film", CFT_QUICK, test_newton_tall_film);
+    cft_run(t, "newton/rejected_step", CFT_QUICK, test_newton_rejected_step);
+    cft_run(t, "newton/stall", CFT_QUICK, test_newton_stall);
+    cft_run(t, "newton/l20h8_force_history", CFT_FULL, test_newton_l20h8_force);
+}
