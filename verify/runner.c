@@ -74,13 +74,13 @@ void cft_run_in(cft *t, const char *file, const char *name, cft_tier tier, void 
 {
     char why[512];
     double t0;
-    if (tier > t->tier) return;
-    if (t->filter && !strstr(name, t->filter)) return;
-    if (cft_misnamed(file, t->suite, name, why, sizeof why)) {
+    if (cft_misnamed(file, t->suite, name, why, sizeof why)) { /* whatever the tier and filter */
         t->failed++;
         printf("FAIL %-48s misnamed: %s\n", name, why);
         return;
     }
+    if (tier > t->tier) return;
+    if (t->filter && !strstr(name, t->filter)) return;
     if (t->list) {
         printf("%-5s %s\n", tier == CFT_QUICK ? "quick" : "full", name);
         return;

@@ -23,7 +23,8 @@ typedef struct cft {
 
 /* Run fn as test `name` if it belongs to the tier and matches the filter. The name must follow
  * the file: a test registered in verify/check_X.c is "X/something" (so --filter X/ runs exactly
- * that file's tests); one that does not is counted as failed, with the reason, and not run. */
+ * that file's tests); one that does not is counted as failed, with the reason, and not run, in
+ * every run whatever its tier and filter (so the quick tier catches a misnamed full test). */
 #define cft_run(t, name, tier, fn) cft_run_in((t), __FILE__, (name), (tier), (fn))
 void cft_run_in(cft *t, const char *file, const char *name, cft_tier tier, void (*fn)(cft *));
 
