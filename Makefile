@@ -68,7 +68,8 @@ run: prereq $(B)/clayfilm
 
 # The quick suite: symbol policy of the core, then the in-house runner's quick tier.
 check: prereq symbols $(B)/cftest $(B)/clayfilm
-	@sh verify/check_standalone.sh src/cli bench fuzz 'verify/*.c'
+	@sh verify/check_standalone.sh src/cli bench fuzz verify/check_cli.c verify/check_figures.c \
+		verify/check_sweep.c verify/check_scene.c
 	$(B)/cftest --tier quick
 
 # The whole harness (docs/verification.md says what each check proves).

@@ -113,8 +113,8 @@ static void test_roundtrip(cft *t)
 }
 
 /* More readings (force, slip, until_stable, stagnation, options) and stops late in 159-timestep
- * runs. Each stop resumes and runs to the end, so two stops a scene (the early stops are
- * test_roundtrip's): the coverage build took 131 s with five. */
+ * runs. Each stop resumes and runs to the end, so two stops a scene keep the coverage build's
+ * full tier in bounds (the early stops are test_roundtrip's). */
 static void test_roundtrip_more(cft *t)
 {
     static const int stops[] = {40, 158};

@@ -2,9 +2,9 @@
  * (docs/model.md, Relaxation), instrumented: where a relaxation stops, that it stops at the
  * first update where its rule holds and not before, that the update cap is an error, and that
  * an unstable step is reported as divergence. The paper's two criteria at ftol = 1e-7, and the
- * two readings that change the stop (docs/model.md, Open choices): criterion = stagnation_rel
- * (the change of fmax relative to fmax) and fixed_updates = N (exactly N updates, the criterion
- * ignored). White box, through sim.h.
+ * two readings that change the stop (docs/model.md, open choices 30 and 31): criterion =
+ * stagnation_rel (the change of fmax relative to fmax) and fixed_updates = N (exactly N updates,
+ * the criterion ignored). White box, through sim.h.
  *
  * Every relaxation of the paper's criteria starts from the state after drying step 1: the top
  * row's horizontal springs at d_1, every other spring at natural length 1, the undeformed unit
@@ -182,8 +182,8 @@ static void test_stagnation_criterion(cft *t)
                            (long long)n, f);
 }
 
-/* Late in a run the stagnation rule may stop after a single update (spec section 8): a nearly
- * relaxed state (top row at 1 - 1e-4, fmax 1e-4) changes fmax by ~1e-9 per update at
+/* Late in a run the stagnation rule may stop after a single update (docs/model.md, Relaxation):
+ * a nearly relaxed state (top row at 1 - 1e-4, fmax 1e-4) changes fmax by ~1e-9 per update at
  * dt = 0.005. The rule must be tested at k = 1 already, and the cap-(n-1) rerun is cap 0. */
 static void test_stagnation_one_update(cft *t)
 {

@@ -1,6 +1,8 @@
-/* check_drying.c - suite "drying": the deterministic exp/log against the host libm, the drying
- * law d_n = exp(b (r^-n - 1) / ln r) against its libm evaluation and the spec's printed digits,
- * the saturation step, and the layer front with its t_d lag (white box, through sim.h).
+/* check_drying.c - suite "drying" (docs/model.md, Drying): the deterministic exp/log against
+ * the host libm, the drying law d_n = exp(b (r^-n - 1) / ln r) against its libm evaluation and
+ * the digits docs/model.md prints, the saturation step, the layer front with its t_d lag, and
+ * the front-only schedule (dry_schedule = front, open choice 32) against the schedule written
+ * out by hand (white box, through sim.h).
  *
  * libm is the independent oracle here: glibc's exp and log are accurate to well under 1 ulp, so
  * "within 1 ulp of libm" bounds cf_exp/cf_log's own error by about 1.5 ulp in the worst case and
@@ -225,7 +227,7 @@ static void test_exp_log_drying_arguments(cft *t)
     }
 }
 
-/* The libm evaluation of the law, written from the spec: exp(b (r^-n - 1) / ln r). */
+/* The libm evaluation of the law as docs/model.md states it: exp(b (r^-n - 1) / ln r). */
 static double libm_dry(double b, double r, int n)
 {
     return exp(b * (pow(r, -(double)n) - 1.0) / log(r));
@@ -286,8 +288,8 @@ static void test_dry_length_vs_libm(cft *t)
               cf_dry_length(B_PAPER, R_PAPER, -3));
 }
 
-/* The digits the spec prints (section 2) and the value the LAMMPS reference used. */
-static void test_dry_spec_digits(cft *t)
+/* The digits docs/model.md prints (Drying) and the value the LAMMPS reference used. */
+static void test_dry_model_digits(cft *t)
 {
     const double d1 = cf_dry_length(B_PAPER, R_PAPER, 1), dmin = cf_dry_min(B_PAPER, R_PAPER);
     CFT_CHECK(t, d1 >= 0.95342818326400 && d1 < 0.95342818326401,
@@ -336,10 +338,10 @@ static void test_dry_saturation(cft *t)
     static const double bs[] = {0.05, 0.3};
     size_t it, ir, ib;
     CFT_CHECK(t, libm_saturation(B_PAPER, R_PAPER, 1e-7) == 157,
-              "libm: the top layer saturates (1e-7) at step %d, the spec says 157",
+              "libm: the top layer saturates (1e-7) at step %d, docs/model.md says 157",
               libm_saturation(B_PAPER, R_PAPER, 1e-7));
     CFT_CHECK(t, cf_dry_saturation_step(B_PAPER, R_PAPER, 1e-7) == 157,
-              "cf_dry_saturation_step(0.05, 1.1, 1e-7) = %d, the spec says 157",
+              "cf_dry_saturation_step(0.05, 1.1, 1e-7) = %d, docs/model.md says 157",
               cf_dry_saturation_step(B_PAPER, R_PAPER, 1e-7));
     for (ir = 0; ir < sizeof rs / sizeof rs[0]; ir++)
         for (ib = 0; ib < sizeof bs / sizeof bs[0]; ib++)
@@ -357,9 +359,9 @@ static void test_dry_saturation(cft *t)
 
 /* ---- the layer front through cfi_drying_apply (white box) ------------------------------- */
 
-/* Which layer a spring belongs to, from the spec: layer p = horizontal springs of row p and
- * vertical springs from row p up; the adhesion springs (row 0 -> 1) are "layer 0". Computed from
- * cf_spring_info (end nodes), not from the core's index arithmetic. */
+/* Which layer a spring belongs to (docs/model.md, Drying): layer p = horizontal springs of row
+ * p and vertical springs from row p up; the adhesion springs (row 0 -> 1) are "layer 0".
+ * Computed from cf_spring_info (end nodes), not from the core's index arithmetic. */
 static int layer_of(const cf_sim *sim, int s)
 {
     cf_spring_state st;
@@ -408,7 +410,7 @@ static void check_front(cft *t, int L, int H, int td, int adhesion_dries, double
         }
         CFT_CHECK(t, changed == any, "T=%d: cfi_drying_apply says changed=%d, lengths changed=%d",
                   T, changed, any);
-        /* saturated exactly when every drying spring is within dry_tol of d_min (spec 2) */
+        /* saturated exactly when every drying spring is within dry_tol of d_min (docs/model.md, Drying) */
         CFT_CHECK(t, saturated == all_close, "L%d H%d td%d adh%d T=%d: saturated=%d, every "
                   "drying length within tol: %d", L, H, td, adhesion_dries, T, saturated,
                   all_close);
@@ -550,7 +552,7 @@ void suite_drying(cft *t)
     cft_run(t, "drying/log_drying_range_1ulp", CFT_QUICK, test_log_drying_range);
     cft_run(t, "drying/exp_log_exact_law_arguments", CFT_QUICK, test_exp_log_drying_arguments);
     cft_run(t, "drying/dry_length_vs_libm_n0_400", CFT_QUICK, test_dry_length_vs_libm);
-    cft_run(t, "drying/spec_digits_d1_dmin", CFT_QUICK, test_dry_spec_digits);
+    cft_run(t, "drying/model_digits_d1_dmin", CFT_QUICK, test_dry_model_digits);
     cft_run(t, "drying/monotone_decrease", CFT_QUICK, test_dry_monotone);
     cft_run(t, "drying/saturation_step_157", CFT_QUICK, test_dry_saturation);
     cft_run(t, "drying/layer_front_td_lag", CFT_QUICK, test_front_small);

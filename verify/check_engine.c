@@ -636,7 +636,7 @@ static void test_stop_both(cft *t)
     ws_close(&w);
 }
 
-/* ---- the keys of the readings (docs/model.md, open choices) ------------------------------ */
+/* ---- the keys of the readings (docs/model.md, open choices 30-35) ------------------------ */
 
 /* The keys that select a reading of the paper: their defaults are the behaviour without them, a
  * scene file sets each, and a bad value is refused naming the key (file:line and the allowed

@@ -84,10 +84,10 @@ static void test_m1_is_paper(cft *t)
     cft_sim_close(&r);
 }
 
-/* The first relaxation (T = 1) of the small film: flow with flow_m = 10 must end within the
- * measured bound of the paper's end (1.1e-5 over the whole run; dx is linear in m, the Euler
- * error of the longer step) and use about a tenth of its force evaluations. A step of m^2 dt^2
- * or of dt^2, or a stop threshold not scaled with the step, misses one of the two. */
+/* The first relaxation (T = 1) of the small film: flow with flow_m = 10 must end within 2e-5 of
+ * the paper's end (dx is linear in m, the Euler error of the longer step) and use about a tenth
+ * of its force evaluations. A step of m^2 dt^2 or of dt^2, or a stop threshold not scaled with
+ * the step, misses one of the two. */
 static void test_step_scaling(cft *t)
 {
     cf_scene s, f;
@@ -140,9 +140,9 @@ static void test_single_update_exact(cft *t)
     cft_sim_close(&b);
 }
 
-/* The break history on golden scenes at the default flow_m, and the endpoint error within the
- * measured bound (docs/performance.md: max dx over every timestep <= 2.3e-4 at flow_m = 100 on
- * the small and L = 20 scenes). */
+/* The break history on golden scenes at the default flow_m, and the endpoint error within a
+ * bound above the measured one (docs/performance.md: max dx over every timestep 2.3e-4 at
+ * flow_m = 100 on the small and L = 20 scenes). */
 static void check_golden(cft *t, const char *name, int m, double bound, int speedup)
 {
     double dx;
@@ -335,10 +335,10 @@ static void test_force_criterion(cft *t) { check_golden(t, "small_force", 6, 1e-
 /* ---- flow2: flow with second-order steps (relax_flow.c) ---------------------------------- */
 
 /* T = 1 of the small film (stagnation): flow2 with flow_m = 100 must end within 1e-7 of the
- * paper's end point (measured 5.6e-9; flow at the same flow_m: 3.8e-5), with about twice flow's
- * evaluations (two per step: measured 1672 against 831). Euler steps (c = 0), a wrong c, or a
- * predictor not from the step's start miss the bound; flow_m = 1 is the paper's run bit for
- * bit. The workspace grows by 4 node arrays for flow2 only. */
+ * paper's end point (measured 5.6e-9; flow's at the same flow_m ends 3.8e-5 away) with fewer than
+ * 3x flow's evaluations (two per step). Euler steps (c = 0), a wrong c, or a predictor not from
+ * the step's start miss the bound; flow_m = 1 is the paper's run bit for bit. The workspace
+ * grows by 4 node arrays for flow2 only. */
 static void test_flow2_second_order(cft *t)
 {
     cf_scene s, f, g;
@@ -392,7 +392,7 @@ static void test_flow2_second_order(cft *t)
 }
 
 /* Whole small film: flow2:200 (about the evaluations of flow:100) breaks the paper's springs
- * at the paper's timesteps with max dx below 3e-5 (measured 9.6e-6; flow:100: 1.25e-4). */
+ * at the paper's timesteps with max dx below 3e-5 (measured 9.6e-6). */
 static void test_flow2_golden_small(cft *t)
 {
     cf_scene s;
@@ -522,13 +522,11 @@ static void test_flow_readings(cft *t) { flow_readings(t, CF_STOP_FIRST); }
 static void test_flow_readings_dried(cft *t) { flow_readings(t, CF_STOP_DRIED); }
 
 /* Where one relaxation ends. fixed_updates = 777: flow's steps must add up to exactly 777 paper
- * updates: at flow_m = 100 the end point is within 2e-6 of the paper's (the Euler error; measured
- * 8.7e-7), far closer than the paper's own after 770 or 784 updates (7 updates move it by about
- * 2e-5), and the last step is a single update (fmax_prev is the paper's one update before the
- * end, within 1e-6 relative). stagnation_rel: the stop is predicted, not overshot: at flow_m = 100
- * the end point is within 1e-4 of the paper's (measured 4.95e-5, bit-reproducible; the absolute
- * reading's stop with the same ftol would be 1e-2 away: the bound keeps a factor 2 of margin
- * and still separates the two by 100x). */
+ * updates: at flow_m = 100 the end point is within 2e-6 of the paper's (the Euler error), far
+ * closer than the paper's own after 770 updates (7 updates move it by about 2e-5), and the last
+ * step is a single update (its change of fmax is the paper's last one). stagnation_rel: the
+ * stop is predicted, not overshot: at flow_m = 100 the end point is within 1e-4 of the paper's
+ * (measured 4.95e-5; the absolute reading's stop at the same ftol is 1e-2 away). */
 static void test_flow_relaxation_end(cft *t)
 {
     cf_scene s, f;
@@ -591,10 +589,9 @@ static void test_flow_relaxation_end(cft *t)
  * table's S2 = 0.04, t_d = 5 run with slip on the bottom row, brought to T = 25 by flow2 itself;
  * then T = 26 (a cascade of five adhesion breaks) by hand from the same state in two copies,
  * paper and flow2:200, breaking the paper's candidate in both. The paper stops its relaxations
- * at such jumps (after the second break, 38564 updates, at a node that slides for one update):
- * each flow2 relaxation must end within 1e-4 of the paper's (measured 3.8e-5 max; without the
- * switch check flow2 steps past the stop and ends 4e-2 away), in at least 20x fewer
- * evaluations (measured 86x: long steps resume after each switch). */
+ * at such jumps: each flow2 relaxation must end within 1e-4 of the paper's (measured 3.8e-5; a
+ * flow2 that steps past the switch ends 4e-2 away), in at least 20x fewer evaluations (long
+ * steps resume after each switch). */
 static void test_flow2_gate_stop(cft *t)
 {
     cf_scene s;

@@ -1,4 +1,4 @@
-/* check_fracture.c - suite "fracture": which spring breaks next (spec section 4, the rule in
+/* check_fracture.c - suite "fracture": which spring breaks next (docs/model.md, Breaking; the rule in
  * src/core/fracture.c), white box through sim.h.
  *
  * Hand-built states: strains are set either by placing nodes by hand (a corner node or a

@@ -15,15 +15,13 @@
 #include "scene_file.h"
 #include "util.h"
 
-/* Timestep 1 of the default scene (L = 20, H = 8): newton reaches ftol, in few evaluations, and
- * ends where flow at its largest stable step ends (the paper scheme's end point to 2e-8,
- * docs/performance.md). At ftol 1e-11: within 1e-9 (measured 1.1e-10; fire 4.2e-10, cg 3.5e-10),
- * at most 40 evaluations (measured 24). At ftol 1e-7, where the soft modes are not converged and
- * the direction of approach shows: within 2e-6 of flow's end point (measured 8.7e-7; fire
- * 2.7e-6, cg 3.5e-6: newton's steps are backward-Euler steps of the paper's flow). A wrong
- * band index fails the distance and evaluation bounds; a Hessian without the projection does
- * not (at T = 1 every spring is stretched, where the clip does nothing): newton_small_force's
- * pinned hash catches that. */
+/* Timestep 1 of the default scene (L = 20, H = 8): newton reaches ftol in few evaluations and
+ * ends where flow at its largest stable step ends (the paper scheme's end point,
+ * docs/performance.md): at ftol 1e-11 within 1e-9 in at most 40 evaluations; at ftol 1e-7, where
+ * the soft modes are not converged and the direction of approach shows, within 2e-6 (measured
+ * 8.7e-7, closer than fire and cg: newton's steps are backward-Euler steps of the paper's flow).
+ * A Hessian without the projection passes here (at T = 1 every spring is stretched, where the
+ * clip does nothing): newton/small_force's pinned hash catches it. */
 static void test_newton_equilibrium(cft *t)
 {
     static const double tols[] = {1e-11, 1e-7}, bounds[] = {1e-9, 2e-6};
@@ -58,9 +56,9 @@ static void test_newton_equilibrium(cft *t)
 
 /* Whole run of golden/small_force: the paper scheme's break history spring for spring (fire and
  * cg differ at T = 10 and 11), every relaxation ending below ftol, a pinned hash (the same with
- * gcc -O0, -O2, -O3 -march=native, clang -O2, aarch64 gcc: docs/performance.md) and at most
- * 2500 evaluations (measured 1767; fire 32992, cg 14197). With the shift floor MU_MIN at 5e-3 instead of 1e-2 the history differs at T = 24
- * (a near-tie: 41 for 36), so this test also guards the floor. */
+ * gcc -O0, -O2, -O3 -march=native, clang -O2 and aarch64 gcc: docs/performance.md) and at most
+ * 2500 evaluations (measured 1767). The history also guards the shift floor MU_MIN: a lower
+ * floor breaks another spring of a near-tie at T = 24. */
 static void test_newton_small_force(cft *t)
 {
     static const int times[] = {9, 10, 11, 12, 13, 17, 24};
@@ -215,8 +213,8 @@ static void test_newton_tall_film(cft *t)
 
 /* An ftol below what rounding lets the forces reach (T = 1 of the default scene stalls at
  * fmax 2.6e-15): every step is rejected, mu grows past MU_MAX and newton must stop at once with
- * CF_ERR_DIVERGED (it ran on to max_updates with mu = inf before), reporting the max force of
- * the positions it restored, not of the rejected trial. */
+ * CF_ERR_DIVERGED, not run on to max_updates, reporting the max force of the positions it
+ * restored, not of the rejected trial. */
 static void test_newton_stall(cft *t)
 {
     cf_scene s;
@@ -243,9 +241,8 @@ static void test_newton_stall(cft *t)
 }
 
 /* Whole run of the L = 20, H = 8 golden film under criterion force at dt = 0.2 (bench-solvers'
- * L20H8_force): the paper scheme's 14 breaks, spring for spring (taken from a paper-scheme run,
- * 10 s; fire differs from T = 12, CG keeps them; docs/performance.md), in at most 30000
- * evaluations (measured 24754; paper 29647817). */
+ * L20H8_force): the paper scheme's 14 breaks, spring for spring (from a paper-scheme run;
+ * docs/performance.md), in at most 30000 evaluations (measured 24754, the paper's 29647817). */
 static void test_newton_l20h8_force(cft *t)
 {
     static const int times[] = {11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 25, 32};
@@ -273,33 +270,26 @@ static void test_newton_l20h8_force(cft *t)
 }
 
 /* newton's rejected step (rho <= 0: back to the point before the step, mu <- mu nu, nu <- 2 nu).
- * Why a special state: K+ is the exact Hessian for stretched springs and stiffer than it for
- * compressed ones, so over a step of at most DMAX = 0.1 on springs about 1 long the model
- * errs only at third order: no golden or measured run and no film with displaced (up to 5
- * spacings), compressed or stretched nodes rejects a step. A spring much shorter than a step
- * does: near its natural length it has no transverse stiffness in K+, but moved across by h >>
- * its length it costs k h^2 / 2. The state: a film drying at the edge of the range (b = 7.6793,
- * r = 3: b / ln r = 6.99; the top layer dries to 0.0095 at T = 1), L = 12, H = 2, breaks until
- * stable, the sixth relaxation of T = 1 (after top-row springs 13, 19, 15, 16, 17 broke; a
- * cf_step run breaks the same): the top row is in pieces with springs 0.01 long, and newton
- * rejects 2 steps, at evaluations 15 and 17 (counted with an instrumented copy of
- * relax_newton.c: spring 20, 0.0092 long, grew to 0.051, the energy rose by 6.3e-4 where the
- * model predicted a fall of 1.9e-4).
+ * It needs a special state: K+ is the exact Hessian for stretched springs and stiffer than it
+ * for compressed ones, so over a step of at most DMAX = 0.1 on springs about 1 long the model
+ * errs only at third order, and ordinary films never reject a step. A spring much shorter than
+ * a step does: near its natural length it has no transverse stiffness in K+, but moved across
+ * by h >> its length it costs k h^2 / 2. The state: a film drying at the edge of the range
+ * (b = 7.6793, r = 3: the top layer dries to 0.0095 at T = 1), L = 12, H = 2, breaks until
+ * stable, the sixth relaxation of T = 1 (after top-row springs 13, 19, 15, 16, 17 broke, as in
+ * a cf_step run): the top row is in pieces with springs 0.01 long, where newton rejects steps.
  * Checked from outside: the relaxation from that state is redone with every cap c = 1..N (N the
- * evaluations of the full relaxation), which stops after exactly c evaluations, at the positions
+ * evaluations of the full relaxation), which stops after exactly c evaluations at the positions
  * the solver holds then (a rejected trial stops with them already restored). A rejected trial
  * and the evaluation that restores the forces leave the positions of evaluation c - 1 bit for
  * bit, so each rejection shows as two caps in a row with the same positions: runs of equal
- * positions of even length, both evaluations counted (the header), at least one run, and the
- * restoring evaluation reproduces the force bits of the point it returned to. Cap N - 1:
+ * positions of even length (both evaluations counted), at least one run, and the restoring
+ * evaluation reproduces the force bits of the point it returned to. Cap N - 1:
  * CF_ERR_UPDATE_LIMIT; cap N: CF_OK below ftol (recomputed from the positions), the full run's
  * end bit for bit. End point: flow:9999 from the same state ends at the same energy (relative
- * 1e-8, measured 2.6e-9), row 1 within 5e-5 of it (measured 1.3e-5) and the top row within
- * 3e-2 (measured 1.5e-2): its pieces hang from row 1 on springs at their natural lengths and
- * swing freely (nodes 29 and 30 on one spring each, 31-32 a four-bar linkage), so where they
- * stop depends on the path (spec section 8). Measured on mutants: a newton that accepts every
- * step (no run), does not count the restoring evaluation, restores one ulp off, or does not
- * raise mu (stuck: CF_ERR_UPDATE_LIMIT) fails here. */
+ * 1e-8), row 1 within 5e-5 of it and the top row within 3e-2: the top row's pieces hang from
+ * row 1 on springs at their natural lengths and swing freely, so where they stop depends on the
+ * path (docs/model.md, Springs and the force scale: the lattice is floppy). */
 static void test_newton_rejected_step(cft *t)
 {
     static const int first_breaks[] = {13, 19, 15, 16, 17};

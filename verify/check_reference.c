@@ -11,7 +11,8 @@
  * step dt^2, and the Hessian of the energy is at most 8 (each spring contributes at most k = 1
  * per end, four springs per node), so any dt^2 < 2/8 descends monotonically along the same
  * gradient flow. dt = 0.45 (dt^2 = 0.2025) is used here: about 8100x fewer updates than the
- * paper's dt (L = 20 at 1e-7: 2875 against 23330158, ending 3.9e-9 apart). verlet/energy_descent_below_limit checks the descent; this suite checks the end point.
+ * paper's dt, ending 3.9e-9 from its end point on L = 20 at 1e-7.
+ * verlet/energy_descent_below_limit checks the descent; this suite checks the end point.
  *
  * Tolerances. The lattice has soft modes: the README reports that minimisers stopped at max
  * force 1e-7 differ from the reference by up to ~4e-6 (L = 20) and ~7e-5 (L = 80), i.e. the

@@ -1,6 +1,7 @@
 /* check_topology.c - suite "topology": pieces, completion of a crack, of peeling and of a
- * horizontal crack, and the four crack counts and the widths (spec section 6, the definitions in
- * src/core/topology.c), white box through sim.h.
+ * horizontal crack, and the four crack counts and the widths (docs/model.md, Outcomes and Crack
+ * counts and widths; src/core/topology.c), white box through sim.h. Also peeling judged per side
+ * of a crack (peel_rule = side, open choice 34).
  *
  * Hand-built broken sets: a spring is broken by setting sim->broken[s] = 1 and sim->k[s] = 0,
  * then cfi_topology_update() classifies; every case states the whole expected classification

@@ -25,8 +25,8 @@ static cf_sim *make_sim(cft_sim *sb, int L, int H, double dt)
     return cft_sim_open(sb, &s);
 }
 
-/* Force of a spring on end a = (xa, ya) from end b, written from the spec's formula
- * k (|d| - l) d / |d| in the documented evaluation order. */
+/* Force of a spring on end a = (xa, ya) from end b, the formula of docs/model.md (Springs and the
+ * force scale), k (|d| - l) d / |d|, in the documented evaluation order. */
 static void spring_force(double xa, double ya, double xb, double yb, double k, double l,
                          double *fx, double *fy)
 {

@@ -127,7 +127,8 @@ static void usage(void)
 {
     puts("usage: cftest [--tier quick|full] [--filter SUBSTRING] [--list]\n"
          "Runs the clayfilm test suites from the repository root; ends with 'N passed, N failed'.\n"
-         "--list prints TIER NAME for each test (of every tier unless --tier is given), runs none.\n"
+         "--list prints TIER NAME for each test (of every tier unless --tier is given) and runs\n"
+         "none.\n"
          "CFT_VERBOSE=1 in the environment makes tests print the figures they check.");
 }
 

@@ -11,7 +11,7 @@
 
 #include "scene_file.h"
 
-/* ---- files and the CLI ------------------------------------------------------------------- */
+/* ---- files and the CLI -------------------------------------------------------------------- */
 
 long cft_slurp(const char *path, char *buf, size_t cap)
 {
@@ -68,7 +68,7 @@ int cft_cli(const char *dir, const char *args)
     return cft_exit_status(system(cmd));
 }
 
-/* ---- scenes ---------------------------------------------------------------------------------- */
+/* ---- scenes ------------------------------------------------------------------------------- */
 
 void cft_film_scene(cf_scene *s, int L, int H)
 {
@@ -93,7 +93,7 @@ int cft_load_golden(const char *name, cf_scene *s)
     return cft_load_scene(path, s);
 }
 
-/* ---- the lattice ------------------------------------------------------------------------------ */
+/* ---- the lattice -------------------------------------------------------------------------- */
 
 int cft_node(int L, int i, int j) { return j * L + i; }
 int cft_h_index(int L, int i, int j) { return (j - 1) * (L - 1) + i; }
@@ -111,7 +111,7 @@ void cft_dry_top_row(cf_sim *sim, double l)
     for (i = 0; i < sim->L - 1; i++) sim->l0[cft_h_index(sim->L, i, sim->H)] = l;
 }
 
-/* ---- runs and their comparison --------------------------------------------------------------- */
+/* ---- runs and their comparison ------------------------------------------------------------ */
 
 int cft_same_bits(double a, double b) { return memcmp(&a, &b, sizeof a) == 0; }
 
@@ -221,7 +221,7 @@ double cft_lcg_uniform(uint64_t *state)
     return (double)(cft_lcg_next(state) >> 11) * (1.0 / 9007199254740992.0);
 }
 
-/* ---- one relaxation by hand ------------------------------------------------------------------- */
+/* ---- one relaxation by hand --------------------------------------------------------------- */
 
 cf_sim *cft_relax_t1(cft_sim *w, const cf_scene *s, cf_status *st)
 {
@@ -276,7 +276,7 @@ int64_t cft_equilibrium(cf_solver solver, int flow_m, double ftol, double **x, d
     return evals;
 }
 
-/* ---- solvers of criterion force only ---------------------------------------------------------- */
+/* ---- solvers of criterion force only ------------------------------------------------------ */
 
 void cft_check_equilibrium(cft *t, cf_solver solver, const char *name, int64_t max_evals)
 {

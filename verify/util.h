@@ -12,7 +12,7 @@
 #include "runner.h"
 #include "sim.h"
 
-/* ---- files and the CLI ------------------------------------------------------------------- */
+/* ---- files and the CLI -------------------------------------------------------------------- */
 
 /* The file at path into buf (at most cap - 1 bytes, NUL-terminated; buf is "" on failure): its
  * length, or -1 when it cannot be opened. */
@@ -36,7 +36,7 @@ int cft_exit_status(int rc);
  * DIR/stderr.txt: its exit status. */
 int cft_cli(const char *dir, const char *args);
 
-/* ---- scenes ---------------------------------------------------------------------------------- */
+/* ---- scenes ------------------------------------------------------------------------------- */
 
 /* The default scene with an L x H film. */
 void cft_film_scene(cf_scene *s, int L, int H);
@@ -50,7 +50,7 @@ void cft_small_film(cf_scene *s);
 int cft_load_scene(const char *path, cf_scene *s);
 int cft_load_golden(const char *name, cf_scene *s);
 
-/* ---- the lattice (canonical order of include/clayfilm.h) --------------------------------- */
+/* ---- the lattice (canonical order of include/clayfilm.h) ---------------------------------- */
 
 int cft_node(int L, int i, int j);           /* node (i, j); row 0 is the substrate */
 int cft_h_index(int L, int i, int j);        /* horizontal spring (i, j)-(i+1, j), j >= 1 */
@@ -63,7 +63,7 @@ void cft_break_by_hand(cf_sim *sim, int s);
  * 1 when l = d_1, every other spring left at its length). */
 void cft_dry_top_row(cf_sim *sim, double l);
 
-/* ---- runs and their comparison --------------------------------------------------------------- */
+/* ---- runs and their comparison ------------------------------------------------------------ */
 
 /* a and b are the same double, bit for bit (0.0 and -0.0 differ, a NaN equals its own bits). */
 int cft_same_bits(double a, double b);
@@ -96,7 +96,7 @@ double cft_max_force_from_positions(const cf_sim *sim);
 uint64_t cft_lcg_next(uint64_t *state);
 double cft_lcg_uniform(uint64_t *state);
 
-/* ---- one relaxation by hand ------------------------------------------------------------------- */
+/* ---- one relaxation by hand --------------------------------------------------------------- */
 
 /* Open s in w and do what cf_step does before its first relaxation (T = 1, drying step 1), then
  * relax once: the sim (left open for its positions; close w) or NULL, with the status in *st. */
@@ -112,14 +112,17 @@ int64_t cft_t1_updates(const cf_scene *s, cf_status *st, cf_relax_record *rec);
 int64_t cft_equilibrium(cf_solver solver, int flow_m, double ftol, double **x, double **y,
                         double *fmax);
 
-/* ---- solvers of criterion force only (fire, cg) ------------------------------------------ */
+/* ---- solvers of criterion force only (fire, cg) ------------------------------------------- */
 
-/* At ftol 1e-11 `solver` reaches the equilibrium of flow at its largest stable step (the paper
- * scheme's) within 1e-9, below ftol, in at most max_evals evaluations. */
+/* Timestep 1 of the default scene at ftol 1e-11: `solver` reaches the equilibrium that flow at
+ * its largest stable step reaches (the paper scheme's: docs/performance.md) within 1e-9, below
+ * ftol, in at most max_evals evaluations. */
 void cft_check_equilibrium(cft *t, cf_solver solver, const char *name, int64_t max_evals);
 
 /* The whole run of golden/small_force with `solver`: the pinned hash, and the paper scheme's 7
- * adhesion breaks at its timesteps in 159 timesteps. */
+ * adhesion breaks at its timesteps in 159 timesteps. Which spring of a mirror pair breaks is not
+ * held to the paper's: at T = 10 the two candidates' strains agree to ~1e-10 at equilibrium, and
+ * which one leads at ftol 1e-7 depends on the path (docs/performance.md). */
 void cft_check_small_force(cft *t, cf_solver solver, const char *name, uint64_t hash);
 
 /* What a solver of criterion force only refuses, on the key that makes it wrong (stagnation on
