@@ -1,5 +1,6 @@
-/* check_scale.c - suite "scale": the force scale k (docs/model.md, "Force scale"). A run with
- * stiffness k is the unit-k run with step dt sqrt(k), tolerance ftol / k and threshold vth / k.
+/* check_scale.c - suite "scale": the force scale k (docs/model.md, Springs and the force
+ * scale). A run with stiffness k is the unit-k run with step dt sqrt(k), tolerance ftol / k and
+ * threshold vth / k.
  * For k a power of 4 every force is the unit run's times k exactly, dt sqrt(k) is exact and
  * dt^2 k equals (dt sqrt(k))^2 bit for bit, so the two runs must give the same positions, break
  * history and hash, for every solver that honours k. A k that reaches only some springs, or the
