@@ -15,6 +15,24 @@
 #include "scene_file.h"
 #include "util.h"
 
+/* The same springs broke at the same timesteps, in the same order (strains and update counts
+ * are not compared: another solver reaches them along another path). */
+static int same_events(const cf_break_event *a, int na, const cf_break_event *b, int nb)
+{
+    int i;
+    if (na != nb) return 0;
+    for (i = 0; i < na; i++)
+        if (a[i].timestep != b[i].timestep || a[i].spring != b[i].spring) return 0;
+    return 1;
+}
+
+static int same_breaks(const cf_sim *a, const cf_sim *b)
+{
+    int na, nb;
+    const cf_break_event *ea = cf_breaks(a, &na), *eb = cf_breaks(b, &nb);
+    return same_events(ea, na, eb, nb);
+}
+
 /* The paper scheme and `solver` (flow or flow2, flow_m = m) on golden scene `name`, timestep by
  * timestep. *dx gets the max position difference after any timestep while the histories
  * agreed; returns 1 when the whole break history (and the number of timesteps) is the paper's.
@@ -45,7 +63,7 @@ static int compare_runs_solver(cft *t, const char *name, cf_solver solver, int m
             sb = cf_step(b.sim);
         else
             same = 0;
-        same = same && sa == CF_OK && sb == CF_OK && cft_same_breaks(a.sim, b.sim);
+        same = same && sa == CF_OK && sb == CF_OK && same_breaks(a.sim, b.sim);
         if (same) {
             const double d = cft_max_dx(a.sim, b.sim);
             if (d > *dx) *dx = d;
@@ -463,11 +481,11 @@ static int whole_run(const cf_scene *s, run_out *o)
 }
 
 /* Same breaks (timestep and spring, in order) and as many timesteps. */
-static int same_breaks(const run_out *a, const run_out *b)
+static int same_run_breaks(const run_out *a, const run_out *b)
 {
     const int n = a->n_breaks < 64 ? a->n_breaks : 64;
     return a->n_breaks == b->n_breaks && a->steps == b->steps &&
-           cft_same_events(a->history, n, b->history, n);
+           same_events(a->history, n, b->history, n);
 }
 
 /* flow and flow2 with flow_m = 1 take only single paper updates: every reading's whole run must
@@ -503,7 +521,7 @@ static void flow_readings(cft *t, cf_stop stop)
                           (unsigned long long)paper.hash, (long long)paper.updates);
                 continue;
             }
-            CFT_CHECK(t, flow.outcome == paper.outcome && same_breaks(&flow, &paper),
+            CFT_CHECK(t, flow.outcome == paper.outcome && same_run_breaks(&flow, &paper),
                       "%s %s:%d: outcome %s, %d breaks in %d steps; the paper's %s, %d in %d",
                       rd_name[r], sv, cfg[c].m, cf_outcome_name(flow.outcome), flow.n_breaks,
                       flow.steps, cf_outcome_name(paper.outcome), paper.n_breaks, paper.steps);
@@ -658,7 +676,7 @@ static void test_flow2_gate_stop(cft *t)
             f.flow_m = 200;
             CFT_REQUIRE(t, whole_run(&s, &p) && whole_run(&f, &q), "slip case %d: no run", k);
             CFT_CHECK(t, p.st == CF_OK && q.st == CF_OK && p.outcome == q.outcome &&
-                             same_breaks(&p, &q) && 5 * q.updates < p.updates,
+                             same_run_breaks(&p, &q) && 5 * q.updates < p.updates,
                       "slip case %d: flow2:200 %s, %d breaks, %lld evaluations; the paper's %s, "
                       "%d, %lld", k, cf_outcome_name(q.outcome), q.n_breaks,
                       (long long)q.updates, cf_outcome_name(p.outcome), p.n_breaks,

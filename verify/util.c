@@ -115,22 +115,6 @@ void cft_dry_top_row(cf_sim *sim, double l)
 
 int cft_same_bits(double a, double b) { return memcmp(&a, &b, sizeof a) == 0; }
 
-int cft_same_events(const cf_break_event *a, int na, const cf_break_event *b, int nb)
-{
-    int i;
-    if (na != nb) return 0;
-    for (i = 0; i < na; i++)
-        if (a[i].timestep != b[i].timestep || a[i].spring != b[i].spring) return 0;
-    return 1;
-}
-
-int cft_same_breaks(const cf_sim *a, const cf_sim *b)
-{
-    int na, nb;
-    const cf_break_event *ea = cf_breaks(a, &na), *eb = cf_breaks(b, &nb);
-    return cft_same_events(ea, na, eb, nb);
-}
-
 /* One loop with a single accumulator: gcc 12's aarch64 vectoriser crashes on a loop that feeds
  * two fmax reductions chosen by a condition. */
 double cft_max_distance(const double *ax, const double *ay, const double *bx, const double *by,

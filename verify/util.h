@@ -68,11 +68,6 @@ void cft_dry_top_row(cf_sim *sim, double l);
 /* a and b are the same double, bit for bit (0.0 and -0.0 differ, a NaN equals its own bits). */
 int cft_same_bits(double a, double b);
 
-/* The same springs broke at the same timesteps, in the same order (strains and update counts
- * not compared: another solver reaches them along another path). */
-int cft_same_events(const cf_break_event *a, int na, const cf_break_event *b, int nb);
-int cft_same_breaks(const cf_sim *a, const cf_sim *b);
-
 /* The largest coordinate difference, max |ax - bx|, |ay - by| over nodes [from, to). */
 double cft_max_distance(const double *ax, const double *ay, const double *bx, const double *by,
                         int from, int to);
