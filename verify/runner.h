@@ -95,6 +95,7 @@ const char *cft_clayfilm(void);
     X(checkpoint)     \
     X(figures)        \
     X(score)          \
+    X(paper)          \
     X(runner)
 
 #define CFT_DECLARE_SUITE(name) void suite_##name(cft *t);
