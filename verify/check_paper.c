@@ -5,7 +5,8 @@
  * standard errors ~ 0; a four-point set with a known residual against the coefficients, standard
  * errors, RMS and R^2 worked out by hand. The boundary (paper_phase.c) on a hand-made phase
  * table: a clean step, a step across a "both", a reversal. The ledger through the real CLI on a
- * tiny fixture directory written here. And docs/reproduction.md: it must be exactly its
+ * tiny fixture directory written here; the presets' ledgers side by side on two hand-made
+ * ledgers. And docs/reproduction.md: it must be exactly its
  * template expanded with the committed ledger (docs/paper/), so it cannot drift from what the
  * code computed. Scratch: CFT_TMP/paper. */
 #define _POSIX_C_SOURCE 200809L
@@ -379,6 +380,60 @@ static void test_ledger_fixture(cft *t)
               xml_count(other, "polyline", "fit"));
 }
 
+/* The presets side by side (ledger_combine.c) on two hand-made ledgers: the second lists the
+ * claims in another order and lacks one; a doubled quote is one quote; a row that is not a
+ * ledger row is an error that leaves the combined ledger written before as it was. */
+static void test_ledger_combine(cft *t)
+{
+    static const char hdr[] = "preset,claim,where,verdict,measured,paper_says,rule,command\n";
+    static const char one[] =
+        "\"scenes/a.scene\",\"counts\",\"Fig. 3\",\"reproduced\",\"9 / 7 / 6\",\"9, 7 and 6 "
+        "\"\"cracks\"\"\",\"r\",\"c\"\n"
+        "\"scenes/a.scene\",\"slip_table\",\"table\",\"partly\",\"80%\",\"the table\",\"r\",\"c\"\n";
+    static const char two[] =
+        "\"scenes/b.scene\",\"slip_table\",\"table\",\"reproduced\",\"96%\",\"the table\",\"r\","
+        "\"c\"\n";
+    int i, rows;
+    fresh();
+    mkdir(DIR "/cmb", 0777);
+    mkdir(DIR "/cmb/a", 0777);
+    mkdir(DIR "/cmb/b", 0777);
+    mkdir(DIR "/cmb/bad", 0777);
+    snprintf(text, BIG, "%s%s", hdr, one);
+    snprintf(other, BIG, "%s%s", hdr, two);
+    CFT_REQUIRE(t, put(DIR "/cmb/a/ledger.csv", text) == 0 &&
+                   put(DIR "/cmb/b/ledger.csv", other) == 0, "cannot write the fixture");
+    snprintf(text, BIG, "%s\"scenes/c.scene\",\"counts\",\"Fig. 3\",\"partly\n", hdr);
+    CFT_REQUIRE(t, put(DIR "/cmb/bad/ledger.csv", text) == 0, "cannot write the fixture");
+    CFT_REQUIRE(t, cli("ledger --combine " DIR "/cmb a b") == 0, "combine failed: %s",
+                (slurp(DIR "/stderr.txt", text), text));
+    CFT_REQUIRE(t, slurp(DIR "/cmb/ledger.md", text) > 0, "no ledger.md");
+    CFT_CHECK(t, strstr(text, "| claim | where | the paper says | `scenes/a.scene` | "
+                              "`scenes/b.scene` |\n|---|---|---|---|---|\n") != NULL,
+              "the header names both presets:\n%s", text);
+    CFT_CHECK(t, strstr(text, "| `counts` | Fig. 3 | 9, 7 and 6 \"cracks\" | **reproduced**: "
+                              "9 / 7 / 6 | (not in this ledger) |\n") != NULL,
+              "counts: a's verdict, none from b:\n%s", text);
+    CFT_CHECK(t, strstr(text, "| `slip_table` | table | the table | **partly**: 80% | "
+                              "**reproduced**: 96% |\n") != NULL,
+              "slip_table matched by id across the orders:\n%s", text);
+    CFT_CHECK(t, strstr(text, "- `scenes/a.scene` (a/ledger.md): 1 reproduced, 1 partly, 0 not "
+                              "reproduced\n- `scenes/b.scene` (b/ledger.md): 1 reproduced, 0 "
+                              "partly, 0 not reproduced\n") != NULL, "the tallies:\n%s", text);
+    CFT_REQUIRE(t, slurp(DIR "/cmb/ledger.csv", other) > 0, "no ledger.csv");
+    for (i = 0, rows = 0; other[i]; i++) rows += other[i] == '\n';
+    CFT_CHECK(t, rows == 4 && !strncmp(other, hdr, strlen(hdr)) &&
+              strstr(other + 1, "preset,") == NULL, "ledger.csv: one header, 3 rows:\n%s", other);
+    CFT_CHECK(t, strstr(other, "\"9, 7 and 6 \"\"cracks\"\"\"") != NULL,
+              "ledger.csv: the quote doubled again:\n%s", other);
+    CFT_CHECK(t, cli("ledger --combine " DIR "/cmb a bad") == 2, "a broken row: input error");
+    CFT_CHECK(t, slurp(DIR "/stderr.txt", other) > 0 && strstr(other, "bad/ledger.csv:2:"),
+              "the error names the file and line: %s", other);
+    CFT_CHECK(t, slurp(DIR "/cmb/ledger.md", other) > 0 && !strcmp(text, other),
+              "a failed combine keeps the ledger.md written before");
+    CFT_CHECK(t, cli("ledger --combine " DIR "/cmb a missing") == 2, "a missing ledger: error");
+}
+
 /* docs/reproduction.md must be its template expanded with docs/paper/ (make paper-docs). */
 static void test_reproduction_doc(cft *t)
 {
@@ -401,5 +456,6 @@ void suite_paper(cft *t)
     cft_run(t, "paper/fit_by_hand", CFT_QUICK, test_fit_by_hand);
     cft_run(t, "paper/boundary", CFT_QUICK, test_boundary);
     cft_run(t, "paper/ledger_fixture", CFT_QUICK, test_ledger_fixture);
+    cft_run(t, "paper/ledger_combine", CFT_QUICK, test_ledger_combine);
     cft_run(t, "paper/reproduction_doc", CFT_QUICK, test_reproduction_doc);
 }

@@ -2,7 +2,8 @@
  * make paper wrote into DIR (mk/paper.mk), as a ledger of verdicts and the figures and tables
  * behind it. ledger_measure.c reads the runs into a ledger_data, paper.c's rules give the
  * verdicts, ledger_write.c writes ledger.md, ledger.csv and tables.md, ledger_figures.c the
- * phase diagram and the peeling-time figure as SVG.
+ * phase diagram and the peeling-time figure as SVG, ledger_combine.c the presets' ledgers side
+ * by side.
  *
  * DIR holds sweeps/NAME/results.csv for NAME in table, crossover, phase, peeltime, saturation;
  * runs/NAME/ (clayfilm run --out) for stages_crack, stages_crack_first, stages_peel,
@@ -66,6 +67,14 @@ int ledger_write_tables(FILE *f, const ledger_data *d);
 /* TEMPLATE copied to f with each line "@include NAME" replaced by the file DIR/NAME: how
  * docs/reproduction.md is made from its template and the ledger. 0, or -1 with err set. */
 int ledger_expand(FILE *f, const char *template_path, const char *dir, char *err, size_t errlen);
+
+/* The ledgers of several presets, OUT/NAME/ledger.csv for each of the n names, side by side
+ * (ledger_combine.c): OUT/ledger.md has one row per claim and one verdict column per preset,
+ * OUT/ledger.csv every row of every preset. 0, or -1 with err set (nothing written unless every
+ * ledger reads). */
+#define LEDGER_COMBINE_MAX_PRESETS 8
+#define LEDGER_COMBINE_MAX_CLAIMS 32
+int ledger_combine(const char *out, char *const *names, int n, char *err, size_t errlen);
 
 /* `clayfilm ledger ...`: argv[1] is "ledger". An exit code of exit_codes.h. */
 int ledger_main(int argc, char **argv);

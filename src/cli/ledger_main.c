@@ -3,7 +3,9 @@
  *       measures DIR and writes DIR/ledger.md, ledger.csv, tables.md, phase.svg, peeltime.svg
  *       (each through a temporary file, then renamed); prints the ledger's totals
  *   clayfilm ledger --expand TEMPLATE DIR
- *       prints TEMPLATE with each "@include NAME" line replaced by DIR/NAME */
+ *       prints TEMPLATE with each "@include NAME" line replaced by DIR/NAME
+ *   clayfilm ledger --combine OUT NAME...
+ *       the ledgers OUT/NAME/ledger.csv side by side: OUT/ledger.md and OUT/ledger.csv */
 #define _POSIX_C_SOURCE 200809L
 #include "ledger.h"
 
@@ -40,7 +42,8 @@ static int write_atomic(const char *dir, const char *name, writer_fn fn, const l
 static int usage(const char *what)
 {
     fprintf(stderr, "clayfilm ledger: %s\nusage: clayfilm ledger DIR --preset PRESET [--checks "
-            "\"NAME ...\"] [--quick]\n       clayfilm ledger --expand TEMPLATE DIR\n", what);
+            "\"NAME ...\"] [--quick]\n       clayfilm ledger --expand TEMPLATE DIR\n"
+            "       clayfilm ledger --combine OUT NAME...\n", what);
     return EXIT_CF_USAGE;
 }
 
@@ -70,6 +73,15 @@ int ledger_main(int argc, char **argv)
             fprintf(stderr, "clayfilm ledger: %s\n", err);
             return EXIT_CF_INPUT;
         }
+        return EXIT_CF_OK;
+    }
+    if (argc >= 4 && !strcmp(argv[2], "--combine")) {
+        if (ledger_combine(argv[3], argv + 4, argc - 4, err, sizeof err)) {
+            fprintf(stderr, "clayfilm ledger: %s\n", err);
+            return EXIT_CF_INPUT;
+        }
+        printf("ledger: wrote %s/ledger.md and %s/ledger.csv (%d presets)\n", argv[3], argv[3],
+               argc - 4);
         return EXIT_CF_OK;
     }
     if (argc < 3 || argv[2][0] == '-') return usage("give the directory make paper wrote");
