@@ -4,7 +4,9 @@
 #                        perturbed slip table (docs/img/calib_probmap.svg, from the perturbation
 #                        results in docs/calibration/search/perturb_table/; its text form in
 #                        perturb_table/probmap.txt; needs `clayfilm score` for the paper's table)
-.PHONY: calib-figures
+#   make calib-check     the two tools on hand-made inputs (verify/calib_tools.sh); make check
+#                        and make verify run it
+.PHONY: calib-figures calib-check
 CALIB_DIR = docs/calibration/search
 CALIB_PERTURB = $(sort $(wildcard $(CALIB_DIR)/perturb_table/*.results.csv))
 
@@ -22,3 +24,7 @@ $(B)/calib_front: $(B)/obj/bench/calib_front.o
 
 $(B)/calib_probmap: $(B)/obj/bench/calib_probmap.o
 	$(CC) $(OPT) $(CFLAGS) $(LDFLAGS) -o $@ $^
+
+calib-check: $(B)/calib_front $(B)/calib_probmap
+	@sh verify/calib_tools.sh $(B)
+check verify: calib-check
