@@ -5,7 +5,9 @@
  * one. Full 640-cell tables and reduced grids do not compare, so each grid size gets its own
  * colour and its own front.
  * Input CSV (a # line is a comment): name,agree,cells,count_error
- * Usage: calib_front FRONT.csv OUT.svg */
+ * stdout gets the front as a markdown table, numbered as in the figure (docs/reproduction.md
+ * includes it, so that its numbers come from here).
+ * Usage: calib_front FRONT.csv OUT.svg > FRONT.md */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -181,5 +183,12 @@ int main(int argc, char **argv)
         fprintf(stderr, "calib_front: cannot write %s\n", argv[2]);
         return 2;
     }
-    return 0;
+    printf("| on the front | reading | table of | cells as the paper's | count error |\n"
+           "|---|---|---|---|---|\n");
+    for (j = 1; j <= nlab; j++)
+        for (i = 0; i < np; i++)
+            if (p[i].label == j)
+                printf("| %d | %s | %d cells | %d (%.1f%%) | %d |\n", j, p[i].name, p[i].cells,
+                       p[i].agree, 100.0 * share(i), p[i].err);
+    return fflush(stdout) ? 2 : 0;
 }

@@ -1,5 +1,5 @@
 # calib.mk - the figures of the calibration search (docs/calibration.md, "The joint search"):
-#   make calib-figures   the Pareto front (docs/img/calib_front.svg, from
+#   make calib-figures   the Pareto front (docs/img/calib_front.svg and its table front.md, from
 #                        docs/calibration/search/front.csv) and the probability map of the
 #                        perturbed slip table (docs/img/calib_probmap.svg, from the perturbation
 #                        results in docs/calibration/search/perturb_table/; its text form in
@@ -12,7 +12,8 @@ CALIB_PERTURB = $(sort $(wildcard $(CALIB_DIR)/perturb_table/*.results.csv))
 
 # The paper's table comes from `clayfilm score` (src/cli/paper.c holds it), as phase lines.
 calib-figures: $(B)/calib_front $(B)/calib_probmap $(B)/clayfilm
-	$(B)/calib_front $(CALIB_DIR)/front.csv docs/img/calib_front.svg
+	$(B)/calib_front $(CALIB_DIR)/front.csv docs/img/calib_front.svg > $(CALIB_DIR)/front.md.tmp
+	mv $(CALIB_DIR)/front.md.tmp $(CALIB_DIR)/front.md
 	$(B)/clayfilm score --table golden/sweeps/slip_table_full.results.csv \
 		--spec golden/sweeps/slip_table_full.spec \
 		| awk '/ paper \|/ { print $$1, $$2, "|", $$5, "|" }' > $(B)/paper.phase

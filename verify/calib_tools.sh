@@ -28,8 +28,17 @@ D,590,640,10
 B,500,640,0
 E,100,128,3
 EOF
-if "$b/calib_front" "$dir/front.csv" "$dir/front.svg"; then
+cat > "$dir/front.want" <<'EOF'
+| on the front | reading | table of | cells as the paper's | count error |
+|---|---|---|---|---|
+| 1 | B | 640 cells | 500 (78.1%) | 0 |
+| 2 | A | 640 cells | 600 (93.8%) | 10 |
+| 3 | E | 128 cells | 100 (78.1%) | 3 |
+EOF
+if "$b/calib_front" "$dir/front.csv" "$dir/front.svg" > "$dir/front.md"; then
   f=$dir/front.svg
+  if cmp -s "$dir/front.md" "$dir/front.want"; then ok front_table
+  else bad front_table "$(diff "$dir/front.want" "$dir/front.md" | tr '\n' ' ')"; fi
   if has "$f" 'points="70.0,415.0 477.7,415.0 477.7,140.0"'; then ok front_staircase
   else bad front_staircase "no staircase B -> A at 70.0,415.0 477.7,415.0 477.7,140.0"; fi
   if has "$f" '>1: B, 500/640, error 0<' && has "$f" '>2: A, 600/640, error 10<' &&
@@ -42,7 +51,7 @@ if "$b/calib_front" "$dir/front.csv" "$dir/front.svg"; then
 else bad front_run "calib_front failed on a good input"; fi
 cp "$dir/front.svg" "$dir/front.before"
 printf 'A,700,640,1\n' > "$dir/front_bad.csv"
-if "$b/calib_front" "$dir/front_bad.csv" "$dir/front.svg" 2> "$dir/err.txt"; then
+if "$b/calib_front" "$dir/front_bad.csv" "$dir/front.svg" > /dev/null 2> "$dir/err.txt"; then
   bad front_bad_input "700 of 640 cells accepted"
 elif ! has "$dir/err.txt" "front_bad.csv: bad line"; then bad front_bad_input "error does not name the file"
 elif ! cmp -s "$dir/front.svg" "$dir/front.before"; then bad front_bad_input "the old figure was changed"
