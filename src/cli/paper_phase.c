@@ -9,7 +9,7 @@ void phase_init(phase_grid *g, const int *td, int ntd)
 {
     memset(g, 0, sizeof *g);
     g->ntd = ntd < PHASE_MAX_TD ? ntd : PHASE_MAX_TD;
-    memcpy(g->td, td, (size_t)g->ntd * sizeof td[0]);
+    if (g->ntd > 0) memcpy(g->td, td, (size_t)g->ntd * sizeof td[0]);
 }
 
 int phase_add(phase_grid *g, int slip, double S2, int td, unsigned outcome)
