@@ -1,9 +1,10 @@
 # quality.mk - coverage, sanitizers, valgrind. Each uses its own build directory, built by this
 # Makefile with extra flags, so the normal build in $(B) is left alone.
-#   make coverage   gcc --coverage -O0 in build/cov, full tier, lcov + genhtml into
-#                   build/coverage/; fails when src/core line coverage < 95% or branch < 85%
-#                   (thresholds: COV_LINE_MIN, COV_BRANCH_MIN; logic in verify/coverage.sh)
-#   make sanitize   gcc ASan + UBSan (no recovery) -O1 in build/asan, full tier
+#   make coverage   gcc --coverage -O0 in build/cov, the COV_TIER tier (default full), lcov +
+#                   genhtml into build/coverage/; fails when src/core line coverage < 95% or
+#                   branch < 85% (thresholds: COV_LINE_MIN, COV_BRANCH_MIN; verify/coverage.sh)
+#   make sanitize   gcc ASan + UBSan (no recovery) -O1 in build/asan, the SAN_TIER tier (default
+#                   full)
 #   make memcheck   valgrind (errors and leaks fail) of the CLI on scenes/small.scene
 #   make standalone-check  HEAD cloned into an empty directory passes the README's test command
 .PHONY: coverage sanitize memcheck
@@ -12,6 +13,8 @@ COV_B        = build/cov
 COV_OUT      = build/coverage
 COV_LINE_MIN   ?= 95
 COV_BRANCH_MIN ?= 85
+COV_TIER     ?= full
+SAN_TIER     ?= full
 ASAN_B       = build/asan
 ASAN_FLAGS   = -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g
 ASAN_OPTS    = detect_leaks=1:abort_on_error=0:check_initialization_order=1:strict_string_checks=1
@@ -21,15 +24,15 @@ MEMCHECK_SCENE ?= scenes/small.scene
 coverage:
 	+$(MAKE) --no-print-directory B=$(COV_B) CC=gcc OPT=-O0 CFLAGS=--coverage LDFLAGS= AR=ar \
 		$(COV_B)/cftest $(COV_B)/clayfilm
-	COV_LINE_MIN=$(COV_LINE_MIN) COV_BRANCH_MIN=$(COV_BRANCH_MIN) \
+	COV_LINE_MIN=$(COV_LINE_MIN) COV_BRANCH_MIN=$(COV_BRANCH_MIN) COV_TIER=$(COV_TIER) \
 		sh verify/coverage.sh $(COV_B) $(COV_OUT)
 
 sanitize:
 	+$(MAKE) --no-print-directory B=$(ASAN_B) CC=gcc OPT=-O1 CFLAGS="$(ASAN_FLAGS)" LDFLAGS= AR=ar \
 		$(ASAN_B)/cftest $(ASAN_B)/clayfilm
 	@rc=0; \
-	echo "$(ASAN_B)/cftest --tier full"; \
-	ASAN_OPTIONS=$(ASAN_OPTS) UBSAN_OPTIONS=$(UBSAN_OPTS) $(ASAN_B)/cftest --tier full || rc=1; \
+	echo "$(ASAN_B)/cftest --tier $(SAN_TIER)"; \
+	ASAN_OPTIONS=$(ASAN_OPTS) UBSAN_OPTIONS=$(UBSAN_OPTS) $(ASAN_B)/cftest --tier $(SAN_TIER) || rc=1; \
 	if [ -f $(MEMCHECK_SCENE) ]; then \
 		echo "$(ASAN_B)/clayfilm run $(MEMCHECK_SCENE) --out $(ASAN_B)/run"; \
 		if ASAN_OPTIONS=$(ASAN_OPTS) UBSAN_OPTIONS=$(UBSAN_OPTS) \

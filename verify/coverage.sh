@@ -1,13 +1,14 @@
 #!/bin/sh
-# coverage.sh - run the full tier of a --coverage build, write the lcov/genhtml report, print the
+# coverage.sh - run a tier (COV_TIER, default full) of a --coverage build, write the lcov/genhtml report, print the
 # line and branch coverage of src/core and fail when they are below the thresholds.
 # Usage: verify/coverage.sh BUILD_DIR OUT_DIR   (from the repository root; `make coverage`)
-# Environment: COV_LINE_MIN (default 95), COV_BRANCH_MIN (default 85), in percent.
+# Environment: COV_LINE_MIN (default 95), COV_BRANCH_MIN (default 85), in percent; COV_TIER.
 set -u
 b=${1:?usage: coverage.sh BUILD_DIR OUT_DIR}
 out=${2:?usage: coverage.sh BUILD_DIR OUT_DIR}
 line_min=${COV_LINE_MIN:-95}
 branch_min=${COV_BRANCH_MIN:-85}
+tier=${COV_TIER:-full}
 
 for t in lcov genhtml gcov; do
     command -v $t >/dev/null 2>&1 || { echo "coverage: $t not found (apt-get install lcov)"; exit 1; }
@@ -26,12 +27,12 @@ rm -rf "$out"
 mkdir -p "$out"
 lcov --quiet $rc --zerocounters --directory "$b" >/dev/null 2>&1
 
-echo "coverage: $b/cftest --tier full"
-"$b/cftest" --tier full >"$out/cftest.log" 2>&1
+echo "coverage: $b/cftest --tier $tier"
+"$b/cftest" --tier "$tier" >"$out/cftest.log" 2>&1
 test_rc=$?
 tail -n 1 "$out/cftest.log"
 if [ $test_rc -ne 0 ]; then
-    echo "coverage: the full tier failed under the coverage build (log $out/cftest.log):"
+    echo "coverage: the $tier tier failed under the coverage build (log $out/cftest.log):"
     grep -E '^FAIL|^    ' "$out/cftest.log" | head -n 40
 fi
 
