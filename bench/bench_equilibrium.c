@@ -1,4 +1,4 @@
-/* bench_equilibrium.c - criterion force (full equilibrium, spec section 8): where do the solvers
+/* bench_equilibrium.c - criterion force (full equilibrium, docs/model.md, Relaxation): where do the solvers
  * land, against the paper scheme at the paper's dt and against the LAMMPS equilibria of
  * verify/data/ (conjugate gradient to max force 1e-12)? The relaxation is timestep 1 of
  * the default scene (t_d = 1): the top row's horizontal springs at d_1, every other spring at 1,

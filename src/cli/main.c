@@ -15,6 +15,7 @@
 #include "exit_codes.h"
 #include "figure_snapshots.h"
 #include "figure_strip.h"
+#include "ledger.h"
 #include "output.h"
 #include "progress.h"
 #include "run_files.h"
@@ -35,6 +36,8 @@ static const char usage_text[] =
     "       clayfilm score [--table RESULTS.csv [--spec SPEC]]\n"
     "                      [--crossover RESULTS.csv [--spec SPEC]]\n"
     "                      [--counts FILE [--spec SPEC]]... [--count-field FIELD] [--json]\n"
+    "       clayfilm ledger DIR --preset PRESET [--checks \"NAME ...\"] [--quick]\n"
+    "       clayfilm ledger --expand TEMPLATE DIR | --combine OUT NAME...\n"
     "       clayfilm --help | --version\n"
     "\n"
     "Runs the spring-network model of a drying clay film on the scene file SCENE\n"
@@ -97,6 +100,11 @@ static const char usage_commands[] =
     "not columns. Prints each part, the misses marked, and `verdict: reproduced` (>= 95% of\n"
     "the 640 cells, both cross-overs inside, counts exact) or `verdict: not reproduced (...)`;\n"
     "--json prints it as one JSON object. Exit 0 when scored, 2 on bad input (file:line).\n"
+    "ledger: the verdict on each of the paper's claims from the files `make paper` wrote\n"
+    "in DIR for one preset (DIR/ledger.md, DIR/ledger.csv, DIR/tables.md and the figures);\n"
+    "--expand prints TEMPLATE with each `@include NAME` line replaced by DIR/NAME\n"
+    "(docs/reproduction.md is docs/reproduction.md.in expanded);\n"
+    "--combine writes OUT/ledger.md, each claim's verdict for the presets NAME... side by side.\n"
     "\n"
     "exit codes:\n"
     "  0  success\n"
@@ -116,7 +124,7 @@ typedef struct command {
 
 static const command commands[] = {
     {"run", run_main},     {"sweep", sweep_main}, {"merge", sweep_main},
-    {"strip", strip_main}, {"score", score_main},
+    {"strip", strip_main}, {"score", score_main}, {"ledger", ledger_main},
 };
 #define COMMAND_COUNT ((int)(sizeof commands / sizeof commands[0]))
 
