@@ -12,8 +12,10 @@
 #include <time.h>
 
 #include "exit_codes.h"
+#include "figure_times.h"
 #include "json_check.h"
 #include "runner.h"
+#include "csv.h"
 #include "scene_file.h"
 #include "xml_check.h"
 
@@ -226,6 +228,8 @@ static void test_run_files(cft *t)
         CFT_CHECK(t, xml_count(text, "line", "slip") == 0, "final.svg: slip marks without slip");
         CFT_CHECK(t, xml_count(text, "circle", "node") == nodes - s.L, "final.svg: nodes");
         CFT_CHECK(t, xml_count(text, "g", "legend") == 1 && strstr(text, "spring strain"), "legend");
+        CFT_CHECK(t, !strstr(text, "substrate slip") && !xml_count(text, "line", "legend-slip"),
+                  "final.svg: a slip legend in a picture without slip");
     }
     /* step_T.svg: the breaks of timesteps 1..T only */
     slurp_to(DIR "/out/events.csv", other);
@@ -265,6 +269,7 @@ static void test_slip_marks(cft *t)
         CFT_CHECK(t, xml_count(text, "line", "slip") == moved, "%d slip marks, %d nodes moved",
                   xml_count(text, "line", "slip"), moved);
         CFT_CHECK(t, strstr(text, "largest substrate slip") != NULL, "no slip caption");
+        CFT_CHECK(t, xml_count(text, "line", "legend-slip") == 1, "no slip mark in the legend");
     }
 }
 
@@ -338,21 +343,27 @@ static void test_strip(cft *t)
     CFT_CHECK(t, slurp(DIR "/x.svg") < 0, "a failed strip wrote its picture");
     CFT_CHECK(t, cli("strip /nonexistent-dir/x.svg " DIR "/h2") == EXIT_CF_OUTPUT, "strip to a bad path");
     /* malformed rows: trailing garbage, broken not 0/1, an over-long line (a valid row padded
-     * with leading zeros: it must not be split into two rows) */
+     * with leading zeros past the reader's limit: it must not be split into two rows) */
     {
-        static char zeros[1500];
+        static char zeros[CSV_MAX_LINE + 2];
         memset(zeros, '0', sizeof zeros - 1);
-        strip_rejects(t, "nodes.csv", 2, -1, "junk", 0, DIR "/bad/nodes.csv:2: malformed row");
-        strip_rejects(t, "nodes.csv", 3, -1, ",0", 0, DIR "/bad/nodes.csv:3: malformed row");
-        strip_rejects(t, "springs.csv", 2, -1, ",7", 0, DIR "/bad/springs.csv:2: malformed row");
-        strip_rejects(t, "springs.csv", 4, -1, " x", 0, DIR "/bad/springs.csv:4: malformed row");
-        strip_rejects(t, "springs.csv", 2, 7, "2", 1, DIR "/bad/springs.csv:2: malformed row");
-        strip_rejects(t, "springs.csv", 3, 7, "1", 0, DIR "/bad/springs.csv:3: malformed row");
+        strip_rejects(t, "nodes.csv", 2, -1, "junk", 0,
+                      DIR "/bad/nodes.csv:2: column 'y': '0junk' is not a finite number");
+        strip_rejects(t, "nodes.csv", 3, -1, ",0", 0, DIR "/bad/nodes.csv:3: 6 fields, the header has 5");
+        strip_rejects(t, "springs.csv", 2, -1, ",7", 0,
+                      DIR "/bad/springs.csv:2: 10 fields, the header has 9");
+        strip_rejects(t, "springs.csv", 4, -1, " x", 0,
+                      DIR "/bad/springs.csv:4: column 'break_timestep': '0 x' is not");
+        strip_rejects(t, "springs.csv", 2, 7, "2", 1,
+                      DIR "/bad/springs.csv:2: column 'broken': '2' is not a whole number in [0, 1]");
+        strip_rejects(t, "springs.csv", 3, 7, "1", 0, DIR "/bad/springs.csv:3: column 'broken': '10'");
+        strip_rejects(t, "springs.csv", 3, 1, "x", 1, DIR "/bad/springs.csv:3: column 'kind': 'x'");
         strip_rejects(t, "nodes.csv", 3, 3, zeros, 0,
-                      DIR "/bad/nodes.csv:3: line longer than 1022 characters");
+                      DIR "/bad/nodes.csv:3: line longer than 4096 characters");
         strip_rejects(t, "springs.csv", 3, 4, zeros, 0,
-                      DIR "/bad/springs.csv:3: line longer than 1022 characters");
-        strip_rejects(t, "nodes.csv", 2, 0, "x", 1, DIR "/bad/nodes.csv:2: malformed row");
+                      DIR "/bad/springs.csv:3: line longer than 4096 characters");
+        strip_rejects(t, "nodes.csv", 2, 0, "x", 1, DIR "/bad/nodes.csv:2: column 'index': 'x'");
+        strip_rejects(t, "nodes.csv", 3, 0, "9", 1, DIR "/bad/nodes.csv:3: node 9 at row 0, column 1");
         /* the untouched copy is accepted: the edits are what is rejected */
         (void)system("cp " DIR "/h2/nodes.csv " DIR "/h2/springs.csv " DIR "/bad/");
         CFT_CHECK(t, cli("strip " DIR "/bad.svg " DIR "/bad") == 0, "strip of the unedited copy");
@@ -444,24 +455,178 @@ static void test_sweep_figures(cft *t)
         CFT_CHECK(t, strstr(text, ">td<") && strstr(text, "S2 = 0.01") && strstr(text, "S2 = 0.05"),
                   "times.svg: axis or legend labels");
     }
-    if (svg_ok(t, DIR "/out/phase.svg"))
+    if (svg_ok(t, DIR "/out/phase.svg")) {
+        static const char *const swatch[] = {"legend-c", "legend-p", "legend-b", "legend-n",
+                                             "legend-E"};
+        double width = 0.0, height = 0.0;
+        size_t i;
         CFT_CHECK(t, xml_count(text, "rect", "cell-c") + xml_count(text, "rect", "cell-p") +
                              xml_count(text, "rect", "cell-b") + xml_count(text, "rect", "cell-n") == 6,
                   "phase.svg: not one cell per run");
+        CFT_CHECK(t, sscanf(strstr(text, "<svg "), "<svg xmlns=\"http://www.w3.org/2000/svg\" "
+                            "width=\"%lf\" height=\"%lf\"", &width, &height) == 2,
+                  "phase.svg: no size");
+        for (i = 0; i < sizeof swatch / sizeof swatch[0]; i++) { /* inside the picture */
+            char pat[64];
+            double x = -1, y = -1, w = 0, h = 0;
+            snprintf(pat, sizeof pat, "<rect class=\"%s\"", swatch[i]);
+            p = strstr(text, pat);
+            CFT_CHECK(t, xml_count(text, "rect", swatch[i]) == 1 && p &&
+                             sscanf(p + strlen(pat), " x=\"%lf\" y=\"%lf\" width=\"%lf\" "
+                                    "height=\"%lf\"", &x, &y, &w, &h) == 4 && x >= 0 && y >= 0 &&
+                             x + w <= width && y + h <= height,
+                      "phase.svg: swatch %s missing or outside the %gx%g picture (%g,%g %gx%g)",
+                      swatch[i], width, height, x, y, w, h);
+        }
+    }
 }
 
-/* The progress line appears with --progress on a run over a second, and never otherwise. */
+/* times.svg of two groups with equal completion times (a hand-made results.csv, the S2 = 0.02
+ * curve under the 0.03 one): every point of both stays visible, at a position of its own, and
+ * a crack time equal to a peel time shows inside the open square. */
+static void test_times_equal_series(cft *t)
+{
+    static const char header[] = "run,S2,td,status,outcome,t_crack,t_peel,t_hcrack,breaks,"
+                                 "pieces,cracks_top,cracks_through,cracks_half,cracks_pieces,"
+                                 "steps,updates,hash,scene_id\n";
+    char err[256], seen[16][32];
+    const char *p;
+    int n = 0, i, j, dup = 0;
+    FILE *f;
+    fresh();
+    f = fopen(DIR "/results.csv", "wb");
+    CFT_REQUIRE(t, f != NULL, "cannot write the fixture");
+    fputs(header, f);
+    for (i = 0; i < 6; i++)
+        fprintf(f, "%d,%s,%d,ok,both,%d,%d,0,5,2,1,1,1,1,9,99,0x1,0x2\n", i, i < 3 ? "0.02" : "0.03",
+                1 + i % 3, 5 + i % 3, 5 + i % 3);
+    fclose(f);
+    CFT_REQUIRE(t, times_write(DIR, err, sizeof err) == 0, "times_write: %s", err);
+    CFT_REQUIRE(t, svg_ok(t, DIR "/times.svg"), "times.svg");
+    CFT_CHECK(t, xml_count(text, "circle", "tc") == 6 && xml_count(text, "rect", "tp") == 6,
+              "times.svg: %d crack and %d peel points, want 6 and 6",
+              xml_count(text, "circle", "tc"), xml_count(text, "rect", "tp"));
+    for (p = strstr(text, "<circle class=\"tc\""); p && n < 16;
+         p = strstr(p + 1, "<circle class=\"tc\"")) {
+        double cx, cy;
+        if (sscanf(p, "<circle class=\"tc\" cx=\"%lf\" cy=\"%lf\"", &cx, &cy) == 2)
+            snprintf(seen[n++], sizeof seen[0], "%.2f,%.2f", cx, cy);
+    }
+    for (i = 0; i < n; i++)
+        for (j = i + 1; j < n; j++) dup += !strcmp(seen[i], seen[j]);
+    CFT_CHECK(t, n == 6 && dup == 0, "times.svg: %d of %d crack points drawn on another", dup, n);
+    CFT_CHECK(t, !strstr(text, "class=\"tp\"") || !strstr(strstr(text, "class=\"tp\""),
+                                                          "fill=\"white\""),
+              "times.svg: a filled square hides the crack point inside it");
+}
+
+/* cf_dry_saturated_timestep against real runs that break nothing (S1 = S2 = 1e6): such a run
+ * ends at the very timestep the film saturates, under either schedule, with and without the
+ * adhesion springs drying, whether td divides the layer's saturation step or not. */
+static void test_saturated_timestep(cft *t)
+{
+    static const struct { int H, td, adhesion, front; double dry_tol; } c[] = {
+        {3, 1, 0, 0, 1e-7}, {4, 3, 0, 0, 1e-7}, {3, 2, 1, 0, 1e-7}, {3, 1, 0, 1, 1e-7},
+        {3, 4, 0, 1, 1e-7}, {3, 4, 1, 1, 1e-7}, {2, 157, 0, 1, 1e-7}, {3, 5, 0, 1, 1e-3},
+        {1, 7, 0, 0, 1e-3}};
+    size_t i;
+    for (i = 0; i < sizeof c / sizeof c[0]; i++) {
+        cf_scene s;
+        cft_sim w;
+        cf_result r;
+        cf_scene_default(&s);
+        s.L = 5;
+        s.H = c[i].H;
+        s.td = c[i].td;
+        s.adhesion_dries = c[i].adhesion;
+        s.dry_schedule = c[i].front ? CF_DRY_FRONT : CF_DRY_LAG;
+        s.dry_tol = c[i].dry_tol;
+        s.S1 = s.S2 = 1e6;
+        s.fixed_updates = 1;
+        CFT_REQUIRE(t, cft_sim_open(&w, &s) != NULL, "case %d: cf_init", (int)i);
+        CFT_CHECK(t, cf_run(w.sim) == CF_OK, "case %d: the run failed", (int)i);
+        cf_result_get(w.sim, &r);
+        CFT_CHECK(t, r.breaks == 0 && (int64_t)r.steps == cf_dry_saturated_timestep(&s),
+                  "case %d (H %d, td %d, adhesion_dries %d, %s): the run saturated at timestep "
+                  "%d (%d breaks), cf_dry_saturated_timestep says %ld", (int)i, s.H, s.td,
+                  s.adhesion_dries, c[i].front ? "front" : "lag", r.steps, r.breaks,
+                  (long)cf_dry_saturated_timestep(&s));
+        cft_sim_close(&w);
+        s.b = -1.0;
+        CFT_CHECK(t, cf_dry_saturated_timestep(&s) == 0, "an invalid scene gave a timestep");
+    }
+}
+
+/* The lines of --progress-every 0 on stderr: one per timestep, then the last again ended by a
+ * newline, each "timestep T of >= N (P%, ...)" with N where drying saturates the film and P of
+ * N, or "(dried: ...)" from N on; with stop = first the line says the run may end sooner. */
+static void check_progress_lines(cft *t, int L, int H, int stop_first)
+{
+    char args[512], err[256], want[128];
+    const char *p;
+    cf_scene s;
+    int64_t n;
+    int steps = -1, lines = 0, last = 0;
+    cf_scene_default(&s);
+    CFT_REQUIRE(t, scene_load("scenes/small.scene", &s, err, sizeof err) == 0, "%s", err);
+    s.L = L;
+    s.H = H;
+    if (stop_first) s.stop = CF_STOP_FIRST;
+    n = cf_dry_saturated_timestep(&s);
+    snprintf(args, sizeof args, "run scenes/small.scene --set L=%d --set H=%d%s --progress-every 0",
+             L, H, stop_first ? " --set stop=first" : "");
+    CFT_REQUIRE(t, cli(args) == 0, "%s failed", args);
+    slurp_to(DIR "/stdout.txt", other);
+    CFT_REQUIRE(t, (p = strstr(other, "\nsteps: ")) && sscanf(p, "\nsteps: %d", &steps) == 1,
+                "no steps in the summary");
+    slurp(DIR "/stderr.txt");
+    for (p = strchr(text, '\r'); p; p = strchr(p + 1, '\r')) {
+        int step = -1, of = -1, pct = -1;
+        lines++;
+        if (sscanf(p, "\rtimestep %d of >= %d", &step, &of) != 2) {
+            CFT_CHECK(t, 0, "%s: not a progress line: %.80s", args, p + 1);
+            break;
+        }
+        CFT_CHECK(t, of == n, "%s: 'of >= %d', drying saturates at %ld", args, of, (long)n);
+        CFT_CHECK(t, step == last + 1 || (step == steps && last == steps),
+                  "%s: timestep %d after %d", args, step, last);
+        last = step;
+        snprintf(want, sizeof want, "of >= %d%s (", of,
+                 stop_first ? " (sooner at the first crack or peel)" : "");
+        CFT_CHECK(t, !strncmp(strstr(p, "of >= "), want, strlen(want)), "%s: %.100s", args, p + 1);
+        p = strstr(p, want) ? strstr(p, want) + strlen(want) : p;
+        if (step < n)
+            CFT_CHECK(t, sscanf(p, "%d%%, ", &pct) == 1 && pct == (int)(100 * step / n) &&
+                             (strstr(p, " left),") || strstr(p, "estimating")),
+                      "%s: timestep %d: %.60s", args, step, p);
+        else
+            CFT_CHECK(t, !strncmp(p, "dried: ", 7), "%s: timestep %d: %.60s", args, step, p);
+    }
+    CFT_CHECK(t, lines == steps + 1 && last == steps, "%s: %d progress lines for %d timesteps",
+              args, lines, steps);
+    CFT_CHECK(t, text[0] && text[strlen(text) - 1] == '\n', "%s: the last line is not ended",
+              args);
+}
+
+/* The progress line appears with --progress on a run over a second, and never otherwise;
+ * --progress-every forces its pace, so its lines are checked however fast the machine is. */
 static void test_progress(cft *t)
 {
     struct timespec t0, t1;
     double took;
-    fresh(); /* without --progress (and no tty) stderr stays empty: test_run_files checks it */
+    fresh();
+    check_progress_lines(t, 6, 2, 0);
+    check_progress_lines(t, 12, 3, 1);
+    CFT_CHECK(t, cli("run scenes/small.scene --progress-every x") == EXIT_CF_USAGE &&
+                     cli("run scenes/small.scene --progress-every -1") == EXIT_CF_USAGE,
+              "--progress-every takes seconds >= 0 only");
+    /* without --progress (and no tty) stderr stays empty: test_run_files checks it */
     clock_gettime(CLOCK_MONOTONIC, &t0);
-    CFT_REQUIRE(t, cli("run scenes/small.scene --set H=5 --set L=16 --progress") == 0, "run failed");
+    CFT_REQUIRE(t, cli("run scenes/small.scene --set stop=first --progress") == 0, "run failed");
     clock_gettime(CLOCK_MONOTONIC, &t1);
     took = (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec);
     slurp(DIR "/stderr.txt");
-    if (took > 1.5) /* the line only appears after a second: a very fast machine shows none */
+    if (took > 1.5) /* the default pace shows a line only after a second */
         CFT_CHECK(t, strstr(text, "\rtimestep ") && strstr(text, " updates, ") &&
                          strstr(text, " breaks, ") && text[strlen(text) - 1] == '\n',
                   "--progress line after %.1f s: '%s'", took, text);
@@ -488,5 +653,7 @@ void suite_figures(cft *t)
     cft_run(t, "figures/strip", CFT_QUICK, test_strip);
     cft_run(t, "figures/json_path_bytes", CFT_QUICK, test_json_path_bytes);
     cft_run(t, "figures/sweep_times_and_phase", CFT_QUICK, test_sweep_figures);
+    cft_run(t, "figures/times_equal_series_visible", CFT_QUICK, test_times_equal_series);
     cft_run(t, "figures/progress_and_options", CFT_QUICK, test_progress);
+    cft_run(t, "figures/saturated_timestep", CFT_QUICK, test_saturated_timestep);
 }

@@ -2,6 +2,8 @@
 #define _POSIX_C_SOURCE 200809L
 #include "lines.h"
 
+#include "text.h"
+
 #include <errno.h>
 #include <stdarg.h>
 #include <stdlib.h>
@@ -48,13 +50,9 @@ int lines_next(lines *r, char *err, size_t errlen)
 
 int lines_whole(const char *text, long long max, long long *out)
 {
-    char *end;
-    long long v;
-    if (text[0] < '0' || text[0] > '9') return -1; /* no sign, no space */
-    errno = 0;
-    v = strtoll(text, &end, 10);
-    if (*end || errno == ERANGE || v > max) return -1;
-    *out = v;
+    unsigned long long v;
+    if (max < 0 || text_whole(text, (unsigned long long)max, &v)) return -1;
+    *out = (long long)v;
     return 0;
 }
 

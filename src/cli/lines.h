@@ -34,7 +34,7 @@ int lines_error(const lines *r, char *err, size_t errlen, const char *fmt, ...)
 int lines_number(lines *r, const char *key, long long max, long long *out, char *err,
                  size_t errlen);
 
-/* A whole decimal number in [0, max], the whole of text: 0, or -1. */
+/* text_whole (text.h) for the signed counters of these files: 0, or -1. */
 int lines_whole(const char *text, long long max, long long *out);
 
 /* 16 lower-case hex digits, the whole of text: 0, or -1. */

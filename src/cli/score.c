@@ -143,8 +143,8 @@ static int usage(const char *msg, const char *what)
 static int known_count_field(const char *name)
 {
     int i;
-    for (i = 0; score_count_fields[i].name; i++)
-        if (!strcmp(score_count_fields[i].name, name)) return 1;
+    for (i = 0; score_count_fields[i]; i++)
+        if (!strcmp(score_count_fields[i], name)) return 1;
     return 0;
 }
 
@@ -221,7 +221,7 @@ int score_read_inputs(score_state *s, char *err, size_t errlen)
 int score_main(int argc, char **argv)
 {
     static char err[ERR_MAX];
-    score_state *s = calloc(1, sizeof *s); /* about 200 KB: every cell and point */
+    score_state *s = calloc(1, sizeof *s); /* every cell and point: too large for the stack */
     int json = 0, code = EXIT_CF_OK;
     if (!s) {
         fprintf(stderr, "clayfilm score: out of memory\n");
