@@ -9,10 +9,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <sys/wait.h>
 
 #include "runner.h"
+#include "util.h"
 
 #define DIR CFT_TMP "/trace"
 #define SCENE "golden/small_coarse.scene" /* L = 12, H = 3, 159 timesteps, 0.1 s */
@@ -23,9 +22,7 @@ static cf_trace_record records[MAX_RECORDS];
 /* The scene of golden/small_coarse.scene, made here (the core tests read no file). */
 static void coarse(cf_scene *s)
 {
-    cf_scene_default(s);
-    s->L = 12;
-    s->H = 3;
+    cft_film_scene(s, 12, 3);
     s->dt = 0.02;
     s->ftol = 1e-5;
 }
@@ -34,11 +31,8 @@ static uint64_t final_hash(const cf_scene *s, int steps)
 {
     cft_sim w;
     uint64_t h = 0;
-    int T;
     if (!cft_sim_open(&w, s)) return 0;
-    for (T = 0; T < steps && !cf_done(w.sim); T++)
-        if (cf_step(w.sim) != CF_OK) break;
-    h = cf_state_hash(w.sim);
+    if (cft_step_to(w.sim, steps) == 0) h = cf_state_hash(w.sim);
     cft_sim_close(&w);
     return h;
 }
@@ -256,54 +250,31 @@ static void test_capture(cft *t)
 
 /* ---- the CLI ---------------------------------------------------------------------------- */
 
-/* clayfilm ARGS (printf format) with stdout and stderr into DIR/out.txt and DIR/err.txt. */
+/* clayfilm ARGS (printf format), its output in DIR/stdout.txt and DIR/stderr.txt: its exit
+ * status. */
 static int cli(const char *fmt, ...)
 {
-    char args[2048], cmd[4096];
+    char args[2048];
     va_list ap;
-    int rc;
     va_start(ap, fmt);
     vsnprintf(args, sizeof args, fmt, ap);
     va_end(ap);
-    snprintf(cmd, sizeof cmd, "%s %s </dev/null >%s/out.txt 2>%s/err.txt", cft_clayfilm(), args,
-             DIR, DIR);
-    rc = system(cmd);
-    return rc != -1 && WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+    return cft_cli(DIR, args);
 }
 
-/* DIR/NAME into b (NUL-terminated, at most cap - 1 bytes); its length, or -1. */
+/* DIR/NAME into b: its length, or -1. */
 static long slurp(const char *name, char *b, size_t cap)
 {
     char path[512];
-    FILE *f;
-    size_t n;
     snprintf(path, sizeof path, "%s/%s", DIR, name);
-    b[0] = '\0';
-    f = fopen(path, "rb");
-    if (!f) return -1;
-    n = fread(b, 1, cap - 1, f);
-    b[n] = '\0';
-    fclose(f);
-    return (long)n;
+    return cft_slurp(path, b, cap);
 }
 
 static int spit(const char *name, const char *b)
 {
     char path[512];
-    FILE *f;
     snprintf(path, sizeof path, "%s/%s", DIR, name);
-    f = fopen(path, "wb");
-    if (!f) return -1;
-    fputs(b, f);
-    return fclose(f);
-}
-
-static void fresh(void)
-{
-    mkdir("build", 0777);
-    mkdir(CFT_TMP, 0777);
-    mkdir(DIR, 0777);
-    system("rm -f " DIR "/*");
+    return cft_write_text(path, b);
 }
 
 /* The line that starts with `key` in text (copied into out), or "". */
@@ -333,7 +304,7 @@ static void test_resume(cft *t)
 {
     char start[128], want[128];
     const char *tail_a, *tail_b;
-    fresh();
+    CFT_REQUIRE(t, cft_fresh_dir(DIR) == 0, "cannot make %s", DIR);
     CFT_REQUIRE(t, cli("run %s --trace %s/full.trace --trace-every 500", SCENE, DIR) == 0,
                 "traced run failed");
     CFT_REQUIRE(t, cli("run %s --checkpoint %s/ck --checkpoint-every 40 --dump-at 41 %s/d41",
@@ -356,7 +327,7 @@ static void test_resume(cft *t)
     CFT_CHECK(t, !strcmp(tail_a, tail_b), "the traces part after timestep 40");
     CFT_CHECK(t, cli("diff %s/full.trace %s/resumed.trace", DIR, DIR) == 0,
               "diff full resumed: exit not 0");
-    slurp("out.txt", out, sizeof out);
+    slurp("stdout.txt", out, sizeof out);
     CFT_CHECK(t, !strncmp(out, "identical:", 10), "diff full resumed says: %s", out);
 }
 
@@ -366,12 +337,12 @@ static void test_diff_traces(cft *t)
 {
     char line[128], want[160], got[256], *p;
     int k;
-    fresh();
+    CFT_REQUIRE(t, cft_fresh_dir(DIR) == 0, "cannot make %s", DIR);
     CFT_REQUIRE(t, cli("run %s --trace %s/a.trace --trace-every 200", SCENE, DIR) == 0 &&
                        cli("run %s --trace %s/b.trace --trace-every 200", SCENE, DIR) == 0,
                 "traced runs failed");
     CFT_CHECK(t, cli("diff %s/a.trace %s/b.trace", DIR, DIR) == 0, "identical traces: exit not 0");
-    slurp("out.txt", out, sizeof out);
+    slurp("stdout.txt", out, sizeof out);
     CFT_CHECK(t, !strncmp(out, "identical:", 10), "identical traces: %s", out);
     /* change the hash of the record on line 200 */
     CFT_REQUIRE(t, slurp("a.trace", text_a, sizeof text_a) > 0, "no trace");
@@ -382,7 +353,7 @@ static void test_diff_traces(cft *t)
     *p = *p == '0' ? '1' : '0';
     CFT_REQUIRE(t, spit("c.trace", text_a) == 0, "cannot write c.trace");
     CFT_CHECK(t, cli("diff %s/b.trace %s/c.trace", DIR, DIR) == 1, "one hash changed: exit not 1");
-    slurp("out.txt", out, sizeof out);
+    slurp("stdout.txt", out, sizeof out);
     {
         long T = 0, U = 0;
         sscanf(line, "%ld,%ld", &T, &U);
@@ -401,7 +372,7 @@ static void test_diff_dumps(cft *t)
     const int node = 30; /* column 6, row 2 of L = 12 */
     char key[16], got[256], *p;
     unsigned long long bits;
-    fresh();
+    CFT_REQUIRE(t, cft_fresh_dir(DIR) == 0, "cannot make %s", DIR);
     CFT_REQUIRE(t, cli("run %s --dump-at 20:50 %s/a.dump", SCENE, DIR) == 0, "dump run failed");
     CFT_CHECK(t, cli("diff %s/a.dump %s/a.dump", DIR, DIR) == 0, "a dump against itself");
     CFT_REQUIRE(t, slurp("a.dump", text_a, sizeof text_a) > 0, "no dump");
@@ -422,7 +393,7 @@ static void test_diff_dumps(cft *t)
     }
     CFT_REQUIRE(t, spit("b.dump", text_a) == 0, "cannot write b.dump");
     CFT_CHECK(t, cli("diff %s/a.dump %s/b.dump", DIR, DIR) == 1, "one ulp: exit not 1");
-    slurp("out.txt", out, sizeof out);
+    slurp("stdout.txt", out, sizeof out);
     CFT_CHECK(t, !strcmp(line_of(out, "first difference:", got, sizeof got),
                          "first difference: node 30 (column 6, row 2), y, 1 ulp"),
               "one ulp in node 30's y: says '%s'", got);
@@ -451,12 +422,12 @@ static void test_bad_input(cft *t)
         {"neither.txt", "hello\n", "neither.txt:1:"}};
     size_t k;
     char err[1024];
-    fresh();
+    CFT_REQUIRE(t, cft_fresh_dir(DIR) == 0, "cannot make %s", DIR);
     for (k = 0; k < sizeof cases / sizeof cases[0]; k++) {
         CFT_REQUIRE(t, spit(cases[k].name, cases[k].text) == 0, "cannot write");
         CFT_CHECK(t, cli("diff %s/%s %s/%s", DIR, cases[k].name, DIR, cases[k].name) == 2,
                   "%s: exit not 2", cases[k].name);
-        slurp("err.txt", err, sizeof err);
+        slurp("stderr.txt", err, sizeof err);
         CFT_CHECK(t, strstr(err, cases[k].where) != NULL, "%s: stderr '%s' does not name '%s'",
                   cases[k].name, err, cases[k].where);
     }
