@@ -135,6 +135,8 @@ static int diff_traces(const char *pa, const char *pb)
         rc = DIFF_DIFFER;
         goto done;
     }
+    last = later ? later->start : a.start; /* the starts agree */
+    have_last = 1;
     for (;;) {
         if (ga == 0 && gb == 0) {
             if (strcmp(a.end, b.end)) {
