@@ -8,9 +8,13 @@
 #   verify/golden.sh update [--quick | --all | NAME...]   regenerate, then show the git diff
 # --quick (the default for check) is the set listed in golden/QUICK; --all (the default for
 # update) is every golden/*.scene. On a mismatch, check prints the actual output and a unified
-# diff (expected -> actual). update writes an expected file only from a run that succeeded.
-# Environment: CLAYFILM  the CLI to run (default build/clayfilm)
-#              GOLDEN    a space-separated list of names, instead of the arguments
+# diff (expected -> actual), then where the run parts from the golden one: the first timestep
+# whose hash differs from golden/traces/NAME.trace (each timestep's end, written by update), and
+# with GOLDEN_REF also the update, node, field and ulps (verify/where.sh). update writes an
+# expected file and its trace only from a run that succeeded.
+# Environment: CLAYFILM    the CLI to run (default build/clayfilm)
+#              GOLDEN      a space-separated list of names, instead of the arguments
+#              GOLDEN_REF  a reference build's clayfilm (one that passes), to locate a mismatch
 set -u
 
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -19,7 +23,7 @@ cli=${CLAYFILM:-build/clayfilm}
 mode=${1:-}
 [ $# -gt 0 ] && shift
 
-usage() { sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; }
 
 case $mode in
     check|update) ;;
@@ -48,10 +52,26 @@ trap 'rm -rf "$tmp"' EXIT INT TERM
 now() { date +%s.%N 2>/dev/null || date +%s; }
 secs() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.1f", b - a }'; }
 
+# where NAME: where the mismatching run of golden/NAME.scene parts from the golden one.
+where() {
+    if [ -f "golden/traces/$1.trace" ]; then
+        "$cli" diff "golden/traces/$1.trace" "$tmp/$1.trace" >"$tmp/$1.where" 2>&1
+        echo "  where (clayfilm diff golden/traces/$1.trace -> this run's trace):"
+        sed 's/^/    /' "$tmp/$1.where"
+    else
+        echo "  where: no golden/traces/$1.trace (make golden-update GOLDEN=$1 writes it)"
+    fi
+    if [ -n "${GOLDEN_REF:-}" ]; then
+        verify/where.sh "golden/$1.scene" "$GOLDEN_REF" "$cli" "$tmp/where-$1" | sed 's/^/  /'
+    else
+        echo "  (GOLDEN_REF=path/to/a/passing/clayfilm also names the update, node, field and ulps)"
+    fi
+}
+
 # run NAME: run the CLI on golden/NAME.scene; the filtered stdout in $tmp/NAME.out, stderr in
-# $tmp/NAME.err; returns the CLI's exit code.
+# $tmp/NAME.err, the hash at each timestep's end in $tmp/NAME.trace; returns the CLI's exit code.
 run() {
-    "$cli" run "golden/$1.scene" </dev/null >"$tmp/$1.raw" 2>"$tmp/$1.err"
+    "$cli" run "golden/$1.scene" --trace "$tmp/$1.trace" </dev/null >"$tmp/$1.raw" 2>"$tmp/$1.err"
     rc=$?
     grep -v '^scene:' "$tmp/$1.raw" >"$tmp/$1.out"
     return $rc
@@ -72,11 +92,14 @@ for n in $sel; do
     if [ $rc -ne 0 ]; then
         echo "golden: $n: FAILED to run (exit $rc, $(secs "$t0" "$t1") s): $cli run golden/$n.scene"
         sed 's/^/    /' "$tmp/$n.err"
+        # a numerical fault (exit 3) still leaves the trace up to it
+        [ "$mode" = check ] && [ $rc -eq 3 ] && where "$n"
         fail=$((fail + 1)); failed="$failed $n"; continue
     fi
     if [ "$mode" = update ]; then
         cp "$tmp/$n.out" "golden/$n.expected"
-        echo "golden: $n: wrote golden/$n.expected ($(secs "$t0" "$t1") s)"
+        mkdir -p golden/traces && cp "$tmp/$n.trace" "golden/traces/$n.trace"
+        echo "golden: $n: wrote golden/$n.expected and golden/traces/$n.trace ($(secs "$t0" "$t1") s)"
         pass=$((pass + 1))
         continue
     fi
@@ -93,6 +116,7 @@ for n in $sel; do
         sed 's/^/    /' "$tmp/$n.out"
         echo "  diff golden/$n.expected -> actual:"
         diff -u "golden/$n.expected" "$tmp/$n.out" | sed -e '1,2d' -e 's/^/    /'
+        where "$n"
         fail=$((fail + 1)); failed="$failed $n"
     fi
 done
