@@ -26,6 +26,10 @@
 #   REPRO_ALLOW_MISSING=1  skip builds whose compiler or emulator is missing instead of failing
 #   REPRO_CKPT_SCENE  scene of the checkpoint test (default golden/small_stagnation.scene);
 #                  REPRO_CKPT=0 skips the test
+#   REPRO_WHERE=0  do not locate differences: by default, for each build whose hash differs from
+#                  the reference build's, its first differing scene is rerun by both with
+#                  verify/where.sh, which prints where they part (timestep, update, node, field,
+#                  ulps; the traces and dumps in REPRO_DIR/where-<build>)
 #   MAKE           the make to use (set by mk/repro.mk so the jobserver is shared)
 set -u
 
@@ -42,7 +46,7 @@ for a in "$@"; do
         --quick) quick=1 ;;
         --build-only) build_only=1 ;;
         --list) list=1 ;;
-        -h|--help) sed -n '2,29p' "$0"; exit 0 ;;
+        -h|--help) sed -n '2,33p' "$0"; exit 0 ;;
         *) echo "repro: unknown argument '$a'" >&2; exit 2 ;;
     esac
 done
@@ -392,6 +396,24 @@ for row in "${builds[@]}"; do
         echo "non-conforming $n: matched on all $m scenes: NOT detected by these scenes (not a failure)"
     fi
 done
+# Where each differing build parts from the reference, on its first differing scene.
+if [ "${REPRO_WHERE:-1}" != 0 ] && [ -n "$ref" ]; then
+    for row in "${builds[@]}"; do
+        IFS='|' read -r n cc opt cfl ldf ar run conf what <<<"$row"
+        [ "$n" != "$ref" ] || continue
+        for s in "${scenes[@]}"; do
+            sn=$(basename "$s" .scene); v=${cell[$n,$sn]:-}; r=${cell[$ref,$sn]:-}
+            case $v in ""|ERROR*|TIMEOUT) continue ;; esac
+            [ "$v" != "$r" ] || continue
+            echo
+            echo "where $n parts from $ref ($what $opt):"
+            timeout "$timeout_s" sh verify/where.sh "$s" "${pre_of[$ref]} $dir/$ref/clayfilm" \
+                "${pre_of[$n]} $dir/$n/clayfilm" "$dir/where-$n" | sed 's/^/  /'
+            break
+        done
+    done
+fi
+
 if [ $fail -eq 0 ]; then
     echo "repro: OK: every conforming build gave the same hash as $ref on every scene"
 else
