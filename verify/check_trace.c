@@ -5,6 +5,7 @@
  * identical traces, on a trace with one hash changed, on dumps one ulp apart, on bad input.
  * Scratch space: CFT_TMP/trace (runner.h). */
 #define _POSIX_C_SOURCE 200809L
+#include <dirent.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -13,7 +14,7 @@
 #include "runner.h"
 #include "util.h"
 
-#define DIR CFT_TMP "/trace"
+#define WORK CFT_TMP "/trace"
 #define SCENE "golden/small_coarse.scene" /* L = 12, H = 3, 159 timesteps, 0.1 s */
 #define MAX_RECORDS 100000
 
@@ -250,7 +251,7 @@ static void test_capture(cft *t)
 
 /* ---- the CLI ---------------------------------------------------------------------------- */
 
-/* clayfilm ARGS (printf format), its output in DIR/stdout.txt and DIR/stderr.txt: its exit
+/* clayfilm ARGS (printf format), its output in WORK/stdout.txt and WORK/stderr.txt: its exit
  * status. */
 static int cli(const char *fmt, ...)
 {
@@ -259,21 +260,21 @@ static int cli(const char *fmt, ...)
     va_start(ap, fmt);
     vsnprintf(args, sizeof args, fmt, ap);
     va_end(ap);
-    return cft_cli(DIR, args);
+    return cft_cli(WORK, args);
 }
 
-/* DIR/NAME into b: its length, or -1. */
+/* WORK/NAME into b: its length, or -1. */
 static long slurp(const char *name, char *b, size_t cap)
 {
     char path[512];
-    snprintf(path, sizeof path, "%s/%s", DIR, name);
+    snprintf(path, sizeof path, "%s/%s", WORK, name);
     return cft_slurp(path, b, cap);
 }
 
 static int spit(const char *name, const char *b)
 {
     char path[512];
-    snprintf(path, sizeof path, "%s/%s", DIR, name);
+    snprintf(path, sizeof path, "%s/%s", WORK, name);
     return cft_write_text(path, b);
 }
 
@@ -304,12 +305,12 @@ static void test_resume(cft *t)
 {
     char start[128], want[128];
     const char *tail_a, *tail_b;
-    CFT_REQUIRE(t, cft_fresh_dir(DIR) == 0, "cannot make %s", DIR);
-    CFT_REQUIRE(t, cli("run %s --trace %s/full.trace --trace-every 500", SCENE, DIR) == 0,
+    CFT_REQUIRE(t, cft_fresh_dir(WORK) == 0, "cannot make %s", WORK);
+    CFT_REQUIRE(t, cli("run %s --trace %s/full.trace --trace-every 500", SCENE, WORK) == 0,
                 "traced run failed");
     CFT_REQUIRE(t, cli("run %s --checkpoint %s/ck --checkpoint-every 40 --dump-at 41 %s/d41",
-                       SCENE, DIR, DIR) == 0, "run to timestep 41 failed");
-    CFT_REQUIRE(t, cli("run --resume %s/ck --trace %s/resumed.trace --trace-every 500", DIR, DIR)
+                       SCENE, WORK, WORK) == 0, "run to timestep 41 failed");
+    CFT_REQUIRE(t, cli("run --resume %s/ck --trace %s/resumed.trace --trace-every 500", WORK, WORK)
                        == 0, "resumed run failed");
     CFT_REQUIRE(t, slurp("full.trace", text_a, sizeof text_a) > 0 &&
                        slurp("resumed.trace", text_b, sizeof text_b) > 0, "no traces");
@@ -325,7 +326,7 @@ static void test_resume(cft *t)
     tail_b = strstr(text_b, "\n41,");
     CFT_REQUIRE(t, tail_a && tail_b, "no timestep 41");
     CFT_CHECK(t, !strcmp(tail_a, tail_b), "the traces part after timestep 40");
-    CFT_CHECK(t, cli("diff %s/full.trace %s/resumed.trace", DIR, DIR) == 0,
+    CFT_CHECK(t, cli("diff %s/full.trace %s/resumed.trace", WORK, WORK) == 0,
               "diff full resumed: exit not 0");
     slurp("stdout.txt", out, sizeof out);
     CFT_CHECK(t, !strncmp(out, "identical:", 10), "diff full resumed says: %s", out);
@@ -337,11 +338,11 @@ static void test_diff_traces(cft *t)
 {
     char line[128], want[160], got[256], *p;
     int k;
-    CFT_REQUIRE(t, cft_fresh_dir(DIR) == 0, "cannot make %s", DIR);
-    CFT_REQUIRE(t, cli("run %s --trace %s/a.trace --trace-every 200", SCENE, DIR) == 0 &&
-                       cli("run %s --trace %s/b.trace --trace-every 200", SCENE, DIR) == 0,
+    CFT_REQUIRE(t, cft_fresh_dir(WORK) == 0, "cannot make %s", WORK);
+    CFT_REQUIRE(t, cli("run %s --trace %s/a.trace --trace-every 200", SCENE, WORK) == 0 &&
+                       cli("run %s --trace %s/b.trace --trace-every 200", SCENE, WORK) == 0,
                 "traced runs failed");
-    CFT_CHECK(t, cli("diff %s/a.trace %s/b.trace", DIR, DIR) == 0, "identical traces: exit not 0");
+    CFT_CHECK(t, cli("diff %s/a.trace %s/b.trace", WORK, WORK) == 0, "identical traces: exit not 0");
     slurp("stdout.txt", out, sizeof out);
     CFT_CHECK(t, !strncmp(out, "identical:", 10), "identical traces: %s", out);
     /* change the hash of the record on line 200 */
@@ -352,7 +353,7 @@ static void test_diff_traces(cft *t)
     p += strcspn(p, "\n") - 1; /* the last hex digit */
     *p = *p == '0' ? '1' : '0';
     CFT_REQUIRE(t, spit("c.trace", text_a) == 0, "cannot write c.trace");
-    CFT_CHECK(t, cli("diff %s/b.trace %s/c.trace", DIR, DIR) == 1, "one hash changed: exit not 1");
+    CFT_CHECK(t, cli("diff %s/b.trace %s/c.trace", WORK, WORK) == 1, "one hash changed: exit not 1");
     slurp("stdout.txt", out, sizeof out);
     {
         long T = 0, U = 0;
@@ -372,9 +373,9 @@ static void test_diff_dumps(cft *t)
     const int node = 30; /* column 6, row 2 of L = 12 */
     char key[16], got[256], *p;
     unsigned long long bits;
-    CFT_REQUIRE(t, cft_fresh_dir(DIR) == 0, "cannot make %s", DIR);
-    CFT_REQUIRE(t, cli("run %s --dump-at 20:50 %s/a.dump", SCENE, DIR) == 0, "dump run failed");
-    CFT_CHECK(t, cli("diff %s/a.dump %s/a.dump", DIR, DIR) == 0, "a dump against itself");
+    CFT_REQUIRE(t, cft_fresh_dir(WORK) == 0, "cannot make %s", WORK);
+    CFT_REQUIRE(t, cli("run %s --dump-at 20:50 %s/a.dump", SCENE, WORK) == 0, "dump run failed");
+    CFT_CHECK(t, cli("diff %s/a.dump %s/a.dump", WORK, WORK) == 0, "a dump against itself");
     CFT_REQUIRE(t, slurp("a.dump", text_a, sizeof text_a) > 0, "no dump");
     snprintf(key, sizeof key, "\n%d,", node);
     p = strstr(text_a, key);
@@ -392,13 +393,58 @@ static void test_diff_dumps(cft *t)
         memcpy(p, hex, 16);
     }
     CFT_REQUIRE(t, spit("b.dump", text_a) == 0, "cannot write b.dump");
-    CFT_CHECK(t, cli("diff %s/a.dump %s/b.dump", DIR, DIR) == 1, "one ulp: exit not 1");
+    CFT_CHECK(t, cli("diff %s/a.dump %s/b.dump", WORK, WORK) == 1, "one ulp: exit not 1");
     slurp("stdout.txt", out, sizeof out);
     CFT_CHECK(t, !strcmp(line_of(out, "first difference:", got, sizeof got),
                          "first difference: node 30 (column 6, row 2), y, 1 ulp"),
               "one ulp in node 30's y: says '%s'", got);
     CFT_CHECK(t, !strcmp(line_of(out, "first break difference:", got, sizeof got),
                          "first break difference: none"), "breaks: '%s'", got);
+}
+
+/* golden/traces/NAME.trace (what golden-check diffs a mismatching run against) is the trace of
+ * the run golden/NAME.expected records: one record per timestep after the start, the last with
+ * the expected hash, and a clean end. */
+static void test_golden_traces(cft *t)
+{
+    static char trace[1 << 16], expected[1 << 12];
+    char path[600], want[64], got[64];
+    int traces = 0;
+    DIR *d = opendir("golden/traces");
+    struct dirent *e;
+    CFT_REQUIRE(t, d != NULL, "no golden/traces/");
+    while ((e = readdir(d)) != NULL) {
+        const size_t len = strlen(e->d_name);
+        const char *last, *end;
+        long steps = -1;
+        if (len < 7 || strcmp(e->d_name + len - 6, ".trace")) continue;
+        traces++;
+        snprintf(path, sizeof path, "golden/traces/%s", e->d_name);
+        if (cft_slurp(path, trace, sizeof trace) <= 0) {
+            CFT_CHECK(t, 0, "cannot read %s", path);
+            continue;
+        }
+        snprintf(path, sizeof path, "golden/%.*s.expected", (int)(len - 6), e->d_name);
+        if (cft_slurp(path, expected, sizeof expected) <= 0) {
+            CFT_CHECK(t, 0, "%s: no %s", e->d_name, path);
+            continue;
+        }
+        line_of(expected, "hash: 0x", want, sizeof want);
+        if (strstr(expected, "\nsteps: ")) steps = atol(strstr(expected, "\nsteps: ") + 8);
+        end = strstr(trace, "\nend: ok\n");
+        for (last = end; last && last > trace && last[-1] != '\n'; last--) continue;
+        snprintf(got, sizeof got, "%.*s", last ? (int)strcspn(last, "\n") : 0, last ? last : "");
+        CFT_CHECK(t, end && strstr(got, ",step,") && !strcmp(strrchr(got, ',') + 1,
+                                                             want + strlen("hash: 0x")),
+                  "%s ends '%s', %s says '%s'", e->d_name, got, path, want);
+        CFT_CHECK(t, strstr(trace, "\nevery: 0\nfrom: 0\n") != NULL,
+                  "%s: not the timesteps' ends from the start", e->d_name);
+        CFT_CHECK(t, steps > 0 && cft_count_lines(trace) == 5 + 1 + (int)steps + 1,
+                  "%s: %d lines for %ld timesteps (5 header lines, the start, the end)",
+                  e->d_name, cft_count_lines(trace), steps);
+    }
+    closedir(d);
+    CFT_CHECK(t, traces >= 9, "%d golden traces (the quick set has 9)", traces);
 }
 
 /* Bad input: exit 2, and the file and line named. */
@@ -422,30 +468,30 @@ static void test_bad_input(cft *t)
         {"neither.txt", "hello\n", "neither.txt:1:"}};
     size_t k;
     char err[1024];
-    CFT_REQUIRE(t, cft_fresh_dir(DIR) == 0, "cannot make %s", DIR);
+    CFT_REQUIRE(t, cft_fresh_dir(WORK) == 0, "cannot make %s", WORK);
     for (k = 0; k < sizeof cases / sizeof cases[0]; k++) {
         CFT_REQUIRE(t, spit(cases[k].name, cases[k].text) == 0, "cannot write");
-        CFT_CHECK(t, cli("diff %s/%s %s/%s", DIR, cases[k].name, DIR, cases[k].name) == 2,
+        CFT_CHECK(t, cli("diff %s/%s %s/%s", WORK, cases[k].name, WORK, cases[k].name) == 2,
                   "%s: exit not 2", cases[k].name);
         slurp("stderr.txt", err, sizeof err);
         CFT_CHECK(t, strstr(err, cases[k].where) != NULL, "%s: stderr '%s' does not name '%s'",
                   cases[k].name, err, cases[k].where);
     }
-    CFT_CHECK(t, cli("diff %s/missing.trace %s/missing.trace", DIR, DIR) == 2, "missing file");
-    CFT_CHECK(t, cli("diff %s/neither.txt", DIR) == 2, "one file");
-    CFT_REQUIRE(t, cli("run %s --trace %s/a.trace", SCENE, DIR) == 0, "traced run");
-    CFT_REQUIRE(t, cli("run %s --dump-at 3 %s/a.dump", SCENE, DIR) == 0, "dump run");
-    CFT_CHECK(t, cli("diff %s/a.trace %s/a.dump", DIR, DIR) == 2, "a trace against a dump");
+    CFT_CHECK(t, cli("diff %s/missing.trace %s/missing.trace", WORK, WORK) == 2, "missing file");
+    CFT_CHECK(t, cli("diff %s/neither.txt", WORK) == 2, "one file");
+    CFT_REQUIRE(t, cli("run %s --trace %s/a.trace", SCENE, WORK) == 0, "traced run");
+    CFT_REQUIRE(t, cli("run %s --dump-at 3 %s/a.dump", SCENE, WORK) == 0, "dump run");
+    CFT_CHECK(t, cli("diff %s/a.trace %s/a.dump", WORK, WORK) == 2, "a trace against a dump");
     /* the run's own: a point it never reaches, and the options' checks */
-    CFT_CHECK(t, cli("run %s --dump-at 3:999999 %s/a.dump", SCENE, DIR) == 2,
+    CFT_CHECK(t, cli("run %s --dump-at 3:999999 %s/a.dump", SCENE, WORK) == 2,
                      "a dump point past its timestep's updates: exit not 2");
     CFT_CHECK(t, slurp("a.dump", text_a, sizeof text_a) > 0 && strstr(text_a, "\ntimestep: 3\n"),
               "the failed --dump-at replaced the earlier dump");
-    CFT_CHECK(t, cli("run %s --dump-at 9999 %s/x.dump", SCENE, DIR) == 2,
+    CFT_CHECK(t, cli("run %s --dump-at 9999 %s/x.dump", SCENE, WORK) == 2,
               "a dump after the run's end: exit not 2");
-    CFT_CHECK(t, cli("run %s --dump-at 0 %s/x.dump", SCENE, DIR) == 1, "--dump-at 0: not usage");
+    CFT_CHECK(t, cli("run %s --dump-at 0 %s/x.dump", SCENE, WORK) == 1, "--dump-at 0: not usage");
     CFT_CHECK(t, cli("run %s --trace-every 5", SCENE) == 1, "--trace-every without --trace");
-    CFT_CHECK(t, cli("run %s --dump-at 3 %s/x.dump --out %s/o", SCENE, DIR, DIR) == 1,
+    CFT_CHECK(t, cli("run %s --dump-at 3 %s/x.dump --out %s/o", SCENE, WORK, WORK) == 1,
               "--dump-at with --out");
 }
 
@@ -458,5 +504,6 @@ void suite_trace(cft *t)
     cft_run(t, "trace/resume", CFT_QUICK, test_resume);
     cft_run(t, "trace/diff_traces", CFT_QUICK, test_diff_traces);
     cft_run(t, "trace/diff_dumps", CFT_QUICK, test_diff_dumps);
+    cft_run(t, "trace/golden_traces", CFT_QUICK, test_golden_traces);
     cft_run(t, "trace/bad_input", CFT_QUICK, test_bad_input);
 }
