@@ -43,6 +43,10 @@ void cft_run(cft *t, const char *name, cft_tier tier, void (*fn)(cft *))
         t->failed++;
         printf("FAIL %-48s %8.3f s (%d failed checks)\n", name, now_seconds() - t0,
                t->current_failed);
+        if (t->fail_fast) {
+            printf("%d passed, %d failed (stopped at the first failure)\n", t->passed, t->failed);
+            exit(1);
+        }
     }
     fflush(stdout);
 }
@@ -73,7 +77,7 @@ const char *cft_clayfilm(void)
 
 static void usage(void)
 {
-    puts("usage: cftest [--tier quick|full] [--filter SUBSTRING] [--list]\n"
+    puts("usage: cftest [--tier quick|full] [--filter SUBSTRING] [--list] [--fail-fast]\n"
          "Runs the clayfilm test suites from the repository root; ends with 'N passed, N failed'.");
 }
 
@@ -91,6 +95,8 @@ int main(int argc, char **argv)
             else { fprintf(stderr, "cftest: --tier takes quick or full, not '%s'\n", v); return 2; }
         } else if (!strcmp(argv[i], "--filter") && i + 1 < argc) {
             t.filter = argv[++i];
+        } else if (!strcmp(argv[i], "--fail-fast")) {
+            t.fail_fast = 1;
         } else if (!strcmp(argv[i], "--help")) {
             usage();
             return 0;

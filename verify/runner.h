@@ -15,6 +15,7 @@ typedef struct cft {
     int passed, failed;
     int current_failed; /* assertions failed in the running test */
     int verbose;
+    int fail_fast;      /* --fail-fast: exit at the first failed test (mutation testing) */
 } cft;
 
 /* Run fn as test `name` if it belongs to the tier and matches the filter. */

@@ -1,0 +1,27 @@
+# mutate.mk - mutation testing of src/core (verify/mutate/mutate.sh, generator mutgen.c): each
+# single-token mutant is built by swapping its objects into a worker's own build under
+# $(MUTATE_DIR) and run against the quick goldens and the quick tier; the report lists the
+# survivors and ends with "killed: N%". Results are kept per mutant: a rerun resumes.
+#   make mutate           every mutant, in the seeded order (hours on 2 cores: run it niced)
+#   make mutate-sample    the first MUTATE_SAMPLE (40) of that order: the CI stage
+#   make mutate-report    the report of what has run, without running anything
+#   make mutate-list      every mutant id and its change
+# MUTATE_JOBS=N runs N workers; MUTATE_SEED picks the order; MUTATE_TIMEOUT_FACTOR (3) sets the
+# limit of a stage relative to its unmutated time.
+.PHONY: mutate mutate-sample mutate-report mutate-list
+MUTATE_JOBS   ?= 1
+MUTATE_SEED   ?= clayfilm
+MUTATE_SAMPLE ?= 40
+MUTATE_DIR    ?= $(B)/mutate
+
+mutate:
+	MUTATE_DIR=$(MUTATE_DIR) sh verify/mutate/mutate.sh -j $(MUTATE_JOBS) -s $(MUTATE_SEED)
+
+mutate-sample:
+	MUTATE_DIR=$(MUTATE_DIR) sh verify/mutate/mutate.sh -j $(MUTATE_JOBS) -s $(MUTATE_SEED) -n $(MUTATE_SAMPLE)
+
+mutate-report:
+	MUTATE_DIR=$(MUTATE_DIR) sh verify/mutate/mutate.sh --report -s $(MUTATE_SEED)
+
+mutate-list:
+	@MUTATE_DIR=$(MUTATE_DIR) sh verify/mutate/mutate.sh --list
