@@ -129,8 +129,8 @@ run_mutant() {
         # only how soon a mutant dies, never its status), then every stage
         killers=$out/killers/$(basename "$file")
         { [ -f "$killers" ] && sort -k1,1nr "$killers" | head -n 3 | while read -r c kind name; do
-              grep "^$kind $name " "$out/baseline" || grep "^quick cftest " "$out/baseline" |
-                  sed "s/^quick cftest /test $name /"
+              awk -v k="$kind" -v n="$name" '$1 == "quick" { q = $3 } $1 == k && $2 == n { print; f = 1 }
+                  END { if (!f) print k, n, q }' "$out/baseline"
           done
           cat "$out/baseline"; } >"$w/stages"
         while read -r kind name secs; do
@@ -256,7 +256,7 @@ main() {
         k=1
         while [ $k -le "$jobs" ]; do setup_tree $k || { echo "mutate: worker $k tree does not build"; exit 2; }; k=$((k + 1)); done
         # the unmutated times are measured again when a source or a test changed since
-        if [ ! -f "$out/baseline" ] || [ -n "$(find src/core include verify golden -newer "$out/baseline" -type f | head -1)" ]; then
+        if [ ! -f "$out/baseline" ] || [ -n "$(find src/core include verify golden -newer "$out/baseline" -type f ! -path 'verify/mutate/*' | head -1)" ]; then
             baseline || exit 2
         fi
         echo "mutate: baseline (s):" $(awk '{print $2 "=" $3}' "$out/baseline")

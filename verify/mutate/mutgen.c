@@ -224,7 +224,18 @@ static int after_operand(const src *s, int i)
     i--;
     if (s->t[i].kind == T_NUM || s->t[i].kind == T_STR) return 1;
     if (s->t[i].kind == T_ID) return !is_type(s, i) && !is_keyword(s, i);
-    return tok_is(s, i, ")") || tok_is(s, i, "]");
+    if (tok_is(s, i, ")")) { /* not the end of an if/while/for/switch header or of a cast */
+        int depth = 0, j, cast = 1;
+        for (j = i; j >= 0; j--) {
+            if (tok_is(s, j, ")")) depth++;
+            else if (tok_is(s, j, "(") && --depth == 0) break;
+            else if (!is_type(s, j) && !tok_is(s, j, "*")) cast = 0;
+        }
+        if (j < 0 || cast) return 0;
+        return !(tok_is(s, j - 1, "if") || tok_is(s, j - 1, "while") || tok_is(s, j - 1, "for") ||
+                 tok_is(s, j - 1, "switch"));
+    }
+    return tok_is(s, i, "]");
 }
 
 /* The index of the token closing the bracket or paren opened at i. */
