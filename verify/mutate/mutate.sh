@@ -14,7 +14,7 @@
 # Results are kept per mutant in $MUTATE_DIR/results (default build/mutate): a rerun skips the
 # mutants done (--retry-survivors runs the survivors again, after a new test). Statuses:
 #   killed       a golden differs, the CLI fails on it, or a quick test fails or crashes
-#   timeout      a stage ran longer than MUTATE_TIMEOUT_FACTOR (3) x its unmutated time + 10 s:
+#   timeout      a stage took more CPU than MUTATE_TIMEOUT_FACTOR (3) x its unmutated CPU + 10 s:
 #                counted as killed (the suite would not pass in CI time)
 #   equivalent   every recompiled object is byte-identical to the unmutated one (no output can
 #                differ), or the mutant is argued equivalent in docs/verification.md
@@ -56,46 +56,71 @@ setup_tree() {
     cp -p "$t/build/libclayfilm.a" "$t/build/cftest" "$t/build/clayfilm" "$w/pristine/"
 }
 
-# stage LIMIT LOG CMD...: run CMD under a time limit; 0 pass, 1 fail, 2 timeout.
+# The limits are on CPU time (ulimit -t, each process of a stage), since the wall time of a
+# niced run on a shared machine swings with the load; a wall limit ten times wider is the
+# backstop for a mutant that sleeps or waits.
+# limited "CPU WALL" CMD...: run CMD so limited; its exit code (124, 137 or 152 past a limit).
+limited() {
+    cpu=${1% *} wall=${1#* }
+    shift
+    (ulimit -t "$cpu" && exec timeout -k 5 "$wall" "$@")
+}
+over_limit() { [ "$1" -eq 124 ] || [ "$1" -eq 137 ] || [ "$1" -eq 152 ]; }
+
+# stage "CPU WALL" LOG CMD...: run CMD limited; 0 pass, 1 fail, 2 over the limit.
 stage() {
     lim=$1 log=$2
     shift 2
-    timeout -k 5 "$lim" "$@" >"$log" 2>&1
+    limited "$lim" "$@" >"$log" 2>&1
     rc=$?
     [ $rc -eq 0 ] && return 0
-    [ $rc -eq 124 ] || [ $rc -eq 137 ] && return 2
+    over_limit $rc && return 2
     return 1
 }
 
-# golden_stage TREE NAME LIMIT LOG: the CLI's summary of golden NAME equals its .expected.
+# golden_stage TREE NAME "CPU WALL" LOG: the CLI's summary of golden NAME equals its .expected.
 golden_stage() {
-    (cd "$1" && timeout -k 5 "$3" build/clayfilm run "golden/$2.scene" </dev/null >"$4.raw" 2>"$4")
+    (cd "$1" && limited "$3" build/clayfilm run "golden/$2.scene" </dev/null >"$4.raw" 2>"$4")
     rc=$?
-    [ $rc -eq 124 ] || [ $rc -eq 137 ] && return 2
+    over_limit $rc && return 2
     [ $rc -eq 0 ] || return 1
     grep -v '^scene:' "$4.raw" | cmp -s - "golden/$2.expected" || return 1
     return 0
 }
 
-# The unmutated time of each stage, measured in worker 1's tree; the limits derive from it.
+# CPU seconds (user + system) of the shell's children so far, from the `times` builtin (not in
+# a pipeline: a subshell has children of its own).
+child_cpu() {
+    times >"$out/times.tmp"
+    awk 'NR == 2 { t = 0; for (i = 1; i <= 2; i++) { split($i, p, "m"); t += p[1] * 60 + p[2] } printf "%.2f", t }' \
+        "$out/times.tmp"
+}
+
+# The unmutated time of each stage (wall and CPU seconds), measured in worker 1's tree; the
+# limits derive from it.
 baseline() {
     t=$out/w1/tree
     : >"$out/baseline"
     for g in $(golden_names); do
-        t0=$(now)
-        golden_stage "$t" "$g" 3600 "$out/w1/base.log" ||
+        t0=$(now) c0=$(child_cpu)
+        golden_stage "$t" "$g" "36000 36000" "$out/w1/base.log" ||
             { echo "mutate: golden $g fails without any mutant"; return 1; }
-        echo "golden $g $(awk -v a="$t0" -v b="$(now)" 'BEGIN { printf "%.2f", b - a }')" >>"$out/baseline"
+        echo "golden $g $(awk -v a="$t0" -v b="$(now)" -v c="$c0" -v d="$(child_cpu)" \
+            'BEGIN { printf "%.2f %.2f", b - a, d - c }')" >>"$out/baseline"
     done
-    t0=$(now)
+    t0=$(now) c0=$(child_cpu)
     (cd "$t" && build/cftest --tier quick --fail-fast) >"$out/w1/base.log" 2>&1 ||
         { tail -5 "$out/w1/base.log"; echo "mutate: the quick tier fails without any mutant"; return 1; }
-    echo "quick cftest $(awk -v a="$t0" -v b="$(now)" 'BEGIN { printf "%.2f", b - a }')" >>"$out/baseline"
+    echo "quick cftest $(awk -v a="$t0" -v b="$(now)" -v c="$c0" -v d="$(child_cpu)" \
+        'BEGIN { printf "%.2f %.2f", b - a, d - c }')" >>"$out/baseline"
     # cheapest golden first: most mutants change a hash, and the smallest scene shows it
-    sort -k3 -n "$out/baseline" -o "$out/baseline"
+    sort -k4 -n "$out/baseline" -o "$out/baseline"
 }
 
-limit_of() { awk -v s="$1" -v f="$factor" 'BEGIN { printf "%d", f * s + 10.999 }'; }
+# "CPU WALL" limits of a stage of unmutated wall and CPU seconds $1 $2.
+limit_of() {
+    awk -v w="$1" -v c="$2" -v f="$factor" 'BEGIN { printf "%d %d", f * c + 10.999, 10 * (f * w + 10) }'
+}
 
 # run_mutant WORKER ID: build and test one mutant, write its result line.
 run_mutant() {
@@ -129,12 +154,12 @@ run_mutant() {
         # only how soon a mutant dies, never its status), then every stage
         killers=$out/killers/$(basename "$file")
         { [ -f "$killers" ] && sort -k1,1nr "$killers" | head -n 3 | while read -r c kind name; do
-              awk -v k="$kind" -v n="$name" '$1 == "quick" { q = $3 } $1 == k && $2 == n { print; f = 1 }
+              awk -v k="$kind" -v n="$name" '$1 == "quick" { q = $3 " " $4 } $1 == k && $2 == n { print; f = 1 }
                   END { if (!f) print k, n, q }' "$out/baseline"
           done
           cat "$out/baseline"; } >"$w/stages"
-        while read -r kind name secs; do
-            lim=$(limit_of "$secs")
+        while read -r kind name secs cpu; do
+            lim=$(limit_of "$secs" "$cpu")
             case $kind in
                 golden) golden_stage "$t" "$name" "$lim" "$w/stage.log" ;;
                 test) (cd "$t" && stage "$lim" "$w/stage.log" build/cftest --tier quick --fail-fast --filter "$name") ;;
@@ -147,7 +172,7 @@ run_mutant() {
                    else detail=$(grep -m1 '^FAIL' "$w/stage.log" | awk '{print "test " $2}')
                         [ -n "$detail" ] || detail="cftest crashed after $(grep '^ok' "$w/stage.log" | tail -1 | awk '{print $2}')"
                    fi ;;
-                2) status=timeout detail="$kind $name over ${lim} s" ;;
+                2) status=timeout detail="$kind $name over ${lim% *} s of CPU" ;;
             esac
             break
         done <"$w/stages"
@@ -256,10 +281,10 @@ main() {
         k=1
         while [ $k -le "$jobs" ]; do setup_tree $k || { echo "mutate: worker $k tree does not build"; exit 2; }; k=$((k + 1)); done
         # the unmutated times are measured again when a source or a test changed since
-        if [ ! -f "$out/baseline" ] || [ -n "$(find src/core include verify golden -newer "$out/baseline" -type f ! -path 'verify/mutate/*' | head -1)" ]; then
+        if [ ! -f "$out/baseline" ] || [ "$(awk '{ print NF }' "$out/baseline" | sort -u)" != 4 ] || [ -n "$(find src/core include verify golden -newer "$out/baseline" -type f ! -path 'verify/mutate/*' | head -1)" ]; then
             baseline || exit 2
         fi
-        echo "mutate: baseline (s):" $(awk '{print $2 "=" $3}' "$out/baseline")
+        echo "mutate: baseline (wall/CPU s):" $(awk '{print $2 "=" $3 "/" $4}' "$out/baseline")
         k=1
         while [ $k -le "$jobs" ]; do worker $k & k=$((k + 1)); done
         wait
