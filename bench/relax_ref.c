@@ -4,9 +4,9 @@
  * of this file is the "before" column of docs/performance.md. Do not change it.
  *
  * Original header: */
-/* relax_paper.c - the paper's relaxation (spec section 3): net spring forces, the update
+/* relax_paper.c - the paper's relaxation (docs/model.md, Relaxation): net spring forces, the update
  * x <- x + F dt^2 (unit mass, "simplified Verlet"), both termination criteria, and slip of the
- * substrate nodes (spec section 5). Flat loops over the canonical arrays, fixed summation order. */
+ * substrate nodes (docs/model.md, Slip). Flat loops over the canonical arrays, fixed summation order. */
 #include "sim.h"
 
 #include <math.h>

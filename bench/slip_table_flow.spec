@@ -1,6 +1,6 @@
-# slip_table_flow - the whole slip table of spec section 7 (640 runs: L = 20, H = 8, S1 = 0.1,
+# slip_table_flow - the whole slip table of docs/reproduction.md (640 runs: L = 20, H = 8, S1 = 0.1,
 # S2 = 0.04..0.07, t_d = 1..80, slip V_th = 1e-4 against none, first completion) with solver flow
-# at flow_m = 100, to time issue 6's goal (640 runs in 10 min on 2 cores). The model is
+# at flow_m = 100, to time the goal of 640 runs in 10 min on 2 cores. The model is
 # golden/sweeps/slip_table.spec's. Run: clayfilm sweep bench/slip_table_flow.spec --out DIR -j 2
 L = 20
 H = 8

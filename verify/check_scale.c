@@ -1,15 +1,17 @@
-/* check_scale.c - suite "scale": the force scale k (docs/model.md, "Force scale"). A run with
- * stiffness k is the unit-k run with step dt sqrt(k), tolerance ftol / k and threshold vth / k.
+/* check_scale.c - suite "scale": the force scale k (docs/model.md, Springs and the force
+ * scale). A run with stiffness k is the unit-k run with step dt sqrt(k), tolerance ftol / k and
+ * threshold vth / k.
  * For k a power of 4 every force is the unit run's times k exactly, dt sqrt(k) is exact and
  * dt^2 k equals (dt sqrt(k))^2 bit for bit, so the two runs must give the same positions, break
  * history and hash, for every solver that honours k. A k that reaches only some springs, or the
  * lattice but not the slip hold or the substrate springs, or FIRE's forces but not its time
  * steps, breaks that identity. */
-#include "runner.h"
-#include "scene_file.h"
-
 #include <math.h>
 #include <string.h>
+
+#include "runner.h"
+#include "scene_file.h"
+#include "util.h"
 
 /* The run's result, break history (first 64 events) and final status. */
 typedef struct outcome {
@@ -74,9 +76,7 @@ static void check_same(cft *t, const char *what, const cf_scene *s)
 
 static void small(cf_scene *s, double k)
 {
-    cf_scene_default(s);
-    s->L = 12;
-    s->H = 3;
+    cft_small_film(s);
     s->k = k;
 }
 

@@ -143,8 +143,8 @@ static int usage(const char *msg, const char *what)
 static int known_count_field(const char *name)
 {
     int i;
-    for (i = 0; score_count_fields[i].name; i++)
-        if (!strcmp(score_count_fields[i].name, name)) return 1;
+    for (i = 0; score_count_fields[i]; i++)
+        if (!strcmp(score_count_fields[i], name)) return 1;
     return 0;
 }
 
@@ -195,8 +195,8 @@ static int parse_args(int argc, char **argv, score_state *s, int *json)
     return 0;
 }
 
-/* Every input into s; 0, or -1 with the message in err. */
-static int read_inputs(score_state *s, char *err, size_t errlen)
+/* Every input into s (score.h). */
+int score_read_inputs(score_state *s, char *err, size_t errlen)
 {
     score_needs table_needs, count_needs;
     int i;
@@ -221,14 +221,14 @@ static int read_inputs(score_state *s, char *err, size_t errlen)
 int score_main(int argc, char **argv)
 {
     static char err[ERR_MAX];
-    score_state *s = calloc(1, sizeof *s); /* about 200 KB: every cell and point */
+    score_state *s = calloc(1, sizeof *s); /* every cell and point: too large for the stack */
     int json = 0, code = EXIT_CF_OK;
     if (!s) {
         fprintf(stderr, "clayfilm score: out of memory\n");
         return EXIT_CF_INPUT;
     }
     if (parse_args(argc, argv, s, &json)) code = EXIT_CF_USAGE;
-    else if (read_inputs(s, err, sizeof err)) {
+    else if (score_read_inputs(s, err, sizeof err)) {
         fprintf(stderr, "clayfilm score: %s\n", err);
         code = EXIT_CF_INPUT;
     } else if ((json ? score_print_json(stdout, s) : score_print_text(stdout, s)) ||

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "json.h"
+#include "summary.h"
 
 /* A row's letters: the paper's (p peel, c crack, x crack or both), ours (p c b n, E a failed
  * run, ? missing) and the marks (^ under a cell that is there and misses). */
@@ -61,10 +62,8 @@ static void row_says(int row, char *out, size_t n)
 
 static const char *count_meaning(const char *field)
 {
-    int i;
-    for (i = 0; score_count_fields[i].name; i++)
-        if (!strcmp(score_count_fields[i].name, field)) return score_count_fields[i].meaning;
-    return "?";
+    const summary_field *d = summary_field_named(field);
+    return d ? d->meaning : "?";
 }
 
 static void print_table(FILE *f, const score_table *t)
@@ -72,7 +71,7 @@ static void print_table(FILE *f, const score_table *t)
     char label[64], says[256];
     int r, c, present, agree, failed = 0;
     score_table_totals(t, &present, &agree);
-    fprintf(f, "table: %s (%s%s)\n", t->path, t->spec ? "spec " : "no spec",
+    fprintf(f, "table: %s (%s%s)\n", t->path, t->spec ? "with spec " : "no spec",
             t->spec ? t->spec : "");
     fprintf(f, "  L = %d, H = %d, S1 = %g, td = %d..%d; cells present: %d of %d (%d missing)\n",
             PAPER_TABLE_L, PAPER_TABLE_H, PAPER_TABLE_S1, PAPER_TD_FIRST, PAPER_TD_LAST, present,
@@ -118,7 +117,7 @@ static void print_crossover(FILE *f, const score_crossover *x)
 {
     static score_transitions tr;
     int k, i;
-    fprintf(f, "cross-over in S2: %s (%s%s)\n", x->path, x->spec ? "spec " : "no spec",
+    fprintf(f, "cross-over in S2: %s (%s%s)\n", x->path, x->spec ? "with spec " : "no spec",
             x->spec ? x->spec : "");
     if (x->outside)
         fprintf(f, "  rows at another td or vth (not scored): %ld\n", x->outside);
