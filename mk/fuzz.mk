@@ -55,12 +55,12 @@ $(FUZZ_B)/fuzz_checkpoint_file: $(FUZZ_FILE_SRC) $(wildcard include/*.h src/core
 $(FUZZ_B)/corpus-scene/.seeded: $(wildcard scenes/*.scene golden/*.scene docs/calibration/*.spec fuzz/seeds/* fuzz/corpus/scene/*)
 	@mkdir -p $(dir $@)
 	cp scenes/*.scene golden/*.scene docs/calibration/*.spec fuzz/seeds/* $(dir $@)
-	cp fuzz/corpus/scene/* $(dir $@)
+	$(if $(wildcard fuzz/corpus/scene/*),cp fuzz/corpus/scene/* $(dir $@))
 	@touch $@
 
 $(FUZZ_B)/corpus-checkpoint/.seeded: fuzz/make_checkpoint_seeds.c fuzz/fuzz_checkpoint.c $(CORE_SRC) $(wildcard fuzz/corpus/checkpoint/*)
 	@mkdir -p $(dir $@)
-	cp fuzz/corpus/checkpoint/* $(dir $@)
+	$(if $(wildcard fuzz/corpus/checkpoint/*),cp fuzz/corpus/checkpoint/* $(dir $@))
 	$(CC) $(STD) $(FPFLAGS) -O1 -Iinclude -Isrc/core fuzz/make_checkpoint_seeds.c fuzz/fuzz_checkpoint.c \
 		$(CORE_SRC) -o $(FUZZ_B)/make_checkpoint_seeds -lm
 	$(FUZZ_B)/make_checkpoint_seeds $(dir $@)
@@ -69,7 +69,7 @@ $(FUZZ_B)/corpus-checkpoint/.seeded: fuzz/make_checkpoint_seeds.c fuzz/fuzz_chec
 # Checkpoint files of the CLI: a small scene checkpointed at its end, and one mid-run.
 $(FUZZ_B)/corpus-file/.seeded: $(B)/clayfilm $(wildcard fuzz/corpus/file/*)
 	@mkdir -p $(dir $@)
-	cp fuzz/corpus/file/* $(dir $@)
+	$(if $(wildcard fuzz/corpus/file/*),cp fuzz/corpus/file/* $(dir $@))
 	$(B)/clayfilm run scenes/small.scene --set max_steps=200 --checkpoint $(dir $@)end.ckpt >/dev/null
 	$(B)/clayfilm run golden/small_peel_first.scene --checkpoint $(dir $@)peel.ckpt \
 		--checkpoint-every 5 >/dev/null
