@@ -235,7 +235,7 @@ typedef struct cf_break_event {
 
 /* Summary of a run so far (final once cf_run() returned CF_OK). */
 typedef struct cf_result {
-    cf_outcome outcome;    /* what completed first */
+    int32_t outcome;       /* cf_outcome: what completed first */
     int t_crack;           /* timestep a (vertical) crack completed, 0 = never */
     int t_peel;            /* timestep peeling completed, 0 = never */
     int t_hcrack;          /* timestep a horizontal crack (piece off row 1) appeared, 0 = never */
@@ -308,7 +308,7 @@ const double *cf_positions_y(const cf_sim *sim);
  * 0..cf_spring_count() - 1 (out is then not written). */
 typedef struct cf_spring_state {
     int a, b;
-    cf_spring_kind kind;
+    int32_t kind; /* cf_spring_kind */
     int row;
     double natural;
     double length;

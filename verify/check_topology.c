@@ -339,7 +339,7 @@ static void test_outcome(cft *t)
         sim->t_peel = cases[k].tp;
         sim->t_hcrack = 9;
         cf_result_get(sim, &r);
-        CFT_CHECK(t, r.outcome == cases[k].want, "t_crack %d t_peel %d: outcome %s, want %s",
+        CFT_CHECK(t, r.outcome == (int32_t)cases[k].want, "t_crack %d t_peel %d: outcome %s, want %s",
                   cases[k].tc, cases[k].tp, cf_outcome_name(r.outcome),
                   cf_outcome_name(cases[k].want));
         CFT_CHECK(t, r.t_crack == cases[k].tc && r.t_peel == cases[k].tp && r.t_hcrack == 9,
