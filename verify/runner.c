@@ -95,6 +95,10 @@ void cft_run_in(cft *t, const char *file, const char *name, cft_tier tier, void 
         t->failed++;
         printf("FAIL %-48s %8.3f s (%d failed checks)\n", name, cft_now() - t0,
                t->current_failed);
+        if (t->fail_fast) {
+            printf("%d passed, %d failed (stopped at the first failure)\n", t->passed, t->failed);
+            exit(1);
+        }
     }
     fflush(stdout);
 }
@@ -125,10 +129,10 @@ const char *cft_clayfilm(void)
 
 static void usage(void)
 {
-    puts("usage: cftest [--tier quick|full] [--filter SUBSTRING] [--list]\n"
+    puts("usage: cftest [--tier quick|full] [--filter SUBSTRING] [--list] [--fail-fast]\n"
          "Runs the clayfilm test suites from the repository root; ends with 'N passed, N failed'.\n"
          "--list prints TIER NAME for each test (of every tier unless --tier is given) and runs\n"
-         "none.\n"
+         "none. --fail-fast stops at the first failed test.\n"
          "CFT_VERBOSE=1 in the environment makes tests print the figures they check.");
 }
 
@@ -149,6 +153,8 @@ int main(int argc, char **argv)
             else { fprintf(stderr, "cftest: --tier takes quick or full, not '%s'\n", v); return 2; }
         } else if (!strcmp(argv[i], "--filter") && i + 1 < argc) {
             t.filter = argv[++i];
+        } else if (!strcmp(argv[i], "--fail-fast")) {
+            t.fail_fast = 1;
         } else if (!strcmp(argv[i], "--list")) {
             t.list = 1;
         } else if (!strcmp(argv[i], "--help")) {

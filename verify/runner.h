@@ -18,6 +18,7 @@ typedef struct cft {
     int current_failed; /* assertions failed in the running test */
     int verbose;        /* CFT_VERBOSE is set: tests print the figures they check */
     int list;           /* --list: print "TIER NAME" for each test instead of running it */
+    int fail_fast;      /* --fail-fast: exit at the first failed test (mutation testing) */
     const char *suite;  /* the suite whose tests are being registered */
 } cft;
 
