@@ -371,7 +371,8 @@ static void test_diff_traces(cft *t)
 static void test_diff_dumps(cft *t)
 {
     const int node = 30; /* column 6, row 2 of L = 12 */
-    char key[16], got[256], *p;
+    char key[16], got[256], want[160], *p;
+    int spring;
     unsigned long long bits;
     CFT_REQUIRE(t, cft_fresh_dir(WORK) == 0, "cannot make %s", WORK);
     CFT_REQUIRE(t, cli("run %s --dump-at 20:50 %s/a.dump", SCENE, WORK) == 0, "dump run failed");
@@ -400,6 +401,28 @@ static void test_diff_dumps(cft *t)
               "one ulp in node 30's y: says '%s'", got);
     CFT_CHECK(t, !strcmp(line_of(out, "first break difference:", got, sizeof got),
                          "first break difference: none"), "breaks: '%s'", got);
+
+    /* the same dump with one intact spring, the first from 40 on, marked broken in b */
+    CFT_REQUIRE(t, slurp("a.dump", text_a, sizeof text_a) > 0, "no dump");
+    p = strstr(text_a, "\nspring,a,b,natural_bits,natural,broken\n");
+    CFT_REQUIRE(t, p != NULL, "no spring rows");
+    for (p = strchr(p + 1, '\n') + 1; *p >= '0' && *p <= '9'; p = strchr(p, '\n') + 1) {
+        const char *eol = strchr(p, '\n');
+        if (atoi(p) >= 40 && eol[-1] == '0' && eol[-2] == ',') break;
+    }
+    CFT_REQUIRE(t, *p >= '0' && *p <= '9', "no intact spring from 40 on");
+    spring = atoi(p);
+    strchr(p, '\n')[-1] = '1';
+    CFT_REQUIRE(t, spit("b.dump", text_a) == 0, "cannot write b.dump");
+    CFT_CHECK(t, cli("diff %s/a.dump %s/b.dump", WORK, WORK) == 1, "one break: exit not 1");
+    slurp("stdout.txt", out, sizeof out);
+    snprintf(want, sizeof want, "first break difference: spring %d (broken in b, intact in a; "
+             "springs differing: 1)", spring);
+    CFT_CHECK(t, !strcmp(line_of(out, "first break difference:", got, sizeof got), want),
+              "one break, spring %d: says '%s'", spring, got);
+    snprintf(want, sizeof want, "first difference: spring %d, broken in b only", spring);
+    CFT_CHECK(t, !strcmp(line_of(out, "first difference:", got, sizeof got), want),
+              "one break, spring %d: says '%s'", spring, got);
 }
 
 /* golden/traces/NAME.trace (what golden-check diffs a mismatching run against) is the trace of

@@ -313,7 +313,7 @@ static int diff_dumps(const char *pa, const char *pb)
     }
     printf("\nfirst break difference: ");
     if (first_break < 0) printf("none\n");
-    else printf("spring %d (broken in %s, intact in %s; %d springs differ)\n", first_break,
+    else printf("spring %d (broken in %s, intact in %s; springs differing: %d)\n", first_break,
                 a.broken[first_break] ? "a" : "b", a.broken[first_break] ? "b" : "a", breaks);
     printf("counters differing:");
     if (!counters) printf(" none");
