@@ -86,9 +86,10 @@ cf_status cf_scene_validate(const cf_scene *s, const char **field, const char **
     if (s->td < 1 || s->td > 100000) REJECT("td", "an integer in [1, 100000]");
     if (!in_open_closed(s->b, 0.0, 10.0)) REJECT("b", "a number in (0, 10]");
     if (!in_open_closed(s->r, 1.0, 100.0)) REJECT("r", "a number in (1, 100]");
-    /* d_min = exp(-b / ln r) must stay a length: below 1e-3 strains lose all meaning */
+    /* d_min = exp(-b / ln r) must stay a length: much below 1e-3 strains lose all meaning */
     if (!(s->b <= 7.0 * cf_log(s->r)))
-        REJECT("r", "a number in (1, 100] with b / ln r <= 7 (d_min = exp(-b / ln r) >= 1e-3)");
+        REJECT("r", "a number in (1, 100] with b / ln r <= 7 "
+                    "(d_min = exp(-b / ln r) >= e^-7, about 9.1e-4)");
     if (!(s->dry_tol > 0.0 && s->dry_tol < 1.0)) REJECT("dry_tol", "a number in (0, 1)");
     if (!in_open_closed(s->k, 0.0, 1000.0)) REJECT("k", "a number in (0, 1000]");
     if (!(s->dt > 0.0 && s->dt * s->dt * stiffness_bound(s) < 2.0))
