@@ -3,7 +3,9 @@
  * the header documents (CF_ERR_ARG with its outputs zeroed, 0, NULL, the empty result, or an
  * optional output left alone). A function that dereferences NULL crashes cftest, which fails
  * the suite. The table below has one row per function of the header; api/table_covers_header
- * reads the header and fails on a declared function without a row (or a row for none). */
+ * reads the header and fails on a declared function without a row (or a row for none). Also
+ * the arguments that are not pointers: a spring index out of range, and a name for every
+ * cf_status and cf_outcome. */
 #include <stdlib.h>
 #include <string.h>
 
@@ -324,8 +326,60 @@ static void test_table_covers_header(cft *t)
     }
 }
 
+/* Every status and outcome the header declares has its own name, none of them the name given
+ * to a value outside the enum (a missing case would fall through to it). */
+static void test_names(cft *t)
+{
+    static const cf_status st[] = {CF_OK, CF_ERR_ARG, CF_ERR_RANGE, CF_ERR_WORKSPACE, CF_ERR_NAN,
+                                   CF_ERR_DIVERGED, CF_ERR_UPDATE_LIMIT, CF_ERR_STEP_LIMIT,
+                                   CF_ERR_DONE, CF_ERR_CKPT_FORMAT, CF_ERR_CKPT_CORRUPT,
+                                   CF_ERR_CKPT_SCENE};
+    static const cf_outcome oc[] = {CF_OUTCOME_NONE, CF_OUTCOME_CRACK, CF_OUTCOME_PEEL,
+                                    CF_OUTCOME_BOTH};
+    const int ns = (int)(sizeof st / sizeof st[0]), no = (int)(sizeof oc / sizeof oc[0]);
+    const char *unknown_st = cf_status_name((cf_status)99);
+    const char *unknown_oc = cf_outcome_name((cf_outcome)99);
+    int i, j;
+    for (i = 0; i < ns; i++) {
+        const char *a = cf_status_name(st[i]);
+        CFT_CHECK(t, a && *a && strcmp(a, unknown_st), "status %d named '%s', as an unknown one",
+                  (int)st[i], a ? a : "(null)");
+        for (j = 0; j < i; j++)
+            CFT_CHECK(t, strcmp(a, cf_status_name(st[j])), "statuses %d and %d both named '%s'",
+                      (int)st[j], (int)st[i], a);
+    }
+    for (i = 0; i < no; i++) {
+        const char *a = cf_outcome_name(oc[i]);
+        CFT_CHECK(t, a && *a && strcmp(a, unknown_oc), "outcome %d named '%s', as an unknown one",
+                  (int)oc[i], a ? a : "(null)");
+        for (j = 0; j < i; j++)
+            CFT_CHECK(t, strcmp(a, cf_outcome_name(oc[j])), "outcomes %d and %d both named '%s'",
+                      (int)oc[j], (int)oc[i], a);
+    }
+}
+
+/* cf_spring_info takes the indices 0 .. cf_spring_count - 1 and refuses the ones around them. */
+static void test_spring_index(cft *t)
+{
+    cf_scene s;
+    cft_sim w;
+    cf_spring_state out;
+    int n;
+    cf_scene_default(&s);
+    CFT_REQUIRE(t, cft_sim_open(&w, &s) != NULL, "init of the default scene");
+    n = cf_spring_count(w.sim);
+    CFT_CHECK(t, n > 0 && cf_spring_info(w.sim, 0, &out) == CF_OK, "spring 0 refused");
+    CFT_CHECK(t, cf_spring_info(w.sim, n - 1, &out) == CF_OK, "spring %d (the last) refused",
+              n - 1);
+    CFT_CHECK(t, cf_spring_info(w.sim, -1, &out) == CF_ERR_ARG, "spring -1 accepted");
+    CFT_CHECK(t, cf_spring_info(w.sim, n, &out) == CF_ERR_ARG, "spring %d (= count) accepted", n);
+    cft_sim_close(&w);
+}
+
 void suite_api(cft *t)
 {
     cft_run(t, "api/null_rule", CFT_QUICK, test_null_rule);
     cft_run(t, "api/table_covers_header", CFT_QUICK, test_table_covers_header);
+    cft_run(t, "api/status_and_outcome_names", CFT_QUICK, test_names);
+    cft_run(t, "api/spring_index_range", CFT_QUICK, test_spring_index);
 }

@@ -156,13 +156,6 @@ static void test_exp_full_range(cft *t)
             CFT_CHECK(t, ulps(cf_exp(x), exp(x)) <= 1, "cf_exp(%.17g) = %.17g, libm %.17g", x,
                       cf_exp(x), exp(x));
     }
-    /* the edges: overflow, underflow, zero, NaN */
-    CFT_CHECK(t, cf_exp(709.78) == exp(709.78), "exp(709.78)");
-    CFT_CHECK(t, cf_exp(710.0) == HUGE_VAL, "cf_exp(710) = %g, want inf", cf_exp(710.0));
-    CFT_CHECK(t, cf_exp(-746.0) == 0.0, "cf_exp(-746) = %g, want 0", cf_exp(-746.0));
-    CFT_CHECK(t, cf_exp(0.0) == 1.0 && cf_exp(-0.0) == 1.0, "cf_exp(0) = %.17g", cf_exp(0.0));
-    CFT_CHECK(t, cf_exp(NAN) != cf_exp(NAN), "cf_exp(NaN) is not NaN");
-    CFT_CHECK(t, cf_exp(-HUGE_VAL) == 0.0 && cf_exp(HUGE_VAL) == HUGE_VAL, "cf_exp(+-inf)");
 }
 
 static void test_log_drying_range(cft *t)
@@ -191,6 +184,27 @@ static void test_log_full_range(cft *t)
     stats_report(t, "random positive bit patterns", &s);
     CFT_CHECK(t, s.max <= 1, "cf_log on random doubles: worst %lld ulp at %.17g", (long long)s.max,
               s.worst_x);
+}
+
+/* The special cases of cf_exp and cf_log, each a branch of its own that the drying law never
+ * reaches: NaN, overflow, underflow, a subnormal result (exp) or argument (log), 0, a negative
+ * argument, infinities, and the short series near a power of two other than 1. Cheap, so in the
+ * quick tier; the full-domain sweeps above pass through most of them again. */
+static void test_exp_log_special(cft *t)
+{
+    static const double sub_exp[] = {-708.5, -720.0, -740.0, -745.0};
+    static const double near_pow2[] = {2.0000000019, 0.50000000001, 1024.0000002, 0.2500000001};
+    size_t i;
+    CFT_CHECK(t, cf_exp(709.78) == exp(709.78), "exp(709.78)");
+    CFT_CHECK(t, cf_exp(710.0) == HUGE_VAL, "cf_exp(710) = %g, want inf", cf_exp(710.0));
+    CFT_CHECK(t, cf_exp(-746.0) == 0.0, "cf_exp(-746) = %g, want 0", cf_exp(-746.0));
+    CFT_CHECK(t, cf_exp(0.0) == 1.0 && cf_exp(-0.0) == 1.0, "cf_exp(0) = %.17g", cf_exp(0.0));
+    CFT_CHECK(t, cf_exp(NAN) != cf_exp(NAN), "cf_exp(NaN) is not NaN");
+    CFT_CHECK(t, cf_exp(-HUGE_VAL) == 0.0 && cf_exp(HUGE_VAL) == HUGE_VAL, "cf_exp(+-inf)");
+    for (i = 0; i < sizeof sub_exp / sizeof sub_exp[0]; i++)
+        CFT_CHECK(t, ulps(cf_exp(sub_exp[i]), exp(sub_exp[i])) <= 1 && cf_exp(sub_exp[i]) < DBL_MIN,
+                  "cf_exp(%g) = %.17g (subnormal), libm %.17g", sub_exp[i], cf_exp(sub_exp[i]),
+                  exp(sub_exp[i]));
     CFT_CHECK(t, ulps(cf_log(DBL_MAX), log(DBL_MAX)) <= 1, "cf_log(DBL_MAX)");
     CFT_CHECK(t, ulps(cf_log(DBL_MIN), log(DBL_MIN)) <= 1, "cf_log(DBL_MIN)");
     CFT_CHECK(t, ulps(cf_log(nextafter(1.0, 2.0)), log(nextafter(1.0, 2.0))) <= 1, "cf_log(1+)");
@@ -201,6 +215,11 @@ static void test_log_full_range(cft *t)
     CFT_CHECK(t, cf_log(NAN) != cf_log(NAN), "cf_log(NaN) is not NaN");
     CFT_CHECK(t, ulps(cf_log(4.9406564584124654e-324), log(4.9406564584124654e-324)) <= 1,
               "cf_log(min subnormal)");
+    CFT_CHECK(t, ulps(cf_log(1e-310), log(1e-310)) <= 1, "cf_log(1e-310)");
+    for (i = 0; i < sizeof near_pow2 / sizeof near_pow2[0]; i++)
+        CFT_CHECK(t, ulps(cf_log(near_pow2[i]), log(near_pow2[i])) <= 1,
+                  "cf_log(%.17g) = %.17g, libm %.17g", near_pow2[i], cf_log(near_pow2[i]),
+                  log(near_pow2[i]));
 }
 
 /* The exact arguments of the drying law, n = 0..400, with the core's own evaluation order:
@@ -559,6 +578,7 @@ void suite_drying(cft *t)
     cft_run(t, "drying/layer_front_paper_tol", CFT_QUICK, test_front_paper_tol);
     cft_run(t, "drying/front_schedule", CFT_QUICK, test_front_schedule);
     cft_run(t, "drying/front_with_adhesion", CFT_QUICK, test_front_with_adhesion);
+    cft_run(t, "drying/exp_log_special_values", CFT_QUICK, test_exp_log_special);
     cft_run(t, "drying/exp_full_domain_1ulp", CFT_FULL, test_exp_full_range);
     cft_run(t, "drying/log_full_domain_1ulp", CFT_FULL, test_log_full_range);
 }

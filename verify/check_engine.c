@@ -194,6 +194,13 @@ static void set_field(cf_scene *s, const char *f, double v)
     else if (!strcmp(f, "max_steps")) s->max_steps = (int)v;
     else if (!strcmp(f, "max_updates")) s->max_updates = (int64_t)v;
     else if (!strcmp(f, "solver")) s->solver = (cf_solver)(int)v;
+    else if (!strcmp(f, "k")) s->k = v;
+    else if (!strcmp(f, "fixed_updates")) s->fixed_updates = (int64_t)v;
+    else if (!strcmp(f, "dry_schedule")) s->dry_schedule = (int32_t)v;
+    else if (!strcmp(f, "slip_site")) s->slip_site = (int32_t)v;
+    else if (!strcmp(f, "peel_rule")) s->peel_rule = (int32_t)v;
+    else if (!strcmp(f, "substrate_k")) s->substrate_k = v;
+    else if (!strcmp(f, "flow_m")) s->flow_m = (int)v;
 }
 
 #define NV 5
@@ -202,6 +209,69 @@ typedef struct range_case {
     int nbad, ngood;
     double bad[NV], good[NV];
 } range_case;
+
+/* field and why are optional each on its own (the NULL rule of clayfilm.h): the verdict and
+ * the output still given are those of the call with both. */
+static void check_half_null(cft *t, const cf_scene *s, const char *want)
+{
+    const char *field = 0, *why = 0;
+    CFT_CHECK(t, cf_scene_validate(s, 0, &why) == CF_ERR_RANGE && why && why[0],
+              "%s: field NULL: not CF_ERR_RANGE with a reason", want);
+    CFT_CHECK(t, cf_scene_validate(s, &field, 0) == CF_ERR_RANGE && field && !strcmp(field, want),
+              "%s: why NULL: not CF_ERR_RANGE on %s (field '%s')", want, want,
+              field ? field : "(null)");
+}
+
+/* The rules that join two fields: the defaults with the changes of make(), rejected on the key
+ * named (the one a scene file would set last). */
+typedef struct pair_case {
+    const char *what, *field;
+    void (*make)(cf_scene *s);
+} pair_case;
+
+static void pair_r_b(cf_scene *s) { s->b = 10.0; } /* b / ln 1.1 = 105 > 7 */
+static void pair_fire(cf_scene *s) { s->solver = CF_SOLVER_FIRE; }
+static void pair_cg_fixed(cf_scene *s)
+{
+    s->solver = CF_SOLVER_CG;
+    s->criterion = CF_CRIT_FORCE;
+    s->fixed_updates = 5;
+}
+static void pair_newton_vth(cf_scene *s)
+{
+    s->solver = CF_SOLVER_NEWTON;
+    s->criterion = CF_CRIT_FORCE;
+    s->vth = 1.0;
+}
+static void pair_substrate_no_slip(cf_scene *s) { s->substrate_k = 1.0; }
+static void pair_substrate_bottom(cf_scene *s)
+{
+    s->substrate_k = 1.0;
+    s->vth = 1.0;
+    s->slip_site = CF_SLIP_BOTTOM;
+}
+static void pair_flow_stagnation(cf_scene *s) /* h = 6000 0.005^2 8 = 1.2 > 1 */
+{
+    s->solver = CF_SOLVER_FLOW;
+    s->flow_m = 6000;
+}
+static void pair_flow2_force(cf_scene *s) /* h = 2, not < 2 */
+{
+    s->solver = CF_SOLVER_FLOW2;
+    s->criterion = CF_CRIT_FORCE;
+    s->flow_m = 10000;
+}
+
+static const pair_case pair_cases[] = {
+    {"b = 10 at r = 1.1", "r", pair_r_b},
+    {"solver fire, criterion stagnation", "criterion", pair_fire},
+    {"solver cg, fixed_updates 5", "fixed_updates", pair_cg_fixed},
+    {"solver newton, vth 1", "vth", pair_newton_vth},
+    {"substrate_k 1, vth inf", "vth", pair_substrate_no_slip},
+    {"substrate_k 1, slip_site bottom", "slip_site", pair_substrate_bottom},
+    {"flow, stagnation, flow_m 6000", "flow_m", pair_flow_stagnation},
+    {"flow2, force, flow_m 10000", "flow_m", pair_flow2_force},
+};
 
 static void test_validate_ranges(cft *t)
 {
@@ -229,6 +299,13 @@ static void test_validate_ranges(cft *t)
         {"max_steps", 3, 2, {0, -1, 100000001}, {1, 100000000}},
         {"max_updates", 2, 1, {0, -1}, {1}},
         {"solver", 2, 2, {6, -1}, {0, 1}}, /* 2-5: fire, cg, flow2, newton (criterion force / flow_m rules) */
+        {"k", 4, 2, {0, -1, 1000.5, nan}, {1000, 1e-3}},
+        {"fixed_updates", 2, 2, {-1, 1000000001}, {0, 1000000000}},
+        {"dry_schedule", 2, 2, {2, -1}, {0, 1}},
+        {"slip_site", 2, 2, {2, -1}, {0, 1}},
+        {"peel_rule", 2, 2, {2, -1}, {0, 1}},
+        {"substrate_k", 3, 0, {-1, 2e6, nan}, {0}}, /* > 0 needs slip: the rules below */
+        {"flow_m", 3, 2, {0, -1, 1000001}, {1, 1000000}},
     };
     int c, k;
     for (c = 0; c < (int)(sizeof cases / sizeof cases[0]); c++) {
@@ -246,6 +323,7 @@ static void test_validate_ranges(cft *t)
                       cases[c].field, cases[c].bad[k], field ? field : "(null)");
             CFT_CHECK(t, why && why[0], "%s = %g: no range text", cases[c].field, cases[c].bad[k]);
             CFT_CHECK(t, cf_scene_validate(&s, 0, 0) == CF_ERR_RANGE, "NULL field/why pointers");
+            check_half_null(t, &s, cases[c].field);
             st = cf_workspace_bytes(&s, &bytes);
             CFT_CHECK(t, st == CF_ERR_RANGE && bytes == 0, "%s = %g: cf_workspace_bytes %s, %lu "
                       "bytes", cases[c].field, cases[c].bad[k], cf_status_name(st),
@@ -284,6 +362,21 @@ static void test_validate_ranges(cft *t)
         s.slip_ky = 7e4; /* 2.5e-5 * 70002 = 1.75 < 2 */
         CFT_CHECK(t, cf_scene_validate(&s, &field, 0) == CF_OK, "vth 1e-4, slip_ky 7e4, dt 0.005: "
                   "not CF_OK (field '%s')", field);
+    }
+    for (c = 0; c < (int)(sizeof pair_cases / sizeof pair_cases[0]); c++) {
+        cf_scene s;
+        const char *field = 0, *why = 0;
+        cf_status st;
+        cf_scene_default(&s);
+        pair_cases[c].make(&s);
+        st = cf_scene_validate(&s, &field, &why);
+        CFT_CHECK(t, st == CF_ERR_RANGE && field && !strcmp(field, pair_cases[c].field) && why &&
+                         why[0],
+                  "%s: %s on '%s', want CF_ERR_RANGE on %s", pair_cases[c].what,
+                  cf_status_name(st), field ? field : "(null)", pair_cases[c].field);
+        CFT_CHECK(t, cf_scene_validate(&s, 0, 0) == CF_ERR_RANGE, "%s: NULL field/why pointers",
+                  pair_cases[c].what);
+        check_half_null(t, &s, pair_cases[c].field);
     }
 }
 
@@ -572,13 +665,11 @@ static void test_run_force(cft *t)
  * fall on a timestep that breaks a spring: the last break T_b of the small run (found by a
  * first run), and a dry_tol that saturates the bottom layer exactly at T_b (dry_tol only moves
  * the end of the run, nothing before it). The run must go on to T_b + 1. */
-static void test_dried_needs_quiet_step(cft *t)
+static void dried_needs_quiet_step(cft *t, cf_scene s)
 {
-    cf_scene s;
     ws w;
     int Tb, n, k;
     double dmin, lo, hi;
-    cft_small_film(&s);
     CFT_REQUIRE(t, ws_open(&w, &s, 0, 0) == CF_OK, "cf_init");
     CFT_REQUIRE(t, cft_step_to(w.sim, 45) == 0, "first run");
     CFT_REQUIRE(t, w.sim->n_breaks > 0, "no breaks");
@@ -599,6 +690,91 @@ static void test_dried_needs_quiet_step(cft *t)
               "first run's at %d", k ? w.sim->history[k - 1].timestep : 0, Tb);
     CFT_CHECK(t, w.sim->T == Tb + 1, "saturated at T=%d, which broke a spring: the run must end "
               "at T=%d (the next quiet timestep), ended at %d", Tb, Tb + 1, w.sim->T);
+    ws_close(&w);
+}
+
+static void test_dried_needs_quiet_step(cft *t)
+{
+    cf_scene s;
+    cft_small_film(&s);
+    dried_needs_quiet_step(t, s);
+}
+
+/* A film of 6 x 2 whose every relaxation is 400 updates (fixed_updates): it cracks at T = 8
+ * and peels at T = 24 in a few milliseconds, so the stop rules can be checked in the quick
+ * tier (the runs above check them on relaxed films). */
+static void quick_film(cf_scene *s)
+{
+    cft_film_scene(s, 6, 2);
+    s->S2 = 0.01;
+    s->fixed_updates = 400;
+}
+
+static void test_dried_needs_quiet_step_quick(cft *t)
+{
+    cf_scene s;
+    quick_film(&s);
+    dried_needs_quiet_step(t, s);
+}
+
+/* stop = both ends at the later of t_crack and t_peel, not at the first; stop = dried goes on. */
+static void test_stop_both_quick(cft *t)
+{
+    cf_scene s;
+    ws w;
+    cf_result r;
+    quick_film(&s);
+    s.stop = CF_STOP_BOTH;
+    CFT_REQUIRE(t, ws_open(&w, &s, 0, 0) == CF_OK, "cf_init");
+    CFT_REQUIRE(t, cf_run(w.sim) == CF_OK, "cf_run");
+    cf_result_get(w.sim, &r);
+    ws_close(&w);
+    CFT_REQUIRE(t, r.t_crack > 0 && r.t_peel > 0 && r.t_crack != r.t_peel,
+                "set-up: t_crack %d, t_peel %d (want both, apart)", r.t_crack, r.t_peel);
+    CFT_CHECK(t, r.steps == (r.t_crack > r.t_peel ? r.t_crack : r.t_peel),
+              "stop=both: %d steps, t_crack %d, t_peel %d", r.steps, r.t_crack, r.t_peel);
+    s.stop = CF_STOP_DRIED;
+    CFT_REQUIRE(t, ws_open(&w, &s, 0, 0) == CF_OK, "cf_init");
+    CFT_REQUIRE(t, cf_run(w.sim) == CF_OK, "cf_run");
+    CFT_CHECK(t, w.sim->T > r.steps, "stop=dried ended at T=%d, as stop=both", w.sim->T);
+    ws_close(&w);
+}
+
+/* A relaxation that fails after a break (breaks = until_stable) fails the timestep, and the
+ * error sticks. White box: the drying and its relaxation of timestep T_b (the first with a
+ * break) are done by hand before cf_step with max_updates 1, so that the step finds nothing
+ * to dry or relax (the state is clean) and only the relaxation after the break hits the cap. */
+static void test_break_relax_fails(cft *t)
+{
+    cf_scene s;
+    ws w;
+    int Tb = 0, sat;
+    quick_film(&s);
+    s.fixed_updates = 0; /* relax to the criterion: the cap of 1 then cuts a relaxation short */
+    s.criterion = CF_CRIT_FORCE;
+    s.dt = 0.2;
+    s.breaks = CF_BREAK_UNTIL_STABLE;
+    CFT_REQUIRE(t, ws_open(&w, &s, 0, 0) == CF_OK, "cf_init");
+    while (w.sim->n_breaks == 0 && w.sim->T < 40) CFT_REQUIRE(t, cf_step(w.sim) == CF_OK, "step");
+    Tb = w.sim->T;
+    ws_close(&w);
+    CFT_REQUIRE(t, Tb > 1 && Tb < 40, "set-up: first break at T=%d", Tb);
+    CFT_REQUIRE(t, ws_open(&w, &s, 0, 0) == CF_OK, "cf_init");
+    CFT_REQUIRE(t, cft_step_to(w.sim, Tb - 1) == 0, "steps to T=%d", Tb - 1);
+    (void)cfi_drying_apply(w.sim, Tb, &sat);
+    CFT_REQUIRE(t, cfi_relax(w.sim) == CF_OK, "the relaxation of T=%d by hand", Tb);
+    w.sim->dirty = 0;
+    w.sim->sc.max_updates = 1;
+    {
+        const int64_t before = w.sim->updates;
+        const cf_status st = cf_step(w.sim);
+        CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT, "T=%d with max_updates 1: %s, want %s", Tb,
+                  cf_status_name(st), cf_status_name(CF_ERR_UPDATE_LIMIT));
+        CFT_CHECK(t, w.sim->n_breaks > 0 && w.sim->updates - before <= 1,
+                  "the step broke %d springs in %lld updates: want a break, then the one update "
+                  "the cap allows", w.sim->n_breaks, (long long)(w.sim->updates - before));
+        CFT_CHECK(t, cf_step(w.sim) == st && w.sim->error == st, "the error does not stick");
+    }
     ws_close(&w);
 }
 
@@ -698,6 +874,10 @@ void suite_engine(cft *t)
     cft_run(t, "engine/max_updates_limit", CFT_QUICK, test_update_limit);
     cft_run(t, "engine/determinism_5_steps", CFT_QUICK, test_determinism_quick);
     cft_run(t, "engine/reading_keys", CFT_QUICK, test_keys);
+    cft_run(t, "engine/stop_both_L6H2_fixed_updates", CFT_QUICK, test_stop_both_quick);
+    cft_run(t, "engine/dried_needs_a_quiet_timestep_L6H2", CFT_QUICK,
+            test_dried_needs_quiet_step_quick);
+    cft_run(t, "engine/break_relax_failure_sticks", CFT_QUICK, test_break_relax_fails);
     cft_run(t, "engine/stop_first_L12H3_then_done", CFT_FULL, test_done_and_stop_first_small);
     cft_run(t, "engine/run_L12H3_stagnation_twice", CFT_FULL, test_run_stagnation);
     cft_run(t, "engine/run_L12H3_force_dt0.2", CFT_FULL, test_run_force);

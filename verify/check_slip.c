@@ -9,6 +9,7 @@
  * verlet/slip_substrate_forces_bits. White box through sim.h. */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "forces.h" /* white-box: the kernel */
@@ -182,6 +183,29 @@ static void test_bottom_slip(cft *t)
     cft_sim_close(&w);
 }
 
+/* A NaN position with slip_site = bottom is CF_ERR_NAN, as without slip: the gated row's force
+ * maximum is taken NaN-blind, so the sum of the squares must carry the NaN out (forces.c,
+ * bottom_slip). White-box: the NaN is written into row 2. */
+static void test_bottom_slip_nan(cft *t)
+{
+    cf_scene s;
+    cft_sim w;
+    cf_sim *sim;
+    cf_status st;
+    cft_small_film(&s);
+    s.vth = 1e-4;
+    s.slip_site = CF_SLIP_BOTTOM;
+    sim = cft_sim_open(&w, &s);
+    CFT_REQUIRE(t, sim != 0, "no workspace");
+    CFT_REQUIRE(t, cf_step(sim) == CF_OK, "step 1");
+    sim->x[2 * s.L + 3] = strtod("nan", 0);
+    sim->sc.max_updates = 2000; /* a NaN missed would run on to the cap, not to CF_ERR_NAN */
+    st = cf_step(sim);
+    CFT_CHECK(t, st == CF_ERR_NAN, "NaN position, slip_site bottom: %s, want %s",
+              cf_status_name(st), cf_status_name(CF_ERR_NAN));
+    cft_sim_close(&w);
+}
+
 /* ---- substrate_k ------------------------------------------------------------------------ */
 
 /* Undried lattice at rest, slip on with vth = 0 (every substrate node free in x): move substrate
@@ -266,6 +290,7 @@ void suite_slip(cft *t)
     cft_run(t, "slip/never_exceeded", CFT_QUICK, test_slip_never_exceeded);
     cft_run(t, "slip/coulomb_moves_substrate", CFT_QUICK, test_slip_coulomb);
     cft_run(t, "slip/bottom_row", CFT_QUICK, test_bottom_slip);
+    cft_run(t, "slip/bottom_row_nan", CFT_QUICK, test_bottom_slip_nan);
     cft_run(t, "slip/substrate_springs", CFT_QUICK, test_substrate_springs);
     cft_run(t, "slip/whole_run", CFT_FULL, test_slip_whole_run);
 }
