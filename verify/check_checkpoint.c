@@ -228,6 +228,90 @@ static void test_rejects(cft *t)
     }
 }
 
+/* u32 v little-endian at b + at. */
+static void put_u32(unsigned char *b, size_t at, uint32_t v)
+{
+    int i;
+    for (i = 0; i < 4; i++) b[at + i] = (unsigned char)(v >> (8 * i));
+}
+
+/* Checkpoints that pass the header, length and checksum checks yet are wrong inside: every
+ * truncation with its length field and trailer rewritten to match (so the cut is found by the
+ * walk over the fields, in the scene, the scalars, the arrays or the history), and run scalars
+ * out of range (done, dirty, error, T, n_widths). Each is CF_ERR_CKPT_CORRUPT and leaves a sim
+ * that refuses to step; the same edits to values in range are accepted. A 6 x 2 film relaxed by
+ * 400 updates a timestep, saved at T = 20 (after its crack at T = 8), keeps the checkpoint
+ * small enough to cut at every byte. */
+static void test_rejects_resealed(cft *t)
+{
+    cf_scene s;
+    cft_sim w;
+    size_t n, m, base = 0, i;
+    int cuts_bad = 0, T;
+    cft_film_scene(&s, 6, 2);
+    s.S2 = 0.01;
+    s.fixed_updates = 400;
+    CFT_REQUIRE(t, cft_sim_open(&w, &s) != NULL, "init");
+    for (T = 0; T < 20; T++) CFT_REQUIRE(t, cf_step(w.sim) == CF_OK, "step %d", T + 1);
+    CFT_REQUIRE(t, w.sim->n_breaks > 0, "no breaks by T = 20");
+    n = save(t, w.sim, ua);
+    cft_sim_close(&w);
+    CFT_REQUIRE(t, n > 0 && restore_into(&s, ua, n) == CF_OK, "the intact checkpoint is rejected");
+    for (m = 24; m < n; m++) {
+        cf_status st;
+        memcpy(ub, ua, m - 8);
+        for (i = 0; i < 8; i++) ub[8 + i] = (unsigned char)((uint64_t)m >> (8 * i));
+        reseal(ub, m);
+        st = restore_into(&s, ub, m);
+        if (st != CF_ERR_CKPT_CORRUPT) {
+            if (!cuts_bad) printf("    cut at %lu of %lu bytes: %s\n", (unsigned long)m,
+                                  (unsigned long)n, cf_status_name(st));
+            cuts_bad++;
+        }
+    }
+    CFT_CHECK(t, cuts_bad == 0, "%d resealed truncations not rejected as corrupt", cuts_bad);
+    /* the run scalars: L, H, T, updates (8 bytes), n_breaks, t_crack, t_peel, t_hcrack, done,
+     * error, dirty, ... found after the scene by their values */
+    {
+        unsigned char key[12];
+        const uint32_t v[3] = {(uint32_t)s.L, (uint32_t)s.H, 20u};
+        for (i = 0; i < 12; i++) key[i] = (unsigned char)(v[i / 4] >> (8 * (i % 4)));
+        for (m = 16; m + 12 <= n && !base; m++)
+            if (!memcmp(ua + m, key, 12)) base = m;
+    }
+    CFT_REQUIRE(t, base > 0, "L, H, T not found in the checkpoint");
+    {
+        static const struct { const char *what; size_t off; int32_t v; cf_status want; } e[] = {
+            {"T = -1", 8, -1, CF_ERR_CKPT_CORRUPT},
+            {"T = max_steps + 1", 8, 100001, CF_ERR_CKPT_CORRUPT},
+            {"done = 2", 36, 2, CF_ERR_CKPT_CORRUPT},
+            {"done = 1", 36, 1, CF_OK},
+            {"error = -1", 40, -1, CF_ERR_CKPT_CORRUPT},
+            {"error = CF_ERR_DONE + 1", 40, CF_ERR_DONE + 1, CF_ERR_CKPT_CORRUPT},
+            {"error = CF_ERR_DONE", 40, CF_ERR_DONE, CF_OK},
+            {"dirty = 2", 44, 2, CF_ERR_CKPT_CORRUPT},
+            {"dirty = -1", 44, -1, CF_ERR_CKPT_CORRUPT},
+            {"dirty = 1", 44, 1, CF_OK},
+            {"n_widths = L + 1", 120, 7, CF_ERR_CKPT_CORRUPT},
+        };
+        for (i = 0; i < sizeof e / sizeof e[0]; i++) {
+            cf_status st, again;
+            memcpy(ub, ua, n);
+            put_u32(ub, base + e[i].off, (uint32_t)e[i].v);
+            reseal(ub, n);
+            CFT_REQUIRE(t, cft_sim_open(&w, &s) != NULL, "init");
+            st = cf_checkpoint_restore(w.sim, ub, n);
+            again = cf_step(w.sim);
+            cft_sim_close(&w);
+            CFT_CHECK(t, st == e[i].want, "%s: %s, want %s", e[i].what, cf_status_name(st),
+                      cf_status_name(e[i].want));
+            CFT_CHECK(t, st == CF_OK || again == CF_ERR_CKPT_CORRUPT,
+                      "%s: a sim the restore refused steps (%s)", e[i].what,
+                      cf_status_name(again));
+        }
+    }
+}
+
 /* A field added to cf_scene or struct cf_sim must reach src/core/checkpoint.c: trip when the
  * sizes recorded with the current field lists change (LP64 x86-64/aarch64 only). */
 static void test_tripwire(cft *t)
@@ -572,6 +656,7 @@ void suite_checkpoint(cft *t)
     cft_run(t, "checkpoint/roundtrip_dirty", CFT_FULL, test_roundtrip_dirty);
     cft_run(t, "checkpoint/roundtrip_more", CFT_FULL, test_roundtrip_more);
     cft_run(t, "checkpoint/rejects", CFT_QUICK, test_rejects);
+    cft_run(t, "checkpoint/rejects_resealed", CFT_QUICK, test_rejects_resealed);
     cft_run(t, "checkpoint/tripwire", CFT_QUICK, test_tripwire);
     cft_run(t, "checkpoint/cli_rejects", CFT_QUICK, test_cli_rejects);
     cft_run(t, "checkpoint/resume_snapshots", CFT_QUICK, test_resume_snapshots);
