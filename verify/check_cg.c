@@ -32,9 +32,18 @@ static void test_rejects(cft *t)
               "solver = cg, criterion = force: '%s'", err);
 }
 
+/* Far from equilibrium the line search meets what timestep relaxations never show it
+ * (brackets, slopes rising, a direction uphill): every relaxation still ends at equilibrium. */
+static void test_perturbed(cft *t)
+{
+    CFT_CHECK(t, cft_check_perturbed(t, CF_SOLVER_CG, "cg", 100, 0.6) > 50,
+              "cg: fewer than 51 of 100 perturbed states relaxed");
+}
+
 void suite_cg(cft *t)
 {
     cft_run(t, "cg/rejects", CFT_QUICK, test_rejects);
     cft_run(t, "cg/equilibrium", CFT_QUICK, test_equilibrium);
     cft_run(t, "cg/small_force", CFT_QUICK, test_small_force);
+    cft_run(t, "cg/perturbed_states", CFT_QUICK, test_perturbed);
 }

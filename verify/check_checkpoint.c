@@ -238,8 +238,10 @@ static void put_u32(unsigned char *b, size_t at, uint32_t v)
 /* Checkpoints that pass the header, length and checksum checks yet are wrong inside: every
  * truncation with its length field and trailer rewritten to match (so the cut is found by the
  * walk over the fields, in the scene, the scalars, the arrays or the history), and run scalars
- * out of range (done, dirty, error, T, n_widths). Each is CF_ERR_CKPT_CORRUPT and leaves a sim
- * that refuses to step; the same edits to values in range are accepted. A 6 x 2 film relaxed by
+ * out of range (done, dirty, error, T, n_widths), bytes left over, a header alone. Each is
+ * CF_ERR_CKPT_CORRUPT (and the scalars leave a sim that refuses to step); the same edits to
+ * values in range are accepted. Also: 5 bytes of text are another format, and a save into a
+ * buffer one byte short is CF_ERR_WORKSPACE before it writes anything. A 6 x 2 film relaxed by
  * 400 updates a timestep, saved at T = 20 (after its crack at T = 8), keeps the checkpoint
  * small enough to cut at every byte. */
 static void test_rejects_resealed(cft *t)
@@ -270,6 +272,34 @@ static void test_rejects_resealed(cft *t)
         }
     }
     CFT_CHECK(t, cuts_bad == 0, "%d resealed truncations not rejected as corrupt", cuts_bad);
+    /* 8 bytes more before the trailer: every field read, bytes left over */
+    memcpy(ub, ua, n - 8);
+    memset(ub + n - 8, 0, 8);
+    for (i = 0; i < 8; i++) ub[8 + i] = (unsigned char)((uint64_t)(n + 8) >> (8 * i));
+    reseal(ub, n + 8);
+    CFT_CHECK(t, restore_into(&s, ub, n + 8) == CF_ERR_CKPT_CORRUPT, "8 bytes padded accepted");
+    /* a header alone, its length field saying so: shorter than a header and a trailer */
+    for (m = 16; m < 24; m++) {
+        memcpy(ub, ua, 8);
+        for (i = 0; i < 8; i++) ub[8 + i] = (unsigned char)((uint64_t)m >> (8 * i));
+        CFT_CHECK(t, restore_into(&s, ub, m) == CF_ERR_CKPT_CORRUPT,
+                  "%lu bytes, a header of that length: not corrupt", (unsigned long)m);
+    }
+    /* 5 bytes that are not a checkpoint: another format, not a cut one */
+    memcpy(ub, "ABCDE", 5);
+    CFT_CHECK(t, restore_into(&s, ub, 5) == CF_ERR_CKPT_FORMAT, "5 bytes of text: not format");
+    /* a buffer one byte short is refused before anything is written */
+    {
+        size_t written = 7, need = 0;
+        CFT_REQUIRE(t, cft_sim_open(&w, &s) != NULL, "init");
+        CFT_REQUIRE(t, cf_checkpoint_bytes(w.sim, &need) == CF_OK && need > 24, "bytes");
+        memset(ub, 0xa5, need);
+        CFT_CHECK(t, cf_checkpoint_save(w.sim, ub, need - 1, &written) == CF_ERR_WORKSPACE &&
+                         written == 0 && ub[0] == 0xa5,
+                  "save into %lu bytes of %lu: not CF_ERR_WORKSPACE, or bytes written",
+                  (unsigned long)(need - 1), (unsigned long)need);
+        cft_sim_close(&w);
+    }
     /* the run scalars: L, H, T, updates (8 bytes), n_breaks, t_crack, t_peel, t_hcrack, done,
      * error, dirty, ... found after the scene by their values */
     {

@@ -522,13 +522,14 @@ static void test_times_equal_series(cft *t)
 
 /* cf_dry_saturated_timestep against real runs that break nothing (S1 = S2 = 1e6): such a run
  * ends at the very timestep the film saturates, under either schedule, with and without the
- * adhesion springs drying, whether td divides the layer's saturation step or not. */
+ * adhesion springs drying, whether td divides the layer's saturation step or not, and when a
+ * dry_tol wider than 1 - d_min makes the undried film count as saturated. */
 static void test_saturated_timestep(cft *t)
 {
     static const struct { int H, td, adhesion, front; double dry_tol; } c[] = {
         {3, 1, 0, 0, 1e-7}, {4, 3, 0, 0, 1e-7}, {3, 2, 1, 0, 1e-7}, {3, 1, 0, 1, 1e-7},
         {3, 4, 0, 1, 1e-7}, {3, 4, 1, 1, 1e-7}, {2, 157, 0, 1, 1e-7}, {3, 5, 0, 1, 1e-3},
-        {1, 7, 0, 0, 1e-3}};
+        {1, 7, 0, 0, 1e-3}, {3, 2, 0, 0, 0.5}, {3, 2, 1, 1, 0.5}}; /* 0.5 > 1 - d_min: dry at T = 1 */
     size_t i;
     for (i = 0; i < sizeof c / sizeof c[0]; i++) {
         cf_scene s;

@@ -354,3 +354,61 @@ void cft_check_force_only(cft *t, cf_solver solver, const char *name, int scratc
               "%s workspace %zu, want paper's %zu + %d * 1440", name, bytes, paper,
               scratch_arrays);
 }
+
+int cft_check_perturbed(cft *t, cf_solver solver, const char *name, int count, double amp)
+{
+    cf_scene s;
+    cft_sim w;
+    unsigned char *ck;
+    size_t n = 0;
+    uint64_t seed = 20261217;
+    int k, i, ok = 0, capped = 0, bad = 0;
+    cft_film_scene(&s, 8, 2);
+    s.S2 = 0.01;
+    s.solver = solver;
+    s.criterion = CF_CRIT_FORCE;
+    s.ftol = 1e-9;
+    s.max_updates = 5000;
+    if (!cft_sim_open(&w, &s)) {
+        CFT_CHECK(t, 0, "%s: init", name);
+        return 0;
+    }
+    for (k = 0; k < 12 && cf_step(w.sim) == CF_OK; k++) continue;
+    ck = (k == 12 && cf_checkpoint_bytes(w.sim, &n) == CF_OK) ? malloc(n) : NULL;
+    if (!ck || cf_checkpoint_save(w.sim, ck, n, NULL) != CF_OK) {
+        CFT_CHECK(t, 0, "%s: set-up (12 timesteps, then a checkpoint) failed at T = %d", name,
+                  w.sim->T);
+        free(ck);
+        cft_sim_close(&w);
+        return 0;
+    }
+    for (k = 0; k < count; k++) {
+        cf_status st;
+        double f;
+        int64_t before;
+        if (cf_checkpoint_restore(w.sim, ck, n) != CF_OK) { bad++; continue; }
+        for (i = w.sim->L; i < w.sim->nodes; i++) {
+            w.sim->x[i] += amp * (2.0 * cft_lcg_uniform(&seed) - 1.0);
+            w.sim->y[i] += amp * (2.0 * cft_lcg_uniform(&seed) - 1.0);
+        }
+        before = w.sim->updates;
+        st = cfi_relax(w.sim);
+        f = cft_max_force_from_positions(w.sim);
+        if (st == CF_OK && f < s.ftol) ok++;
+        else if (st == CF_ERR_UPDATE_LIMIT && w.sim->last_relax.updates <= s.max_updates) capped++;
+        else {
+            if (!bad)
+                printf("    %s: perturbed state %d: %s, fmax %.3e after %lld evaluations\n", name,
+                       k, cf_status_name(st), f, (long long)(w.sim->updates - before));
+            bad++;
+        }
+    }
+    if (t->verbose)
+        printf("    %s: %d perturbed states (amplitude %g): %d relaxed, %d at the cap, %d other\n",
+               name, count, amp, ok, capped, bad);
+    CFT_CHECK(t, bad == 0, "%s: %d of %d perturbed relaxations ended otherwise than relaxed "
+              "below ftol or at the cap", name, bad, count);
+    free(ck);
+    cft_sim_close(&w);
+    return ok;
+}

@@ -127,4 +127,11 @@ void cft_check_small_force(cft *t, cf_solver solver, const char *name, uint64_t 
  * scheme's plus scratch_arrays node arrays. */
 void cft_check_force_only(cft *t, cf_solver solver, const char *name, int scratch_arrays);
 
+/* Relaxations far from equilibrium: an 8 x 2 film under `solver` (criterion force, ftol 1e-9),
+ * stepped past its first breaks, then `count` times restored and every sample node moved by up
+ * to `amp` in x and y (seeded, reproducible) and relaxed (cfi_relax). Each must end CF_OK with
+ * the max force, recomputed from the positions, below ftol, or with CF_ERR_UPDATE_LIMIT after
+ * at most max_updates evaluations; any other end fails. Returns how many ended CF_OK. */
+int cft_check_perturbed(cft *t, cf_solver solver, const char *name, int count, double amp);
+
 #endif
