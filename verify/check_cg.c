@@ -32,11 +32,13 @@ static void test_rejects(cft *t)
               "solver = cg, criterion = force: '%s'", err);
 }
 
-/* Far from equilibrium the line search meets what timestep relaxations never show it
- * (brackets, slopes rising, a direction uphill): every relaxation still ends at equilibrium. */
+/* Far from equilibrium the line search meets what timestep relaxations never show it (a
+ * secant clamped inside its bracket, the step bound tmax): every relaxation still ends at
+ * equilibrium or at the cap. Bound 110000 evaluations in all (measured 102971, 60000 of them 12
+ * states at the cap of 5000): without the acceptance at tmax, 116623. */
 static void test_perturbed(cft *t)
 {
-    CFT_CHECK(t, cft_check_perturbed(t, CF_SOLVER_CG, "cg", 100, 0.6) > 50,
+    CFT_CHECK(t, cft_check_perturbed(t, CF_SOLVER_CG, "cg", 100, 0.6, 110000) > 50,
               "cg: fewer than 51 of 100 perturbed states relaxed");
 }
 

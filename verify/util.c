@@ -355,7 +355,8 @@ void cft_check_force_only(cft *t, cf_solver solver, const char *name, int scratc
               scratch_arrays);
 }
 
-int cft_check_perturbed(cft *t, cf_solver solver, const char *name, int count, double amp)
+int cft_check_perturbed(cft *t, cf_solver solver, const char *name, int count, double amp,
+                        int64_t max_evals)
 {
     cf_scene s;
     cft_sim w;
@@ -363,6 +364,7 @@ int cft_check_perturbed(cft *t, cf_solver solver, const char *name, int count, d
     size_t n = 0;
     uint64_t seed = 20261217;
     int k, i, ok = 0, capped = 0, bad = 0;
+    int64_t evals = 0;
     cft_film_scene(&s, 8, 2);
     s.S2 = 0.01;
     s.solver = solver;
@@ -394,6 +396,7 @@ int cft_check_perturbed(cft *t, cf_solver solver, const char *name, int count, d
         before = w.sim->updates;
         st = cfi_relax(w.sim);
         f = cft_max_force_from_positions(w.sim);
+        evals += w.sim->updates - before;
         if (st == CF_OK && f < s.ftol) ok++;
         else if (st == CF_ERR_UPDATE_LIMIT && w.sim->last_relax.updates <= s.max_updates) capped++;
         else {
@@ -404,8 +407,10 @@ int cft_check_perturbed(cft *t, cf_solver solver, const char *name, int count, d
         }
     }
     if (t->verbose)
-        printf("    %s: %d perturbed states (amplitude %g): %d relaxed, %d at the cap, %d other\n",
-               name, count, amp, ok, capped, bad);
+        printf("    %s: %d perturbed states (amplitude %g): %d relaxed, %d at the cap, %d other, "
+               "%lld evaluations\n", name, count, amp, ok, capped, bad, (long long)evals);
+    CFT_CHECK(t, evals <= max_evals, "%s: %lld evaluations for %d perturbed states, want <= %lld",
+              name, (long long)evals, count, (long long)max_evals);
     CFT_CHECK(t, bad == 0, "%s: %d of %d perturbed relaxations ended otherwise than relaxed "
               "below ftol or at the cap", name, bad, count);
     free(ck);

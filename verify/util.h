@@ -131,7 +131,9 @@ void cft_check_force_only(cft *t, cf_solver solver, const char *name, int scratc
  * stepped past its first breaks, then `count` times restored and every sample node moved by up
  * to `amp` in x and y (seeded, reproducible) and relaxed (cfi_relax). Each must end CF_OK with
  * the max force, recomputed from the positions, below ftol, or with CF_ERR_UPDATE_LIMIT after
- * at most max_updates evaluations; any other end fails. Returns how many ended CF_OK. */
-int cft_check_perturbed(cft *t, cf_solver solver, const char *name, int count, double amp);
+ * at most max_updates evaluations; any other end fails, and so do more than max_evals
+ * evaluations in all. Returns how many ended CF_OK. */
+int cft_check_perturbed(cft *t, cf_solver solver, const char *name, int count, double amp,
+                        int64_t max_evals);
 
 #endif
