@@ -766,6 +766,31 @@ static void test_flow_update_cap(cft *t)
     }
 }
 
+/* A NaN position is CF_ERR_NAN under flow and flow2, as under the paper's scheme: found at the
+ * relaxation's first evaluation, before any step (white box: the NaN is written into row 2). */
+static void test_flow_nan(cft *t)
+{
+    static const cf_solver solvers[] = {CF_SOLVER_FLOW, CF_SOLVER_FLOW2};
+    size_t i;
+    for (i = 0; i < sizeof solvers / sizeof solvers[0]; i++) {
+        cf_scene s;
+        cft_sim w;
+        cf_status st;
+        cft_small_film(&s);
+        s.solver = solvers[i];
+        CFT_REQUIRE(t, cft_sim_open(&w, &s) != NULL, "init");
+        CFT_REQUIRE(t, cf_step(w.sim) == CF_OK, "step 1");
+        w.sim->x[2 * s.L + 3] = strtod("nan", 0);
+        w.sim->dirty = 1;
+        st = cf_step(w.sim);
+        CFT_CHECK(t, st == CF_ERR_NAN && w.sim->last_relax.updates == 0,
+                  "%s: NaN position: %s after %lld updates, want %s after 0",
+                  i ? "flow2" : "flow", cf_status_name(st), (long long)w.sim->last_relax.updates,
+                  cf_status_name(CF_ERR_NAN));
+        cft_sim_close(&w);
+    }
+}
+
 void suite_flow(cft *t)
 {
     cft_run(t, "flow/m1_is_paper_bit_for_bit", CFT_QUICK, test_m1_is_paper);
@@ -784,4 +809,5 @@ void suite_flow(cft *t)
     cft_run(t, "flow/readings_bounds", CFT_QUICK, test_flow_readings_bounds);
     cft_run(t, "flow/flow2_gate_stop", CFT_QUICK, test_flow2_gate_stop);
     cft_run(t, "flow/update_cap", CFT_QUICK, test_flow_update_cap);
+    cft_run(t, "flow/nan_is_an_error", CFT_QUICK, test_flow_nan);
 }
