@@ -565,6 +565,16 @@ static void test_front_with_adhesion(cft *t)
     cft_sim_close(&w);
 }
 
+/* cf_dry_saturation_step stops at 10^7 steps (clayfilm.h): with b = ln r = 1e-7, d_n =
+ * exp(r^-n - 1) is still exp(e^-1 - 1) = 0.53 there, 0.16 above d_min = e^-1, far above tol.
+ * 10^7 evaluations of the law (0.7 s): in the full tier. */
+static void test_saturation_step_cap(cft *t)
+{
+    const int n = cf_dry_saturation_step(1e-7, 1.0000001, 1e-9);
+    CFT_CHECK(t, n == 10000000, "cf_dry_saturation_step(1e-7, 1 + 1e-7, 1e-9) = %d, want the "
+              "cap 10^7", n);
+}
+
 void suite_drying(cft *t)
 {
     cft_run(t, "drying/exp_drying_range_1ulp", CFT_QUICK, test_exp_drying_range);
@@ -581,4 +591,5 @@ void suite_drying(cft *t)
     cft_run(t, "drying/exp_log_special_values", CFT_QUICK, test_exp_log_special);
     cft_run(t, "drying/exp_full_domain_1ulp", CFT_FULL, test_exp_full_range);
     cft_run(t, "drying/log_full_domain_1ulp", CFT_FULL, test_log_full_range);
+    cft_run(t, "drying/saturation_step_cap", CFT_FULL, test_saturation_step_cap);
 }
