@@ -2,7 +2,9 @@
 # Makefile with extra flags, so the normal build in $(B) is left alone.
 #   make coverage   gcc --coverage -O0 in build/cov, the COV_TIER tier (default full), lcov +
 #                   genhtml into build/coverage/; fails when src/core line coverage < 95% or
-#                   branch < 85% (thresholds: COV_LINE_MIN, COV_BRANCH_MIN; verify/coverage.sh)
+#                   branch < 85% (thresholds: COV_LINE_MIN, COV_BRANCH_MIN; verify/coverage.sh),
+#                   or when a branch of src/core not taken is not listed, with its reason, in
+#                   docs/verification.md ("Branches of src/core not taken")
 #   make sanitize   gcc ASan + UBSan (no recovery) -O1 in build/asan, the SAN_TIER tier (default
 #                   full)
 #   make memcheck   valgrind (errors and leaks fail) of the CLI on scenes/small.scene
