@@ -662,7 +662,7 @@ static void test_run_force(cft *t)
 }
 
 /* stop=dried ends at the first timestep that is saturated AND breaks nothing. Make saturation
- * fall on a timestep that breaks a spring: the last break T_b of the small run (found by a
+ * fall on a timestep that breaks a spring: the last break T_b of the run of s (found by a
  * first run), and a dry_tol that saturates the bottom layer exactly at T_b (dry_tol only moves
  * the end of the run, nothing before it). The run must go on to T_b + 1. */
 static void dried_needs_quiet_step(cft *t, cf_scene s)
