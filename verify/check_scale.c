@@ -74,10 +74,13 @@ static void check_same(cft *t, const char *what, const cf_scene *s)
                   what, a.r.fmax, b.r.fmax * s->k);
 }
 
+/* The small film up to its first completion: the identity holds at every update, and the breaks
+ * that test it come early. */
 static void small(cf_scene *s, double k)
 {
     cft_small_film(s);
     s->k = k;
+    s->stop = CF_STOP_FIRST;
 }
 
 static void test_paper(cft *t)
@@ -86,6 +89,8 @@ static void test_paper(cft *t)
     small(&s, 0.25);
     check_same(t, "paper k = 1/4", &s);
     small(&s, 4.0);
+    s.S1 = 0.02;  /* a weaker film cracks within a few timesteps at k = 4 ... */
+    s.ftol = 4e-7; /* ... and its unit equivalent keeps the paper's ftol, 1e-7 */
     check_same(t, "paper k = 4", &s);
     small(&s, 0.25);
     s.breaks = CF_BREAK_UNTIL_STABLE;
@@ -111,6 +116,7 @@ static void test_slip(cft *t)
     small(&s, 0.25);
     s.vth = 1e-4;
     s.breaks = CF_BREAK_UNTIL_STABLE;
+    s.ftol = 4e-7; /* shorter relaxations: the unit equivalent's ftol is 1.6e-6 */
     check_same(t, "gate slip k = 1/4", &s);
     s.slip_rule = CF_SLIP_COULOMB;
     s.slip_ky = 2.0;
