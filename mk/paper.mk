@@ -6,7 +6,8 @@
 #       the tables and fits (tables.md), the ledger (ledger.md, ledger.csv); and
 #       build/paper/ledger.md: every claim's verdict for each preset side by side (ledger.csv:
 #       all the presets' rows)
-#   make paper-quick    the same claims on the coarser grids of paper/quick/ (build/paper-quick)
+#   make paper-quick    the same claims on the coarser grids of paper/quick/ (build/paper-quick),
+#                       for the table preset (PAPER_QUICK_PRESET)
 #   make paper-docs     docs/reproduction.md regenerated from build/paper (the presets' ledgers)
 # A preset is a scene file of model keys; the figure files add the film and the grid, FAST the
 # solver. A changed preset reruns only the runs whose scene it changes (composed files are
@@ -35,8 +36,11 @@ paper: $(B)/clayfilm
 	    PAPER_DIR=$(PAPER_OUT)/$$(basename $$p .scene) || exit $$?; done
 	@$(B)/clayfilm ledger --combine $(PAPER_OUT) $(foreach p,$(PRESET),$(call paper_name,$(p)))
 
+# The quick variant checks the whole pipeline on one preset (PAPER_QUICK_PRESET), in CI time.
+PAPER_QUICK_PRESET ?= scenes/paper_table.scene
 paper-quick: $(B)/clayfilm
-	@$(MAKE) --no-print-directory paper PAPER_OUT=$(B)/paper-quick PAPER_QUICK=1
+	@$(MAKE) --no-print-directory paper PAPER_OUT=$(B)/paper-quick PAPER_QUICK=1 \
+	  PRESET="$(PAPER_QUICK_PRESET)"
 
 # One preset into PAPER_DIR (called by paper).
 ifdef PAPER_DIR
