@@ -226,6 +226,8 @@ static void test_capture(cft *t)
               mid.taken, (long)mid.at_update, (unsigned long long)mid.hash,
               (unsigned long long)mid_hash);
     CFT_CHECK(t, mid.updates == before + 40, "the run's updates there: %ld", (long)mid.updates);
+    CFT_REQUIRE(t, cf_step(w.sim) == CF_OK, "cf_step");
+    CFT_CHECK(t, mid.taken && mid.hash == mid_hash, "a capture taken was taken again");
     cft_sim_close(&w);
 
     /* at the last point of a timestep that breaks nothing (timestep 1): where it ends */
@@ -246,6 +248,18 @@ static void test_capture(cft *t)
     CFT_CHECK(t, cf_capture_set(w.sim, NULL) == CF_OK, "capture off");
     mid.timestep = 0;
     CFT_CHECK(t, cf_capture_set(w.sim, &mid) == CF_ERR_RANGE, "timestep 0 accepted");
+    mid.timestep = 1;
+    mid.update = -1;
+    CFT_CHECK(t, cf_capture_set(w.sim, &mid) == CF_ERR_RANGE, "update -1 accepted");
+    mid.update = 0;
+    for (k = 0; k < 4; k++) { /* each array the capture writes is required */
+        cf_capture bad = mid;
+        if (k == 0) bad.x = NULL;
+        if (k == 1) bad.y = NULL;
+        if (k == 2) bad.natural = NULL;
+        if (k == 3) bad.broken = NULL;
+        CFT_CHECK(t, cf_capture_set(w.sim, &bad) == CF_ERR_ARG, "array %d NULL accepted", k);
+    }
     cft_sim_close(&w);
 }
 
