@@ -88,12 +88,13 @@ golden_stage() {
     return 0
 }
 
-# CPU seconds (user + system) of the shell's children so far, from the `times` builtin (not in
-# a pipeline: a subshell has children of its own).
+# CPU seconds (user + system) of the shell's children so far into $cpu, from the `times`
+# builtin. Called as a plain command, never in $(...) or a pipeline: a subshell starts with no
+# children of its own, so its `times` says 0.
 child_cpu() {
     times >"$out/times.tmp"
-    awk 'NR == 2 { t = 0; for (i = 1; i <= 2; i++) { split($i, p, "m"); t += p[1] * 60 + p[2] } printf "%.2f", t }' \
-        "$out/times.tmp"
+    cpu=$(awk 'NR == 2 { t = 0; for (i = 1; i <= 2; i++) { split($i, p, "m"); t += p[1] * 60 + p[2] } printf "%.2f", t }' \
+        "$out/times.tmp")
 }
 
 # The unmutated time of each stage (wall and CPU seconds), measured in worker 1's tree; the
@@ -102,16 +103,18 @@ baseline() {
     t=$out/w1/tree
     : >"$out/baseline"
     for g in $(golden_names); do
-        t0=$(now) c0=$(child_cpu)
+        t0=$(now); child_cpu; c0=$cpu
         golden_stage "$t" "$g" "36000 36000" "$out/w1/base.log" ||
             { echo "mutate: golden $g fails without any mutant"; return 1; }
-        echo "golden $g $(awk -v a="$t0" -v b="$(now)" -v c="$c0" -v d="$(child_cpu)" \
+        child_cpu
+        echo "golden $g $(awk -v a="$t0" -v b="$(now)" -v c="$c0" -v d="$cpu" \
             'BEGIN { printf "%.2f %.2f", b - a, d - c }')" >>"$out/baseline"
     done
-    t0=$(now) c0=$(child_cpu)
+    t0=$(now); child_cpu; c0=$cpu
     (cd "$t" && build/cftest --tier quick --fail-fast) >"$out/w1/base.log" 2>&1 ||
         { tail -5 "$out/w1/base.log"; echo "mutate: the quick tier fails without any mutant"; return 1; }
-    echo "quick cftest $(awk -v a="$t0" -v b="$(now)" -v c="$c0" -v d="$(child_cpu)" \
+    child_cpu
+    echo "quick cftest $(awk -v a="$t0" -v b="$(now)" -v c="$c0" -v d="$cpu" \
         'BEGIN { printf "%.2f %.2f", b - a, d - c }')" >>"$out/baseline"
     # cheapest golden first: most mutants change a hash, and the smallest scene shows it
     sort -k4 -n "$out/baseline" -o "$out/baseline"
