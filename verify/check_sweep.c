@@ -23,8 +23,9 @@ static int sh(const char *cmd)
 {
     char full[1024];
     int rc;
-    snprintf(full, sizeof full, "%s %s </dev/null >" DIR "/stdout.txt 2>" DIR "/stderr.txt",
-             cft_clayfilm(), cmd);
+    if (snprintf(full, sizeof full, "%s %s </dev/null >" DIR "/stdout.txt 2>" DIR "/stderr.txt",
+                 cft_clayfilm(), cmd) >= (int)sizeof full)
+        return -1; /* a command cut short would run something else */
     rc = system(full);
     return rc != -1 && WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }

@@ -189,7 +189,7 @@ static int expect_line(lines *r, const char *want, char *err, size_t errlen)
 
 static int read_rows(lines *r, dump_state *d, char *err, size_t errlen)
 {
-    char *f[7];
+    char *f[7] = {0}; /* fields() sets them; gcc -O3 cannot see it */
     int i, got;
     uint64_t b = 0;
     if (expect_line(r, NODE_HEADER, err, errlen)) return -1;

@@ -118,7 +118,7 @@ void trace_free(trace_plan *p)
 /* One record line: "T,U,AT,HASH". */
 static int parse_record(lines *r, trace_record *rec, char *err, size_t errlen)
 {
-    char *f[4], *p = r->text;
+    char *f[4] = {0}, *p = r->text;
     long long v;
     unsigned long long h;
     int i, a;
