@@ -80,8 +80,8 @@ int ledger_main(int argc, char **argv)
             fprintf(stderr, "clayfilm ledger: %s\n", err);
             return EXIT_CF_INPUT;
         }
-        printf("ledger: wrote %s/ledger.md and %s/ledger.csv (%d presets)\n", argv[3], argv[3],
-               argc - 4);
+        printf("ledger: wrote %s/ledger.md and %s/ledger.csv (%d preset%s)\n", argv[3], argv[3],
+               argc - 4, argc - 4 == 1 ? "" : "s");
         return EXIT_CF_OK;
     }
     if (argc < 3 || argv[2][0] == '-') return usage("give the directory make paper wrote");
