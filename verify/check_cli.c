@@ -14,6 +14,7 @@
 #include "runner.h"
 #include "scene_file.h"
 #include "summary.h"
+#include "util.h"
 
 #define TMP_ROOT CFT_TMP
 #define BIG 65536
@@ -58,30 +59,15 @@ static void fresh(const char *name, char *dir, size_t n)
 }
 
 /* build/clayfilm ARGS, stdout and stderr to DIR/stdout.txt and DIR/stderr.txt; exit code. */
-static int run_cli(const char *dir, const char *args)
-{
-    char cmd[2048];
-    int rc;
-    snprintf(cmd, sizeof cmd, "%s %s </dev/null >%s/stdout.txt 2>%s/stderr.txt", cft_clayfilm(), args,
-             dir, dir);
-    rc = system(cmd);
-    return rc != -1 && WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-}
+static int run_cli(const char *dir, const char *args) { return cft_cli(dir, args); }
 
 /* Contents of DIR/NAME into b (NUL-terminated); -1 if missing. */
 static long slurp(const char *dir, const char *name, char *b, size_t cap)
 {
     char path[1024];
-    size_t n;
-    FILE *f;
-    snprintf(path, sizeof path, "%s/%s", dir, name);
     b[0] = '\0';
-    f = fopen(path, "rb");
-    if (!f) return -1;
-    n = fread(b, 1, cap - 1, f);
-    fclose(f);
-    b[n] = '\0';
-    return (long)n;
+    if (snprintf(path, sizeof path, "%s/%s", dir, name) >= (int)sizeof path) return -1;
+    return cft_slurp(path, b, cap);
 }
 
 /* Entries of DIR/out besides keep.txt (temporary files count: none may be left behind). */

@@ -17,6 +17,7 @@
 #include "runner.h"
 #include "csv.h"
 #include "scene_file.h"
+#include "util.h"
 #include "xml_check.h"
 
 #define DIR CFT_TMP "/figures"
@@ -24,45 +25,16 @@
 
 static char text[BIG], other[BIG], json_text[BIG];
 
-static void fresh(void)
-{
-    mkdir("build", 0777);
-    mkdir(CFT_TMP, 0777);
-    (void)system("rm -rf '" DIR "'"); /* quoted: DIR comes from the build directory's name */
-    mkdir(DIR, 0777);
-}
+static void fresh(void) { (void)cft_fresh_dir(DIR); }
 
 /* clayfilm ARGS with stdout/stderr to DIR/stdout.txt, DIR/stderr.txt; its exit code. */
-static int cli(const char *args)
-{
-    char cmd[2048];
-    int rc;
-    snprintf(cmd, sizeof cmd, "%s %s </dev/null >" DIR "/stdout.txt 2>" DIR "/stderr.txt",
-             cft_clayfilm(), args);
-    rc = system(cmd);
-    return rc != -1 && WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-}
+static int cli(const char *args) { return cft_cli(DIR, args); }
 
-static long slurp_to(const char *path, char *b)
-{
-    FILE *f = fopen(path, "rb");
-    size_t n;
-    b[0] = '\0';
-    if (!f) return -1;
-    n = fread(b, 1, BIG - 1, f);
-    b[n] = '\0';
-    fclose(f);
-    return (long)n;
-}
+static long slurp_to(const char *path, char *b) { return cft_slurp(path, b, BIG); }
 
 static long slurp(const char *path) { return slurp_to(path, text); }
 
-static int lines(const char *s)
-{
-    int n = 0;
-    for (; *s; s++) n += *s == '\n';
-    return n;
-}
+static int lines(const char *s) { return cft_count_lines(s); }
 
 /* The SVG at path is well-formed; its text is left in `text`. */
 static int svg_ok(cft *t, const char *path)

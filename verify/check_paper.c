@@ -22,6 +22,7 @@
 #include "paper_fit.h"
 #include "paper_phase.h"
 #include "runner.h"
+#include "util.h"
 #include "xml_check.h"
 
 #define DIR CFT_TMP "/paper"
@@ -242,42 +243,13 @@ static void test_boundary(cft *t)
     CFT_CHECK(t, w.steps == 0 && w.reversals == 0, "row 0.04: %d %d", w.steps, w.reversals);
 }
 
-static void fresh(void)
-{
-    mkdir("build", 0777);
-    mkdir(CFT_TMP, 0777);
-    (void)system("rm -rf '" DIR "'"); /* quoted: DIR comes from the build directory's name */
-    mkdir(DIR, 0777);
-}
+static void fresh(void) { (void)cft_fresh_dir(DIR); }
 
-static int put(const char *path, const char *content)
-{
-    FILE *f = fopen(path, "w");
-    if (!f) return -1;
-    fputs(content, f);
-    return fclose(f);
-}
+static int put(const char *path, const char *content) { return cft_write_text(path, content); }
 
-static long slurp(const char *path, char *b)
-{
-    FILE *f = fopen(path, "rb");
-    size_t n;
-    if (!f) return -1;
-    n = fread(b, 1, BIG - 1, f);
-    fclose(f);
-    b[n] = '\0';
-    return (long)n;
-}
+static long slurp(const char *path, char *b) { return cft_slurp(path, b, BIG); }
 
-static int cli(const char *args)
-{
-    char cmd[2048];
-    int rc;
-    snprintf(cmd, sizeof cmd, "%s %s </dev/null >" DIR "/stdout.txt 2>" DIR "/stderr.txt",
-             cft_clayfilm(), args);
-    rc = system(cmd);
-    return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-}
+static int cli(const char *args) { return cft_cli(DIR, args); }
 
 /* The ledger row of claim id in ledger.csv: its verdict field. */
 static int csv_verdict(const char *csv, const char *id, char *out, size_t n)

@@ -12,6 +12,7 @@
 #include "csv.h"
 #include "exit_codes.h"
 #include "runner.h"
+#include "util.h"
 
 #define DIR CFT_TMP "/sweep"
 #define BIG (1 << 17)
@@ -19,51 +20,15 @@
 static char text[BIG];
 
 /* clayfilm ARGS with stdout/stderr into DIR; its exit code. */
-static int sh(const char *cmd)
-{
-    char full[1024];
-    int rc;
-    if (snprintf(full, sizeof full, "%s %s </dev/null >" DIR "/stdout.txt 2>" DIR "/stderr.txt",
-                 cft_clayfilm(), cmd) >= (int)sizeof full)
-        return -1; /* a command cut short would run something else */
-    rc = system(full);
-    return rc != -1 && WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-}
+static int sh(const char *cmd) { return cft_cli(DIR, cmd); }
 
-static long slurp(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    size_t n = 0;
-    text[0] = 0;
-    if (!f) return -1;
-    n = fread(text, 1, BIG - 1, f);
-    text[n] = 0;
-    fclose(f);
-    return (long)n;
-}
+static long slurp(const char *path) { return cft_slurp(path, text, BIG); }
 
-static int lines(const char *s)
-{
-    int n = 0;
-    for (; *s; s++) n += *s == '\n';
-    return n;
-}
+static int lines(const char *s) { return cft_count_lines(s); }
 
-static void write_file(const char *path, const char *body)
-{
-    FILE *f = fopen(path, "wb");
-    if (!f) return;
-    fputs(body, f);
-    fclose(f);
-}
+static void write_file(const char *path, const char *body) { (void)cft_write_text(path, body); }
 
-static void fresh(void)
-{
-    mkdir("build", 0777);
-    mkdir(CFT_TMP, 0777);
-    (void)system("rm -rf '" DIR "'"); /* quoted: DIR comes from the build directory's name */
-    mkdir(DIR, 0777);
-}
+static void fresh(void) { (void)cft_fresh_dir(DIR); }
 
 static const char spec[] =
     "# a 2 x 2 grid of tiny films\n"

@@ -59,10 +59,18 @@ int ledger_measure(ledger_data *d, char *missing, size_t missing_len, char *err,
 int ledger_write_phase_svg(FILE *f, const ledger_data *d);
 int ledger_write_peeltime_svg(FILE *f, const ledger_data *d);
 
-/* The ledger as markdown and CSV, and the tables (ledger_write.c). 0, or -1 on a stream error. */
+/* The ledger as markdown and CSV, and the tables (ledger_write.c). 0, or -1 on a stream error.
+ * LEDGER_CSV_HEADER is ledger.csv's first line, which ledger_combine.c reads back. */
+#define LEDGER_CSV_HEADER "preset,claim,where,verdict,measured,paper_says,rule,command"
 int ledger_write_md(FILE *f, const ledger_data *d);
 int ledger_write_csv(FILE *f, const ledger_data *d);
 int ledger_write_tables(FILE *f, const ledger_data *d);
+
+/* s as the text of a markdown table cell ('|' escaped), and as one quoted CSV field followed by
+ * ',' or, when last, by the end of the line (ledger_write.c; ledger_combine.c writes its files
+ * with them too). */
+void ledger_md_cell(FILE *f, const char *s);
+void ledger_csv_field(FILE *f, const char *s, int last);
 
 /* TEMPLATE copied to f with each line "@include NAME" replaced by the file DIR/NAME: how
  * docs/reproduction.md is made from its template and the ledger. 0, or -1 with err set. */

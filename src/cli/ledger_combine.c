@@ -16,7 +16,6 @@
 
 enum { F_PRESET, F_CLAIM, F_WHERE, F_VERDICT, F_MEASURED, F_SAYS, F_RULE, F_COMMAND, F_COUNT };
 
-static const char combine_header[] = "preset,claim,where,verdict,measured,paper_says,rule,command";
 
 typedef struct combine_row {
     char field[F_COUNT][COMBINE_FIELD];
@@ -75,8 +74,8 @@ static int read_ledger(const char *out, const char *name, combine_ledger *l, cha
             break;
         }
         if (lineno == 1) {
-            if (strcmp(line, combine_header)) {
-                snprintf(err, errlen, "%s:1: expected the header %s", path, combine_header);
+            if (strcmp(line, LEDGER_CSV_HEADER)) {
+                snprintf(err, errlen, "%s:1: expected the header %s", path, LEDGER_CSV_HEADER);
                 break;
             }
             continue;
@@ -107,14 +106,6 @@ static const combine_row *find_claim(const combine_ledger *l, const char *id)
     return NULL;
 }
 
-static void md_cell(FILE *f, const char *s)
-{
-    for (; *s; s++) {
-        if (*s == '|') fputs("\\|", f);
-        else fputc(*s, f);
-    }
-}
-
 static int write_md(FILE *f, const combine_ledger *l, int n)
 {
     static const char *const verdicts[] = {"reproduced", "partly", "not reproduced"};
@@ -139,7 +130,7 @@ static int write_md(FILE *f, const combine_ledger *l, int n)
     for (i = 0; i < l[0].rows; i++) {
         const combine_row *r = &l[0].row[i];
         fprintf(f, "| `%s` | %s | ", r->field[F_CLAIM], r->field[F_WHERE]);
-        md_cell(f, r->field[F_SAYS]);
+        ledger_md_cell(f, r->field[F_SAYS]);
         fputs(" |", f);
         for (k = 0; k < n; k++) {
             const combine_row *o = find_claim(&l[k], r->field[F_CLAIM]);
@@ -148,7 +139,7 @@ static int write_md(FILE *f, const combine_ledger *l, int n)
                 continue;
             }
             fprintf(f, " **%s**: ", o->field[F_VERDICT]);
-            md_cell(f, o->field[F_MEASURED]);
+            ledger_md_cell(f, o->field[F_MEASURED]);
             fputs(" |", f);
         }
         fputc('\n', f);
@@ -156,23 +147,14 @@ static int write_md(FILE *f, const combine_ledger *l, int n)
     return ferror(f) ? -1 : 0;
 }
 
-static void csv_field(FILE *f, const char *s, int last)
-{
-    fputc('"', f);
-    for (; *s; s++) {
-        if (*s == '"') fputc('"', f);
-        fputc(*s, f);
-    }
-    fputs(last ? "\"\n" : "\",", f);
-}
-
 static int write_csv(FILE *f, const combine_ledger *l, int n)
 {
     int i, j, k;
-    fprintf(f, "%s\n", combine_header);
+    fprintf(f, "%s\n", LEDGER_CSV_HEADER);
     for (k = 0; k < n; k++)
         for (i = 0; i < l[k].rows; i++)
-            for (j = 0; j < F_COUNT; j++) csv_field(f, l[k].row[i].field[j], j == F_COUNT - 1);
+            for (j = 0; j < F_COUNT; j++)
+                ledger_csv_field(f, l[k].row[i].field[j], j == F_COUNT - 1);
     return ferror(f) ? -1 : 0;
 }
 

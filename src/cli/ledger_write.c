@@ -28,7 +28,7 @@ static void counts(const ledger_data *d, int tally[3])
 }
 
 /* Markdown table cell: '|' would end the cell. */
-static void md_cell(FILE *f, const char *s)
+void ledger_md_cell(FILE *f, const char *s)
 {
     for (; *s; s++) {
         if (*s == '|') fputs("\\|", f);
@@ -53,19 +53,19 @@ int ledger_write_md(FILE *f, const ledger_data *d)
         const paper_verdict v = c->verdict(&d->m, measured, (int)sizeof measured);
         claim_command(d, c, cmd, sizeof cmd);
         fprintf(f, "| `%s` | %s | ", c->id, c->figure);
-        md_cell(f, c->says);
+        ledger_md_cell(f, c->says);
         fputs(" | ", f);
-        md_cell(f, measured);
+        ledger_md_cell(f, measured);
         fprintf(f, " | **%s** | ", paper_verdict_name(v));
-        md_cell(f, c->rule);
+        ledger_md_cell(f, c->rule);
         fputs(" | `", f);
-        md_cell(f, cmd);
+        ledger_md_cell(f, cmd);
         fputs("` |\n", f);
     }
     return ferror(f) ? -1 : 0;
 }
 
-static void csv_field(FILE *f, const char *s, int last)
+void ledger_csv_field(FILE *f, const char *s, int last)
 {
     fputc('"', f);
     for (; *s; s++) {
@@ -79,19 +79,19 @@ int ledger_write_csv(FILE *f, const ledger_data *d)
 {
     char measured[MEASURED_MAX], cmd[LEDGER_PATH + 256];
     int i;
-    fprintf(f, "preset,claim,where,verdict,measured,paper_says,rule,command\n");
+    fprintf(f, "%s\n", LEDGER_CSV_HEADER);
     for (i = 0; i < paper_claim_count; i++) {
         const paper_claim *c = &paper_claims[i];
         const paper_verdict v = c->verdict(&d->m, measured, (int)sizeof measured);
         claim_command(d, c, cmd, sizeof cmd);
-        csv_field(f, d->preset, 0);
-        csv_field(f, c->id, 0);
-        csv_field(f, c->figure, 0);
-        csv_field(f, paper_verdict_name(v), 0);
-        csv_field(f, measured, 0);
-        csv_field(f, c->says, 0);
-        csv_field(f, c->rule, 0);
-        csv_field(f, cmd, 1);
+        ledger_csv_field(f, d->preset, 0);
+        ledger_csv_field(f, c->id, 0);
+        ledger_csv_field(f, c->figure, 0);
+        ledger_csv_field(f, paper_verdict_name(v), 0);
+        ledger_csv_field(f, measured, 0);
+        ledger_csv_field(f, c->says, 0);
+        ledger_csv_field(f, c->rule, 0);
+        ledger_csv_field(f, cmd, 1);
     }
     return ferror(f) ? -1 : 0;
 }

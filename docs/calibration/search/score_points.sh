@@ -9,9 +9,7 @@
 set -eu
 cf=$1; res=$2; spec=$3
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
-awk -F, -v out="$tmp/t" 'NR == 1 { h = $0; for (i = 1; i <= NF; i++) if ($i == "vth") v = i; next }
-    { n = ""; for (i = 2; i < v; i++) n = n (i > 2 ? "_" : "") $i; if (n == "") n = "all";
-      f = out "." n ".csv"; if (!(f in seen)) { print h > f; seen[f] = 1 } print > f }' "$res"
+sh "$(dirname "$0")/split_points.sh" "$res" "$tmp"
 for f in "$tmp"/t.*.csv; do
     p=${f#"$tmp"/t.}; p=${p%.csv}
     "$cf" score --table "$f" --spec "$spec" --json |
