@@ -13,7 +13,8 @@
 # solver. A changed preset reruns only the runs whose scene it changes (composed files are
 # rewritten only when their content changes; a sweep reruns a row whose scene changed), and an
 # interrupted make paper resumes from the runs already done. Sweeps run one after the other,
-# each with PAPER_J processes (clayfilm sweep -j), with a progress line every 10 s.
+# each with PAPER_J processes (clayfilm sweep -j), with a progress line every 10 s; then the
+# single runs, PAPER_J at a time.
 .PHONY: paper paper-quick paper-one paper-docs
 # The calibration's two presets (docs/calibration.md): the reading that reproduces the slip table
 # best and the one that reproduces the crack counts; paper/lead.scene (k = 1) is a third preset
@@ -32,7 +33,7 @@ paper_name = $(basename $(notdir $(1)))
 
 paper: $(B)/clayfilm
 	@for p in $(PRESET); do \
-	  $(MAKE) --no-print-directory paper-one PAPER_PRESET=$$p \
+	  $(MAKE) --no-print-directory -j$(PAPER_J) paper-one PAPER_PRESET=$$p \
 	    PAPER_DIR=$(PAPER_OUT)/$$(basename $$p .scene) || exit $$?; done
 	@$(B)/clayfilm ledger --combine $(PAPER_OUT) $(foreach p,$(PRESET),$(call paper_name,$(p)))
 
@@ -102,6 +103,10 @@ $(PD)/runs/paper_check_%/summary.txt: $(PD)/scenes/paper_check_%.scene
 PAPER_INPUTS = $(PAPER_SWEEPS:%=$(PD)/sweeps/%/results.csv) \
   $(PAPER_RUNS:%=$(PD)/runs/%/summary.txt) $(PD)/runs/stages_crack_first/summary.txt \
   $(PAPER_CHECKS:%=$(PD)/runs/%/summary.txt) $(PAPER_CHECKS:check_%=$(PD)/runs/paper_check_%/summary.txt)
+
+# The single runs start after the last sweep and run PAPER_J at a time (make -j), one process
+# each, so that at no time more than PAPER_J processes share the cores.
+$(filter $(PD)/runs/%,$(PAPER_INPUTS)): | $(PD)/sweeps/$(lastword $(PAPER_SWEEPS))/results.csv
 
 $(PD)/ledger.md: $(PAPER_INPUTS) $(B)/clayfilm paper/stack_svg.sh
 	@sh paper/stack_svg.sh $(PD)/stages.svg "Successive stages until dried: the film that cracks first (left), the one that peels first (right)" \

@@ -140,10 +140,15 @@ static void test_rules_phase_and_slip(cft *t)
     CFT_CHECK(t, verdict("phase_transition_s2", &m) == PAPER_PARTLY, "one single: partly");
     m.sat_have = 1, m.sat_runs = 3, m.sat_same_counts = 1, m.sat_same_state = 0;
     CFT_CHECK(t, verdict("phase_saturation", &m) == PAPER_PARTLY, "same counts only: partly");
-    m.check_runs = 4, m.check_agree = 3;
+    m.check_runs = 4, m.check_agree = 3, m.check_results = 3;
     CFT_CHECK(t, verdict("fast_solver", &m) == PAPER_NOT_REPRODUCED, "3 of 4 agree: not");
+    m.check_results = 4;
+    CFT_CHECK(t, verdict("fast_solver", &m) == PAPER_PARTLY,
+              "3 of 4 histories, 4 of 4 outcomes: partly");
     m.check_agree = 4;
     CFT_CHECK(t, verdict("fast_solver", &m) == PAPER_REPRODUCED, "4 of 4");
+    m.check_runs = 0, m.check_agree = 0, m.check_results = 0;
+    CFT_CHECK(t, verdict("fast_solver", &m) == PAPER_NOT_REPRODUCED, "none compared: not");
 }
 
 static void test_rules_stages(cft *t)

@@ -472,6 +472,7 @@ static void measure_checks(ledger_data *d, char *missing, size_t mn)
                 snprintf(k->differs, sizeof k->differs, "%s: %s against %s", fields[i], va, vb);
             }
         }
+        d->m.check_results += k->agree;
         run_path(pa, sizeof pa, d, fast, "events.csv");
         run_path(pb, sizeof pb, d, ref, "events.csv");
         if (k->agree && (line = events_differ(pa, pb)) != 0) {

@@ -317,13 +317,19 @@ static paper_verdict rule_slip_crossover(const paper_measured *m, char *out, int
                ? PAPER_PARTLY : PAPER_NOT_REPRODUCED;
 }
 
-/* Reproduced: every run of paper/check.list agrees with solver = paper. */
+/* Reproduced: every run of paper/check.list agrees with solver = paper in its whole break
+ * history; partly: every run in its outcome, times, breaks and counts (a break a timestep early or
+ * late on a knife edge, say); else not. */
 static paper_verdict rule_solver(const paper_measured *m, char *out, int n)
 {
-    snprintf(out, (size_t)n, "%d of %d runs compared agree (break history, outcome, times, counts)",
-             m->check_agree, m->check_runs);
-    return m->check_runs && m->check_agree == m->check_runs ? PAPER_REPRODUCED
-                                                            : PAPER_NOT_REPRODUCED;
+    snprintf(out, (size_t)n,
+             "%d of %d runs compared agree in break history, outcome, times and counts; %d of %d "
+             "in outcome, times and counts",
+             m->check_agree, m->check_runs, m->check_results, m->check_runs);
+    if (!m->check_runs) return PAPER_NOT_REPRODUCED;
+    return m->check_agree == m->check_runs     ? PAPER_REPRODUCED
+         : m->check_results == m->check_runs ? PAPER_PARTLY
+                                             : PAPER_NOT_REPRODUCED;
 }
 
 const paper_claim paper_claims[] = {
@@ -400,7 +406,8 @@ const paper_claim paper_claims[] = {
     {"fast_solver", "ours",
      "(not the paper's: the check behind every row) The fast solver keeps the paper scheme's "
      "break history.",
-     "reproduced: every run of paper/check.list agrees with solver = paper; else not",
+     "reproduced: every run of paper/check.list agrees with solver = paper in its break history; "
+     "partly: in outcome, times, breaks and counts; else not",
      "check.list", rule_solver},
 };
 

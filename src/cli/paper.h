@@ -149,8 +149,9 @@ typedef struct paper_measured {
     int taper_cracks, taper_down, taper_up, taper_matched;
     /* The slip table: cells present and agreeing (the rule of clayfilm score). */
     int table_have, table_present, table_agree;
-    /* The fast solver against solver = paper: runs compared, runs agreeing. */
-    int check_runs, check_agree;
+    /* The fast solver against solver = paper: runs compared, runs agreeing in everything, runs
+     * agreeing in the summary (outcome, times, breaks, counts) whatever their break history. */
+    int check_runs, check_agree, check_results;
 } paper_measured;
 
 /* A rule: the verdict from the measured numbers, and what was measured as one line of text. */
