@@ -3,10 +3,13 @@
  * equilibrium of timestep 1 near flow's at its largest stable step in few evaluations, the
  * whole run of golden/small_force with a pinned hash and the paper's break timesteps, and the
  * scenes it refuses. The checks it shares with fire are in util.c. */
+#include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "runner.h"
 #include "scene_file.h"
+#include "forces.h"
 #include "util.h"
 
 /* Bound 320 evaluations (measured 224; flow:9999 needs 4383): a CG that lost its conjugacy
@@ -42,10 +45,165 @@ static void test_perturbed(cft *t)
               "cg: fewer than 51 of 100 perturbed states relaxed");
 }
 
+/* A 3 x 1 film built by hand as two compressed chains meeting at the middle node: the left and
+ * right sample nodes sit halfway along the lines from the substrate nodes (0, 0) and (2, 0) to
+ * the middle node at (1, 1), every spring of a chain with natural length 0.8 against its length
+ * sqrt(0.5), and the middle node's adhesion spring stretched to balance both (length 1, natural
+ * 1 - sqrt 2 (0.8 - sqrt 0.5)). A compressed chain buckles: the left node moved by eps across its
+ * chain feels a small force across it that grows as it moves (negative curvature along F). */
+static cf_sim *buckling_chains(cft_sim *w, double eps, int64_t cap)
+{
+    const double l0 = 0.8;
+    cf_scene s;
+    cf_sim *sim;
+    cft_film_scene(&s, 3, 1);
+    s.solver = CF_SOLVER_CG;
+    s.criterion = CF_CRIT_FORCE;
+    s.ftol = 1e-10;
+    s.max_updates = cap > 0 ? cap : 1000;
+    sim = cft_sim_open(w, &s);
+    if (!sim) return NULL;
+    sim->x[cft_node(3, 0, 1)] = 0.5 - eps;
+    sim->y[cft_node(3, 0, 1)] = 0.5 + eps;
+    sim->x[cft_node(3, 2, 1)] = 1.5;
+    sim->y[cft_node(3, 2, 1)] = 0.5;
+    sim->l0[cft_h_index(3, 0, 1)] = sim->l0[cft_h_index(3, 1, 1)] = l0;
+    sim->l0[cft_v_index(3, 1, 0, 0)] = sim->l0[cft_v_index(3, 1, 2, 0)] = l0;
+    sim->l0[cft_v_index(3, 1, 1, 0)] = 1.0 - sqrt(2.0) * (l0 - sqrt(0.5));
+    return sim;
+}
+
+/* The sample positions after the first `cap` evaluations of cg from buckling_chains(eps) into
+ * x, y (3 nodes each), the forces there into fx, fy; the status. */
+static cf_status chains_after(double eps, int64_t cap, double *x, double *y, double *fx,
+                              double *fy)
+{
+    cft_sim w;
+    cf_sim *sim = buckling_chains(&w, eps, cap);
+    cf_status st;
+    int i;
+    if (!sim) return CF_ERR_WORKSPACE;
+    st = cap > 0 ? cfi_relax_cg(sim) : (cfi_forces(sim), CF_OK);
+    for (i = 0; i < 3; i++) {
+        x[i] = sim->x[3 + i];
+        y[i] = sim->y[3 + i];
+        fx[i] = sim->fx[3 + i];
+        fy[i] = sim->fy[3 + i];
+    }
+    cft_sim_close(&w);
+    return st;
+}
+
+/* The extrapolation of the line search (relax_cg.c, next_step) where the slope along d did not
+ * fall from 0 to the first trial step (negative curvature: the chains buckle, eps = 0.0046):
+ * the second trial is 4 times the first, x0 + 4 F0 (the first is 1: max |F0| < 0.1 / 4, so the
+ * step cap is not reached). In the third line search of the same relaxation (evaluations 12 to
+ * 16) the slope falls from 0.98 s0 to 0.104 s0 between the trials at 4 t and 16 t: the secant
+ * through them puts the minimum at about 1.09 times the last trial, and the next trial is 1.1
+ * times it, the least step forward. Evaluation counts: this state's, measured; a change to
+ * another part of cg moves them and the test says so. */
+static void test_line_search_steps(cft *t)
+{
+    const double eps = 0.0046;
+    double x0[3], y0[3], f0x[3], f0y[3], x1[3], y1[3], f1x[3], f1y[3], x2[3], y2[3], gx[3],
+        gy[3];
+    double s0 = 0.0, s1 = 0.0, fbig = 0.0, worst = 0.0;
+    int i;
+    CFT_REQUIRE(t, chains_after(eps, 0, x0, y0, f0x, f0y) == CF_OK &&
+                       chains_after(eps, 1, x1, y1, f1x, f1y) == CF_ERR_UPDATE_LIMIT &&
+                       chains_after(eps, 2, x2, y2, gx, gy) == CF_ERR_UPDATE_LIMIT,
+                "chains: runs capped at 1 and 2 evaluations");
+    for (i = 0; i < 3; i++) {
+        s0 += f0x[i] * f0x[i] + f0y[i] * f0y[i];
+        s1 += f1x[i] * f0x[i] + f1y[i] * f0y[i];
+        fbig = fmax(fbig, fmax(fabs(f0x[i]), fabs(f0y[i])));
+        worst = fmax(worst, fmax(fabs(x1[i] - (x0[i] + f0x[i])), fabs(y1[i] - (y0[i] + f0y[i]))));
+        worst = fmax(worst, fmax(fabs(x2[i] - (x0[i] + 4.0 * f0x[i])),
+                                 fabs(y2[i] - (y0[i] + 4.0 * f0y[i]))));
+    }
+    CFT_REQUIRE(t, fbig > 0.0 && fbig < 0.1 / 4.0 && s1 > s0,
+                "chains: max |F0| %g (want below 0.025), slope at t = 1 %g of s0 (want > 1)", fbig,
+                s1 / s0);
+    CFT_CHECK(t, worst < 1e-15, "chains: trials not at t = 1 and t = 4 (off by %g)", worst);
+    { /* the third search starts at evaluation 11's point; its trials 14 and 15 */
+        double xs[3], ys[3], xa[3], ya[3], xb[3], yb[3], ratio_min = 2.0, ratio_max = 0.0;
+        CFT_REQUIRE(t, chains_after(eps, 11, xs, ys, gx, gy) == CF_ERR_UPDATE_LIMIT &&
+                           chains_after(eps, 14, xa, ya, gx, gy) == CF_ERR_UPDATE_LIMIT &&
+                           chains_after(eps, 15, xb, yb, gx, gy) == CF_ERR_UPDATE_LIMIT,
+                    "chains: runs capped at 11, 14, 15 evaluations");
+        for (i = 0; i < 3; i++) {
+            const double u[2] = {xa[i] - xs[i], ya[i] - ys[i]}, v[2] = {xb[i] - xs[i],
+                                                                         yb[i] - ys[i]};
+            int c;
+            for (c = 0; c < 2; c++)
+                if (fabs(u[c]) > 1e-6) {
+                    ratio_min = fmin(ratio_min, v[c] / u[c]);
+                    ratio_max = fmax(ratio_max, v[c] / u[c]);
+                }
+        }
+        CFT_CHECK(t, fabs(ratio_min - 1.1) < 1e-9 && fabs(ratio_max - 1.1) < 1e-9,
+                  "chains: evaluation 15 at %.12g .. %.12g times evaluation 14's step, want 1.1",
+                  ratio_min, ratio_max);
+    }
+}
+
+/* A direction that is not downhill (relax_cg.c: F.d <= 0, restart along F). A 2 x 1 film with
+ * k = 2, its horizontal spring broken and node (0, 1) raised by 0.095: one node on one spring,
+ * an exact quadratic along y of curvature k. The first search's only trial is its step cap
+ * t = 0.1 / |F0| = 1 / (20 * 0.095), where the spring's force is -(k t - 1) = -0.0526 times F0:
+ * past the minimum by less than ETA s0, accepted. Then PR+ gives beta = c^2 + c (c = 0.0526)
+ * and d = F + beta F0 = c^2 F0, uphill: the restart takes d = F, and the second search's first
+ * trial, at the last step, lands at y1 + t F1 (the uphill d would land at y1 + t c^2 F0). */
+static void test_restart_uphill(cft *t)
+{
+    cf_scene s;
+    cft_sim w;
+    double y[3], f[3];
+    int64_t cap;
+    cf_status st[3];
+    const int nd = cft_node(2, 0, 1);
+    cft_film_scene(&s, 2, 1);
+    s.k = 2.0;
+    s.solver = CF_SOLVER_CG;
+    s.criterion = CF_CRIT_FORCE;
+    s.ftol = 1e-12;
+    for (cap = 0; cap <= 3; cap++) {
+        cf_sim *sim;
+        s.max_updates = cap == 1 || cap == 2 ? cap : 1000;
+        sim = cft_sim_open(&w, &s);
+        CFT_REQUIRE(t, sim != NULL, "init");
+        cft_break_by_hand(sim, cft_h_index(2, 0, 1));
+        sim->y[nd] = 1.095;
+        if (cap < 3) {
+            st[cap] = cap ? cfi_relax_cg(sim) : (cfi_forces(sim), CF_OK);
+            y[cap] = sim->y[nd];
+            f[cap] = sim->fy[nd];
+        } else {
+            const cf_status end = cfi_relax_cg(sim);
+            CFT_CHECK(t, end == CF_OK && fabs(sim->y[nd] - 1.0) < 1e-12,
+                      "restart: relaxation ends %s at y = %.17g", cf_status_name(end),
+                      sim->y[nd]);
+        }
+        cft_sim_close(&w);
+    }
+    CFT_REQUIRE(t, st[1] == CF_ERR_UPDATE_LIMIT && st[2] == CF_ERR_UPDATE_LIMIT,
+                "restart: capped runs %s, %s", cf_status_name(st[1]), cf_status_name(st[2]));
+    CFT_REQUIRE(t, f[1] * f[0] < 0.0 && fabs(f[1]) <= 0.1 * fabs(f[0]),
+                "restart: the first search is not an overshoot within ETA (F0 %g, F1 %g)", f[0],
+                f[1]);
+    {
+        const double step = 0.1 / fabs(f[0]), want = y[1] + step * f[1];
+        CFT_CHECK(t, fabs(y[2] - want) < 1e-15,
+                  "restart: second search's trial at y = %.17g, want %.17g (along F1)", y[2], want);
+    }
+}
+
 void suite_cg(cft *t)
 {
     cft_run(t, "cg/rejects", CFT_QUICK, test_rejects);
     cft_run(t, "cg/equilibrium", CFT_QUICK, test_equilibrium);
     cft_run(t, "cg/small_force", CFT_QUICK, test_small_force);
     cft_run(t, "cg/perturbed_states", CFT_QUICK, test_perturbed);
+    cft_run(t, "cg/line_search_steps", CFT_QUICK, test_line_search_steps);
+    cft_run(t, "cg/restart_uphill", CFT_QUICK, test_restart_uphill);
 }
