@@ -442,6 +442,45 @@ static void test_newton_rejected_step(cft *t)
     cft_sim_close(&r);
 }
 
+/* Steps below the rounding of the energy (relax_newton.c: pred <= NOISE E, judged on the sum of
+ * squared forces instead). An 8 x 2 film with every natural length 0.8, relaxed to ftol 1e-12,
+ * holds E = 3.1e-4 (NOISE E = 3e-17); its last node moved by 1e-9, the forces are about 1e-9
+ * and a step moves the nodes by about as much, so it can change E by about 1e-18, which the
+ * sum does not resolve (measured: 10 of the 11 steps to ftol 1e-14 are decided on the forces).
+ * Newton must converge as it does above the floor: CF_OK below 1e-14 in at most 20
+ * evaluations (measured 11). Judged on the energy's noise, steps are rejected at random and mu
+ * grows. */
+static void test_newton_noise_floor(cft *t)
+{
+    cf_scene s;
+    cft_sim r;
+    cf_sim *sim;
+    cf_status st;
+    double e;
+    int i;
+    cft_film_scene(&s, 8, 2);
+    s.solver = CF_SOLVER_NEWTON;
+    s.criterion = CF_CRIT_FORCE;
+    s.ftol = 1e-12;
+    s.max_updates = 1000;
+    CFT_REQUIRE(t, (sim = cft_sim_open(&r, &s)) != NULL, "init");
+    for (i = 0; i < sim->springs; i++) sim->l0[i] = 0.8;
+    CFT_REQUIRE(t, cfi_relax(sim) == CF_OK, "relaxation to 1e-12");
+    e = cft_energy(sim);
+    CFT_REQUIRE(t, e > 1e-4, "energy %g: too small for the test", e);
+    sim->sc.ftol = 1e-14;
+    sim->x[sim->nodes - 1] += 1e-9;
+    st = cfi_relax(sim);
+    if (t->verbose)
+        printf("    noise floor: E %.3g, %s after %lld evaluations, fmax %.3g\n", e,
+               cf_status_name(st), (long long)sim->last_relax.updates, sim->last_relax.fmax_last);
+    CFT_CHECK(t, st == CF_OK && sim->last_relax.fmax_last < 1e-14 &&
+                     sim->last_relax.updates <= 20,
+              "noise floor: %s after %lld evaluations, fmax %g", cf_status_name(st),
+              (long long)sim->last_relax.updates, sim->last_relax.fmax_last);
+    cft_sim_close(&r);
+}
+
 void suite_newton(cft *t)
 {
     cft_run(t, "newton/equilibrium", CFT_QUICK, test_newton_equilibrium);
@@ -450,5 +489,6 @@ void suite_newton(cft *t)
     cft_run(t, "newton/tall_film", CFT_QUICK, test_newton_tall_film);
     cft_run(t, "newton/rejected_step", CFT_QUICK, test_newton_rejected_step);
     cft_run(t, "newton/stall", CFT_QUICK, test_newton_stall);
+    cft_run(t, "newton/noise_floor", CFT_QUICK, test_newton_noise_floor);
     cft_run(t, "newton/l20h8_force_history", CFT_FULL, test_newton_l20h8_force);
 }
