@@ -13,6 +13,7 @@
 
 #include "runner.h"
 #include "scene_file.h"
+#include "forces.h" /* white-box: the kernel, and sim.h */
 #include "util.h"
 
 /* The same springs broke at the same timesteps, in the same order (strains and update counts
@@ -791,6 +792,101 @@ static void test_flow_nan(cft *t)
     }
 }
 
+/* A 3 x 1 film with slip on the bottom row (gate, vth 0.05) and its middle node moved by hand
+ * to (1.06, 1.3): it slides at first (|Fx| = 0.12 > vth, with the max force, Fy = -0.3 from its
+ * adhesion spring), and its Fx falls below vth at about evaluation 297 of flow2:100, when it is
+ * still the node with the max force: a gate switch (relax_flow.c, gate_switch). */
+static cf_sim *gate_switch_film(cft_sim *w, cf_scene *s, cf_slip_rule rule)
+{
+    cf_sim *sim;
+    cft_film_scene(s, 3, 1);
+    s->vth = 0.05;
+    s->slip_site = CF_SLIP_BOTTOM;
+    s->slip_rule = rule;
+    s->solver = CF_SOLVER_FLOW2;
+    s->flow_m = 100;
+    sim = cft_sim_open(w, s);
+    if (!sim) return NULL;
+    sim->x[cft_node(3, 1, 1)] = 1.06;
+    sim->y[cft_node(3, 1, 1)] = 1.3;
+    return sim;
+}
+
+/* Under fixed_updates the gate switch does not send flow2 back (stagnation only: the steps must
+ * add up to exactly N paper updates, and going back would lose the m updates of the step it
+ * undoes). With N = 200000 the schedule of steps depends on N and flow_m alone: the gate film,
+ * whose middle node switches (sliding at the start, pinned at the end), takes as many
+ * evaluations as the same film under Coulomb, which has no switch check, and ends within 1e-4
+ * of the paper's 200000 updates (measured 1.3e-5). */
+static void test_flow2_gate_fixed_updates(cft *t)
+{
+    cf_scene s, p;
+    cft_sim wg, wc, wp;
+    cf_sim *g, *c, *q;
+    const int mid = cft_node(3, 1, 1);
+    double dx;
+    g = gate_switch_film(&wg, &s, CF_SLIP_GATE);
+    s.fixed_updates = 200000;
+    g->sc.fixed_updates = 200000;
+    p = s;
+    p.solver = CF_SOLVER_PAPER;
+    c = gate_switch_film(&wc, &s, CF_SLIP_COULOMB);
+    c->sc.fixed_updates = 200000;
+    q = cft_sim_open(&wp, &p);
+    CFT_REQUIRE(t, g && c && q, "init");
+    q->x[mid] = g->x[mid];
+    q->y[mid] = g->y[mid];
+    CFT_REQUIRE(t, cfi_forces(g) > 0.0 && fabs(g->fx[mid]) > s.vth,
+                "the middle node does not slide at the start");
+    CFT_REQUIRE(t, cfi_relax(g) == CF_OK && cfi_relax(c) == CF_OK && cfi_relax(q) == CF_OK,
+                "relaxations");
+    CFT_CHECK(t, g->fx[mid] == 0.0, "the middle node still slides at the end (Fx %g)", g->fx[mid]);
+    CFT_CHECK(t, g->last_relax.updates == c->last_relax.updates,
+              "gate: %lld evaluations, Coulomb %lld (the schedule of 200000 updates)",
+              (long long)g->last_relax.updates, (long long)c->last_relax.updates);
+    dx = cft_max_dx(g, q);
+    CFT_CHECK(t, dx < 1e-4, "gate: %g from the paper's 200000 updates", dx);
+    if (t->verbose)
+        printf("    fixed 200000: %lld evaluations, %g from the paper's\n",
+               (long long)g->last_relax.updates, dx);
+    cft_sim_close(&wg);
+    cft_sim_close(&wc);
+    cft_sim_close(&wp);
+}
+
+/* max_updates when flow2 must go back: the gate film under stagnation (ftol 1e-7) goes back
+ * once, after the long step that ends at evaluation 299 (measured). Every cap from 1 to 400
+ * must be kept, with the uncapped end or CF_ERR_UPDATE_LIMIT; at 299 there is no evaluation
+ * left to go back with, and the relaxation must end there. */
+static void test_flow2_cap_at_going_back(cft *t)
+{
+    cf_scene s;
+    cft_sim w;
+    cf_sim *sim;
+    cf_status st;
+    int64_t full, cap, over = 0, other = 0;
+    sim = gate_switch_film(&w, &s, CF_SLIP_GATE);
+    CFT_REQUIRE(t, sim != NULL, "init");
+    sim->sc.ftol = 1e-7;
+    CFT_REQUIRE(t, cfi_relax(sim) == CF_OK, "uncapped");
+    full = sim->last_relax.updates;
+    cft_sim_close(&w);
+    CFT_REQUIRE(t, full > 400, "uncapped: %lld evaluations (the film changed?)", (long long)full);
+    for (cap = 1; cap <= 400; cap++) {
+        sim = gate_switch_film(&w, &s, CF_SLIP_GATE);
+        CFT_REQUIRE(t, sim != NULL, "init");
+        sim->sc.ftol = 1e-7;
+        sim->sc.max_updates = cap;
+        st = cfi_relax(sim);
+        if (sim->last_relax.updates > cap) over++;
+        if (st != CF_ERR_UPDATE_LIMIT) other++;
+        cft_sim_close(&w);
+    }
+    CFT_CHECK(t, over == 0, "%lld caps exceeded", (long long)over);
+    CFT_CHECK(t, other == 0, "%lld caps below the uncapped %lld ended otherwise than at the limit",
+              (long long)other, (long long)full);
+}
+
 void suite_flow(cft *t)
 {
     cft_run(t, "flow/m1_is_paper_bit_for_bit", CFT_QUICK, test_m1_is_paper);
@@ -809,5 +905,7 @@ void suite_flow(cft *t)
     cft_run(t, "flow/readings_bounds", CFT_QUICK, test_flow_readings_bounds);
     cft_run(t, "flow/flow2_gate_stop", CFT_QUICK, test_flow2_gate_stop);
     cft_run(t, "flow/update_cap", CFT_QUICK, test_flow_update_cap);
+    cft_run(t, "flow/flow2_gate_fixed_updates", CFT_QUICK, test_flow2_gate_fixed_updates);
+    cft_run(t, "flow/flow2_cap_at_going_back", CFT_QUICK, test_flow2_cap_at_going_back);
     cft_run(t, "flow/nan_is_an_error", CFT_QUICK, test_flow_nan);
 }
