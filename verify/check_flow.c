@@ -887,6 +887,74 @@ static void test_flow2_cap_at_going_back(cft *t)
               (long long)other, (long long)full);
 }
 
+/* Where the paper's stagnation stop may lie inside a long step of flow2, three cases from
+ * seeded states (every sample node moved by up to 0.3 in x and y, every natural length drawn
+ * from [0.8, 1.2]; relax_flow.c): fmax changing direction between two steps, so that the paper's
+ * |fmax(k) - fmax(k-1)| passes through 0 (d d_prev < 0), and gate switches (slip on the bottom
+ * row, vth 0.01) that only the forces at a step's end show: of a node that holds the max force
+ * there but not at the start, and one that gate_switch sees at the end and not at the step's
+ * predictor. flow2 must go back and end where the paper's scheme ends, within about 4 times the
+ * distance measured; a flow2 that steps past the stop ends 19, 33 and 700 times farther away
+ * than measured (4.4e-5, 7.0e-3, 7.8e-3). The seeds are those of 3000 and 800 tried whose stop
+ * matters most. */
+static void test_flow2_stops_inside_a_step(cft *t)
+{
+    static const struct {
+        const char *what;
+        int L, H, m;
+        double vth;
+        uint64_t seed;
+        double bound; /* measured: 2.3e-6, 2.1e-4, 1.1e-5 */
+    } cases[] = {
+        {"fmax changes direction", 4, 2, 200, 0.0, 2901, 1e-5},
+        {"switch with the max force at the end only", 6, 2, 2000, 0.01, 442, 1e-3},
+        {"switch seen at the end only", 6, 2, 2000, 0.01, 691, 1e-4},
+    };
+    size_t c;
+    for (c = 0; c < sizeof cases / sizeof cases[0]; c++) {
+        cft_sim w[2];
+        cf_status st[2];
+        int64_t n[2];
+        int k, i;
+        for (k = 0; k < 2; k++) {
+            cf_scene s;
+            cf_sim *sim;
+            uint64_t seed = cases[c].seed;
+            cft_film_scene(&s, cases[c].L, cases[c].H);
+            s.solver = k ? CF_SOLVER_PAPER : CF_SOLVER_FLOW2;
+            s.flow_m = cases[c].m;
+            s.ftol = 1e-7;
+            s.max_updates = 5000000;
+            if (cases[c].vth > 0.0) {
+                s.vth = cases[c].vth;
+                s.slip_site = CF_SLIP_BOTTOM;
+            }
+            sim = cft_sim_open(&w[k], &s);
+            CFT_REQUIRE(t, sim != NULL, "%s: init", cases[c].what);
+            for (i = sim->L; i < sim->nodes; i++) {
+                sim->x[i] += 0.3 * (2.0 * cft_lcg_uniform(&seed) - 1.0);
+                sim->y[i] += 0.3 * (2.0 * cft_lcg_uniform(&seed) - 1.0);
+            }
+            for (i = 0; i < sim->springs; i++) sim->l0[i] = 0.8 + 0.4 * cft_lcg_uniform(&seed);
+            st[k] = cfi_relax(sim);
+            n[k] = sim->last_relax.updates;
+        }
+        {
+            const double dx = cft_max_dx(w[0].sim, w[1].sim);
+            CFT_CHECK(t, st[0] == CF_OK && st[1] == CF_OK && dx < cases[c].bound,
+                      "%s: flow2 %s after %lld evaluations, %g from the paper's end (%s, %lld "
+                      "updates), want < %g", cases[c].what, cf_status_name(st[0]),
+                      (long long)n[0], dx, cf_status_name(st[1]), (long long)n[1],
+                      cases[c].bound);
+            if (t->verbose)
+                printf("    %s: flow2 %lld evaluations, paper %lld updates, dx %.3g\n",
+                       cases[c].what, (long long)n[0], (long long)n[1], dx);
+        }
+        cft_sim_close(&w[0]);
+        cft_sim_close(&w[1]);
+    }
+}
+
 void suite_flow(cft *t)
 {
     cft_run(t, "flow/m1_is_paper_bit_for_bit", CFT_QUICK, test_m1_is_paper);
@@ -907,5 +975,6 @@ void suite_flow(cft *t)
     cft_run(t, "flow/update_cap", CFT_QUICK, test_flow_update_cap);
     cft_run(t, "flow/flow2_gate_fixed_updates", CFT_QUICK, test_flow2_gate_fixed_updates);
     cft_run(t, "flow/flow2_cap_at_going_back", CFT_QUICK, test_flow2_cap_at_going_back);
+    cft_run(t, "flow/flow2_stops_inside_a_step", CFT_QUICK, test_flow2_stops_inside_a_step);
     cft_run(t, "flow/nan_is_an_error", CFT_QUICK, test_flow_nan);
 }
