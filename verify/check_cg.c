@@ -51,7 +51,7 @@ static void test_perturbed(cft *t)
  * sqrt(0.5), and the middle node's adhesion spring stretched to balance both (length 1, natural
  * 1 - sqrt 2 (0.8 - sqrt 0.5)). A compressed chain buckles: the left node moved by eps across its
  * chain feels a small force across it that grows as it moves (negative curvature along F). */
-static cf_sim *buckling_chains(cft_sim *w, double eps, int64_t cap)
+static cf_sim *buckling_chains(cft_sim *w, double eps, int64_t cap, double ftol)
 {
     const double l0 = 0.8;
     cf_scene s;
@@ -59,7 +59,7 @@ static cf_sim *buckling_chains(cft_sim *w, double eps, int64_t cap)
     cft_film_scene(&s, 3, 1);
     s.solver = CF_SOLVER_CG;
     s.criterion = CF_CRIT_FORCE;
-    s.ftol = 1e-10;
+    s.ftol = ftol;
     s.max_updates = cap > 0 ? cap : 1000;
     sim = cft_sim_open(w, &s);
     if (!sim) return NULL;
@@ -74,12 +74,13 @@ static cf_sim *buckling_chains(cft_sim *w, double eps, int64_t cap)
 }
 
 /* The sample positions after the first `cap` evaluations of cg from buckling_chains(eps) into
- * x, y (3 nodes each), the forces there into fx, fy; the status. */
+ * x, y (3 nodes each), the forces there into fx, fy; the status. ftol 1e-10, or 1e-15 for an
+ * eps below 1e-9 (the forces are about 0.26 eps). */
 static cf_status chains_after(double eps, int64_t cap, double *x, double *y, double *fx,
                               double *fy)
 {
     cft_sim w;
-    cf_sim *sim = buckling_chains(&w, eps, cap);
+    cf_sim *sim = buckling_chains(&w, eps, cap, eps < 1e-9 ? 1e-15 : 1e-10);
     cf_status st;
     int i;
     if (!sim) return CF_ERR_WORKSPACE;
@@ -198,6 +199,43 @@ static void test_restart_uphill(cft *t)
     }
 }
 
+/* A line search that ends without an acceptance (relax_cg.c: LS_MAX trials) takes its last point
+ * and restarts along F there (beta = 0). The buckling chains with eps = 1e-13: max |F0| =
+ * 2.6e-14, so the step cap is 3.8e12, and along F0 the slope rises (the chain buckles) all the
+ * way: the trials are 1, 4, 16, ..., 4^19 = 2.7e11, and at the 20th, the last, the slope is
+ * still 8e9 times s0. The 21st evaluation is the next search's first trial: from the 20th point
+ * along its own force F20, at the step cap 0.1 / max |F20|, below the last step. (PR+ there
+ * would go on mostly along F0: the slope along it is still positive, so d is downhill and no
+ * restart would correct it.) */
+static void test_line_search_fails(cft *t)
+{
+    const double eps = 1e-13, last = 274877906944.0; /* 4^19 */
+    double x0[3], y0[3], f0x[3], f0y[3], x20[3], y20[3], f20x[3], f20y[3], x21[3], y21[3],
+        gx[3], gy[3];
+    double fbig = 0.0, worst20 = 0.0, worst21 = 0.0, tmax;
+    int i;
+    CFT_REQUIRE(t, chains_after(eps, 0, x0, y0, f0x, f0y) == CF_OK &&
+                       chains_after(eps, 20, x20, y20, f20x, f20y) == CF_ERR_UPDATE_LIMIT &&
+                       chains_after(eps, 21, x21, y21, gx, gy) == CF_ERR_UPDATE_LIMIT,
+                "chains 1e-13: runs capped at 20 and 21 evaluations");
+    for (i = 0; i < 3; i++) {
+        fbig = fmax(fbig, fmax(fabs(f0x[i]), fabs(f0y[i])));
+        worst20 = fmax(worst20, fmax(fabs(x20[i] - (x0[i] + last * f0x[i])),
+                                     fabs(y20[i] - (y0[i] + last * f0y[i]))));
+    }
+    CFT_REQUIRE(t, 0.1 / fbig > last, "chains 1e-13: step cap %g below 4^19", 0.1 / fbig);
+    CFT_CHECK(t, worst20 < 1e-15, "chains 1e-13: evaluation 20 not at 4^19 F0 (off by %g)",
+              worst20);
+    fbig = 0.0;
+    for (i = 0; i < 3; i++) fbig = fmax(fbig, fmax(fabs(f20x[i]), fabs(f20y[i])));
+    tmax = 0.1 / fbig;
+    for (i = 0; i < 3; i++)
+        worst21 = fmax(worst21, fmax(fabs(x21[i] - (x20[i] + tmax * f20x[i])),
+                                     fabs(y21[i] - (y20[i] + tmax * f20y[i]))));
+    CFT_CHECK(t, tmax < last && worst21 < 1e-15,
+              "chains 1e-13: evaluation 21 not at x20 + %g F20 (off by %g)", tmax, worst21);
+}
+
 void suite_cg(cft *t)
 {
     cft_run(t, "cg/rejects", CFT_QUICK, test_rejects);
@@ -206,4 +244,5 @@ void suite_cg(cft *t)
     cft_run(t, "cg/perturbed_states", CFT_QUICK, test_perturbed);
     cft_run(t, "cg/line_search_steps", CFT_QUICK, test_line_search_steps);
     cft_run(t, "cg/restart_uphill", CFT_QUICK, test_restart_uphill);
+    cft_run(t, "cg/line_search_fails", CFT_QUICK, test_line_search_fails);
 }
