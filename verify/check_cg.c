@@ -4,7 +4,6 @@
  * whole run of golden/small_force with a pinned hash and the paper's break timesteps, and the
  * scenes it refuses. The checks it shares with fire are in util.c. */
 #include <math.h>
-#include <stdlib.h>
 #include <string.h>
 
 #include "runner.h"
