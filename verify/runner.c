@@ -1,4 +1,4 @@
-/* runner.c - main() of build/cftest: parses --tier/--filter/--list, runs every suite of
+/* runner.c - main() of build/cftest: parses --tier/--filter/--test/--list, runs every suite of
  * CFT_SUITES, prints a line per test with its time, and closes with "N passed, N failed". Exit 0
  * only when nothing failed. It also holds the naming rule of tests (runner.h, cft_run). */
 #define _POSIX_C_SOURCE 200809L /* clock_gettime */
@@ -81,6 +81,7 @@ void cft_run_in(cft *t, const char *file, const char *name, cft_tier tier, void 
     }
     if (tier > t->tier) return;
     if (t->filter && !strstr(name, t->filter)) return;
+    if (t->exact && strcmp(name, t->exact)) return;
     if (t->list) {
         printf("%-5s %s\n", tier == CFT_QUICK ? "quick" : "full", name);
         return;
@@ -129,8 +130,9 @@ const char *cft_clayfilm(void)
 
 static void usage(void)
 {
-    puts("usage: cftest [--tier quick|full] [--filter SUBSTRING] [--list] [--fail-fast]\n"
+    puts("usage: cftest [--tier quick|full] [--filter SUBSTRING] [--test NAME] [--list] [--fail-fast]\n"
          "Runs the clayfilm test suites from the repository root; ends with 'N passed, N failed'.\n"
+         "--test runs only the test of exactly that name (a name can be a part of another).\n"
          "--list prints TIER NAME for each test (of every tier unless --tier is given) and runs\n"
          "none. --fail-fast stops at the first failed test.\n"
          "CFT_VERBOSE=1 in the environment makes tests print the figures they check.");
@@ -153,6 +155,8 @@ int main(int argc, char **argv)
             else { fprintf(stderr, "cftest: --tier takes quick or full, not '%s'\n", v); return 2; }
         } else if (!strcmp(argv[i], "--filter") && i + 1 < argc) {
             t.filter = argv[++i];
+        } else if (!strcmp(argv[i], "--test") && i + 1 < argc) {
+            t.exact = argv[++i];
         } else if (!strcmp(argv[i], "--fail-fast")) {
             t.fail_fast = 1;
         } else if (!strcmp(argv[i], "--list")) {

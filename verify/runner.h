@@ -13,6 +13,7 @@ typedef enum cft_tier { CFT_QUICK = 0, CFT_FULL = 1 } cft_tier;
 
 typedef struct cft {
     const char *filter; /* run only tests whose name contains this (NULL = all) */
+    const char *exact;  /* --test: run only the test of this name (NULL = all) */
     cft_tier tier;      /* the tier being run: quick runs only quick tests, full runs both */
     int passed, failed;
     int current_failed; /* assertions failed in the running test */

@@ -2,8 +2,10 @@
 # mutate.sh - mutation testing of src/core: how many wrong programs would the quick suite let
 # through? Each mutant (verify/mutate/mutgen.c: one token of one core file changed) is built by
 # swapping its objects into a worker's own build and run against the quick goldens
-# (golden/QUICK, as `make golden-check` compares them) and the quick tier (build/cftest --tier
-# quick), cheapest first, stopping at the first failure.
+# (golden/QUICK, as `make golden-check` compares them) and the quick tests (build/cftest --tier
+# quick), each test alone (--test NAME), cheapest first, stopping at the first failure. With the
+# coverage map (verify/mutate/covmap.sh) a mutant runs only the stages that execute its line: a
+# stage that never reaches the line runs as on the unmutated code and cannot kill it.
 #
 # Usage (from anywhere; works in the repository root):
 #   verify/mutate/mutate.sh [-j N] [-n COUNT] [-s SEED] [--retry-survivors]   run, then report
@@ -12,16 +14,20 @@
 # The mutants run in a fixed order, a hash of SEED and the mutant id (mutgen order): -n COUNT
 # takes the first COUNT of it, so a sample is a uniform draw and a longer run extends it.
 # Results are kept per mutant in $MUTATE_DIR/results (default build/mutate): a rerun skips the
-# mutants done (--retry-survivors runs the survivors again, after a new test). Statuses:
+# mutants done (--retry-survivors runs the survivors again, after a new test). MUTATE_MAP=1
+# always uses the coverage map, 0 never, auto (default) when more than 16 mutants are to run or
+# the map is made already. Statuses:
 #   killed       a golden differs, the CLI fails on it, or a quick test fails or crashes
-#   timeout      a stage took more CPU than MUTATE_TIMEOUT_FACTOR (3) x its unmutated CPU + 10 s:
-#                counted as killed (the suite would not pass in CI time)
+#   timeout      a golden took more CPU than MUTATE_TIMEOUT_FACTOR (3) x its unmutated CPU + 10 s,
+#                or the quick tests more than that factor x the quick tier's CPU + 10 s: counted
+#                as killed (the suite would not pass in CI time)
 #   equivalent   every recompiled object is byte-identical to the unmutated one (no output can
 #                differ), or the mutant is argued equivalent in docs/verification.md
 #                ("Equivalent mutants": a line starting with - `ID`)
-#   survived     everything passed
+#   survived     everything passed, or no stage executes the line ("not covered")
 #   stillborn    does not compile (not counted)
-# The report ends with "killed: N%" = (killed + timeout) / (killed + timeout + survived).
+# The report ends with "killed: N%" = (killed + timeout) / (killed + timeout + survived), with
+# its 95% Wilson interval while only a sample of the mutants has run.
 set -u
 
 result_file() { printf '%s/results/%s\n' "$out" "$(printf '%s' "$1" | tr '/' '_')"; }
@@ -71,7 +77,7 @@ over_limit() { [ "$1" -eq 124 ] || [ "$1" -eq 137 ] || [ "$1" -eq 152 ]; }
 stage() {
     lim=$1 log=$2
     shift 2
-    limited "$lim" "$@" >"$log" 2>&1
+    limited "$lim" "$@" </dev/null >"$log" 2>&1
     rc=$?
     [ $rc -eq 0 ] && return 0
     over_limit $rc && return 2
@@ -98,31 +104,110 @@ child_cpu() {
 }
 
 # The unmutated time of each stage (wall and CPU seconds), measured in worker 1's tree; the
-# limits derive from it.
+# limits derive from it. The quick tier runs once, as a whole ("quick cftest"); the time of each
+# test ("test NAME") is the time the runner prints for it, its CPU estimated at the tier's ratio
+# of CPU to wall.
 baseline() {
     t=$out/w1/tree
-    : >"$out/baseline"
+    : >"$out/baseline.tmp"
     for g in $(golden_names); do
         t0=$(now); child_cpu; c0=$cpu
         golden_stage "$t" "$g" "36000 36000" "$out/w1/base.log" ||
             { echo "mutate: golden $g fails without any mutant"; return 1; }
         child_cpu
         echo "golden $g $(awk -v a="$t0" -v b="$(now)" -v c="$c0" -v d="$cpu" \
-            'BEGIN { printf "%.2f %.2f", b - a, d - c }')" >>"$out/baseline"
+            'BEGIN { printf "%.2f %.2f", b - a, d - c }')" >>"$out/baseline.tmp"
     done
     t0=$(now); child_cpu; c0=$cpu
     (cd "$t" && build/cftest --tier quick --fail-fast) >"$out/w1/base.log" 2>&1 ||
         { tail -5 "$out/w1/base.log"; echo "mutate: the quick tier fails without any mutant"; return 1; }
     child_cpu
-    echo "quick cftest $(awk -v a="$t0" -v b="$(now)" -v c="$c0" -v d="$cpu" \
-        'BEGIN { printf "%.2f %.2f", b - a, d - c }')" >>"$out/baseline"
-    # cheapest golden first: most mutants change a hash, and the smallest scene shows it
-    sort -k4 -n "$out/baseline" -o "$out/baseline"
+    q=$(awk -v a="$t0" -v b="$(now)" -v c="$c0" -v d="$cpu" 'BEGIN { printf "%.2f %.2f", b - a, d - c }')
+    echo "quick cftest $q" >>"$out/baseline.tmp"
+    awk -v q="$q" 'BEGIN { split(q, w, " "); r = w[1] > 0 ? w[2] / w[1] : 1 }
+        $1 == "ok" { printf "test %s %.3f %.3f\n", $2, $3, $3 * r }' "$out/w1/base.log" >>"$out/baseline.tmp"
+    # cheapest stage first: most mutants change a hash or fail a test, and the cheapest shows it
+    sort -k4 -n "$out/baseline.tmp" -o "$out/baseline"
+    rm -f "$out/baseline.tmp"
 }
 
 # "CPU WALL" limits of a stage of unmutated wall and CPU seconds $1 $2.
 limit_of() {
     awk -v w="$1" -v c="$2" -v f="$factor" 'BEGIN { printf "%d %d", f * c + 10.999, 10 * (f * w + 10) }'
+}
+
+# stages_of FILE LINE: into $w/stages the stages mutant of FILE:LINE runs, cheapest first, as
+# baseline lines; none (and $w/stages empty) when the coverage map says no stage executes the
+# line. With the map, the stages that execute the line; without it, or for a line the map does
+# not know (no code of its own), every golden and every quick test.
+stages_of() {
+    if [ $use_map -eq 1 ] && awk -F'\t' -v k="$1:$2" '$1 == k { print $2; f = 1; exit } END { exit !f }' \
+        "$out/map/lines" >"$w/selected"; then
+        tr ' ' '\n' <"$w/selected" | awk 'NR == FNR { if ($0 != "") want[$0] = 1; next }
+            ($1 ":" $2) in want' - "$out/baseline" >"$w/stages"
+    else
+        grep -v '^quick ' "$out/baseline" >"$w/stages"
+    fi
+}
+
+# run_stages: run $w/stages against the mutant in $t, first failure wins; sets status and
+# detail (both empty when every stage passed). A test over its own limit (factor x its CPU +
+# 10 s) is put aside and run again after the others with what is left of the quick tier's
+# limit, factor x its CPU + 10 s, less the CPU of the other tests (as run, or as measured when
+# not run): the verdict is the one of the whole tier under that limit, never a stricter one.
+run_stages() {
+    : >"$w/deferred"
+    spent=0
+    nrun=0
+    while read -r kind name secs bcpu; do
+        nrun=$((nrun + 1))
+        lim=$(limit_of "$secs" "$bcpu")
+        child_cpu; c0=$cpu
+        case $kind in
+            golden) golden_stage "$t" "$name" "$lim" "$w/stage.log" ;;
+            *) (cd "$t" && stage "$lim" "$w/stage.log" build/cftest --tier quick --test "$name") ;;
+        esac
+        rc=$?
+        child_cpu
+        case $kind.$rc in
+            *.0) [ "$kind" = test ] && spent=$(awk -v s="$spent" -v a="$c0" -v b="$cpu" 'BEGIN { print s + b - a }')
+                 continue ;;
+            test.2) echo "$kind $name $secs $bcpu" >>"$w/deferred"; continue ;;
+        esac
+        stage_verdict "$kind" "$name" "$rc" "$lim"
+        return
+    done <"$w/stages"
+    [ -s "$w/deferred" ] || return
+    # the quick tier's limit, less the CPU of the tests not put aside
+    budget=$(awk -v f="$factor" -v s="$spent" 'NR == FNR { run[$2] = 1; next }
+        $1 == "quick" { q = $4; wall = 10 * (f * $3 + 10) } $1 == "test" && !($2 in run) { u += $4 }
+        END { printf "%.2f %d\n", f * q + 10 - s - u, wall }' "$w/stages" "$out/baseline")
+    wall=${budget#* } budget=${budget% *}
+    while read -r kind name secs bcpu; do
+        lim=$(awk -v b="$budget" -v w="$wall" 'BEGIN { printf "%d %d", b < 1 ? 1 : b + 0.999, w }')
+        child_cpu; c0=$cpu
+        (cd "$t" && stage "$lim" "$w/stage.log" build/cftest --tier quick --test "$name")
+        rc=$?
+        child_cpu
+        if [ $rc -eq 0 ]; then
+            budget=$(awk -v s="$budget" -v a="$c0" -v b="$cpu" 'BEGIN { printf "%.2f", s - (b - a) }')
+            awk -v b="$budget" 'BEGIN { exit !(b > 0) }' && continue
+            rc=2
+        fi
+        stage_verdict "$kind" "$name" "$rc" "$lim"
+        [ $rc -eq 2 ] && detail="quick tier over its limit (test $name over ${lim% *} s of CPU left)"
+        return
+    done <"$w/deferred"
+}
+
+# stage_verdict KIND NAME RC LIMIT: status and detail of a stage that did not pass.
+stage_verdict() {
+    if [ "$3" -eq 2 ]; then status=timeout detail="$1 $2 over ${4% *} s of CPU"; return; fi
+    status=killed
+    if [ "$1" = golden ]; then detail="golden $2"
+    else detail=$(grep -m1 '^FAIL' "$w/stage.log" | awk '{print "test " $2}')
+         [ -n "$detail" ] || detail="cftest crashed in test $2"
+    fi
 }
 
 # run_mutant WORKER ID: build and test one mutant, write its result line.
@@ -131,6 +216,8 @@ run_mutant() {
     t=$w/tree
     id=$2
     file=${id%%:*}
+    line=${id#*:}
+    line=${line%%:*}
     res=$(result_file "$id")
     t0=$(now)
     status="" detail=""
@@ -153,40 +240,13 @@ run_mutant() {
         [ $same -eq 1 ] && status=equivalent detail="identical object code"
     fi
     if [ -z "$status" ]; then
-        # first the stages that killed the most mutants of this file so far (the order changes
-        # only how soon a mutant dies, never its status), then every stage
-        killers=$out/killers/$(basename "$file")
-        { [ -f "$killers" ] && sort -k1,1nr "$killers" | head -n 3 | while read -r c kind name; do
-              awk -v k="$kind" -v n="$name" '$1 == "quick" { q = $3 " " $4 } $1 == k && $2 == n { print; f = 1 }
-                  END { if (!f) print k, n, q }' "$out/baseline"
-          done
-          cat "$out/baseline"; } >"$w/stages"
-        while read -r kind name secs cpu; do
-            lim=$(limit_of "$secs" "$cpu")
-            case $kind in
-                golden) golden_stage "$t" "$name" "$lim" "$w/stage.log" ;;
-                test) (cd "$t" && stage "$lim" "$w/stage.log" build/cftest --tier quick --fail-fast --filter "$name") ;;
-                *) (cd "$t" && stage "$lim" "$w/stage.log" build/cftest --tier quick --fail-fast) ;;
-            esac
-            case $? in
-                0) continue ;;
-                1) status=killed
-                   if [ "$kind" = golden ]; then detail="golden $name"
-                   else detail=$(grep -m1 '^FAIL' "$w/stage.log" | awk '{print "test " $2}')
-                        [ -n "$detail" ] || detail="cftest crashed after $(grep '^ok' "$w/stage.log" | tail -1 | awk '{print $2}')"
-                   fi ;;
-                2) status=timeout detail="$kind $name over ${lim% *} s of CPU" ;;
-            esac
-            break
-        done <"$w/stages"
-        [ -n "$status" ] || status=survived
-        case $detail in
-            "golden "*|"test "*) mkdir -p "$out/killers"
-                [ -f "$killers" ] || : >"$killers"
-                awk -v k="$detail" '{ if ($2 " " $3 == k) { $1++; f = 1 } print } END { if (!f) print 1, k }' \
-                    "$killers" >"$killers.tmp"
-                mv "$killers.tmp" "$killers" ;;
-        esac
+        stages_of "$file" "$line"
+        if [ ! -s "$w/stages" ]; then
+            status=survived detail="not covered: no quick golden or test executes the line"
+        else
+            run_stages
+            [ -n "$status" ] || { status=survived detail="passed $nrun stages"; }
+        fi
     fi
     # restore the unmutated source, objects and binaries with their old times
     cp -p "$root/$file" "$t/$file"
@@ -229,15 +289,23 @@ report() {
     done >"$out/report.txt"
     echo "mutate: $total mutants planned (of $(wc -l <"$out/all.txt") in src/core), seed '$seed'"
     awk -F'\t' -v all="$out/all.txt" '
-        BEGIN { while ((getline l < all) > 0) { split(l, f, "\t"); change[f[1]] = f[2] } }
-        { n[$2]++; if ($2 == "survived") surv[++ns] = $1 "  " change[$1] }
+        BEGIN { while ((getline l < all) > 0) { split(l, f, "\t"); change[f[1]] = f[2]; nall++ } }
+        { n[$2]++
+          if ($2 == "survived") { surv[++ns] = $1 "  " change[$1] (index($3, "not covered") == 1 ? "  (not covered)" : "")
+                                  if (index($3, "not covered") == 1) nc++ } }
         END {
-            printf "killed %d, timeout %d, survived %d, equivalent %d, stillborn %d, not run %d\n",
-                n["killed"], n["timeout"], n["survived"], n["equivalent"], n["stillborn"], n["notrun"]
+            printf "killed %d, timeout %d, survived %d (%d not covered), equivalent %d, stillborn %d, not run %d\n",
+                n["killed"], n["timeout"], n["survived"], nc, n["equivalent"], n["stillborn"], n["notrun"]
             for (i = 1; i <= ns; i++) print "survivor: " surv[i]
-            d = n["killed"] + n["timeout"] + n["survived"]
-            if (d > 0) printf "killed: %.1f%%\n", 100 * (n["killed"] + n["timeout"]) / d
-            else print "killed: n/a (no mutant run)"
+            k = n["killed"] + n["timeout"]; d = k + n["survived"]
+            if (d == 0) { print "killed: n/a (no mutant run)"; exit }
+            ran = NR - n["notrun"]
+            if (ran == nall) { printf "killed: %.1f%% (every mutant)\n", 100 * k / d; exit }
+            # a uniform sample of the mutants: the rate with its 95% Wilson score interval
+            z = 1.96; p = k / d; den = 1 + z * z / d
+            mid = (p + z * z / (2 * d)) / den; half = z * sqrt(p * (1 - p) / d + z * z / (4 * d * d)) / den
+            printf "killed: %.1f%% of a sample (%d of %d mutants run, %d counted; 95%% interval %.1f-%.1f%%)\n",
+                100 * p, ran, nall, d, 100 * (mid - half), 100 * (mid + half)
         }' "$out/report.txt"
 }
 
@@ -251,6 +319,7 @@ main() {
     seed=${MUTATE_SEED:-clayfilm}
     out=${MUTATE_DIR:-build/mutate}
     factor=${MUTATE_TIMEOUT_FACTOR:-3}
+    map=${MUTATE_MAP:-auto}
     mode=run
     retry=0
     while [ $# -gt 0 ]; do
@@ -261,7 +330,7 @@ main() {
             --report) mode=report ;;
             --list) mode=list ;;
             --retry-survivors) retry=1 ;;
-            -h|--help) sed -n '2,27p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+            -h|--help) sed -n '2,30p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
             *) echo "mutate: unknown argument '$1' (see --help)" >&2; exit 2 ;;
         esac
         shift
@@ -284,10 +353,26 @@ main() {
         k=1
         while [ $k -le "$jobs" ]; do setup_tree $k || { echo "mutate: worker $k tree does not build"; exit 2; }; k=$((k + 1)); done
         # the unmutated times are measured again when a source or a test changed since
-        if [ ! -f "$out/baseline" ] || [ "$(awk '{ print NF }' "$out/baseline" | sort -u)" != 4 ] || [ -n "$(find src/core include verify golden -newer "$out/baseline" -type f ! -path 'verify/mutate/*' | head -1)" ]; then
+        if [ ! -f "$out/baseline" ] || [ "$(awk '{ print NF }' "$out/baseline" | sort -u)" != 4 ] || ! grep -q '^test ' "$out/baseline" || [ -n "$(find src/core include verify golden -newer "$out/baseline" -type f ! -path 'verify/mutate/*' | head -1)" ]; then
             baseline || exit 2
         fi
-        echo "mutate: baseline (wall/CPU s):" $(awk '{print $2 "=" $3 "/" $4}' "$out/baseline")
+        echo "mutate: baseline (wall/CPU s):" $(awk '$1 != "test" {print $2 "=" $3 "/" $4}' "$out/baseline") \
+            "and $(grep -c '^test ' "$out/baseline") quick tests alone"
+        # the coverage map: worth its cost (about 6 quick tiers) past a few mutants, or once made
+        todo=$(cut -f1 "$out/plan.txt" | while read -r id; do [ -f "$(result_file "$id")" ] || echo; done | wc -l)
+        use_map=0
+        case $map in
+            1) use_map=1 ;;
+            auto) { [ -f "$out/map/lines" ] || [ "$todo" -gt 16 ]; } && use_map=1 ;;
+        esac
+        [ $retry -eq 1 ] && [ "$map" = auto ] && use_map=1
+        if [ $use_map -eq 1 ]; then
+            sh verify/mutate/covmap.sh "$out/map" || { echo "mutate: the coverage map cannot be made (MUTATE_MAP=0 runs without it)"; exit 2; }
+            echo "mutate: coverage map of $(awk -F'\t' '$2 != ""' "$out/map/lines" | wc -l) executed lines" \
+                "(of $(wc -l <"$out/map/lines") executable) from $(ls "$out/map/hits" | wc -l) stages"
+        else
+            echo "mutate: no coverage map: each mutant runs every stage until one fails"
+        fi
         k=1
         while [ $k -le "$jobs" ]; do worker $k & k=$((k + 1)); done
         wait
