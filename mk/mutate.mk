@@ -1,18 +1,22 @@
 # mutate.mk - mutation testing of src/core (verify/mutate/mutate.sh, generator mutgen.c): each
 # single-token mutant is built by swapping its objects into a worker's own build under
-# $(MUTATE_DIR) and run against the quick goldens and the quick tier; the report lists the
-# survivors and ends with "killed: N%". Results are kept per mutant: a rerun resumes.
+# $(MUTATE_DIR) and run against the quick goldens and quick tests that execute its line
+# (verify/mutate/covmap.sh, the coverage map), each alone, cheapest first; the report lists the
+# survivors and ends with "killed: N%" (with its 95% interval while only a sample has run).
+# Results are kept per mutant, and so is the map: a rerun resumes.
 #   make mutate           every mutant, in the seeded order (hours on 2 cores: run it niced)
 #   make mutate-sample    the first MUTATE_SAMPLE (40) of that order: the CI stage
 #   make mutate-report    the report of what has run, without running anything
 #   make mutate-list      every mutant id and its change
 # MUTATE_JOBS=N runs N workers; MUTATE_SEED picks the order; MUTATE_TIMEOUT_FACTOR (3) sets the
-# limit of a stage relative to its unmutated time.
+# limit of a stage relative to its unmutated time; MUTATE_MAP (auto) 1 or 0 uses the coverage map
+# always or never (auto: when more than 16 mutants are to run, or the map is made).
 .PHONY: mutate mutate-sample mutate-report mutate-list
 MUTATE_JOBS   ?= 1
 MUTATE_SEED   ?= clayfilm
 MUTATE_SAMPLE ?= 40
 MUTATE_DIR    ?= $(B)/mutate
+export MUTATE_MAP
 
 mutate:
 	MUTATE_DIR=$(MUTATE_DIR) sh verify/mutate/mutate.sh -j $(MUTATE_JOBS) -s $(MUTATE_SEED)

@@ -50,17 +50,19 @@ hits() {
           print (c ~ /^[0-9]/ ? 1 : 0), src ":" n }'
 }
 
-# slot K: every stage whose line number is K modulo the number of slots, its counters written
-# under OUT/slotK (GCOV_PREFIX), so that slots run side by side.
+# slot K: the stages of the suites given to slot K (a suite's tests share their scratch
+# directory, so they run one after the other), its counters written under OUT/slotK
+# (GCOV_PREFIX), so that slots run side by side.
 slot() {
     d=$out/slot$1
     obj=$d$cov/obj/src/core
     mkdir -p "$obj" || return 2
     for g in "$cov"/obj/src/core/*.gcno; do ln -sf "$g" "$obj/"; done
-    n=0
+    awk -v k="$1" -v slots="$slots" '{ s = $0; sub(/^[^:]*:/, "", s); sub(/\/.*/, "", s)
+        if ($0 ~ /^golden:/) s = "golden"
+        if (!(s in slot)) slot[s] = n++ % slots + 1
+        if (slot[s] == k) print }' "$out/stages" >"$d/stages"
     while read -r stage; do
-        n=$((n + 1))
-        [ $(( (n - 1) % slots + 1 )) -eq "$1" ] || continue
         f=$out/hits/$(printf '%s' "$stage" | tr '/:' '%=')
         [ -f "$f" ] && continue
         rm -f "$obj"/*.gcda
@@ -71,7 +73,7 @@ slot() {
             *) GCOV_PREFIX=$d "$cov/cftest" --tier quick --test "$name" </dev/null >"$d/stage.log" 2>&1 ;;
         esac || { cat "$d/stage.log"; echo "covmap: $stage fails when run alone in $cov"; return 1; }
         hits "$obj" "$stage" >"$f.tmp" && mv "$f.tmp" "$f"
-    done <"$out/stages"
+    done <"$d/stages"
 }
 
 k=1

@@ -367,7 +367,7 @@ main() {
         esac
         [ $retry -eq 1 ] && [ "$map" = auto ] && use_map=1
         if [ $use_map -eq 1 ]; then
-            sh verify/mutate/covmap.sh "$out/map" || { echo "mutate: the coverage map cannot be made (MUTATE_MAP=0 runs without it)"; exit 2; }
+            sh verify/mutate/covmap.sh "$out/map" "$jobs" || { echo "mutate: the coverage map cannot be made (MUTATE_MAP=0 runs without it)"; exit 2; }
             echo "mutate: coverage map of $(awk -F'\t' '$2 != ""' "$out/map/lines" | wc -l) executed lines" \
                 "(of $(wc -l <"$out/map/lines") executable) from $(ls "$out/map/hits" | wc -l) stages"
         else
