@@ -275,18 +275,22 @@ worker() {
     done
 }
 
+# plan_results: "ID<TAB>STATUS<TAB>DETAIL" for each mutant of the plan, in its order (STATUS
+# notrun when it has no result yet).
+plan_results() {
+    awk -F'\t' -v dir="$out/results" '{ f = $1; gsub("/", "_", f); f = dir "/" f
+        if ((getline l < f) > 0) { split(l, r, "\t"); print r[1] "\t" r[2] "\t" r[3] } else print $1 "\tnotrun"
+        close(f) }' "$out/plan.txt"
+}
+
 report() {
     eq_ids=$(sed -n '/^## .*Equivalent mutants/,/^## /p' docs/verification.md 2>/dev/null |
         sed -n 's/^- `\([^`]*\)`.*/\1/p')
     total=$(wc -l <"$out/plan.txt")
-    cut -f1 "$out/plan.txt" | while read -r id; do
-        res=$(result_file "$id")
-        if [ ! -f "$res" ]; then printf '%s\tnotrun\n' "$id"; continue; fi
-        st=$(cut -f2 "$res")
-        if [ "$st" = survived ] && printf '%s\n' $eq_ids | grep -qxF "$id"; then
-            printf '%s\tequivalent\targued in docs/verification.md\n' "$id"
-        else cut -f1-3 "$res"; fi
-    done >"$out/report.txt"
+    plan_results | awk -F'\t' -v eq="$(printf '%s\n' $eq_ids)" '
+        BEGIN { n = split(eq, e, "\n"); for (i = 1; i <= n; i++) if (e[i] != "") argued[e[i]] = 1 }
+        $2 == "survived" && ($1 in argued) { print $1 "\tequivalent\targued in docs/verification.md"; next }
+        { print }' >"$out/report.txt"
     echo "mutate: $total mutants planned (of $(wc -l <"$out/all.txt") in src/core), seed '$seed'"
     awk -F'\t' -v all="$out/all.txt" '
         BEGIN { while ((getline l < all) > 0) { split(l, f, "\t"); change[f[1]] = f[2]; nall++ } }
@@ -359,7 +363,8 @@ main() {
         echo "mutate: baseline (wall/CPU s):" $(awk '$1 != "test" {print $2 "=" $3 "/" $4}' "$out/baseline") \
             "and $(grep -c '^test ' "$out/baseline") quick tests alone"
         # the coverage map: worth its cost (about 6 quick tiers) past a few mutants, or once made
-        todo=$(cut -f1 "$out/plan.txt" | while read -r id; do [ -f "$(result_file "$id")" ] || echo; done | wc -l)
+        plan_results >"$out/report.txt"
+        todo=$(awk -F'\t' '$2 == "notrun"' "$out/report.txt" | wc -l)
         use_map=0
         case $map in
             1) use_map=1 ;;
