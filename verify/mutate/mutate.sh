@@ -374,7 +374,7 @@ main() {
         if [ $use_map -eq 1 ]; then
             sh verify/mutate/covmap.sh "$out/map" "$jobs" || { echo "mutate: the coverage map cannot be made (MUTATE_MAP=0 runs without it)"; exit 2; }
             echo "mutate: coverage map of $(awk -F'\t' '$2 != ""' "$out/map/lines" | wc -l) executed lines" \
-                "(of $(wc -l <"$out/map/lines") executable) from $(ls "$out/map/hits" | wc -l) stages"
+                "(of $(wc -l <"$out/map/lines") executable) by $(cut -f2 "$out/map/lines" | tr ' ' '\n' | sort -u | grep -c .) stages"
         else
             echo "mutate: no coverage map: each mutant runs every stage until one fails"
         fi
