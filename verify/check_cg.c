@@ -32,6 +32,43 @@ static void test_rejects(cft *t)
               "solver = cg, criterion = force: '%s'", err);
 }
 
+/* A line search that extrapolates twice, on a slope exactly linear in the step: one node of a
+ * 2 x 1 film on its adhesion spring alone (the horizontal spring broken by hand), k = 0.1, moved
+ * up by 0.01 along the spring, so F(y) = -0.1 (y - 1) and s(t) = s0 (1 - 0.1 t), zero at t = 10.
+ * The first trial is t = 1; the secant from 0 and 1 reaches 10 but is capped at 4 times the last
+ * trial; the secant from the last two points, 1 and 4, is exact on a linear slope: y = 1 at the
+ * third evaluation. Each capped run stops after that many evaluations. */
+static void test_line_search_extrapolates(cft *t)
+{
+    const double y0 = 1.01, f0 = -0.1 * (y0 - 1.0), want[3] = {y0 + f0, y0 + 4.0 * f0, 1.0};
+    const int nd = cft_node(2, 0, 1);
+    cf_scene s;
+    int64_t cap;
+    cft_film_scene(&s, 2, 1);
+    s.k = 0.1;
+    s.solver = CF_SOLVER_CG;
+    s.criterion = CF_CRIT_FORCE;
+    s.ftol = 1e-12;
+    for (cap = 1; cap <= 3; cap++) {
+        cft_sim w;
+        cf_sim *sim;
+        cf_status st, st_want = cap < 3 ? CF_ERR_UPDATE_LIMIT : CF_OK;
+        double e;
+        s.max_updates = cap;
+        sim = cft_sim_open(&w, &s);
+        CFT_REQUIRE(t, sim != NULL, "init");
+        cft_break_by_hand(sim, cft_h_index(2, 0, 1));
+        sim->y[nd] = y0;
+        st = cfi_relax_cg(sim);
+        e = sim->y[nd] - want[cap - 1];
+        CFT_CHECK(t, st == st_want && e * e < 1e-28,
+                  "extrapolation: after %d evaluations %s at y = %.17g, want %s at %.17g",
+                  (int)cap, cf_status_name(st), sim->y[nd], cf_status_name(st_want),
+                  want[cap - 1]);
+        cft_sim_close(&w);
+    }
+}
+
 /* Far from equilibrium the line search meets what timestep relaxations never show it (a
  * secant clamped inside its bracket, the step bound tmax): every relaxation still ends at
  * equilibrium or at the cap. Bound 110000 evaluations in all (measured 102971, 60000 of them 12
@@ -47,5 +84,6 @@ void suite_cg(cft *t)
     cft_run(t, "cg/rejects", CFT_QUICK, test_rejects);
     cft_run(t, "cg/equilibrium", CFT_QUICK, test_equilibrium);
     cft_run(t, "cg/small_force", CFT_QUICK, test_small_force);
+    cft_run(t, "cg/line_search_extrapolates", CFT_QUICK, test_line_search_extrapolates);
     cft_run(t, "cg/perturbed_states", CFT_QUICK, test_perturbed);
 }
