@@ -32,9 +32,50 @@ static void test_rejects(cft *t)
               "scene file with solver = fire, stagnation: '%s'", err);
 }
 
+/* What a relaxation leaves in last_relax, read against a second run from the same state: one
+ * node of a 2 x 1 film on its adhesion spring alone (the horizontal spring broken by hand), 0.05
+ * above its rest length, relaxed to ftol 1e-10 in n evaluations; the same relaxation capped at
+ * n - 1 evaluations must stop there with the update limit, and its last fmax is the full run's
+ * fmax_prev, bit for bit (the runs are the same up to there). */
+static void test_readings(cft *t)
+{
+    const int nd = cft_node(2, 0, 1);
+    cf_scene s;
+    double last[2];
+    int64_t n[2];
+    cf_status st[2];
+    int run;
+    cft_film_scene(&s, 2, 1);
+    s.solver = CF_SOLVER_FIRE;
+    s.criterion = CF_CRIT_FORCE;
+    s.ftol = 1e-10;
+    s.max_updates = 100000;
+    for (run = 0; run < 2; run++) {
+        cft_sim w;
+        cf_sim *sim = cft_sim_open(&w, &s);
+        CFT_REQUIRE(t, sim != NULL, "init");
+        cft_break_by_hand(sim, cft_h_index(2, 0, 1));
+        sim->y[nd] = 1.05;
+        st[run] = cfi_relax_fire(sim);
+        n[run] = sim->last_relax.updates;
+        last[run] = run ? sim->last_relax.fmax_last : sim->last_relax.fmax_prev;
+        cft_sim_close(&w);
+        CFT_REQUIRE(t, st[0] == CF_OK && n[0] > 2, "fire: relaxation %s after %lld evaluations",
+                    cf_status_name(st[0]), (long long)n[0]);
+        s.max_updates = n[0] - 1;
+    }
+    CFT_CHECK(t, st[1] == CF_ERR_UPDATE_LIMIT && n[1] == n[0] - 1,
+              "fire: capped at %lld: %s after %lld", (long long)(n[0] - 1), cf_status_name(st[1]),
+              (long long)n[1]);
+    CFT_CHECK(t, cft_same_bits(last[0], last[1]),
+              "fire: fmax_prev %.17g, but the evaluation before the last had fmax %.17g", last[0],
+              last[1]);
+}
+
 void suite_fire(cft *t)
 {
     cft_run(t, "fire/rejects", CFT_QUICK, test_rejects);
     cft_run(t, "fire/equilibrium", CFT_QUICK, test_equilibrium);
     cft_run(t, "fire/small_force", CFT_QUICK, test_small_force);
+    cft_run(t, "fire/readings", CFT_QUICK, test_readings);
 }
