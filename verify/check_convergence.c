@@ -243,6 +243,35 @@ static void test_update_cap_is_error(cft *t)
     }
 }
 
+/* The bound with slip at its edge (scene.c, stiffness_bound): on a sliding substrate node the
+ * vertical hold adds 2 + slip_ky, the substrate springs 4 substrate_k more; dt^2 bound < 2 is
+ * stable. At slip_ky 10 the bound is 12 (either slip site), with substrate_k 1 it is 16 (both
+ * over the plain 8): dt 1% under sqrt(2 / bound) is accepted, 1% over is refused on dt. */
+static void test_slip_bound_edge(cft *t)
+{
+    static const struct { cf_slip_site site; double substrate_k, bound; } cases[] = {
+        {CF_SLIP_BOTTOM, 0.0, 12.0}, {CF_SLIP_SUBSTRATE, 0.0, 12.0}, {CF_SLIP_SUBSTRATE, 1.0, 16.0}};
+    size_t i;
+    for (i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        const double edge = sqrt(2.0 / cases[i].bound);
+        const char *field = 0, *why = 0;
+        cf_scene s;
+        cf_scene_default(&s);
+        s.vth = 1e-4;
+        s.slip_ky = 10.0;
+        s.slip_site = cases[i].site;
+        s.substrate_k = cases[i].substrate_k;
+        s.dt = 0.99 * edge;
+        CFT_CHECK(t, cf_scene_validate(&s, &field, &why) == CF_OK,
+                  "bound %g: dt %.6g refused on %s", cases[i].bound, s.dt, field ? field : "?");
+        s.dt = 1.01 * edge;
+        field = 0;
+        CFT_CHECK(t, cf_scene_validate(&s, &field, &why) == CF_ERR_RANGE && field &&
+                         !strcmp(field, "dt"),
+                  "bound %g: dt %.6g accepted (or not blamed on dt)", cases[i].bound, s.dt);
+    }
+}
+
 /* The public API refuses a step at or above the stability bound: dt^2 * 8 >= 2, i.e. dt >= 0.5
  * without slip (the Hessian of the energy is at most 8 for unit springs), and
  * dt^2 (2 + slip_ky) >= 2 with slip. That is what keeps the failure below out of any run. */
@@ -448,6 +477,7 @@ void suite_convergence(cft *t)
     cft_run(t, "convergence/stagnation_after_one_update", CFT_QUICK, test_stagnation_one_update);
     cft_run(t, "convergence/update_cap_is_error", CFT_QUICK, test_update_cap_is_error);
     cft_run(t, "convergence/unstable_dt_refused", CFT_QUICK, test_unstable_dt_refused);
+    cft_run(t, "convergence/slip_bound_edge", CFT_QUICK, test_slip_bound_edge);
     cft_run(t, "convergence/divergence_dt1_dt3", CFT_QUICK, test_divergence);
     cft_run(t, "convergence/unstable_dt0.75_never_ok", CFT_QUICK, test_unstable_capped);
     cft_run(t, "convergence/slip_stiffness_diverges", CFT_QUICK, test_slip_stiffness_diverges);
