@@ -682,6 +682,39 @@ static void test_sigkill(cft *t)
               seed, killed_by_step);
 }
 
+/* A save right after cf_init holds nothing of what the workspace held before: the small film
+ * initialised in a workspace of zero bytes and in one of 0xa5 bytes saves the same bytes. */
+static void test_init_independent_of_workspace(cft *t)
+{
+    cf_scene s;
+    size_t n = 0, len[2] = {0, 0}, i;
+    unsigned char *mem[2], *buf[2];
+    int w;
+    cft_small_film(&s);
+    CFT_REQUIRE(t, cf_workspace_bytes(&s, &n) == CF_OK, "workspace size");
+    for (w = 0; w < 2; w++) {
+        cf_sim *sim = NULL;
+        mem[w] = malloc(n);
+        buf[w] = NULL;
+        if (!mem[w]) continue;
+        memset(mem[w], w ? 0xa5 : 0x00, n);
+        if (cf_init(&s, mem[w], n, &sim) == CF_OK && cf_checkpoint_bytes(sim, &len[w]) == CF_OK &&
+            (buf[w] = malloc(len[w])) != NULL &&
+            cf_checkpoint_save(sim, buf[w], len[w], NULL) != CF_OK)
+            len[w] = 0;
+    }
+    CFT_CHECK(t, buf[0] && buf[1] && len[0] > 0 && len[0] == len[1],
+              "saves after init: %zu and %zu bytes", len[0], len[1]);
+    if (buf[0] && buf[1] && len[0] == len[1]) {
+        for (i = 0; i < len[0] && buf[0][i] == buf[1][i]; i++) {}
+        CFT_CHECK(t, i == len[0], "the saves differ first at byte %zu of %zu", i, len[0]);
+    }
+    for (w = 0; w < 2; w++) {
+        free(buf[w]);
+        free(mem[w]);
+    }
+}
+
 void suite_checkpoint(cft *t)
 {
     cft_run(t, "checkpoint/roundtrip", CFT_QUICK, test_roundtrip);
@@ -690,6 +723,8 @@ void suite_checkpoint(cft *t)
     cft_run(t, "checkpoint/rejects", CFT_QUICK, test_rejects);
     cft_run(t, "checkpoint/rejects_resealed", CFT_QUICK, test_rejects_resealed);
     cft_run(t, "checkpoint/tripwire", CFT_QUICK, test_tripwire);
+    cft_run(t, "checkpoint/init_independent_of_workspace", CFT_QUICK,
+            test_init_independent_of_workspace);
     cft_run(t, "checkpoint/cli_rejects", CFT_QUICK, test_cli_rejects);
     cft_run(t, "checkpoint/resume_snapshots", CFT_QUICK, test_resume_snapshots);
     cft_run(t, "checkpoint/sigkill", CFT_FULL, test_sigkill);
