@@ -682,36 +682,55 @@ static void test_sigkill(cft *t)
               seed, killed_by_step);
 }
 
-/* A save right after cf_init holds nothing of what the workspace held before: the small film
- * initialised in a workspace of zero bytes and in one of 0xa5 bytes saves the same bytes. */
+/* Save the state of scene s after `steps` timesteps from a workspace first filled with byte
+ * `fill`, into a new buffer (*len bytes; NULL when a call fails). */
+static unsigned char *save_after(const cf_scene *s, int steps, int fill, size_t *len)
+{
+    size_t n = 0;
+    unsigned char *mem, *buf = NULL;
+    cf_sim *sim = NULL;
+    int k, ok;
+    *len = 0;
+    if (cf_workspace_bytes(s, &n) != CF_OK || !(mem = malloc(n))) return NULL;
+    memset(mem, fill, n);
+    ok = cf_init(s, mem, n, &sim) == CF_OK;
+    for (k = 0; ok && k < steps; k++) ok = cf_step(sim) == CF_OK;
+    if (ok && cf_checkpoint_bytes(sim, len) == CF_OK && (buf = malloc(*len)) != NULL &&
+        cf_checkpoint_save(sim, buf, *len, NULL) != CF_OK) {
+        free(buf);
+        buf = NULL;
+    }
+    free(mem);
+    return buf;
+}
+
+/* What the workspace held before cf_init shows in nothing after it: the same saves from a
+ * workspace of zero bytes and from one of 0xa5 bytes, for the small film right after cf_init
+ * and after 3 timesteps on a sliding substrate with substrate springs (vth 1e-4, substrate_k
+ * 1). */
 static void test_init_independent_of_workspace(cft *t)
 {
-    cf_scene s;
-    size_t n = 0, len[2] = {0, 0}, i;
-    unsigned char *mem[2], *buf[2];
-    int w;
-    cft_small_film(&s);
-    CFT_REQUIRE(t, cf_workspace_bytes(&s, &n) == CF_OK, "workspace size");
-    for (w = 0; w < 2; w++) {
-        cf_sim *sim = NULL;
-        mem[w] = malloc(n);
-        buf[w] = NULL;
-        if (!mem[w]) continue;
-        memset(mem[w], w ? 0xa5 : 0x00, n);
-        if (cf_init(&s, mem[w], n, &sim) == CF_OK && cf_checkpoint_bytes(sim, &len[w]) == CF_OK &&
-            (buf[w] = malloc(len[w])) != NULL &&
-            cf_checkpoint_save(sim, buf[w], len[w], NULL) != CF_OK)
-            len[w] = 0;
-    }
-    CFT_CHECK(t, buf[0] && buf[1] && len[0] > 0 && len[0] == len[1],
-              "saves after init: %zu and %zu bytes", len[0], len[1]);
-    if (buf[0] && buf[1] && len[0] == len[1]) {
-        for (i = 0; i < len[0] && buf[0][i] == buf[1][i]; i++) {}
-        CFT_CHECK(t, i == len[0], "the saves differ first at byte %zu of %zu", i, len[0]);
-    }
-    for (w = 0; w < 2; w++) {
-        free(buf[w]);
-        free(mem[w]);
+    int c;
+    for (c = 0; c < 2; c++) {
+        cf_scene s;
+        size_t len[2], i;
+        unsigned char *buf[2];
+        cft_small_film(&s);
+        if (c) {
+            s.vth = 1e-4;
+            s.substrate_k = 1.0;
+        }
+        buf[0] = save_after(&s, c ? 3 : 0, 0x00, &len[0]);
+        buf[1] = save_after(&s, c ? 3 : 0, 0xa5, &len[1]);
+        CFT_CHECK(t, buf[0] && buf[1] && len[0] == len[1],
+                  "%s: saves of %zu and %zu bytes", c ? "slip" : "init", len[0], len[1]);
+        if (buf[0] && buf[1] && len[0] == len[1]) {
+            for (i = 0; i < len[0] && buf[0][i] == buf[1][i]; i++) {}
+            CFT_CHECK(t, i == len[0], "%s: the saves differ first at byte %zu of %zu",
+                      c ? "slip" : "init", i, len[0]);
+        }
+        free(buf[0]);
+        free(buf[1]);
     }
 }
 

@@ -208,6 +208,43 @@ static void test_bottom_slip_nan(cft *t)
 
 /* ---- substrate_k ------------------------------------------------------------------------ */
 
+/* The substrate springs' pull off the line: substrate node 5 moved by (0.1, 0.02), its
+ * neighbours 4 and 6 by (0, -0.03) and (0, 0.05); with substrate_k 2 node 5 feels, beyond its
+ * force without the springs, c d for each spring d to a neighbour, c = (2 (|d| - 1)) / |d|, in
+ * x and in y (the order of the sums as forces.c adds them: right - left). */
+static void test_substrate_springs_off_line(cft *t)
+{
+    cf_scene s;
+    cft_sim w0, w2;
+    cf_sim *sim[2];
+    int c;
+    cft_small_film(&s);
+    s.vth = 0.0;
+    for (c = 0; c < 2; c++) {
+        s.substrate_k = c ? 2.0 : 0.0;
+        sim[c] = cft_sim_open(c ? &w2 : &w0, &s);
+        CFT_REQUIRE(t, sim[c] != NULL, "no workspace");
+        sim[c]->x[5] += 0.1;
+        sim[c]->y[5] += 0.02;
+        sim[c]->y[4] -= 0.03;
+        sim[c]->y[6] += 0.05;
+        cfi_forces(sim[c]);
+    }
+    {
+        const cf_sim *b = sim[1];
+        const double rx = b->x[6] - b->x[5], ry = b->y[6] - b->y[5];
+        const double lx = b->x[5] - b->x[4], ly = b->y[5] - b->y[4];
+        const double lr = sqrt(rx * rx + ry * ry), ll = sqrt(lx * lx + ly * ly);
+        const double cr = (2.0 * (lr - 1.0)) / lr, cl = (2.0 * (ll - 1.0)) / ll;
+        const double want_x = sim[0]->fx[5] + (cr * rx - cl * lx);
+        const double want_y = sim[0]->fy[5] + (cr * ry - cl * ly);
+        CFT_CHECK(t, b->fx[5] == want_x, "node 5: fx %.17g, want %.17g", b->fx[5], want_x);
+        CFT_CHECK(t, b->fy[5] == want_y, "node 5: fy %.17g, want %.17g", b->fy[5], want_y);
+    }
+    cft_sim_close(&w0);
+    cft_sim_close(&w2);
+}
+
 /* Undried lattice at rest, slip on with vth = 0 (every substrate node free in x): move substrate
  * node 5 right by 0.1. Without substrate springs only its adhesion spring pulls it back; with
  * substrate_k = 2 its two substrate springs (lengths 1.1 and 0.9) add exactly -0.4 in x, and
@@ -292,5 +329,6 @@ void suite_slip(cft *t)
     cft_run(t, "slip/bottom_row", CFT_QUICK, test_bottom_slip);
     cft_run(t, "slip/bottom_row_nan", CFT_QUICK, test_bottom_slip_nan);
     cft_run(t, "slip/substrate_springs", CFT_QUICK, test_substrate_springs);
+    cft_run(t, "slip/substrate_springs_off_line", CFT_QUICK, test_substrate_springs_off_line);
     cft_run(t, "slip/whole_run", CFT_FULL, test_slip_whole_run);
 }
