@@ -682,6 +682,42 @@ static void test_sigkill(cft *t)
               seed, killed_by_step);
 }
 
+/* A break event naming a spring that does not exist is corrupt, however well sealed: the run
+ * of rejects_resealed (a 6 x 2 film broken by T = 20) saved, its first event's spring set to -1
+ * and to the number of springs, resealed. The events are the 24 bytes each (timestep, spring,
+ * strain, updates) before the crack widths (8 bytes each) and the trailer. */
+static void test_rejects_bad_break_spring(cft *t)
+{
+    cf_scene s;
+    cft_sim w;
+    size_t n, at, i;
+    int springs, widths, breaks, c;
+    cft_film_scene(&s, 6, 2);
+    s.S2 = 0.01;
+    s.fixed_updates = 400;
+    CFT_REQUIRE(t, cft_sim_open(&w, &s) != NULL, "init");
+    for (c = 0; c < 20; c++) CFT_REQUIRE(t, cf_step(w.sim) == CF_OK, "step %d", c + 1);
+    springs = w.sim->springs;
+    widths = w.sim->n_widths;
+    breaks = w.sim->n_breaks;
+    n = save(t, w.sim, ua);
+    cft_sim_close(&w);
+    CFT_REQUIRE(t, breaks > 0 && n > 0, "no breaks by T = 20, or no save");
+    at = n - 8 - 8 * (size_t)widths - 24 * (size_t)breaks + 4; /* event 0's spring */
+    for (c = 0; c < 2; c++) {
+        const uint32_t bad = c ? (uint32_t)springs : 0xffffffffu;
+        memcpy(ub, ua, n);
+        for (i = 0; i < 4; i++) ub[at + i] = (unsigned char)(bad >> (8 * i));
+        reseal(ub, n);
+        CFT_CHECK(t, restore_into(&s, ub, n) == CF_ERR_CKPT_CORRUPT,
+                  "break event with spring %d of %d: not corrupt", c ? springs : -1, springs);
+    }
+    /* the intact bytes resealed are accepted: the edit is refused, not the sealing */
+    memcpy(ub, ua, n);
+    reseal(ub, n);
+    CFT_CHECK(t, restore_into(&s, ub, n) == CF_OK, "the resealed intact checkpoint is rejected");
+}
+
 /* Save the state of scene s after `steps` timesteps from a workspace first filled with byte
  * `fill`, into a new buffer (*len bytes; NULL when a call fails). */
 static unsigned char *save_after(const cf_scene *s, int steps, int fill, size_t *len)
@@ -741,6 +777,7 @@ void suite_checkpoint(cft *t)
     cft_run(t, "checkpoint/roundtrip_more", CFT_FULL, test_roundtrip_more);
     cft_run(t, "checkpoint/rejects", CFT_QUICK, test_rejects);
     cft_run(t, "checkpoint/rejects_resealed", CFT_QUICK, test_rejects_resealed);
+    cft_run(t, "checkpoint/rejects_bad_break_spring", CFT_QUICK, test_rejects_bad_break_spring);
     cft_run(t, "checkpoint/tripwire", CFT_QUICK, test_tripwire);
     cft_run(t, "checkpoint/init_independent_of_workspace", CFT_QUICK,
             test_init_independent_of_workspace);
