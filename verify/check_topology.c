@@ -552,6 +552,34 @@ static void test_peel_side(cft *t)
     cft_sim_close(&w);
 }
 
+/* Two cracks that share no broken spring are two, also where each reaches the right edge: on a
+ * 4 x 3 film the horizontal spring (1, 1) broken and the vertical springs (2, 1), (3, 1) above
+ * it (a crack up row 1, then along it to the edge), the same in row 3 with (2, 2), (3, 2), and
+ * (0, 3) broken too. No crack spans 2 rows (half of H = 3, rounded up): cracks_half 0,
+ * cracks_through 0. Breaking (1, 2) as well joins the two through all 3 rows: 1 and 1. */
+static void test_edge_joins_nothing(cft *t)
+{
+    static const int h[][2] = {{1, 1}, {1, 3}, {0, 3}}, v[][2] = {{2, 1}, {3, 1}, {2, 2}, {3, 2}};
+    cf_scene s;
+    cft_sim w;
+    cf_sim *sim;
+    int c, k, cracked, peeled, hcracked;
+    cft_film_scene(&s, 4, 3);
+    for (c = 0; c < 2; c++) {
+        sim = cft_sim_open(&w, &s);
+        CFT_REQUIRE(t, sim != NULL, "init");
+        for (k = 0; k < 3; k++) cft_break_by_hand(sim, cft_h_index(4, h[k][0], h[k][1]));
+        for (k = 0; k < 4; k++) cft_break_by_hand(sim, cft_v_index(4, 3, v[k][0], v[k][1]));
+        if (c) cft_break_by_hand(sim, cft_h_index(4, 1, 2));
+        cfi_topology_update(sim, &cracked, &peeled, &hcracked);
+        CFT_CHECK(t, sim->cracks_half == c && sim->cracks_through == c,
+                  "%s: cracks_half %d, cracks_through %d, want %d and %d",
+                  c ? "joined by row 2" : "two cracks", sim->cracks_half, sim->cracks_through, c,
+                  c);
+        cft_sim_close(&w);
+    }
+}
+
 void suite_topology(cft *t)
 {
     cft_run(t, "topology/intact", CFT_QUICK, test_intact);
@@ -561,6 +589,7 @@ void suite_topology(cft *t)
     cft_run(t, "topology/partial_cuts", CFT_QUICK, test_half_cut);
     cft_run(t, "topology/staircase_dual_clusters", CFT_QUICK, test_staircase);
     cft_run(t, "topology/dual_adjacency", CFT_QUICK, test_dual_adjacency);
+    cft_run(t, "topology/edge_joins_nothing", CFT_QUICK, test_edge_joins_nothing);
     cft_run(t, "topology/peeled", CFT_QUICK, test_peeled);
     cft_run(t, "topology/horizontal_crack", CFT_QUICK, test_horizontal_crack);
     cft_run(t, "topology/small_pieces", CFT_QUICK, test_small_piece);
