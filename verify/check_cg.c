@@ -69,6 +69,45 @@ static void test_line_search_extrapolates(cft *t)
     }
 }
 
+/* After a restart the line search measures its slopes against the new direction: one node of a
+ * 2 x 1 film on its adhesion spring alone, k = 2, 0.095 above rest (F = -2 (y - 1)). The first
+ * search is capped by the step bound, t0 = 0.1 / |F0| (y 0.995, an overshoot by less than
+ * ETA s0: accepted); PR+ then points uphill, so cg restarts along F1 and tries t0 again, which
+ * overshoots by less than ETA s0 of the new direction: accepted, and so again along F2. The
+ * node after 2 and 3 evaluations (the force at the start is not counted): y1 + t0 F1, then that
+ * + t0 F2. */
+static void test_restart_slope(cft *t)
+{
+    const double y0 = 1.095, f0 = -2.0 * (y0 - 1.0), t0 = 0.1 / -f0, y1 = y0 + t0 * f0;
+    const double y2 = y1 + t0 * (-2.0 * (y1 - 1.0)), y3 = y2 + t0 * (-2.0 * (y2 - 1.0));
+    const double want[2] = {y2, y3};
+    const int nd = cft_node(2, 0, 1);
+    cf_scene s;
+    int c;
+    cft_film_scene(&s, 2, 1);
+    s.k = 2.0;
+    s.solver = CF_SOLVER_CG;
+    s.criterion = CF_CRIT_FORCE;
+    s.ftol = 1e-12;
+    for (c = 0; c < 2; c++) {
+        cft_sim w;
+        cf_sim *sim;
+        cf_status st;
+        double e;
+        s.max_updates = 2 + c;
+        sim = cft_sim_open(&w, &s);
+        CFT_REQUIRE(t, sim != NULL, "init");
+        cft_break_by_hand(sim, cft_h_index(2, 0, 1));
+        sim->y[nd] = y0;
+        st = cfi_relax_cg(sim);
+        e = sim->y[nd] - want[c];
+        CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT && e * e < 1e-26,
+                  "restart: after %d evaluations %s at y = %.17g, want the cap at %.17g", 2 + c,
+                  cf_status_name(st), sim->y[nd], want[c]);
+        cft_sim_close(&w);
+    }
+}
+
 /* Far from equilibrium the line search meets what timestep relaxations never show it (a
  * secant clamped inside its bracket, the step bound tmax): every relaxation still ends at
  * equilibrium or at the cap. Bound 110000 evaluations in all (measured 102971, 60000 of them 12
@@ -85,5 +124,6 @@ void suite_cg(cft *t)
     cft_run(t, "cg/equilibrium", CFT_QUICK, test_equilibrium);
     cft_run(t, "cg/small_force", CFT_QUICK, test_small_force);
     cft_run(t, "cg/line_search_extrapolates", CFT_QUICK, test_line_search_extrapolates);
+    cft_run(t, "cg/restart_slope", CFT_QUICK, test_restart_slope);
     cft_run(t, "cg/perturbed_states", CFT_QUICK, test_perturbed);
 }
