@@ -145,6 +145,21 @@ static void test_solvers(cft *t)
     check_same(t, "fire k = 1/4", &s);
 }
 
+/* FIRE on a stiff film, k = 256: its time steps (dt_start, dt_max, the floor dt_min) are all in
+ * units of 1 / sqrt(k), so the run is still the unit run's (dt 0.1, ftol 1e-7). A floor taken
+ * in plain units would sit at 256 times its scaled place, above half of dt_max, and the first
+ * uphill step would stop at it. */
+static void test_fire_stiff(cft *t)
+{
+    cf_scene s;
+    small(&s, 256.0);
+    s.solver = CF_SOLVER_FIRE;
+    s.criterion = CF_CRIT_FORCE;
+    s.dt = 0.00625;
+    s.ftol = 2.56e-5;
+    check_same(t, "fire k = 256", &s);
+}
+
 /* The key: its range, its place in the stability bounds, the scene file. */
 static void test_key(cft *t)
 {
@@ -174,5 +189,6 @@ void suite_scale(cft *t)
     cft_run(t, "scale/paper", CFT_QUICK, test_paper);
     cft_run(t, "scale/slip", CFT_QUICK, test_slip);
     cft_run(t, "scale/solvers", CFT_QUICK, test_solvers);
+    cft_run(t, "scale/fire_stiff", CFT_QUICK, test_fire_stiff);
     cft_run(t, "scale/key", CFT_QUICK, test_key);
 }
