@@ -791,6 +791,37 @@ static void test_flow_nan(cft *t)
     }
 }
 
+/* A relaxation that has nothing to do still leaves its readings: the small film as built (every
+ * spring at rest, no force) relaxed by flow and flow2, with the force criterion and with
+ * stagnation, takes no update, and fmax_prev and fmax_last are both the starting fmax, 0. */
+static void test_flow_readings_at_rest(cft *t)
+{
+    static const cf_solver solvers[] = {CF_SOLVER_FLOW, CF_SOLVER_FLOW2};
+    static const cf_criterion crits[] = {CF_CRIT_FORCE, CF_CRIT_STAGNATION};
+    int a, c;
+    for (a = 0; a < 2; a++)
+        for (c = 0; c < 2; c++) {
+            cf_scene s;
+            cft_sim w;
+            cf_sim *sim;
+            cf_status st;
+            cft_small_film(&s);
+            s.solver = solvers[a];
+            s.criterion = crits[c];
+            sim = cft_sim_open(&w, &s);
+            CFT_REQUIRE(t, sim != NULL, "init");
+            sim->last_relax.fmax_prev = sim->last_relax.fmax_last = -1.0;
+            st = cfi_relax(sim);
+            CFT_CHECK(t, st == CF_OK && sim->last_relax.updates == 0 &&
+                             sim->last_relax.fmax_prev == 0.0 && sim->last_relax.fmax_last == 0.0,
+                      "%s, %s: %s after %lld updates, fmax_prev %g, fmax_last %g",
+                      a ? "flow2" : "flow", c ? "stagnation" : "force", cf_status_name(st),
+                      (long long)sim->last_relax.updates, sim->last_relax.fmax_prev,
+                      sim->last_relax.fmax_last);
+            cft_sim_close(&w);
+        }
+}
+
 void suite_flow(cft *t)
 {
     cft_run(t, "flow/m1_is_paper_bit_for_bit", CFT_QUICK, test_m1_is_paper);
@@ -804,6 +835,7 @@ void suite_flow(cft *t)
     cft_run(t, "flow/flow2_second_order", CFT_QUICK, test_flow2_second_order);
     cft_run(t, "flow/flow2_golden_small_history", CFT_FULL, test_flow2_golden_small);
     cft_run(t, "flow/readings", CFT_QUICK, test_flow_readings);
+    cft_run(t, "flow/readings_at_rest", CFT_QUICK, test_flow_readings_at_rest);
     cft_run(t, "flow/readings_dried", CFT_FULL, test_flow_readings_dried);
     cft_run(t, "flow/relaxation_end", CFT_QUICK, test_flow_relaxation_end);
     cft_run(t, "flow/readings_bounds", CFT_QUICK, test_flow_readings_bounds);
