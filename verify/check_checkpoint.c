@@ -682,6 +682,66 @@ static void test_sigkill(cft *t)
               seed, killed_by_step);
 }
 
+/* Scene s with key k (0..24, the scene's keys in the order a checkpoint holds them after L, H
+ * and S1) changed to another value; returns the key's name, NULL past the last. */
+static const char *other_key(cf_scene *s, int k)
+{
+    switch (k) {
+    case 0: s->S2 *= 1.0 + 1e-12; return "S2";
+    case 1: s->td += 1; return "td";
+    case 2: s->b *= 1.0 + 1e-12; return "b";
+    case 3: s->r *= 1.0 + 1e-12; return "r";
+    case 4: s->dry_tol *= 2.0; return "dry_tol";
+    case 5: s->dt *= 0.999; return "dt";
+    case 6: s->ftol *= 2.0; return "ftol";
+    case 7: s->criterion = CF_CRIT_STAGNATION_REL; return "criterion";
+    case 8: s->breaks = CF_BREAK_UNTIL_STABLE; return "breaks";
+    case 9: s->adhesion_dries = !s->adhesion_dries; return "adhesion_dries";
+    case 10: s->tension_only = !s->tension_only; return "tension_only";
+    case 11: s->tie_tol *= 2.0; return "tie_tol";
+    case 12: s->vth = 1e-4; return "vth";
+    case 13: s->slip_ky *= 2.0; return "slip_ky";
+    case 14: s->slip_rule = CF_SLIP_COULOMB; return "slip_rule";
+    case 15: s->stop = CF_STOP_FIRST; return "stop";
+    case 16: s->max_steps += 1; return "max_steps";
+    case 17: s->max_updates += 1; return "max_updates";
+    case 18: s->solver = CF_SOLVER_FLOW; return "solver";
+    case 19: s->fixed_updates = 400; return "fixed_updates";
+    case 20: s->dry_schedule = CF_DRY_FRONT; return "dry_schedule";
+    case 21: s->slip_site = CF_SLIP_BOTTOM; return "slip_site";
+    case 22: s->peel_rule = CF_PEEL_SIDE; return "peel_rule";
+    case 23: s->flow_m += 1; return "flow_m";
+    case 24: s->k = 4.0, s->dt = 0.1; return "k";
+    default: return NULL;
+    }
+}
+
+/* A checkpoint restores only into the scene it was saved from: the small film's checkpoint at
+ * T = 3 against the same scene with each key changed in turn (each change a valid scene) is
+ * CF_ERR_CKPT_SCENE, and against the scene itself CF_OK. */
+static void test_rejects_other_scene_keys(cft *t)
+{
+    cf_scene s, other;
+    cft_sim w;
+    size_t n;
+    int k, T;
+    const char *key;
+    cft_small_film(&s);
+    CFT_REQUIRE(t, cft_sim_open(&w, &s) != NULL, "init");
+    for (T = 0; T < 3; T++) CFT_REQUIRE(t, cf_step(w.sim) == CF_OK, "step %d", T + 1);
+    n = save(t, w.sim, ua);
+    cft_sim_close(&w);
+    CFT_REQUIRE(t, n > 0 && restore_into(&s, ua, n) == CF_OK, "the intact checkpoint is rejected");
+    for (k = 0; (other = s, key = other_key(&other, k)) != NULL; k++) {
+        const char *field = 0, *why = 0;
+        cf_status st;
+        CFT_CHECK(t, cf_scene_validate(&other, &field, &why) == CF_OK,
+                  "%s changed: the scene is rejected on %s", key, field ? field : "?");
+        st = restore_into(&other, ua, n);
+        CFT_CHECK(t, st == CF_ERR_CKPT_SCENE, "another %s: %s", key, cf_status_name(st));
+    }
+}
+
 /* A break event naming a spring that does not exist is corrupt, however well sealed: the run
  * of rejects_resealed (a 6 x 2 film broken by T = 20) saved, its first event's spring set to -1
  * and to the number of springs, resealed. The events are the 24 bytes each (timestep, spring,
@@ -778,6 +838,7 @@ void suite_checkpoint(cft *t)
     cft_run(t, "checkpoint/rejects", CFT_QUICK, test_rejects);
     cft_run(t, "checkpoint/rejects_resealed", CFT_QUICK, test_rejects_resealed);
     cft_run(t, "checkpoint/rejects_bad_break_spring", CFT_QUICK, test_rejects_bad_break_spring);
+    cft_run(t, "checkpoint/rejects_other_scene_keys", CFT_QUICK, test_rejects_other_scene_keys);
     cft_run(t, "checkpoint/tripwire", CFT_QUICK, test_tripwire);
     cft_run(t, "checkpoint/init_independent_of_workspace", CFT_QUICK,
             test_init_independent_of_workspace);
