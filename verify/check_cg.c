@@ -69,6 +69,41 @@ static void test_line_search_extrapolates(cft *t)
     }
 }
 
+/* A bracketed secant kept a tenth of the bracket from its low end: one node on its adhesion
+ * spring alone, k = 20, 0.004 above rest, so s(t) = s0 (1 - 20 t), zero at t = 0.05. The first
+ * trial, t = 1, overshoots (s = -19 s0); the secant between 0 and 1 is the root, 0.05, but is
+ * kept at 0.1 (s = -s0, not accepted); the secant between 0 and 0.1 is 0.05 again, inside
+ * [0.01, 0.09]: the root, y = 1, at the third evaluation. */
+static void test_line_search_bracket(cft *t)
+{
+    const double y0 = 1.004, f0 = -20.0 * (y0 - 1.0), want[3] = {y0 + f0, y0 + 0.1 * f0, 1.0};
+    const int nd = cft_node(2, 0, 1);
+    cf_scene s;
+    int64_t cap;
+    cft_film_scene(&s, 2, 1);
+    s.k = 20.0;
+    s.solver = CF_SOLVER_CG;
+    s.criterion = CF_CRIT_FORCE;
+    s.ftol = 1e-12;
+    for (cap = 1; cap <= 3; cap++) {
+        cft_sim w;
+        cf_sim *sim;
+        cf_status st, st_want = cap < 3 ? CF_ERR_UPDATE_LIMIT : CF_OK;
+        double e;
+        s.max_updates = cap;
+        sim = cft_sim_open(&w, &s);
+        CFT_REQUIRE(t, sim != NULL, "init");
+        cft_break_by_hand(sim, cft_h_index(2, 0, 1));
+        sim->y[nd] = y0;
+        st = cfi_relax_cg(sim);
+        e = sim->y[nd] - want[cap - 1];
+        CFT_CHECK(t, st == st_want && e * e < 1e-28,
+                  "bracket: after %d evaluations %s at y = %.17g, want %s at %.17g", (int)cap,
+                  cf_status_name(st), sim->y[nd], cf_status_name(st_want), want[cap - 1]);
+        cft_sim_close(&w);
+    }
+}
+
 /* After a restart the line search measures its slopes against the new direction: one node of a
  * 2 x 1 film on its adhesion spring alone, k = 2, 0.095 above rest (F = -2 (y - 1)). The first
  * search is capped by the step bound, t0 = 0.1 / |F0| (y 0.995, an overshoot by less than
@@ -125,5 +160,6 @@ void suite_cg(cft *t)
     cft_run(t, "cg/small_force", CFT_QUICK, test_small_force);
     cft_run(t, "cg/line_search_extrapolates", CFT_QUICK, test_line_search_extrapolates);
     cft_run(t, "cg/restart_slope", CFT_QUICK, test_restart_slope);
+    cft_run(t, "cg/line_search_bracket", CFT_QUICK, test_line_search_bracket);
     cft_run(t, "cg/perturbed_states", CFT_QUICK, test_perturbed);
 }
