@@ -104,42 +104,54 @@ static void test_line_search_bracket(cft *t)
     }
 }
 
-/* After a restart the line search measures its slopes against the new direction: one node of a
- * 2 x 1 film on its adhesion spring alone, k = 2, 0.095 above rest (F = -2 (y - 1)). The first
- * search is capped by the step bound, t0 = 0.1 / |F0| (y 0.995, an overshoot by less than
- * ETA s0: accepted); PR+ then points uphill, so cg restarts along F1 and tries t0 again, which
- * overshoots by less than ETA s0 of the new direction: accepted, and so again along F2. The
- * node after 2 and 3 evaluations (the force at the start is not counted): y1 + t0 F1, then that
- * + t0 F2. */
+/* After a restart the line search measures its slopes against the new direction, in x as in
+ * y. Two setups of a 2 x 1 film with one stretch u along a spring: node (0, 1) on its adhesion
+ * spring alone, k = 2, u = y - 1 = 0.095 (F = -2 u); or the two sample nodes on their horizontal
+ * spring alone (both adhesion springs broken), k = 1, u = x1 - x0 - 1 = 0.19 (F = -u on the
+ * right node, +u on the left: u moves at rate 2 along F). Either way u' = -2 u along F with
+ * max |F| = 0.19. The first search is capped by the step bound, t0 = 0.1 / 0.19 (u becomes
+ * u0 (1 - 2 t0): an overshoot by less than ETA s0, accepted); PR+ then points uphill, so cg
+ * restarts along F1 and tries t0 again, which overshoots by less than ETA s0 of the new
+ * direction: accepted, and so again along F2. So after 2 and 3 evaluations (the force at the
+ * start is not counted) u is u0 (1 - 2 t0)^2 and u0 (1 - 2 t0)^3. */
 static void test_restart_slope(cft *t)
 {
-    const double y0 = 1.095, f0 = -2.0 * (y0 - 1.0), t0 = 0.1 / -f0, y1 = y0 + t0 * f0;
-    const double y2 = y1 + t0 * (-2.0 * (y1 - 1.0)), y3 = y2 + t0 * (-2.0 * (y2 - 1.0));
-    const double want[2] = {y2, y3};
-    const int nd = cft_node(2, 0, 1);
-    cf_scene s;
-    int c;
-    cft_film_scene(&s, 2, 1);
-    s.k = 2.0;
-    s.solver = CF_SOLVER_CG;
-    s.criterion = CF_CRIT_FORCE;
-    s.ftol = 1e-12;
-    for (c = 0; c < 2; c++) {
-        cft_sim w;
-        cf_sim *sim;
-        cf_status st;
-        double e;
-        s.max_updates = 2 + c;
-        sim = cft_sim_open(&w, &s);
-        CFT_REQUIRE(t, sim != NULL, "init");
-        cft_break_by_hand(sim, cft_h_index(2, 0, 1));
-        sim->y[nd] = y0;
-        st = cfi_relax_cg(sim);
-        e = sim->y[nd] - want[c];
-        CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT && e * e < 1e-26,
-                  "restart: after %d evaluations %s at y = %.17g, want the cap at %.17g", 2 + c,
-                  cf_status_name(st), sim->y[nd], want[c]);
-        cft_sim_close(&w);
+    const double t0 = 0.1 / 0.19, g = 1.0 - 2.0 * t0;
+    int pair, c;
+    for (pair = 0; pair < 2; pair++) {
+        const double u0 = pair ? 0.19 : 0.095;
+        for (c = 0; c < 2; c++) {
+            const double want = u0 * g * g * (c ? g : 1.0);
+            cf_scene s;
+            cft_sim w;
+            cf_sim *sim;
+            cf_status st;
+            double u, e;
+            cft_film_scene(&s, 2, 1);
+            s.k = pair ? 1.0 : 2.0;
+            s.solver = CF_SOLVER_CG;
+            s.criterion = CF_CRIT_FORCE;
+            s.ftol = 1e-12;
+            s.max_updates = 2 + c;
+            sim = cft_sim_open(&w, &s);
+            CFT_REQUIRE(t, sim != NULL, "init");
+            if (pair) {
+                cft_break_by_hand(sim, cft_v_index(2, 1, 0, 0));
+                cft_break_by_hand(sim, cft_v_index(2, 1, 1, 0));
+                sim->x[cft_node(2, 1, 1)] = 1.0 + u0;
+            } else {
+                cft_break_by_hand(sim, cft_h_index(2, 0, 1));
+                sim->y[cft_node(2, 0, 1)] = 1.0 + u0;
+            }
+            st = cfi_relax_cg(sim);
+            u = pair ? sim->x[cft_node(2, 1, 1)] - sim->x[cft_node(2, 0, 1)] - 1.0
+                     : sim->y[cft_node(2, 0, 1)] - 1.0;
+            e = u - want;
+            CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT && e * e < 1e-26,
+                      "restart %s: after %d evaluations %s at u = %.17g, want the cap at %.17g",
+                      pair ? "in x" : "in y", 2 + c, cf_status_name(st), u, want);
+            cft_sim_close(&w);
+        }
     }
 }
 
