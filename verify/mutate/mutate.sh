@@ -157,8 +157,12 @@ stages_of() {
 # not run): the verdict is the one of the whole tier under that limit, never a stricter one.
 run_stages() {
     : >"$w/deferred"
-    spent=0
+    spent=0 partial=0
     nrun=0
+    # the tier's limit less the CPU of the tests this mutant does not run (they run as unmutated)
+    room=$(awk -v f="$factor" 'NR == FNR { run[$2] = 1; next }
+        $1 == "quick" { q = $4 } $1 == "test" && !($2 in run) { u += $4 }
+        END { printf "%.2f", f * q + 10 - u }' "$w/stages" "$out/baseline")
     while read -r kind name secs bcpu; do
         nrun=$((nrun + 1))
         lim=$(limit_of "$secs" "$bcpu")
@@ -172,17 +176,23 @@ run_stages() {
         case $kind.$rc in
             *.0) [ "$kind" = test ] && spent=$(awk -v s="$spent" -v a="$c0" -v b="$cpu" 'BEGIN { print s + b - a }')
                  continue ;;
-            test.2) echo "$kind $name $secs $bcpu" >>"$w/deferred"; continue ;;
+            test.2) echo "$kind $name $secs $bcpu" >>"$w/deferred"
+                # what the tests put aside took before their stop is a floor of their CPU: once
+                # it and the passed tests' fill the tier's limit, the tier is over it for sure
+                partial=$(awk -v s="$partial" -v a="$c0" -v b="$cpu" 'BEGIN { print s + b - a }')
+                if awk -v p="$partial" -v s="$spent" -v r="$room" 'BEGIN { exit !(p + s > r) }'; then
+                    status=timeout detail="quick tier over its limit (the tests put aside took ${partial} s of CPU before their stop)"
+                    return
+                fi
+                continue ;;
         esac
         stage_verdict "$kind" "$name" "$rc" "$lim"
         return
     done <"$w/stages"
     [ -s "$w/deferred" ] || return
     # the quick tier's limit, less the CPU of the tests not put aside
-    budget=$(awk -v f="$factor" -v s="$spent" 'NR == FNR { run[$2] = 1; next }
-        $1 == "quick" { q = $4; wall = 10 * (f * $3 + 10) } $1 == "test" && !($2 in run) { u += $4 }
-        END { printf "%.2f %d\n", f * q + 10 - s - u, wall }' "$w/stages" "$out/baseline")
-    wall=${budget#* } budget=${budget% *}
+    budget=$(awk -v r="$room" -v s="$spent" 'BEGIN { printf "%.2f", r - s }')
+    wall=$(awk -v f="$factor" '$1 == "quick" { printf "%d", 10 * (f * $3 + 10) }' "$out/baseline")
     while read -r kind name secs bcpu; do
         lim=$(awk -v b="$budget" -v w="$wall" 'BEGIN { printf "%d %d", b < 1 ? 1 : b + 0.999, w }')
         child_cpu; c0=$cpu
