@@ -442,6 +442,43 @@ static void test_newton_rejected_step(cft *t)
     cft_sim_close(&r);
 }
 
+/* The noise floor of a film whose energy is well above 1: the 40 x 8 film with every natural
+ * length 0.3 (E 47 once relaxed to ftol 1e-8), one node moved by D = 1e-8 .. 1e-6 and relaxed
+ * again. Where the predicted decrease is below the rounding of the energy sum (1e-13 E), the
+ * energy change is noise and newton judges a step by the forces instead: back under ftol within
+ * 8 evaluations (measured at most 4). */
+static void test_newton_noise_floor_high_energy(cft *t)
+{
+    static const double moves[] = {1e-8, 3e-8, 1e-7, 3e-7, 1e-6};
+    size_t c;
+    for (c = 0; c < sizeof moves / sizeof moves[0]; c++) {
+        cf_scene s;
+        cft_sim r;
+        cf_sim *sim;
+        cf_status st;
+        double e;
+        int i;
+        cft_film_scene(&s, 40, 8);
+        s.solver = CF_SOLVER_NEWTON;
+        s.criterion = CF_CRIT_FORCE;
+        s.ftol = 1e-8;
+        s.max_updates = 1000;
+        CFT_REQUIRE(t, (sim = cft_sim_open(&r, &s)) != NULL, "init");
+        for (i = 0; i < sim->springs; i++) sim->l0[i] = 0.3;
+        CFT_REQUIRE(t, cfi_relax(sim) == CF_OK, "relaxation to 1e-8");
+        e = cft_energy(sim);
+        sim->x[sim->nodes - 1] += moves[c];
+        st = cfi_relax(sim);
+        if (t->verbose)
+            printf("    D %g: E %.3g, %s after %lld evaluations\n", moves[c], e,
+                   cf_status_name(st), (long long)sim->last_relax.updates);
+        CFT_CHECK(t, e > 10.0 && st == CF_OK && sim->last_relax.updates <= 8,
+                  "D %g: E %.3g, %s after %lld evaluations, want ok within 8", moves[c], e,
+                  cf_status_name(st), (long long)sim->last_relax.updates);
+        cft_sim_close(&r);
+    }
+}
+
 void suite_newton(cft *t)
 {
     cft_run(t, "newton/equilibrium", CFT_QUICK, test_newton_equilibrium);
@@ -450,5 +487,6 @@ void suite_newton(cft *t)
     cft_run(t, "newton/tall_film", CFT_QUICK, test_newton_tall_film);
     cft_run(t, "newton/rejected_step", CFT_QUICK, test_newton_rejected_step);
     cft_run(t, "newton/stall", CFT_QUICK, test_newton_stall);
+    cft_run(t, "newton/noise_floor_high_energy", CFT_QUICK, test_newton_noise_floor_high_energy);
     cft_run(t, "newton/l20h8_force_history", CFT_FULL, test_newton_l20h8_force);
 }
