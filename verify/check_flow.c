@@ -822,6 +822,49 @@ static void test_flow_readings_at_rest(cft *t)
         }
 }
 
+/* flow2 with the gate on the bottom row (vth 0.01), from a perturbed 6 x 2 film (each sample
+ * node moved by up to 0.3, natural lengths 0.8-1.2, seed 2618), ends where the paper's scheme
+ * ends, within 2e-4 (measured 7e-5). In this state the node holding the max force at the start
+ * of a step switches between pinned and sliding and no longer holds it at the step's end: only
+ * the start check of gate_switch sees that switch (a flow2 that misses it ends 4.1e-4 away). */
+static void test_flow2_switch_at_start(cft *t)
+{
+    cft_sim w[2];
+    cf_status st[2];
+    int64_t n[2];
+    int k, i;
+    for (k = 0; k < 2; k++) {
+        cf_scene s;
+        cf_sim *sim;
+        uint64_t seed = 2618;
+        cft_film_scene(&s, 6, 2);
+        s.solver = k ? CF_SOLVER_PAPER : CF_SOLVER_FLOW2;
+        s.flow_m = 2000;
+        s.ftol = 1e-7;
+        s.max_updates = 5000000;
+        s.vth = 0.01;
+        s.slip_site = CF_SLIP_BOTTOM;
+        sim = cft_sim_open(&w[k], &s);
+        CFT_REQUIRE(t, sim != NULL, "init");
+        for (i = sim->L; i < sim->nodes; i++) {
+            sim->x[i] += 0.3 * (2.0 * cft_lcg_uniform(&seed) - 1.0);
+            sim->y[i] += 0.3 * (2.0 * cft_lcg_uniform(&seed) - 1.0);
+        }
+        for (i = 0; i < sim->springs; i++) sim->l0[i] = 0.8 + 0.4 * cft_lcg_uniform(&seed);
+        st[k] = cfi_relax(sim);
+        n[k] = sim->last_relax.updates;
+    }
+    {
+        const double dx = cft_max_dx(w[0].sim, w[1].sim);
+        CFT_CHECK(t, st[0] == CF_OK && st[1] == CF_OK && dx < 2e-4,
+                  "flow2 %s after %lld evaluations, %g from the paper's end (%s, %lld updates), "
+                  "want < 2e-4", cf_status_name(st[0]), (long long)n[0], dx,
+                  cf_status_name(st[1]), (long long)n[1]);
+    }
+    cft_sim_close(&w[0]);
+    cft_sim_close(&w[1]);
+}
+
 void suite_flow(cft *t)
 {
     cft_run(t, "flow/m1_is_paper_bit_for_bit", CFT_QUICK, test_m1_is_paper);
@@ -840,6 +883,7 @@ void suite_flow(cft *t)
     cft_run(t, "flow/relaxation_end", CFT_QUICK, test_flow_relaxation_end);
     cft_run(t, "flow/readings_bounds", CFT_QUICK, test_flow_readings_bounds);
     cft_run(t, "flow/flow2_gate_stop", CFT_QUICK, test_flow2_gate_stop);
+    cft_run(t, "flow/flow2_switch_at_start", CFT_QUICK, test_flow2_switch_at_start);
     cft_run(t, "flow/update_cap", CFT_QUICK, test_flow_update_cap);
     cft_run(t, "flow/nan_is_an_error", CFT_QUICK, test_flow_nan);
 }
