@@ -7,6 +7,7 @@
  * the forces at the final state against the rule written out here, the forces of the substrate
  * springs by hand, and the scenes refused. The bit-exact forces of every slipping node are
  * verlet/slip_substrate_forces_bits. White box through sim.h. */
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -245,6 +246,35 @@ static void test_substrate_springs_off_line(cft *t)
     cft_sim_close(&w2);
 }
 
+/* Every finite threshold switches slip on, the largest too: vth = DBL_MAX slides nothing (no
+ * pull exceeds it) but holds the substrate by slip_ky instead of fixing it, on either slip site;
+ * vth = inf is no slip. */
+static void test_largest_finite_threshold(cft *t)
+{
+    static const double vths[] = {DBL_MAX, 1e300, HUGE_VAL};
+    size_t i;
+    int site;
+    for (site = 0; site < 2; site++)
+        for (i = 0; i < sizeof vths / sizeof vths[0]; i++) {
+            cf_scene s;
+            cft_sim w;
+            cf_sim *sim;
+            const int want = i < 2;
+            cft_small_film(&s);
+            s.vth = vths[i];
+            s.slip_site = site ? CF_SLIP_BOTTOM : CF_SLIP_SUBSTRATE;
+            sim = cft_sim_open(&w, &s);
+            CFT_REQUIRE(t, sim != NULL, "vth %g: init", vths[i]);
+            CFT_CHECK(t, (site ? sim->slip_bottom : sim->slip) == want,
+                      "vth %g, slip site %s: slip %d, slip_bottom %d, want %s on", vths[i],
+                      site ? "bottom" : "substrate", sim->slip, sim->slip_bottom,
+                      want ? "that one" : "none");
+            CFT_CHECK(t, (site ? sim->slip : sim->slip_bottom) == 0, "vth %g: the other site on",
+                      vths[i]);
+            cft_sim_close(&w);
+        }
+}
+
 /* Undried lattice at rest, slip on with vth = 0 (every substrate node free in x): move substrate
  * node 5 right by 0.1. Without substrate springs only its adhesion spring pulls it back; with
  * substrate_k = 2 its two substrate springs (lengths 1.1 and 0.9) add exactly -0.4 in x, and
@@ -329,6 +359,7 @@ void suite_slip(cft *t)
     cft_run(t, "slip/bottom_row", CFT_QUICK, test_bottom_slip);
     cft_run(t, "slip/bottom_row_nan", CFT_QUICK, test_bottom_slip_nan);
     cft_run(t, "slip/substrate_springs", CFT_QUICK, test_substrate_springs);
+    cft_run(t, "slip/largest_finite_threshold", CFT_QUICK, test_largest_finite_threshold);
     cft_run(t, "slip/substrate_springs_off_line", CFT_QUICK, test_substrate_springs_off_line);
     cft_run(t, "slip/whole_run", CFT_FULL, test_slip_whole_run);
 }
