@@ -212,7 +212,8 @@ static void test_bottom_slip_nan(cft *t)
 /* The substrate springs' pull off the line: substrate node 5 moved by (0.1, 0.02), its
  * neighbours 4 and 6 by (0, -0.03) and (0, 0.05); with substrate_k 2 node 5 feels, beyond its
  * force without the springs, c d for each spring d to a neighbour, c = (2 (|d| - 1)) / |d|, in
- * x and in y (the order of the sums as forces.c adds them: right - left). */
+ * x and in y (the order of the sums as forces.c adds them: right - left); the end nodes of the
+ * row feel their one spring only. */
 static void test_substrate_springs_off_line(cft *t)
 {
     cf_scene s;
@@ -229,6 +230,8 @@ static void test_substrate_springs_off_line(cft *t)
         sim[c]->y[5] += 0.02;
         sim[c]->y[4] -= 0.03;
         sim[c]->y[6] += 0.05;
+        sim[c]->y[0] += 0.01;
+        sim[c]->x[sim[c]->L - 1] -= 0.05;
         cfi_forces(sim[c]);
     }
     {
@@ -241,6 +244,17 @@ static void test_substrate_springs_off_line(cft *t)
         const double want_y = sim[0]->fy[5] + (cr * ry - cl * ly);
         CFT_CHECK(t, b->fx[5] == want_x, "node 5: fx %.17g, want %.17g", b->fx[5], want_x);
         CFT_CHECK(t, b->fy[5] == want_y, "node 5: fy %.17g, want %.17g", b->fy[5], want_y);
+    }
+    /* the row's ends have one substrate spring each: node 0 its right one, node L - 1 its left */
+    for (c = 0; c < 2; c++) {
+        const cf_sim *b = sim[1];
+        const int n = c ? b->L - 1 : 0; /* its spring: to n - 1 (left) or to n + 1 (right) */
+        const double dx = c ? b->x[n] - b->x[n - 1] : b->x[n + 1] - b->x[n];
+        const double dy = c ? b->y[n] - b->y[n - 1] : b->y[n + 1] - b->y[n];
+        const double len = sqrt(dx * dx + dy * dy), k = (2.0 * (len - 1.0)) / len;
+        const double want = sim[0]->fx[n] + (c ? 0.0 - k * dx : k * dx - 0.0);
+        CFT_CHECK(t, b->fx[n] == want, "end node %d: fx %.17g, want %.17g (one spring)", n,
+                  b->fx[n], want);
     }
     cft_sim_close(&w0);
     cft_sim_close(&w2);
