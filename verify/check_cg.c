@@ -32,20 +32,18 @@ static void test_rejects(cft *t)
               "solver = cg, criterion = force: '%s'", err);
 }
 
-/* A line search that extrapolates twice, on a slope exactly linear in the step: one node of a
- * 2 x 1 film on its adhesion spring alone (the horizontal spring broken by hand), k = 0.1, moved
- * up by 0.01 along the spring, so F(y) = -0.1 (y - 1) and s(t) = s0 (1 - 0.1 t), zero at t = 10.
- * The first trial is t = 1; the secant from 0 and 1 reaches 10 but is capped at 4 times the last
- * trial; the secant from the last two points, 1 and 4, is exact on a linear slope: y = 1 at the
- * third evaluation. Each capped run stops after that many evaluations. */
-static void test_line_search_extrapolates(cft *t)
+/* One node of a 2 x 1 film on its adhesion spring alone (the horizontal spring broken by hand),
+ * stiffness k, at height y0: along the spring F(y) = -k (y - 1) exactly, so a line search's
+ * slope s(t) is linear in t. cg capped at 1, 2 and 3 evaluations must stop with the update limit
+ * at want[0], want[1] and, the third evaluation reaching the root, end (CF_OK) at want[2]. */
+static void check_linear_search(cft *t, const char *what, double k, double y0,
+                                const double want[3])
 {
-    const double y0 = 1.01, f0 = -0.1 * (y0 - 1.0), want[3] = {y0 + f0, y0 + 4.0 * f0, 1.0};
     const int nd = cft_node(2, 0, 1);
     cf_scene s;
     int64_t cap;
     cft_film_scene(&s, 2, 1);
-    s.k = 0.1;
+    s.k = k;
     s.solver = CF_SOLVER_CG;
     s.criterion = CF_CRIT_FORCE;
     s.ftol = 1e-12;
@@ -62,46 +60,31 @@ static void test_line_search_extrapolates(cft *t)
         st = cfi_relax_cg(sim);
         e = sim->y[nd] - want[cap - 1];
         CFT_CHECK(t, st == st_want && e * e < 1e-28,
-                  "extrapolation: after %d evaluations %s at y = %.17g, want %s at %.17g",
-                  (int)cap, cf_status_name(st), sim->y[nd], cf_status_name(st_want),
-                  want[cap - 1]);
+                  "%s: after %d evaluations %s at y = %.17g, want %s at %.17g", what, (int)cap,
+                  cf_status_name(st), sim->y[nd], cf_status_name(st_want), want[cap - 1]);
         cft_sim_close(&w);
     }
 }
 
-/* A bracketed secant kept a tenth of the bracket from its low end: one node on its adhesion
- * spring alone, k = 20, 0.004 above rest, so s(t) = s0 (1 - 20 t), zero at t = 0.05. The first
- * trial, t = 1, overshoots (s = -19 s0); the secant between 0 and 1 is the root, 0.05, but is
- * kept at 0.1 (s = -s0, not accepted); the secant between 0 and 0.1 is 0.05 again, inside
- * [0.01, 0.09]: the root, y = 1, at the third evaluation. */
+/* A line search that extrapolates twice: k = 0.1, 0.01 above rest, s(t) = s0 (1 - 0.1 t), zero
+ * at t = 10. The first trial is t = 1; the secant from 0 and 1 reaches 10 but is capped at 4
+ * times the last trial; the secant from the last two points, 1 and 4, is exact on a linear
+ * slope: the root at the third evaluation. */
+static void test_line_search_extrapolates(cft *t)
+{
+    const double y0 = 1.01, f0 = -0.1 * (y0 - 1.0), want[3] = {y0 + f0, y0 + 4.0 * f0, 1.0};
+    check_linear_search(t, "extrapolation", 0.1, y0, want);
+}
+
+/* A bracketed secant kept a tenth of the bracket from its low end: k = 20, 0.004 above rest,
+ * s(t) = s0 (1 - 20 t), zero at t = 0.05. The first trial, t = 1, overshoots (s = -19 s0); the
+ * secant between 0 and 1 is the root, 0.05, but is kept at 0.1 (s = -s0, not accepted); the
+ * secant between 0 and 0.1 is 0.05 again, inside [0.01, 0.09]: the root at the third
+ * evaluation. */
 static void test_line_search_bracket(cft *t)
 {
     const double y0 = 1.004, f0 = -20.0 * (y0 - 1.0), want[3] = {y0 + f0, y0 + 0.1 * f0, 1.0};
-    const int nd = cft_node(2, 0, 1);
-    cf_scene s;
-    int64_t cap;
-    cft_film_scene(&s, 2, 1);
-    s.k = 20.0;
-    s.solver = CF_SOLVER_CG;
-    s.criterion = CF_CRIT_FORCE;
-    s.ftol = 1e-12;
-    for (cap = 1; cap <= 3; cap++) {
-        cft_sim w;
-        cf_sim *sim;
-        cf_status st, st_want = cap < 3 ? CF_ERR_UPDATE_LIMIT : CF_OK;
-        double e;
-        s.max_updates = cap;
-        sim = cft_sim_open(&w, &s);
-        CFT_REQUIRE(t, sim != NULL, "init");
-        cft_break_by_hand(sim, cft_h_index(2, 0, 1));
-        sim->y[nd] = y0;
-        st = cfi_relax_cg(sim);
-        e = sim->y[nd] - want[cap - 1];
-        CFT_CHECK(t, st == st_want && e * e < 1e-28,
-                  "bracket: after %d evaluations %s at y = %.17g, want %s at %.17g", (int)cap,
-                  cf_status_name(st), sim->y[nd], cf_status_name(st_want), want[cap - 1]);
-        cft_sim_close(&w);
-    }
+    check_linear_search(t, "bracket", 20.0, y0, want);
 }
 
 /* After a restart the line search measures its slopes against the new direction, in x as in
