@@ -36,7 +36,7 @@ static void test_rejects(cft *t)
  * node of a 2 x 1 film on its adhesion spring alone (the horizontal spring broken by hand), 0.05
  * above its rest length, relaxed to ftol 1e-10 in n evaluations; the same relaxation capped at
  * n - 1 evaluations must stop there with the update limit, and its last fmax is the full run's
- * fmax_prev, bit for bit (the runs are the same up to there). */
+ * fmax_prev, bit for bit (the runs are the same up to there). And from the film at rest. */
 static void test_readings(cft *t)
 {
     const int nd = cft_node(2, 0, 1);
@@ -70,6 +70,20 @@ static void test_readings(cft *t)
     CFT_CHECK(t, cft_same_bits(last[0], last[1]),
               "fire: fmax_prev %.17g, but the evaluation before the last had fmax %.17g", last[0],
               last[1]);
+    /* at rest (nothing moved) no update is taken and both readings are the start's fmax, 0 */
+    {
+        cft_sim w;
+        cf_sim *sim = cft_sim_open(&w, &s);
+        CFT_REQUIRE(t, sim != NULL, "init");
+        sim->last_relax.fmax_prev = sim->last_relax.fmax_last = -1.0;
+        st[0] = cfi_relax_fire(sim);
+        CFT_CHECK(t, st[0] == CF_OK && sim->last_relax.updates == 0 &&
+                         sim->last_relax.fmax_prev == 0.0 && sim->last_relax.fmax_last == 0.0,
+                  "fire at rest: %s after %lld updates, fmax_prev %g, fmax_last %g",
+                  cf_status_name(st[0]), (long long)sim->last_relax.updates,
+                  sim->last_relax.fmax_prev, sim->last_relax.fmax_last);
+        cft_sim_close(&w);
+    }
 }
 
 void suite_fire(cft *t)
