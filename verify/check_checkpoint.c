@@ -682,6 +682,154 @@ static void test_sigkill(cft *t)
               seed, killed_by_step);
 }
 
+/* Scene s with key k (0..24, the scene's keys in the order a checkpoint holds them after L, H
+ * and S1) changed to another value; returns the key's name, NULL past the last. */
+static const char *other_key(cf_scene *s, int k)
+{
+    switch (k) {
+    case 0: s->S2 *= 1.0 + 1e-12; return "S2";
+    case 1: s->td += 1; return "td";
+    case 2: s->b *= 1.0 + 1e-12; return "b";
+    case 3: s->r *= 1.0 + 1e-12; return "r";
+    case 4: s->dry_tol *= 2.0; return "dry_tol";
+    case 5: s->dt *= 0.999; return "dt";
+    case 6: s->ftol *= 2.0; return "ftol";
+    case 7: s->criterion = CF_CRIT_STAGNATION_REL; return "criterion";
+    case 8: s->breaks = CF_BREAK_UNTIL_STABLE; return "breaks";
+    case 9: s->adhesion_dries = !s->adhesion_dries; return "adhesion_dries";
+    case 10: s->tension_only = !s->tension_only; return "tension_only";
+    case 11: s->tie_tol *= 2.0; return "tie_tol";
+    case 12: s->vth = 1e-4; return "vth";
+    case 13: s->slip_ky *= 2.0; return "slip_ky";
+    case 14: s->slip_rule = CF_SLIP_COULOMB; return "slip_rule";
+    case 15: s->stop = CF_STOP_FIRST; return "stop";
+    case 16: s->max_steps += 1; return "max_steps";
+    case 17: s->max_updates += 1; return "max_updates";
+    case 18: s->solver = CF_SOLVER_FLOW; return "solver";
+    case 19: s->fixed_updates = 400; return "fixed_updates";
+    case 20: s->dry_schedule = CF_DRY_FRONT; return "dry_schedule";
+    case 21: s->slip_site = CF_SLIP_BOTTOM; return "slip_site";
+    case 22: s->peel_rule = CF_PEEL_SIDE; return "peel_rule";
+    case 23: s->flow_m += 1; return "flow_m";
+    case 24: s->k = 4.0, s->dt = 0.1; return "k";
+    default: return NULL;
+    }
+}
+
+/* A checkpoint restores only into the scene it was saved from: the small film's checkpoint at
+ * T = 3 against the same scene with each key changed in turn (each change a valid scene) is
+ * CF_ERR_CKPT_SCENE, and against the scene itself CF_OK. */
+static void test_rejects_other_scene_keys(cft *t)
+{
+    cf_scene s, other;
+    cft_sim w;
+    size_t n;
+    int k, T;
+    const char *key;
+    cft_small_film(&s);
+    CFT_REQUIRE(t, cft_sim_open(&w, &s) != NULL, "init");
+    for (T = 0; T < 3; T++) CFT_REQUIRE(t, cf_step(w.sim) == CF_OK, "step %d", T + 1);
+    n = save(t, w.sim, ua);
+    cft_sim_close(&w);
+    CFT_REQUIRE(t, n > 0 && restore_into(&s, ua, n) == CF_OK, "the intact checkpoint is rejected");
+    for (k = 0; (other = s, key = other_key(&other, k)) != NULL; k++) {
+        const char *field = 0, *why = 0;
+        cf_status st;
+        CFT_CHECK(t, cf_scene_validate(&other, &field, &why) == CF_OK,
+                  "%s changed: the scene is rejected on %s", key, field ? field : "?");
+        st = restore_into(&other, ua, n);
+        CFT_CHECK(t, st == CF_ERR_CKPT_SCENE, "another %s: %s", key, cf_status_name(st));
+    }
+}
+
+/* A break event naming a spring that does not exist is corrupt, however well sealed: the run
+ * of rejects_resealed (a 6 x 2 film broken by T = 20) saved, its first event's spring set to -1
+ * and to the number of springs, resealed. The events are the 24 bytes each (timestep, spring,
+ * strain, updates) before the crack widths (8 bytes each) and the trailer. */
+static void test_rejects_bad_break_spring(cft *t)
+{
+    cf_scene s;
+    cft_sim w;
+    size_t n, at, i;
+    int springs, widths, breaks, c;
+    cft_film_scene(&s, 6, 2);
+    s.S2 = 0.01;
+    s.fixed_updates = 400;
+    CFT_REQUIRE(t, cft_sim_open(&w, &s) != NULL, "init");
+    for (c = 0; c < 20; c++) CFT_REQUIRE(t, cf_step(w.sim) == CF_OK, "step %d", c + 1);
+    springs = w.sim->springs;
+    widths = w.sim->n_widths;
+    breaks = w.sim->n_breaks;
+    n = save(t, w.sim, ua);
+    cft_sim_close(&w);
+    CFT_REQUIRE(t, breaks > 0 && n > 0, "no breaks by T = 20, or no save");
+    at = n - 8 - 8 * (size_t)widths - 24 * (size_t)breaks + 4; /* event 0's spring */
+    for (c = 0; c < 2; c++) {
+        const uint32_t bad = c ? (uint32_t)springs : 0xffffffffu;
+        memcpy(ub, ua, n);
+        for (i = 0; i < 4; i++) ub[at + i] = (unsigned char)(bad >> (8 * i));
+        reseal(ub, n);
+        CFT_CHECK(t, restore_into(&s, ub, n) == CF_ERR_CKPT_CORRUPT,
+                  "break event with spring %d of %d: not corrupt", c ? springs : -1, springs);
+    }
+    /* the intact bytes resealed are accepted: the edit is refused, not the sealing */
+    memcpy(ub, ua, n);
+    reseal(ub, n);
+    CFT_CHECK(t, restore_into(&s, ub, n) == CF_OK, "the resealed intact checkpoint is rejected");
+}
+
+/* Save the state of scene s after `steps` timesteps from a workspace first filled with byte
+ * `fill`, into a new buffer (*len bytes; NULL when a call fails). */
+static unsigned char *save_after(const cf_scene *s, int steps, int fill, size_t *len)
+{
+    size_t n = 0;
+    unsigned char *mem, *buf = NULL;
+    cf_sim *sim = NULL;
+    int k, ok;
+    *len = 0;
+    if (cf_workspace_bytes(s, &n) != CF_OK || !(mem = malloc(n))) return NULL;
+    memset(mem, fill, n);
+    ok = cf_init(s, mem, n, &sim) == CF_OK;
+    for (k = 0; ok && k < steps; k++) ok = cf_step(sim) == CF_OK;
+    if (ok && cf_checkpoint_bytes(sim, len) == CF_OK && (buf = malloc(*len)) != NULL &&
+        cf_checkpoint_save(sim, buf, *len, NULL) != CF_OK) {
+        free(buf);
+        buf = NULL;
+    }
+    free(mem);
+    return buf;
+}
+
+/* What the workspace held before cf_init shows in nothing after it: the same saves from a
+ * workspace of zero bytes and from one of 0xa5 bytes, for the small film right after cf_init
+ * and after 3 timesteps on a sliding substrate with substrate springs (vth 1e-4, substrate_k
+ * 1). */
+static void test_init_independent_of_workspace(cft *t)
+{
+    int c;
+    for (c = 0; c < 2; c++) {
+        cf_scene s;
+        size_t len[2], i;
+        unsigned char *buf[2];
+        cft_small_film(&s);
+        if (c) {
+            s.vth = 1e-4;
+            s.substrate_k = 1.0;
+        }
+        buf[0] = save_after(&s, c ? 3 : 0, 0x00, &len[0]);
+        buf[1] = save_after(&s, c ? 3 : 0, 0xa5, &len[1]);
+        CFT_CHECK(t, buf[0] && buf[1] && len[0] == len[1],
+                  "%s: saves of %zu and %zu bytes", c ? "slip" : "init", len[0], len[1]);
+        if (buf[0] && buf[1] && len[0] == len[1]) {
+            for (i = 0; i < len[0] && buf[0][i] == buf[1][i]; i++) {}
+            CFT_CHECK(t, i == len[0], "%s: the saves differ first at byte %zu of %zu",
+                      c ? "slip" : "init", i, len[0]);
+        }
+        free(buf[0]);
+        free(buf[1]);
+    }
+}
+
 void suite_checkpoint(cft *t)
 {
     cft_run(t, "checkpoint/roundtrip", CFT_QUICK, test_roundtrip);
@@ -689,7 +837,11 @@ void suite_checkpoint(cft *t)
     cft_run(t, "checkpoint/roundtrip_more", CFT_FULL, test_roundtrip_more);
     cft_run(t, "checkpoint/rejects", CFT_QUICK, test_rejects);
     cft_run(t, "checkpoint/rejects_resealed", CFT_QUICK, test_rejects_resealed);
+    cft_run(t, "checkpoint/rejects_bad_break_spring", CFT_QUICK, test_rejects_bad_break_spring);
+    cft_run(t, "checkpoint/rejects_other_scene_keys", CFT_QUICK, test_rejects_other_scene_keys);
     cft_run(t, "checkpoint/tripwire", CFT_QUICK, test_tripwire);
+    cft_run(t, "checkpoint/init_independent_of_workspace", CFT_QUICK,
+            test_init_independent_of_workspace);
     cft_run(t, "checkpoint/cli_rejects", CFT_QUICK, test_cli_rejects);
     cft_run(t, "checkpoint/resume_snapshots", CFT_QUICK, test_resume_snapshots);
     cft_run(t, "checkpoint/sigkill", CFT_FULL, test_sigkill);

@@ -955,6 +955,80 @@ static void test_flow2_stops_inside_a_step(cft *t)
     }
 }
 
+/* A relaxation that has nothing to do still leaves its readings: the small film as built (every
+ * spring at rest, no force) relaxed by flow and flow2, with the force criterion and with
+ * stagnation, takes no update, and fmax_prev and fmax_last are both the starting fmax, 0. */
+static void test_flow_readings_at_rest(cft *t)
+{
+    static const cf_solver solvers[] = {CF_SOLVER_FLOW, CF_SOLVER_FLOW2};
+    static const cf_criterion crits[] = {CF_CRIT_FORCE, CF_CRIT_STAGNATION};
+    int a, c;
+    for (a = 0; a < 2; a++)
+        for (c = 0; c < 2; c++) {
+            cf_scene s;
+            cft_sim w;
+            cf_sim *sim;
+            cf_status st;
+            cft_small_film(&s);
+            s.solver = solvers[a];
+            s.criterion = crits[c];
+            sim = cft_sim_open(&w, &s);
+            CFT_REQUIRE(t, sim != NULL, "init");
+            sim->last_relax.fmax_prev = sim->last_relax.fmax_last = -1.0;
+            st = cfi_relax(sim);
+            CFT_CHECK(t, st == CF_OK && sim->last_relax.updates == 0 &&
+                             sim->last_relax.fmax_prev == 0.0 && sim->last_relax.fmax_last == 0.0,
+                      "%s, %s: %s after %lld updates, fmax_prev %g, fmax_last %g",
+                      a ? "flow2" : "flow", c ? "stagnation" : "force", cf_status_name(st),
+                      (long long)sim->last_relax.updates, sim->last_relax.fmax_prev,
+                      sim->last_relax.fmax_last);
+            cft_sim_close(&w);
+        }
+}
+
+/* flow2 with the gate on the bottom row (vth 0.01), from a perturbed 6 x 2 film (each sample
+ * node moved by up to 0.3, natural lengths 0.8-1.2, seed 2618), ends where the paper's scheme
+ * ends, within 2e-4 (measured 7e-5). In this state the node holding the max force at the start
+ * of a step switches between pinned and sliding and no longer holds it at the step's end: only
+ * the start check of gate_switch sees that switch (a flow2 that misses it ends 4.1e-4 away). */
+static void test_flow2_switch_at_start(cft *t)
+{
+    cft_sim w[2];
+    cf_status st[2];
+    int64_t n[2];
+    int k, i;
+    for (k = 0; k < 2; k++) {
+        cf_scene s;
+        cf_sim *sim;
+        uint64_t seed = 2618;
+        cft_film_scene(&s, 6, 2);
+        s.solver = k ? CF_SOLVER_PAPER : CF_SOLVER_FLOW2;
+        s.flow_m = 2000;
+        s.ftol = 1e-7;
+        s.max_updates = 5000000;
+        s.vth = 0.01;
+        s.slip_site = CF_SLIP_BOTTOM;
+        sim = cft_sim_open(&w[k], &s);
+        CFT_REQUIRE(t, sim != NULL, "init");
+        for (i = sim->L; i < sim->nodes; i++) {
+            sim->x[i] += 0.3 * (2.0 * cft_lcg_uniform(&seed) - 1.0);
+            sim->y[i] += 0.3 * (2.0 * cft_lcg_uniform(&seed) - 1.0);
+        }
+        for (i = 0; i < sim->springs; i++) sim->l0[i] = 0.8 + 0.4 * cft_lcg_uniform(&seed);
+        st[k] = cfi_relax(sim);
+        n[k] = sim->last_relax.updates;
+    }
+    {
+        const double dx = cft_max_dx(w[0].sim, w[1].sim);
+        CFT_CHECK(t, st[0] == CF_OK && st[1] == CF_OK && dx < 2e-4,
+                  "flow2 %s after %lld evaluations, %g from the paper's end (%s, %lld updates), "
+                  "want < 2e-4", cf_status_name(st[0]), (long long)n[0], dx,
+                  cf_status_name(st[1]), (long long)n[1]);
+    }
+    cft_sim_close(&w[0]);
+    cft_sim_close(&w[1]);
+}
+
 void suite_flow(cft *t)
 {
     cft_run(t, "flow/m1_is_paper_bit_for_bit", CFT_QUICK, test_m1_is_paper);
@@ -968,10 +1042,12 @@ void suite_flow(cft *t)
     cft_run(t, "flow/flow2_second_order", CFT_QUICK, test_flow2_second_order);
     cft_run(t, "flow/flow2_golden_small_history", CFT_FULL, test_flow2_golden_small);
     cft_run(t, "flow/readings", CFT_QUICK, test_flow_readings);
+    cft_run(t, "flow/readings_at_rest", CFT_QUICK, test_flow_readings_at_rest);
     cft_run(t, "flow/readings_dried", CFT_FULL, test_flow_readings_dried);
     cft_run(t, "flow/relaxation_end", CFT_QUICK, test_flow_relaxation_end);
     cft_run(t, "flow/readings_bounds", CFT_QUICK, test_flow_readings_bounds);
     cft_run(t, "flow/flow2_gate_stop", CFT_QUICK, test_flow2_gate_stop);
+    cft_run(t, "flow/flow2_switch_at_start", CFT_QUICK, test_flow2_switch_at_start);
     cft_run(t, "flow/update_cap", CFT_QUICK, test_flow_update_cap);
     cft_run(t, "flow/flow2_gate_fixed_updates", CFT_QUICK, test_flow2_gate_fixed_updates);
     cft_run(t, "flow/flow2_cap_at_going_back", CFT_QUICK, test_flow2_cap_at_going_back);
