@@ -887,6 +887,61 @@ static void test_flow2_cap_at_going_back(cft *t)
               (long long)other, (long long)full);
 }
 
+/* A seeded state relaxed by flow2 and by the paper's scheme (every sample node moved by up to
+ * 0.3 in x and y, every natural length drawn from [0.8, 1.2]; slip on the bottom row when vth >
+ * 0): flow2 must end within bound of the paper's end. */
+typedef struct perturbed_case {
+    const char *what;
+    int L, H, m;
+    double vth;
+    uint64_t seed;
+    double bound;
+} perturbed_case;
+
+static void check_perturbed_against_paper(cft *t, const perturbed_case *pc)
+{
+    cft_sim w[2];
+    cf_status st[2];
+    int64_t n[2];
+    int k, i;
+    for (k = 0; k < 2; k++) {
+        cf_scene s;
+        cf_sim *sim;
+        uint64_t seed = pc->seed;
+        cft_film_scene(&s, pc->L, pc->H);
+        s.solver = k ? CF_SOLVER_PAPER : CF_SOLVER_FLOW2;
+        s.flow_m = pc->m;
+        s.ftol = 1e-7;
+        s.max_updates = 5000000;
+        if (pc->vth > 0.0) {
+            s.vth = pc->vth;
+            s.slip_site = CF_SLIP_BOTTOM;
+        }
+        sim = cft_sim_open(&w[k], &s);
+        CFT_REQUIRE(t, sim != NULL, "%s: init", pc->what);
+        for (i = sim->L; i < sim->nodes; i++) {
+            sim->x[i] += 0.3 * (2.0 * cft_lcg_uniform(&seed) - 1.0);
+            sim->y[i] += 0.3 * (2.0 * cft_lcg_uniform(&seed) - 1.0);
+        }
+        for (i = 0; i < sim->springs; i++) sim->l0[i] = 0.8 + 0.4 * cft_lcg_uniform(&seed);
+        st[k] = cfi_relax(sim);
+        n[k] = sim->last_relax.updates;
+    }
+    {
+        const double dx = cft_max_dx(w[0].sim, w[1].sim);
+        CFT_CHECK(t, st[0] == CF_OK && st[1] == CF_OK && dx < pc->bound,
+                  "%s: flow2 %s after %lld evaluations, %g from the paper's end (%s, %lld "
+                  "updates), want < %g", pc->what, cf_status_name(st[0]), (long long)n[0], dx,
+                  cf_status_name(st[1]), (long long)n[1], pc->bound);
+        if (t->verbose)
+            printf("    %s: flow2 %lld evaluations, paper %lld updates, dx %.3g\n", pc->what,
+                   (long long)n[0], (long long)n[1], dx);
+    }
+    cft_sim_close(&w[0]);
+    cft_sim_close(&w[1]);
+}
+
+
 /* Where the paper's stagnation stop may lie inside a long step of flow2, three cases from
  * seeded states (every sample node moved by up to 0.3 in x and y, every natural length drawn
  * from [0.8, 1.2]; relax_flow.c): fmax changing direction between two steps, so that the paper's
@@ -899,60 +954,14 @@ static void test_flow2_cap_at_going_back(cft *t)
  * matters most. */
 static void test_flow2_stops_inside_a_step(cft *t)
 {
-    static const struct {
-        const char *what;
-        int L, H, m;
-        double vth;
-        uint64_t seed;
-        double bound; /* measured: 2.3e-6, 2.1e-4, 1.1e-5 */
-    } cases[] = {
+    /* bounds against the measured 2.3e-6, 2.1e-4, 1.1e-5 */
+    static const perturbed_case cases[] = {
         {"fmax changes direction", 4, 2, 200, 0.0, 2901, 1e-5},
         {"switch with the max force at the end only", 6, 2, 2000, 0.01, 442, 1e-3},
         {"switch seen at the end only", 6, 2, 2000, 0.01, 691, 1e-4},
     };
     size_t c;
-    for (c = 0; c < sizeof cases / sizeof cases[0]; c++) {
-        cft_sim w[2];
-        cf_status st[2];
-        int64_t n[2];
-        int k, i;
-        for (k = 0; k < 2; k++) {
-            cf_scene s;
-            cf_sim *sim;
-            uint64_t seed = cases[c].seed;
-            cft_film_scene(&s, cases[c].L, cases[c].H);
-            s.solver = k ? CF_SOLVER_PAPER : CF_SOLVER_FLOW2;
-            s.flow_m = cases[c].m;
-            s.ftol = 1e-7;
-            s.max_updates = 5000000;
-            if (cases[c].vth > 0.0) {
-                s.vth = cases[c].vth;
-                s.slip_site = CF_SLIP_BOTTOM;
-            }
-            sim = cft_sim_open(&w[k], &s);
-            CFT_REQUIRE(t, sim != NULL, "%s: init", cases[c].what);
-            for (i = sim->L; i < sim->nodes; i++) {
-                sim->x[i] += 0.3 * (2.0 * cft_lcg_uniform(&seed) - 1.0);
-                sim->y[i] += 0.3 * (2.0 * cft_lcg_uniform(&seed) - 1.0);
-            }
-            for (i = 0; i < sim->springs; i++) sim->l0[i] = 0.8 + 0.4 * cft_lcg_uniform(&seed);
-            st[k] = cfi_relax(sim);
-            n[k] = sim->last_relax.updates;
-        }
-        {
-            const double dx = cft_max_dx(w[0].sim, w[1].sim);
-            CFT_CHECK(t, st[0] == CF_OK && st[1] == CF_OK && dx < cases[c].bound,
-                      "%s: flow2 %s after %lld evaluations, %g from the paper's end (%s, %lld "
-                      "updates), want < %g", cases[c].what, cf_status_name(st[0]),
-                      (long long)n[0], dx, cf_status_name(st[1]), (long long)n[1],
-                      cases[c].bound);
-            if (t->verbose)
-                printf("    %s: flow2 %lld evaluations, paper %lld updates, dx %.3g\n",
-                       cases[c].what, (long long)n[0], (long long)n[1], dx);
-        }
-        cft_sim_close(&w[0]);
-        cft_sim_close(&w[1]);
-    }
+    for (c = 0; c < sizeof cases / sizeof cases[0]; c++) check_perturbed_against_paper(t, &cases[c]);
 }
 
 /* A relaxation that has nothing to do still leaves its readings: the small film as built (every
@@ -993,40 +1002,9 @@ static void test_flow_readings_at_rest(cft *t)
  * the start check of gate_switch sees that switch (a flow2 that misses it ends 4.1e-4 away). */
 static void test_flow2_switch_at_start(cft *t)
 {
-    cft_sim w[2];
-    cf_status st[2];
-    int64_t n[2];
-    int k, i;
-    for (k = 0; k < 2; k++) {
-        cf_scene s;
-        cf_sim *sim;
-        uint64_t seed = 2618;
-        cft_film_scene(&s, 6, 2);
-        s.solver = k ? CF_SOLVER_PAPER : CF_SOLVER_FLOW2;
-        s.flow_m = 2000;
-        s.ftol = 1e-7;
-        s.max_updates = 5000000;
-        s.vth = 0.01;
-        s.slip_site = CF_SLIP_BOTTOM;
-        sim = cft_sim_open(&w[k], &s);
-        CFT_REQUIRE(t, sim != NULL, "init");
-        for (i = sim->L; i < sim->nodes; i++) {
-            sim->x[i] += 0.3 * (2.0 * cft_lcg_uniform(&seed) - 1.0);
-            sim->y[i] += 0.3 * (2.0 * cft_lcg_uniform(&seed) - 1.0);
-        }
-        for (i = 0; i < sim->springs; i++) sim->l0[i] = 0.8 + 0.4 * cft_lcg_uniform(&seed);
-        st[k] = cfi_relax(sim);
-        n[k] = sim->last_relax.updates;
-    }
-    {
-        const double dx = cft_max_dx(w[0].sim, w[1].sim);
-        CFT_CHECK(t, st[0] == CF_OK && st[1] == CF_OK && dx < 2e-4,
-                  "flow2 %s after %lld evaluations, %g from the paper's end (%s, %lld updates), "
-                  "want < 2e-4", cf_status_name(st[0]), (long long)n[0], dx,
-                  cf_status_name(st[1]), (long long)n[1]);
-    }
-    cft_sim_close(&w[0]);
-    cft_sim_close(&w[1]);
+    static const perturbed_case at_start = {"switch seen at the start only", 6, 2, 2000, 0.01,
+                                            2618, 2e-4};
+    check_perturbed_against_paper(t, &at_start);
 }
 
 void suite_flow(cft *t)

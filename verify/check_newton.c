@@ -442,6 +442,29 @@ static void test_newton_rejected_step(cft *t)
     cft_sim_close(&r);
 }
 
+/* An L x H film with every natural length l0, relaxed by newton (criterion force) to ftol: the
+ * prestressed state the noise-floor tests move a node of. NULL (the failure reported) when it
+ * cannot be built or relaxed; r is closed then. */
+static cf_sim *prestressed_film(cft *t, cft_sim *r, int L, int H, double l0, double ftol)
+{
+    cf_scene s;
+    cf_sim *sim;
+    int i;
+    cft_film_scene(&s, L, H);
+    s.solver = CF_SOLVER_NEWTON;
+    s.criterion = CF_CRIT_FORCE;
+    s.ftol = ftol;
+    s.max_updates = 1000;
+    if (!(sim = cft_sim_open(r, &s))) return NULL;
+    for (i = 0; i < sim->springs; i++) sim->l0[i] = l0;
+    if (cfi_relax(sim) != CF_OK) {
+        cft_fail(t, __FILE__, __LINE__, "relaxation to %g", ftol);
+        cft_sim_close(r);
+        return NULL;
+    }
+    return sim;
+}
+
 /* Steps below the rounding of the energy (relax_newton.c: pred <= NOISE E, judged on the sum of
  * squared forces instead). An 8 x 2 film with every natural length 0.8, relaxed to ftol 1e-12,
  * holds E = 3.1e-4 (NOISE E = 3e-17); its last node moved by 1e-9, the forces are about 1e-9
@@ -452,20 +475,11 @@ static void test_newton_rejected_step(cft *t)
  * grows. */
 static void test_newton_noise_floor(cft *t)
 {
-    cf_scene s;
     cft_sim r;
     cf_sim *sim;
     cf_status st;
     double e;
-    int i;
-    cft_film_scene(&s, 8, 2);
-    s.solver = CF_SOLVER_NEWTON;
-    s.criterion = CF_CRIT_FORCE;
-    s.ftol = 1e-12;
-    s.max_updates = 1000;
-    CFT_REQUIRE(t, (sim = cft_sim_open(&r, &s)) != NULL, "init");
-    for (i = 0; i < sim->springs; i++) sim->l0[i] = 0.8;
-    CFT_REQUIRE(t, cfi_relax(sim) == CF_OK, "relaxation to 1e-12");
+    CFT_REQUIRE(t, (sim = prestressed_film(t, &r, 8, 2, 0.8, 1e-12)) != NULL, "8 x 2 film");
     e = cft_energy(sim);
     CFT_REQUIRE(t, e > 1e-4, "energy %g: too small for the test", e);
     sim->sc.ftol = 1e-14;
@@ -491,20 +505,11 @@ static void test_newton_noise_floor_high_energy(cft *t)
     static const double moves[] = {1e-8, 3e-8, 1e-7, 3e-7, 1e-6};
     size_t c;
     for (c = 0; c < sizeof moves / sizeof moves[0]; c++) {
-        cf_scene s;
         cft_sim r;
         cf_sim *sim;
         cf_status st;
         double e;
-        int i;
-        cft_film_scene(&s, 40, 8);
-        s.solver = CF_SOLVER_NEWTON;
-        s.criterion = CF_CRIT_FORCE;
-        s.ftol = 1e-8;
-        s.max_updates = 1000;
-        CFT_REQUIRE(t, (sim = cft_sim_open(&r, &s)) != NULL, "init");
-        for (i = 0; i < sim->springs; i++) sim->l0[i] = 0.3;
-        CFT_REQUIRE(t, cfi_relax(sim) == CF_OK, "relaxation to 1e-8");
+        CFT_REQUIRE(t, (sim = prestressed_film(t, &r, 40, 8, 0.3, 1e-8)) != NULL, "40 x 8 film");
         e = cft_energy(sim);
         sim->x[sim->nodes - 1] += moves[c];
         st = cfi_relax(sim);
