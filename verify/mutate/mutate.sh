@@ -18,16 +18,17 @@
 # always uses the coverage map, 0 never, auto (default) when more than 16 mutants are to run or
 # the map is made already. Statuses:
 #   killed       a golden differs, the CLI fails on it, or a quick test fails or crashes
-#   timeout      a golden took more CPU than MUTATE_TIMEOUT_FACTOR (3) x its unmutated CPU + 10 s,
-#                or the quick tests more than that factor x the quick tier's CPU + 10 s: counted
-#                as killed (the suite would not pass in CI time)
+#   timeout      a golden or a quick test took more CPU than MUTATE_TIMEOUT_FACTOR (3) x its
+#                unmutated CPU + 10 s: counted as killed, as mutation tools count a hang (the
+#                report gives the rate with the timeouts counted as survivors too)
 #   equivalent   every recompiled object is byte-identical to the unmutated one (no output can
 #                differ), or the mutant is argued equivalent in docs/verification.md
 #                ("Equivalent mutants": a line starting with - `ID`)
 #   survived     everything passed, or no stage executes the line ("not covered")
 #   stillborn    does not compile (not counted)
 # The report ends with "killed: N%" = (killed + timeout) / (killed + timeout + survived), with
-# its 95% Wilson interval while only a sample of the mutants has run.
+# its 95% Wilson interval while only a sample of the mutants has run, and the rate were every
+# timeout a survivor.
 set -u
 
 result_file() { printf '%s/results/%s\n' "$out" "$(printf '%s' "$1" | tr '/' '_')"; }
@@ -151,63 +152,22 @@ stages_of() {
 }
 
 # run_stages: run $w/stages against the mutant in $t, first failure wins; sets status and
-# detail (both empty when every stage passed). A test over its own limit (factor x its CPU +
-# 10 s) is put aside and run again after the others with what is left of the quick tier's
-# limit, factor x its CPU + 10 s, less the CPU of the other tests (as run, or as measured when
-# not run): the verdict is the one of the whole tier under that limit, never a stricter one.
+# detail (both empty when every stage passed). Each stage has its own CPU limit, factor x its
+# unmutated CPU + 10 s: a stage over it is a timeout.
 run_stages() {
-    : >"$w/deferred"
-    spent=0 partial=0
     nrun=0
-    # the tier's limit less the CPU of the tests this mutant does not run (they run as unmutated)
-    room=$(awk -v f="$factor" 'NR == FNR { run[$2] = 1; next }
-        $1 == "quick" { q = $4 } $1 == "test" && !($2 in run) { u += $4 }
-        END { printf "%.2f", f * q + 10 - u }' "$w/stages" "$out/baseline")
     while read -r kind name secs bcpu; do
         nrun=$((nrun + 1))
         lim=$(limit_of "$secs" "$bcpu")
-        child_cpu; c0=$cpu
         case $kind in
             golden) golden_stage "$t" "$name" "$lim" "$w/stage.log" ;;
             *) (cd "$t" && stage "$lim" "$w/stage.log" build/cftest --tier quick --test "$name") ;;
         esac
         rc=$?
-        child_cpu
-        case $kind.$rc in
-            *.0) [ "$kind" = test ] && spent=$(awk -v s="$spent" -v a="$c0" -v b="$cpu" 'BEGIN { print s + b - a }')
-                 continue ;;
-            test.2) echo "$kind $name $secs $bcpu" >>"$w/deferred"
-                # what the tests put aside took before their stop is a floor of their CPU: once
-                # it and the passed tests' fill the tier's limit, the tier is over it for sure
-                partial=$(awk -v s="$partial" -v a="$c0" -v b="$cpu" 'BEGIN { print s + b - a }')
-                if awk -v p="$partial" -v s="$spent" -v r="$room" 'BEGIN { exit !(p + s > r) }'; then
-                    status=timeout detail="quick tier over its limit (the tests put aside took ${partial} s of CPU before their stop)"
-                    return
-                fi
-                continue ;;
-        esac
+        [ $rc -eq 0 ] && continue
         stage_verdict "$kind" "$name" "$rc" "$lim"
         return
     done <"$w/stages"
-    [ -s "$w/deferred" ] || return
-    # the quick tier's limit, less the CPU of the tests not put aside
-    budget=$(awk -v r="$room" -v s="$spent" 'BEGIN { printf "%.2f", r - s }')
-    wall=$(awk -v f="$factor" '$1 == "quick" { printf "%d", 10 * (f * $3 + 10) }' "$out/baseline")
-    while read -r kind name secs bcpu; do
-        lim=$(awk -v b="$budget" -v w="$wall" 'BEGIN { printf "%d %d", b < 1 ? 1 : b + 0.999, w }')
-        child_cpu; c0=$cpu
-        (cd "$t" && stage "$lim" "$w/stage.log" build/cftest --tier quick --test "$name")
-        rc=$?
-        child_cpu
-        if [ $rc -eq 0 ]; then
-            budget=$(awk -v s="$budget" -v a="$c0" -v b="$cpu" 'BEGIN { printf "%.2f", s - (b - a) }')
-            awk -v b="$budget" 'BEGIN { exit !(b > 0) }' && continue
-            rc=2
-        fi
-        stage_verdict "$kind" "$name" "$rc" "$lim"
-        [ $rc -eq 2 ] && detail="quick tier over its limit (test $name over ${lim% *} s of CPU left)"
-        return
-    done <"$w/deferred"
 }
 
 # stage_verdict KIND NAME RC LIMIT: status and detail of a stage that did not pass.
@@ -314,12 +274,13 @@ report() {
             k = n["killed"] + n["timeout"]; d = k + n["survived"]
             if (d == 0) { print "killed: n/a (no mutant run)"; exit }
             ran = NR - n["notrun"]
-            if (ran == nall) { printf "killed: %.1f%% (every mutant)\n", 100 * k / d; exit }
+            strict = sprintf("%.1f%% with the %d timeouts as survivors", 100 * n["killed"] / d, n["timeout"])
+            if (ran == nall) { printf "killed: %.1f%% (every mutant; %s)\n", 100 * k / d, strict; exit }
             # a uniform sample of the mutants: the rate with its 95% Wilson score interval
             z = 1.96; p = k / d; den = 1 + z * z / d
             mid = (p + z * z / (2 * d)) / den; half = z * sqrt(p * (1 - p) / d + z * z / (4 * d * d)) / den
-            printf "killed: %.1f%% of a sample (%d of %d mutants run, %d counted; 95%% interval %.1f-%.1f%%)\n",
-                100 * p, ran, nall, d, 100 * (mid - half), 100 * (mid + half)
+            printf "killed: %.1f%% of a sample (%d of %d mutants run, %d counted; 95%% interval %.1f-%.1f%%; %s)\n",
+                100 * p, ran, nall, d, 100 * (mid - half), 100 * (mid + half), strict
         }' "$out/report.txt"
 }
 
