@@ -887,6 +887,54 @@ static void test_flow2_cap_at_going_back(cft *t)
               (long long)other, (long long)full);
 }
 
+/* What flow2's count of updates counts: force evaluations, two for a second-order step (its
+ * predictor and its end) and one for a single update or for going back to a step's start.
+ * fixed_updates = 10 at flow_m = 100 is the schedule 1, 2, 3, 2, 1, 1 paper updates (doubling,
+ * then never past half of what is left): one single update, three second-order steps, two
+ * single updates, 9 evaluations. Going back: on the gate film (ftol 1e-7) the long step from
+ * evaluation 297 ends at 299, where flow2 goes back (test_flow2_cap_at_going_back); going back is
+ * evaluation 300, and the state there is the state at 297, the step's start. A cap stops a
+ * relaxation before an evaluation that would pass it, so a cap of 297 and one of 300 must end
+ * in the same positions, a cap of 299 in others (the long step's end). */
+static void test_flow2_counts_evaluations(cft *t)
+{
+    static const int64_t caps[3] = {297, 299, 300};
+    cf_scene s;
+    cft_sim w;
+    cf_sim *sim;
+    cf_status st;
+    double px[9], py[9];
+    int i, n, same[3];
+    cft_small_film(&s);
+    s.solver = CF_SOLVER_FLOW2;
+    s.flow_m = 100;
+    s.fixed_updates = 10;
+    CFT_CHECK(t, cft_t1_updates(&s, &st, &(cf_relax_record){0}) == 9 && st == CF_OK,
+              "fixed_updates 10 at flow_m 100: not 9 evaluations (%s)", cf_status_name(st));
+    for (i = 0; i < 3; i++) {
+        sim = gate_switch_film(&w, &s, CF_SLIP_GATE);
+        CFT_REQUIRE(t, sim != NULL && sim->nodes <= 9, "init");
+        sim->sc.ftol = 1e-7;
+        sim->sc.max_updates = caps[i];
+        st = cfi_relax(sim);
+        CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT && sim->last_relax.updates <= caps[i],
+                  "cap %lld: %s after %lld evaluations", (long long)caps[i], cf_status_name(st),
+                  (long long)sim->last_relax.updates);
+        same[i] = 1;
+        for (n = 0; n < sim->nodes; n++) {
+            if (i == 0) {
+                px[n] = sim->x[n];
+                py[n] = sim->y[n];
+            } else if (sim->x[n] != px[n] || sim->y[n] != py[n])
+                same[i] = 0;
+        }
+        cft_sim_close(&w);
+    }
+    CFT_CHECK(t, !same[1], "cap 299 ends where cap 297 does: the long step did not end at 299");
+    CFT_CHECK(t, same[2], "cap 300 does not end at the long step's start (going back is not "
+                          "evaluation 300)");
+}
+
 /* A seeded state relaxed by flow2 and by the paper's scheme (every sample node moved by up to
  * 0.3 in x and y, every natural length drawn from [0.8, 1.2]; slip on the bottom row when vth >
  * 0): flow2 must end within bound of the paper's end. */
@@ -1029,6 +1077,7 @@ void suite_flow(cft *t)
     cft_run(t, "flow/update_cap", CFT_QUICK, test_flow_update_cap);
     cft_run(t, "flow/flow2_gate_fixed_updates", CFT_QUICK, test_flow2_gate_fixed_updates);
     cft_run(t, "flow/flow2_cap_at_going_back", CFT_QUICK, test_flow2_cap_at_going_back);
+    cft_run(t, "flow/flow2_counts_evaluations", CFT_QUICK, test_flow2_counts_evaluations);
     cft_run(t, "flow/flow2_stops_inside_a_step", CFT_QUICK, test_flow2_stops_inside_a_step);
     cft_run(t, "flow/nan_is_an_error", CFT_QUICK, test_flow_nan);
 }
