@@ -830,6 +830,37 @@ static void test_init_independent_of_workspace(cft *t)
     }
 }
 
+/* An error is final, and so it is after a restore: the small film capped at 6/10 of its first
+ * timestep's updates fails there with CF_ERR_UPDATE_LIMIT; its save, restored elsewhere, must
+ * save to the same bytes (the error is one of the saved fields) and step to that error again. */
+static void test_error_restored(cft *t)
+{
+    cf_scene s;
+    cft_sim a, b;
+    cf_status st;
+    size_t n, m;
+    int64_t full;
+    cft_small_film(&s);
+    CFT_REQUIRE(t, cft_sim_open(&a, &s) && cf_step(a.sim) == CF_OK, "uncapped first timestep");
+    full = a.sim->updates;
+    cft_sim_close(&a);
+    s.max_updates = full * 6 / 10;
+    CFT_REQUIRE(t, cft_sim_open(&a, &s), "init");
+    st = cf_step(a.sim);
+    CFT_REQUIRE(t, st == CF_ERR_UPDATE_LIMIT, "capped at %lld of %lld updates: %s",
+                (long long)s.max_updates, (long long)full, cf_status_name(st));
+    n = save(t, a.sim, ua);
+    cft_sim_close(&a);
+    CFT_REQUIRE(t, n > 0 && cft_sim_open(&b, &s), "save and init");
+    CFT_REQUIRE(t, cf_checkpoint_restore(b.sim, ua, n) == CF_OK, "restore");
+    m = save(t, b.sim, ub);
+    CFT_CHECK(t, m == n && memcmp(ua, ub, n) == 0, "the restored failed run saves to other bytes");
+    st = cf_step(b.sim);
+    CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT, "the restored failed run steps to %s",
+              cf_status_name(st));
+    cft_sim_close(&b);
+}
+
 void suite_checkpoint(cft *t)
 {
     cft_run(t, "checkpoint/roundtrip", CFT_QUICK, test_roundtrip);
@@ -840,6 +871,7 @@ void suite_checkpoint(cft *t)
     cft_run(t, "checkpoint/rejects_bad_break_spring", CFT_QUICK, test_rejects_bad_break_spring);
     cft_run(t, "checkpoint/rejects_other_scene_keys", CFT_QUICK, test_rejects_other_scene_keys);
     cft_run(t, "checkpoint/tripwire", CFT_QUICK, test_tripwire);
+    cft_run(t, "checkpoint/error_restored", CFT_QUICK, test_error_restored);
     cft_run(t, "checkpoint/init_independent_of_workspace", CFT_QUICK,
             test_init_independent_of_workspace);
     cft_run(t, "checkpoint/cli_rejects", CFT_QUICK, test_cli_rejects);
