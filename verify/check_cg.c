@@ -341,6 +341,45 @@ static void test_line_search_fails(cft *t)
               "chains 1e-13: evaluation 21 not at x20 + %g F20 (off by %g)", tmax, worst21);
 }
 
+/* The step cap: no node moves by more than DMAX = 0.1 in one line search. The 4 x 2 film at
+ * rest with its top-right node pulled 0.5 to the right: the force there is about (-0.55,
+ * -0.11), the largest component of the film's (its left neighbour's is +0.5), so the first
+ * trial step from t = 1 is cut to 0.1 / 0.55 and moves that node by exactly 0.1 in x and every
+ * other coordinate by less. One evaluation (max_updates = 1) is that trial point. */
+static void test_step_cap(cft *t)
+{
+    cf_scene s;
+    cft_sim w;
+    cf_sim *sim;
+    cf_status st;
+    double x0[15], y0[15], dmax = 0.0, dcorner;
+    int n, corner;
+    cft_film_scene(&s, 4, 2);
+    s.solver = CF_SOLVER_CG;
+    s.criterion = CF_CRIT_FORCE;
+    s.ftol = 1e-9;
+    s.max_updates = 1;
+    sim = cft_sim_open(&w, &s);
+    CFT_REQUIRE(t, sim != NULL && sim->nodes <= 15, "init");
+    corner = cft_node(4, 3, 2);
+    sim->x[corner] += 0.5;
+    for (n = 0; n < sim->nodes; n++) {
+        x0[n] = sim->x[n];
+        y0[n] = sim->y[n];
+    }
+    st = cfi_relax(sim);
+    CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT, "one evaluation: %s", cf_status_name(st));
+    for (n = 0; n < sim->nodes; n++) {
+        const double u = fabs(sim->x[n] - x0[n]), v = fabs(sim->y[n] - y0[n]);
+        if (n != corner) dmax = u > dmax ? u : v > dmax ? v : dmax;
+    }
+    dcorner = fabs(sim->x[corner] - x0[corner]);
+    CFT_CHECK(t, fabs(dcorner - 0.1) < 1e-12, "the pulled node moved %.17g in x, not 0.1", dcorner);
+    CFT_CHECK(t, dmax < dcorner && fabs(sim->y[corner] - y0[corner]) < dcorner,
+              "another coordinate moved %.17g (the pulled node's x %.17g)", dmax, dcorner);
+    cft_sim_close(&w);
+}
+
 void suite_cg(cft *t)
 {
     cft_run(t, "cg/rejects", CFT_QUICK, test_rejects);
@@ -353,4 +392,5 @@ void suite_cg(cft *t)
     cft_run(t, "cg/line_search_steps", CFT_QUICK, test_line_search_steps);
     cft_run(t, "cg/restart_uphill", CFT_QUICK, test_restart_uphill);
     cft_run(t, "cg/line_search_fails", CFT_QUICK, test_line_search_fails);
+    cft_run(t, "cg/step_cap", CFT_QUICK, test_step_cap);
 }
