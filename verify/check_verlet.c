@@ -8,6 +8,7 @@
  * c = (k (len - l)) / len, f = c d (the force on the lower-index end a); per sample node
  * g = ((right - left) + up) - down, a missing spring contributing +0.0. A different order or
  * formula is caught by the bit comparison; a wrong formula also by the order-free checks. */
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -373,6 +374,36 @@ static void test_many_updates(cft *t)
     check_updates(t, 80, 12, 0.005, 5, 555);
 }
 
+/* The forces on the substrate nodes with slip on the substrate, by hand, into fx[0..L-1], fy:
+ * node i feels its adhesion spring's force on end a and the vertical hold -ky y (ky = slip_ky
+ * k, k = 1 here); horizontally it is pinned while |Fx| <= vth (gate: otherwise the full Fx;
+ * Coulomb: Fx - sign(Fx) vth). Counts the pinned and moving nodes; returns the max f2. */
+static double hand_substrate_forces(const cf_sim *sim, double *fx, double *fy, int *pinned,
+                                    int *moving)
+{
+    const int L = sim->L, H = sim->H;
+    const double vth = sim->sc.vth, ky = sim->sc.slip_ky;
+    double fmax2 = 0.0;
+    int i;
+    for (i = 0; i < L; i++) {
+        const int s = cft_v_index(L, H, i, 0);
+        double ax, ay, gx, f2;
+        spring_force(sim->x[i], sim->y[i], sim->x[i + L], sim->y[i + L], sim->k[s], sim->l0[s],
+                     &ax, &ay);
+        gx = ax;
+        if (fabs(gx) <= vth) { gx = 0.0; ++*pinned; }
+        else {
+            ++*moving;
+            if (sim->sc.slip_rule == CF_SLIP_COULOMB) gx = gx > 0.0 ? gx - vth : gx + vth;
+        }
+        fx[i] = gx;
+        fy[i] = ay - ky * sim->y[i];
+        f2 = fx[i] * fx[i] + fy[i] * fy[i];
+        if (f2 > fmax2) fmax2 = f2;
+    }
+    return fmax2;
+}
+
 /* Slip on: substrate node i feels its adhesion spring's force on end a and the vertical hold
  * -ky y; horizontally it is pinned while |Fx| <= vth (gate: otherwise the full Fx; Coulomb:
  * Fx - sign(Fx) vth). These forces count towards the max, and the substrate then moves by
@@ -383,9 +414,9 @@ static void check_slip(cft *t, int L, int H, cf_slip_rule rule, double vth, doub
     cf_scene sc;
     cft_sim w;
     cf_sim *sim;
-    double *fx, *fy, want2, got2, dt2;
+    double *fx, *fy, want2, got2, dt2, f2;
     double *x0, *y0;
-    int i, n;
+    int n;
     cf_status st;
     cft_film_scene(&sc, L, H);
     sc.vth = vth;
@@ -402,22 +433,8 @@ static void check_slip(cft *t, int L, int H, cf_slip_rule rule, double vth, doub
     y0 = malloc((size_t)sim->nodes * sizeof *y0);
     CFT_REQUIRE(t, fx && fy && x0 && y0, "malloc");
     want2 = hand_forces(sim, sim->x, sim->y, spring_force, fx, fy);
-    for (i = 0; i < L; i++) {
-        const int s = cft_v_index(L, H, i, 0);
-        double ax, ay, gx, f2;
-        spring_force(sim->x[i], sim->y[i], sim->x[i + L], sim->y[i + L], sim->k[s], sim->l0[s],
-                     &ax, &ay);
-        gx = ax;
-        if (fabs(gx) <= vth) { gx = 0.0; ++*pinned; }
-        else {
-            ++*moving;
-            if (rule == CF_SLIP_COULOMB) gx = gx > 0.0 ? gx - vth : gx + vth;
-        }
-        fx[i] = gx;
-        fy[i] = ay - ky * sim->y[i];
-        f2 = fx[i] * fx[i] + fy[i] * fy[i];
-        if (f2 > want2) want2 = f2;
-    }
+    f2 = hand_substrate_forces(sim, fx, fy, pinned, moving);
+    if (f2 > want2) want2 = f2;
     got2 = cfi_forces(sim);
     for (n = 0; n < sim->nodes; n++)
         CFT_CHECK(t, cft_same_bits(sim->fx[n], fx[n]) && cft_same_bits(sim->fy[n], fy[n]), "slip %s "
@@ -456,6 +473,149 @@ static void test_slip_forces(cft *t)
               "branches: gate %d pinned, %d moving; coulomb %d pinned, %d moving", gp, gm, cp, cm);
     if (t->verbose) printf("    substrate nodes: gate %d pinned, %d moving; coulomb %d pinned, "
                            "%d moving\n", gp, gm, cp, cm);
+}
+
+/* What the scalar formulation returns for the max node force squared (bench/relax_ref.c, and
+ * the comment of fmax_of in forces.c), from forces by hand: acc = the sum of f2 = fx^2 + fy^2
+ * over rows 1..H in node order, then over row 0 with slip; fmax2 = their max, NaN-blind; the
+ * answer is acc when acc is NaN or inf (some force is, or the sum overflows), fmax2 otherwise.
+ * *acc and *fmax2 say which kind of state the test made. */
+static double scalar_max_rule(const cf_sim *sim, const double *fx, const double *fy, double *acc,
+                              double *fmax2)
+{
+    int n;
+    *acc = 0.0;
+    *fmax2 = 0.0;
+    for (n = sim->L; n < sim->nodes + (sim->slip ? sim->L : 0); n++) {
+        const int m = n < sim->nodes ? n : n - sim->nodes; /* row 0 last */
+        const double f2 = fx[m] * fx[m] + fy[m] * fy[m];
+        *acc += f2;
+        if (f2 > *fmax2) *fmax2 = f2;
+    }
+    return *acc - *acc == 0.0 ? *fmax2 : *acc;
+}
+
+/* cfi_forces' return against scalar_max_rule on the forces by hand (NaN: any NaN); returns
+ * the rule's acc and fmax2. */
+static void check_max_rule(cft *t, cf_sim *sim, const char *what, double *acc, double *fmax2)
+{
+    double *fx = malloc((size_t)sim->nodes * sizeof *fx), *fy = malloc((size_t)sim->nodes * sizeof *fy);
+    double want, got;
+    int pinned = 0, moving = 0;
+    CFT_REQUIRE(t, fx && fy, "malloc");
+    hand_forces(sim, sim->x, sim->y, spring_force, fx, fy);
+    if (sim->slip) hand_substrate_forces(sim, fx, fy, &pinned, &moving);
+    want = scalar_max_rule(sim, fx, fy, acc, fmax2);
+    got = cfi_forces(sim);
+    CFT_CHECK(t, want != want ? got != got : cft_same_bits(got, want),
+              "%s: cfi_forces returned %.17g, the scalar rule %.17g (sum of f2 %.17g, max %.17g)",
+              what, got, want, *acc, *fmax2);
+    free(fx);
+    free(fy);
+}
+
+/* Node (i, j) of a fresh L x H film (slip on the substrate when vth is finite, gate, slip_ky 1)
+ * moved by (dx, dy), a second node (i2, j2) by (dx2, dy2). */
+static cf_sim *displaced(cft_sim *sb, int L, int H, double vth, int i, int j, double dx,
+                         double dy, int i2, int j2, double dx2, double dy2)
+{
+    cf_scene s;
+    cf_sim *sim;
+    cft_film_scene(&s, L, H);
+    s.vth = vth;
+    s.criterion = CF_CRIT_FORCE;
+    sim = cft_sim_open(sb, &s);
+    if (!sim) return NULL;
+    sim->x[cft_node(L, i, j)] += dx;
+    sim->y[cft_node(L, i, j)] += dy;
+    sim->x[cft_node(L, i2, j2)] += dx2;
+    sim->y[cft_node(L, i2, j2)] += dy2;
+    return sim;
+}
+
+/* The max node force squared off the fast path: beyond the divergence limit, a sum of f2 that
+ * overflows, a NaN force. A node of an unbroken lattice moved by D far from its neighbours
+ * feels about 4 D (two springs along the move, two across it, each about D: len = D to the last
+ * bit, c = 1) and each of its 4 neighbours about D. On L = 12, H = 4 (the chunked sums):
+ *  - one node moved 1e6 in x: its f2 is about 1.6e13 > CF_FORCE_LIMIT^2 = 1e12, the sum about
+ *    2e13 is finite: the answer is the max, not the sum;
+ *  - D^2 = 7e306: a node moved by D in y in row 1 and one in x in row 3; each f2 is at most
+ *    16 D^2 = 1.1e308, finite, but the sum 40 D^2 = 2.8e308 overflows: the answer is +inf (the
+ *    neighbours' forces have the opposite sign of the moved node's, so a product of one node's
+ *    component with its neighbour's is about -4 D^2, and a sum with it stays finite);
+ *  - node (0, 1) moved by D in x, D^2 = 1.56e307: it feels -3 D (no left spring), f2 = 9 D^2,
+ *    and its two neighbours D each: the sum, 11 D^2 = 1.716e308, is finite and the answer the
+ *    max, 9 D^2 (one more D^2 in the sum would overflow it);
+ *  - a node at x = NaN: the answer is NaN (fmax2, NaN-blind, would be finite). */
+static void test_max_force_scalar_rule(cft *t)
+{
+    const double d = sqrt(7e306), lim2 = CF_FORCE_LIMIT * CF_FORCE_LIMIT;
+    cft_sim sb;
+    cf_sim *sim;
+    double acc, fmax2;
+    sim = displaced(&sb, 12, 4, HUGE_VAL, 5, 2, 1e6, 0.0, 5, 2, 0.0, 0.0);
+    CFT_REQUIRE(t, sim, "cf_init");
+    check_max_rule(t, sim, "beyond the limit", &acc, &fmax2);
+    CFT_CHECK(t, fmax2 > lim2 && acc > fmax2 && acc < 1e300, "beyond the limit: not the state "
+              "meant (sum %.17g, max %.17g)", acc, fmax2);
+    cft_sim_close(&sb);
+    sim = displaced(&sb, 12, 4, HUGE_VAL, 3, 1, 0.0, d, 6, 3, d, 0.0);
+    CFT_REQUIRE(t, sim, "cf_init");
+    check_max_rule(t, sim, "sum overflows", &acc, &fmax2);
+    CFT_CHECK(t, fmax2 > 1e308 && fmax2 <= DBL_MAX && acc == HUGE_VAL, "sum overflows: not the "
+              "state meant (sum %.17g, max %.17g)", acc, fmax2);
+    cft_sim_close(&sb);
+    sim = displaced(&sb, 12, 4, HUGE_VAL, 0, 1, sqrt(1.56e307), 0.0, 0, 1, 0.0, 0.0);
+    CFT_REQUIRE(t, sim, "cf_init");
+    check_max_rule(t, sim, "corner", &acc, &fmax2);
+    CFT_CHECK(t, fmax2 > 1.4e308 && acc < DBL_MAX && acc + fmax2 / 9.0 == HUGE_VAL, "corner: not "
+              "the state meant (sum %.17g, max %.17g)", acc, fmax2);
+    cft_sim_close(&sb);
+    sim = displaced(&sb, 12, 4, HUGE_VAL, 5, 2, 0.0, 0.0, 5, 2, 0.0, 0.0);
+    CFT_REQUIRE(t, sim, "cf_init");
+    sim->x[cft_node(12, 5, 2)] = NAN;
+    check_max_rule(t, sim, "NaN", &acc, &fmax2);
+    CFT_CHECK(t, acc != acc && fmax2 <= lim2, "NaN: not the state meant (sum %.17g, max %.17g)",
+              acc, fmax2);
+    cft_sim_close(&sb);
+}
+
+/* The same with slip on the substrate (gate, vth = 1, slip_ky = 1): row 0 is summed last. A
+ * substrate node moved by D in y feels -2 D (its adhesion spring, -D, and the hold -slip_ky y),
+ * f2 = 4 D^2, and the node above it D^2; moved by D in x, it feels -D (> vth: it slides), and
+ * the node above it +D, f2 = D^2 each. Its substrate neighbours feel nothing (no substrate
+ * springs).
+ *  - the two end nodes of row 0 moved by D in y, D^2 = 2.5e307: rows 1..H sum to 5e307, row 0
+ *    adds 2 x 1e308: +inf, from row 0 alone;
+ *  - nodes 2 and 8 of row 0 moved by D in x, D^2 = 7e307: rows 1..H sum to 1.4e308, row 0 adds
+ *    2 x 7e307: +inf, from row 0's x components;
+ *  - node (0, 1) moved by D in x, D^2 = 1e307: it feels -3 D (no left spring), f2 = 9e307,
+ *    and three neighbours D each (one of them substrate node 0, which slides): the sum, 1.2e308,
+ *    is finite and the answer the max, 9 D^2 (counting node (0, 1) twice would overflow). */
+static void test_max_force_scalar_rule_slip(cft *t)
+{
+    const double dy = sqrt(2.5e307), dx = sqrt(7e307), d1 = sqrt(1e307);
+    cft_sim sb;
+    cf_sim *sim;
+    double acc, fmax2;
+    sim = displaced(&sb, 12, 2, 1.0, 0, 0, 0.0, dy, 11, 0, 0.0, dy);
+    CFT_REQUIRE(t, sim && sim->slip, "cf_init");
+    check_max_rule(t, sim, "slip, y", &acc, &fmax2);
+    CFT_CHECK(t, fmax2 <= DBL_MAX && acc == HUGE_VAL, "slip, y: not the state meant (sum %.17g, "
+              "max %.17g)", acc, fmax2);
+    cft_sim_close(&sb);
+    sim = displaced(&sb, 12, 2, 1.0, 2, 0, dx, 0.0, 8, 0, dx, 0.0);
+    CFT_REQUIRE(t, sim, "cf_init");
+    check_max_rule(t, sim, "slip, x", &acc, &fmax2);
+    CFT_CHECK(t, fmax2 <= DBL_MAX && acc == HUGE_VAL, "slip, x: not the state meant (sum %.17g, "
+              "max %.17g)", acc, fmax2);
+    cft_sim_close(&sb);
+    sim = displaced(&sb, 12, 2, 1.0, 0, 1, d1, 0.0, 0, 1, 0.0, 0.0);
+    CFT_REQUIRE(t, sim, "cf_init");
+    check_max_rule(t, sim, "slip, corner", &acc, &fmax2);
+    CFT_CHECK(t, fmax2 > 8e307 && acc < DBL_MAX && acc + fmax2 == HUGE_VAL, "slip, corner: not "
+              "the state meant (sum %.17g, max %.17g)", acc, fmax2);
+    cft_sim_close(&sb);
 }
 
 /* F = -grad E by central differences: E(x + h e) - E(x - h e) over 2h, h = 1e-5. Truncation
@@ -558,6 +718,8 @@ void suite_verlet(cft *t)
     cft_run(t, "verlet/one_update_bits", CFT_QUICK, test_one_update);
     cft_run(t, "verlet/200_updates_bits", CFT_QUICK, test_many_updates);
     cft_run(t, "verlet/slip_substrate_forces_bits", CFT_QUICK, test_slip_forces);
+    cft_run(t, "verlet/max_force_scalar_rule", CFT_QUICK, test_max_force_scalar_rule);
+    cft_run(t, "verlet/max_force_scalar_rule_slip", CFT_QUICK, test_max_force_scalar_rule_slip);
     cft_run(t, "verlet/force_is_minus_gradient", CFT_QUICK, test_force_is_minus_gradient);
     cft_run(t, "verlet/energy_descent_below_limit", CFT_QUICK, test_energy_descent);
 }
