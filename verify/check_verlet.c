@@ -618,6 +618,40 @@ static void test_max_force_scalar_rule_slip(cft *t)
     cft_sim_close(&sb);
 }
 
+/* A NaN in any one spring (its natural length: c = (k (len - NaN)) / len is NaN, and so is the
+ * force on both its ends) makes the max node force squared NaN, CF_ERR_NAN (forces.h: NaN is a
+ * fault, never a state to go on from), whichever lane of the chunked sums, peeled node or plain
+ * loop its two end nodes fall in: every spring of a film with chunked sums (L = 16, H = 4: the
+ * two ends of a vertical spring in rows 2..3 share a lane, so a lane alone holds the NaN), one
+ * summed node by node (L = 12, H = 2), one on the plain path (L = 5, H = 3) and one with slip
+ * on the substrate (L = 12, H = 3, the substrate nodes' forces too). The undeformed film around
+ * it has no force at all, so no other lane's max is above 0. */
+static void test_nan_in_any_spring(cft *t)
+{
+    static const int films[][3] = {{16, 4, 0}, {12, 2, 0}, {5, 3, 0}, {12, 3, 1}};
+    size_t f;
+    for (f = 0; f < sizeof films / sizeof films[0]; f++) {
+        cft_sim sb;
+        cf_sim *sim = displaced(&sb, films[f][0], films[f][1], films[f][2] ? 0.5 : HUGE_VAL, 0, 1,
+                                0.0, 0.0, 0, 1, 0.0, 0.0);
+        int s, missed = 0;
+        CFT_REQUIRE(t, sim && sim->slip == films[f][2], "cf_init");
+        CFT_CHECK(t, cfi_forces(sim) == 0.0, "L%d H%d: the undeformed film has a force",
+                  sim->L, sim->H);
+        for (s = 0; s < sim->springs; s++) {
+            double f2;
+            sim->l0[s] = NAN;
+            f2 = cfi_forces(sim);
+            if (cfi_check_force(f2) != CF_ERR_NAN && missed++ < 5)
+                cft_fail(t, __FILE__, __LINE__, "L%d H%d%s: spring %d NaN, max f^2 %.17g",
+                         sim->L, sim->H, sim->slip ? " slip" : "", s, f2);
+            sim->l0[s] = 1.0;
+        }
+        CFT_CHECK(t, missed == 0, "L%d H%d: %d springs' NaN not reported", sim->L, sim->H, missed);
+        cft_sim_close(&sb);
+    }
+}
+
 /* F = -grad E by central differences: E(x + h e) - E(x - h e) over 2h, h = 1e-5. Truncation
  * error ~ h^2 E''' ~ 1e-10 and rounding ~ eps E / h ~ 1e-11 for these lattices, so 1e-8 is a
  * safe bound; a wrong sign, a missing spring or a factor 2 shows as ~1e-2 or more. */
@@ -720,6 +754,7 @@ void suite_verlet(cft *t)
     cft_run(t, "verlet/slip_substrate_forces_bits", CFT_QUICK, test_slip_forces);
     cft_run(t, "verlet/max_force_scalar_rule", CFT_QUICK, test_max_force_scalar_rule);
     cft_run(t, "verlet/max_force_scalar_rule_slip", CFT_QUICK, test_max_force_scalar_rule_slip);
+    cft_run(t, "verlet/nan_in_any_spring", CFT_QUICK, test_nan_in_any_spring);
     cft_run(t, "verlet/force_is_minus_gradient", CFT_QUICK, test_force_is_minus_gradient);
     cft_run(t, "verlet/energy_descent_below_limit", CFT_QUICK, test_energy_descent);
 }
