@@ -470,6 +470,33 @@ static void test_fixed_updates(cft *t)
     cft_sim_close(&w);
 }
 
+/* A fresh film has had no relaxation: its record (sim.h, cf_relax_record: updates applied by
+ * the last relaxation, its first, last-but-one and last max force) says 0 updates, and the forces
+ * are those of the undeformed lattice, 0; the run has 0 updates and max force 0 too. cf_init must
+ * write each of them, so its workspace is filled with 0xA5 bytes first (a record left as the
+ * buffer held it would read as -2.5e-127 and a count of -6.5e18). A checkpoint carries the
+ * record, so a fresh film's save depends on it. */
+static void test_fresh_record(cft *t)
+{
+    cf_scene s;
+    cf_sim *sim = NULL;
+    size_t n = 0;
+    void *mem;
+    cft_small_film(&s);
+    CFT_REQUIRE(t, cf_workspace_bytes(&s, &n) == CF_OK && (mem = malloc(n)) != NULL, "workspace");
+    memset(mem, 0xA5, n);
+    CFT_REQUIRE(t, cf_init(&s, mem, n, &sim) == CF_OK, "cf_init");
+    CFT_CHECK(t, sim->last_relax.updates == 0 && sim->updates == 0, "a fresh film's record says "
+              "%lld updates, the run %lld", (long long)sim->last_relax.updates,
+              (long long)sim->updates);
+    CFT_CHECK(t, sim->last_relax.fmax_first == 0.0 && sim->last_relax.fmax_prev == 0.0 &&
+                 sim->last_relax.fmax_last == 0.0 && sim->fmax == 0.0,
+              "a fresh film's record: max forces %g %g %g, the run's %g",
+              sim->last_relax.fmax_first, sim->last_relax.fmax_prev, sim->last_relax.fmax_last,
+              sim->fmax);
+    free(mem);
+}
+
 void suite_convergence(cft *t)
 {
     cft_run(t, "convergence/force_criterion_dt0.3", CFT_QUICK, test_force_criterion_large_step);
@@ -484,6 +511,7 @@ void suite_convergence(cft *t)
     cft_run(t, "convergence/stable_at_dt0.49", CFT_QUICK, test_stable_below_limit);
     cft_run(t, "convergence/stagnation_rel_first_k", CFT_QUICK, test_relative_stagnation);
     cft_run(t, "convergence/fixed_updates", CFT_QUICK, test_fixed_updates);
+    cft_run(t, "convergence/fresh_record", CFT_QUICK, test_fresh_record);
     cft_run(t, "convergence/force_criterion_paper_dt", CFT_FULL, test_force_criterion_paper_dt);
     cft_run(t, "convergence/stagnation_L8H4", CFT_FULL, test_stagnation_criterion_wider);
 }
