@@ -652,6 +652,128 @@ static void test_nan_in_any_spring(cft *t)
     }
 }
 
+/* cf_init lays the undeformed lattice (docs/model.md, Geometry) into the workspace, whatever
+ * the buffer held (here 0xA5 bytes): node (i, j) at (i, j), every spring intact with natural
+ * length 1 and stiffness k, no crack width. Its spring and node forces are those a force
+ * evaluation gives there: every spring at its natural length, c = (k (1 - 1)) / 1 = +0, so every
+ * force is +0.0 and an evaluation changes no bit (a checkpoint of the fresh film carries them). */
+static void test_fresh_lattice(cft *t)
+{
+    static const int films[][2] = {{12, 3}, {5, 2}};
+    size_t f;
+    for (f = 0; f < sizeof films / sizeof films[0]; f++) {
+        const int L = films[f][0], H = films[f][1];
+        cf_scene s;
+        cf_sim *sim = NULL;
+        size_t bytes = 0;
+        void *mem;
+        int n, bad = 0;
+        cft_film_scene(&s, L, H);
+        s.k = 2.5;
+        CFT_REQUIRE(t, cf_workspace_bytes(&s, &bytes) == CF_OK && (mem = malloc(bytes)) != NULL,
+                    "workspace");
+        memset(mem, 0xA5, bytes);
+        CFT_REQUIRE(t, cf_init(&s, mem, bytes, &sim) == CF_OK, "cf_init");
+        for (n = 0; n < sim->nodes; n++)
+            if (!cft_same_bits(sim->x[n], (double)(n % L)) || !cft_same_bits(sim->y[n], (double)(n / L)) ||
+                !cft_same_bits(sim->fx[n], 0.0) || !cft_same_bits(sim->fy[n], 0.0))
+                if (bad++ < 3)
+                    cft_fail(t, __FILE__, __LINE__, "L%d H%d node %d: at (%g, %g), force (%g, %g)",
+                             L, H, n, sim->x[n], sim->y[n], sim->fx[n], sim->fy[n]);
+        for (n = 0; n < sim->springs; n++)
+            if (!cft_same_bits(sim->sfx[n], 0.0) || !cft_same_bits(sim->sfy[n], 0.0) ||
+                sim->l0[n] != 1.0 || sim->k[n] != 2.5 || sim->broken[n] != 0)
+                if (bad++ < 6)
+                    cft_fail(t, __FILE__, __LINE__, "L%d H%d spring %d: force (%g, %g), natural "
+                             "length %g, k %g, broken %d", L, H, n, sim->sfx[n], sim->sfy[n],
+                             sim->l0[n], sim->k[n], sim->broken[n]);
+        for (n = 0; n < L; n++)
+            if (!cft_same_bits(sim->widths[n], 0.0) && bad++ < 9)
+                cft_fail(t, __FILE__, __LINE__, "L%d H%d: crack width %d is %g", L, H, n,
+                         sim->widths[n]);
+        CFT_CHECK(t, cft_same_bits(cfi_forces(sim), 0.0), "L%d H%d: the fresh lattice has a force",
+                  L, H);
+        for (n = 0; n < sim->springs; n++)
+            if ((!cft_same_bits(sim->sfx[n], 0.0) || !cft_same_bits(sim->sfy[n], 0.0)) && bad++ < 12)
+                cft_fail(t, __FILE__, __LINE__, "L%d H%d spring %d: evaluated force (%g, %g)", L, H,
+                         n, sim->sfx[n], sim->sfy[n]);
+        CFT_CHECK(t, bad == 0, "L%d H%d: %d values of the fresh lattice wrong", L, H, bad);
+        free(mem);
+    }
+}
+
+static uint64_t round16(uint64_t n) { return (n + 15u) & ~(uint64_t)15u; }
+
+/* The workspace the kernel's arrays live in, as docs/porting.md lays it out: struct cf_sim,
+ * then per node 4 doubles (x, y, fx, fy), per spring 4 doubles (sfx, sfy, l0, k), a break event
+ * and a byte, L doubles of crack widths, 3 ints per dual-lattice vertex ((L + 1)(H + 1): parent,
+ * then 2 of scratch), the solver's scratch node arrays, each array on a 16-byte boundary, plus
+ * 16 bytes of slack to align any base. Springs: H (L - 1) horizontal and H L vertical
+ * (docs/model.md, Geometry). cf_workspace_bytes is that sum, and each array starts where the
+ * sum before it ends. On LP64, struct cf_sim is 536 bytes and L = 20, H = 8 with solver paper
+ * needs 26,560 bytes (docs/porting.md): 544 + 4 x 1440 + 4 x 2496 + 7488 + 160 + 768 + 1520 +
+ * 320 + 16. The films give every rounding a remainder: L = 9, H = 1 has 17 springs, so its
+ * byte array of broken flags is 1 past a multiple of 16. */
+static void test_workspace_layout(cft *t)
+{
+    static const int films[][3] = {{20, 8, CF_SOLVER_PAPER}, {2, 1, CF_SOLVER_PAPER},
+                                   {5, 1, CF_SOLVER_FIRE}, {12, 3, CF_SOLVER_CG},
+                                   {37, 5, CF_SOLVER_FLOW2}, {9, 4, CF_SOLVER_NEWTON},
+                                   {9, 1, CF_SOLVER_FIRE}};
+    size_t f;
+    for (f = 0; f < sizeof films / sizeof films[0]; f++) {
+        const int L = films[f][0], H = films[f][1];
+        const uint64_t nodes = (uint64_t)(H + 1) * L, springs = (uint64_t)H * (L - 1) + (uint64_t)H * L;
+        const uint64_t duals = (uint64_t)(L + 1) * (H + 1), node8 = round16(8 * nodes);
+        const uint64_t spring8 = round16(8 * springs);
+        uint64_t at = round16(sizeof(struct cf_sim)), want;
+        cf_scene s;
+        cft_sim sb;
+        cf_sim *sim;
+        size_t bytes = 0;
+        const unsigned char *base;
+        cft_film_scene(&s, L, H);
+        s.solver = (cf_solver)films[f][2];
+        s.criterion = CF_CRIT_FORCE;
+        CFT_REQUIRE(t, cf_workspace_bytes(&s, &bytes) == CF_OK, "L%d H%d: cf_workspace_bytes", L, H);
+        sim = cft_sim_open(&sb, &s);
+        CFT_REQUIRE(t, sim, "L%d H%d: cf_init", L, H);
+        base = (const unsigned char *)sim;
+#define AT(p, size, name)                                                                          \
+    do {                                                                                           \
+        CFT_CHECK(t, (uint64_t)((const unsigned char *)(p) - base) == at, "L%d H%d: %s at %lld, "   \
+                  "the layout says %llu", L, H, name, (long long)((const unsigned char *)(p) - base), \
+                  (unsigned long long)at);                                                         \
+        at += (size);                                                                              \
+    } while (0)
+        AT(sim->x, node8, "x");
+        AT(sim->y, node8, "y");
+        AT(sim->fx, node8, "fx");
+        AT(sim->fy, node8, "fy");
+        AT(sim->sfx, spring8, "sfx");
+        AT(sim->sfy, spring8, "sfy");
+        AT(sim->l0, spring8, "l0");
+        AT(sim->k, spring8, "k");
+        AT(sim->history, round16(sizeof(cf_break_event) * springs), "history");
+        AT(sim->widths, round16(8 * (uint64_t)L), "widths");
+        AT(sim->parent, round16(4 * duals), "parent");
+        AT(sim->scratch, round16(8 * duals), "scratch");
+        AT(sim->broken, round16(springs), "broken");
+        AT(sim->solver_scratch, (uint64_t)cfi_solver_scratch_arrays(&s) * node8, "solver scratch");
+#undef AT
+        want = at + 16;
+        CFT_CHECK(t, (uint64_t)bytes == want, "L%d H%d solver %d: cf_workspace_bytes %llu, the "
+                  "layout %llu", L, H, films[f][2], (unsigned long long)bytes,
+                  (unsigned long long)want);
+        CFT_CHECK(t, sim->solver_stride == (int)(node8 / 8), "L%d H%d: solver stride %d", L, H,
+                  sim->solver_stride);
+        if (f == 0 && sizeof(struct cf_sim) == 536)
+            CFT_CHECK(t, bytes == 26560, "L20 H8 on LP64: %llu bytes, docs/porting.md says 26,560",
+                      (unsigned long long)bytes);
+        cft_sim_close(&sb);
+    }
+}
+
 /* F = -grad E by central differences: E(x + h e) - E(x - h e) over 2h, h = 1e-5. Truncation
  * error ~ h^2 E''' ~ 1e-10 and rounding ~ eps E / h ~ 1e-11 for these lattices, so 1e-8 is a
  * safe bound; a wrong sign, a missing spring or a factor 2 shows as ~1e-2 or more. */
@@ -755,6 +877,8 @@ void suite_verlet(cft *t)
     cft_run(t, "verlet/max_force_scalar_rule", CFT_QUICK, test_max_force_scalar_rule);
     cft_run(t, "verlet/max_force_scalar_rule_slip", CFT_QUICK, test_max_force_scalar_rule_slip);
     cft_run(t, "verlet/nan_in_any_spring", CFT_QUICK, test_nan_in_any_spring);
+    cft_run(t, "verlet/fresh_lattice", CFT_QUICK, test_fresh_lattice);
+    cft_run(t, "verlet/workspace_layout", CFT_QUICK, test_workspace_layout);
     cft_run(t, "verlet/force_is_minus_gradient", CFT_QUICK, test_force_is_minus_gradient);
     cft_run(t, "verlet/energy_descent_below_limit", CFT_QUICK, test_energy_descent);
 }
