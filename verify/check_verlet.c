@@ -376,8 +376,10 @@ static void test_many_updates(cft *t)
 
 /* The forces on the substrate nodes with slip on the substrate, by hand, into fx[0..L-1], fy:
  * node i feels its adhesion spring's force on end a and the vertical hold -ky y (ky = slip_ky
- * k, k = 1 here); horizontally it is pinned while |Fx| <= vth (gate: otherwise the full Fx;
- * Coulomb: Fx - sign(Fx) vth). Counts the pinned and moving nodes; returns the max f2. */
+ * k, k = 1 here), plus, with substrate_k > 0, ((right - left)) of its substrate springs
+ * (stiffness substrate_k k, natural length 1; none left of node 0 or right of node L - 1);
+ * horizontally it is pinned while |Fx| <= vth (gate: otherwise the full Fx; Coulomb:
+ * Fx - sign(Fx) vth). Counts the pinned and moving nodes; returns the max f2. */
 static double hand_substrate_forces(const cf_sim *sim, double *fx, double *fy, int *pinned,
                                     int *moving)
 {
@@ -391,13 +393,24 @@ static double hand_substrate_forces(const cf_sim *sim, double *fx, double *fy, i
         spring_force(sim->x[i], sim->y[i], sim->x[i + L], sim->y[i + L], sim->k[s], sim->l0[s],
                      &ax, &ay);
         gx = ax;
+        ay = ay - ky * sim->y[i];
+        if (sim->sc.substrate_k > 0.0) {
+            const double ks = sim->sc.substrate_k * sim->sc.k;
+            double rx = 0.0, ry = 0.0, lx = 0.0, ly = 0.0;
+            if (i < L - 1)
+                spring_force(sim->x[i], sim->y[i], sim->x[i + 1], sim->y[i + 1], ks, 1.0, &rx, &ry);
+            if (i > 0)
+                spring_force(sim->x[i - 1], sim->y[i - 1], sim->x[i], sim->y[i], ks, 1.0, &lx, &ly);
+            gx = gx + (rx - lx);
+            ay = ay + (ry - ly);
+        }
         if (fabs(gx) <= vth) { gx = 0.0; ++*pinned; }
         else {
             ++*moving;
             if (sim->sc.slip_rule == CF_SLIP_COULOMB) gx = gx > 0.0 ? gx - vth : gx + vth;
         }
         fx[i] = gx;
-        fy[i] = ay - ky * sim->y[i];
+        fy[i] = ay;
         f2 = fx[i] * fx[i] + fy[i] * fy[i];
         if (f2 > fmax2) fmax2 = f2;
     }
@@ -408,7 +421,7 @@ static double hand_substrate_forces(const cf_sim *sim, double *fx, double *fy, i
  * -ky y; horizontally it is pinned while |Fx| <= vth (gate: otherwise the full Fx; Coulomb:
  * Fx - sign(Fx) vth). These forces count towards the max, and the substrate then moves by
  * F dt^2 like every other node. By hand, bit for bit. */
-static void check_slip(cft *t, int L, int H, cf_slip_rule rule, double vth, double ky,
+static void check_slip(cft *t, int L, int H, cf_slip_rule rule, double vth, double ky, double ks,
                        int *pinned, int *moving)
 {
     cf_scene sc;
@@ -422,7 +435,8 @@ static void check_slip(cft *t, int L, int H, cf_slip_rule rule, double vth, doub
     sc.vth = vth;
     sc.slip_ky = ky;
     sc.slip_rule = rule;
-    sc.dt = 0.3;
+    sc.substrate_k = ks;
+    sc.dt = ks > 0.0 ? 0.2 : 0.3; /* dt^2 (2 + ky + 4 ks) < 2 */
     sc.criterion = CF_CRIT_FORCE;
     sim = cft_sim_open(&w, &sc);
     CFT_REQUIRE(t, sim, "cf_init");
@@ -466,8 +480,8 @@ static void test_slip_forces(cft *t)
     size_t w;
     int gp = 0, gm = 0, cp = 0, cm = 0;
     for (w = 0; w < sizeof widths / sizeof widths[0]; w++) {
-        check_slip(t, widths[w], 2, CF_SLIP_GATE, 0.01, 1.0, &gp, &gm);
-        check_slip(t, widths[w], 3, CF_SLIP_COULOMB, 0.01, 3.0, &cp, &cm);
+        check_slip(t, widths[w], 2, CF_SLIP_GATE, 0.01, 1.0, 0.0, &gp, &gm);
+        check_slip(t, widths[w], 3, CF_SLIP_COULOMB, 0.01, 3.0, 0.0, &cp, &cm);
     }
     CFT_CHECK(t, gp > 0 && gm > 0 && cp > 0 && cm > 0, "the data does not exercise both "
               "branches: gate %d pinned, %d moving; coulomb %d pinned, %d moving", gp, gm, cp, cm);
@@ -774,6 +788,23 @@ static void test_workspace_layout(cft *t)
     }
 }
 
+/* The same with springs in the substrate row (substrate_k > 0, docs/model.md, Slip): every
+ * node of a perturbed film, the substrate too, bit for bit against the hand computation, the two
+ * end nodes (one substrate spring each) among them; substrate_k 0.5 and 2 (dt 0.2 keeps
+ * dt^2 (2 + slip_ky + 4 substrate_k) below 2). */
+static void test_substrate_spring_forces(cft *t)
+{
+    static const int widths[] = {2, 3, 9, 10, 11, 17};
+    size_t w;
+    int gp = 0, gm = 0, cp = 0, cm = 0;
+    for (w = 0; w < sizeof widths / sizeof widths[0]; w++) {
+        check_slip(t, widths[w], 2, CF_SLIP_GATE, 0.01, 1.0, 0.5, &gp, &gm);
+        check_slip(t, widths[w], 3, CF_SLIP_COULOMB, 0.01, 2.0, 2.0, &cp, &cm);
+    }
+    CFT_CHECK(t, gp > 0 && gm > 0 && cp > 0 && cm > 0, "the data does not exercise both "
+              "branches: gate %d pinned, %d moving; coulomb %d pinned, %d moving", gp, gm, cp, cm);
+}
+
 /* F = -grad E by central differences: E(x + h e) - E(x - h e) over 2h, h = 1e-5. Truncation
  * error ~ h^2 E''' ~ 1e-10 and rounding ~ eps E / h ~ 1e-11 for these lattices, so 1e-8 is a
  * safe bound; a wrong sign, a missing spring or a factor 2 shows as ~1e-2 or more. */
@@ -874,6 +905,7 @@ void suite_verlet(cft *t)
     cft_run(t, "verlet/one_update_bits", CFT_QUICK, test_one_update);
     cft_run(t, "verlet/200_updates_bits", CFT_QUICK, test_many_updates);
     cft_run(t, "verlet/slip_substrate_forces_bits", CFT_QUICK, test_slip_forces);
+    cft_run(t, "verlet/substrate_spring_forces_bits", CFT_QUICK, test_substrate_spring_forces);
     cft_run(t, "verlet/max_force_scalar_rule", CFT_QUICK, test_max_force_scalar_rule);
     cft_run(t, "verlet/max_force_scalar_rule_slip", CFT_QUICK, test_max_force_scalar_rule_slip);
     cft_run(t, "verlet/nan_in_any_spring", CFT_QUICK, test_nan_in_any_spring);
