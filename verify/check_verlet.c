@@ -632,6 +632,66 @@ static void test_max_force_scalar_rule_slip(cft *t)
     cft_sim_close(&sb);
 }
 
+/* Stiffnesses of the adhesion springs of nodes (0, 1) .. (34, 1) for test_max_force_near_overflow
+ * (found by a search in exact IEEE arithmetic; every natural length 0). */
+static const double chain_k[35] = {
+    0x1.fffffffffffffp+25, 0x1.6a09e667f3bcdp+52, 0x1.6a09e667f3bcbp+52, 0x1.6a09e667f3bcdp+79,
+    0x1.6a09e667f3bcbp+79, 0x1.6a09e667f3bcdp+106, 0x1.6a09e667f3bcbp+106, 0x1.6a09e667f3bcdp+133,
+    0x1.6a09e667f3bcbp+133, 0x1.6a09e667f3bcdp+160, 0x1.6a09e667f3bcbp+160, 0x1.6a09e667f3bcdp+187,
+    0x1.6a09e667f3bcbp+187, 0x1.6a09e667f3bcdp+214, 0x1.6a09e667f3bcbp+214, 0x1.6a09e667f3bcdp+241,
+    0x1.6a09e667f3bcbp+241, 0x1.6a09e667f3bcdp+268, 0x1.6a09e667f3bcbp+268, 0x1.6a09e667f3bcdp+295,
+    0x1.6a09e667f3bcbp+295, 0x1.6a09e667f3bcdp+322, 0x1.6a09e667f3bcbp+322, 0x1.6a09e667f3bcdp+349,
+    0x1.6a09e667f3bcbp+349, 0x1.6a09e667f3bcdp+376, 0x1.6a09e667f3bcbp+376, 0x1.6a09e667f3bcdp+403,
+    0x1.6a09e667f3bcbp+403, 0x1.6a09e667f3bcdp+430, 0x1.6a09e667f3bcbp+430, 0x1.6a09e667f3bcdp+457,
+    0x1.6a09e667f3bcbp+457, 0x1.6a09e667f3bcdp+484, 0x1.6a09e667f3bcbp+484,
+};
+
+/* The sum of f2 in fmax_of's recomputing path (and bottom_slip's) starts at 0: a state whose
+ * sum rounds to DBL_MAX, finite, but would overflow from any start that is not lost in the first
+ * rounding. On L = 40, H = 1, adhesion spring i (i < 35) has natural length 0 and stiffness
+ * chain_k[i] = g, so node (i, 1) feels (0, -g) and f2 = fl(g^2); the others have no force. The
+ * f2, in node order: 2^52 - 1; then for u' = 2^53, 2^107, ..., 2^917 (17 levels, times 2^54
+ * each) m u' and (2^53 - 1 - m) u', m = 2^52 + 1. A partial sum u'/2 - u (2^52 - 1 with u = 1
+ * at first, then (2^53 - 1) u) plus m u' is just under a midpoint: it rounds down to m u', and
+ * the next term brings it to (2^53 - 1) u' exactly; started at 1, the first partial sum is
+ * 2^52, and every later one lands on the midpoint, rounds up to the even (m + 1) u', then is
+ * 2^53 u'. After the last level the sum is 2^970 - 2^917 (from 1: 2^970). Node
+ * (35, 1) then hangs 3 right of and 4 above its substrate node (len 5 exactly), pulled with
+ * f2 = DBL_MAX: the sum is DBL_MAX + 2^970 - 2^917, which rounds to DBL_MAX (from 1: exactly
+ * the midpoint DBL_MAX + 2^970, which rounds to even, +inf). The answer: the max, DBL_MAX,
+ * CF_ERR_DIVERGED; the same with slip on the bottom row (gate, vth 1: no row-1 fx is in
+ * (0, 1]). */
+static void test_max_force_near_overflow(cft *t)
+{
+    int site;
+    for (site = 0; site < 2; site++) {
+        cf_scene s;
+        cft_sim sb;
+        cf_sim *sim;
+        double acc, fmax2;
+        int i;
+        cft_film_scene(&s, 40, 1);
+        s.criterion = CF_CRIT_FORCE;
+        if (site) {
+            s.vth = 1.0;
+            s.slip_site = CF_SLIP_BOTTOM;
+        }
+        sim = cft_sim_open(&sb, &s);
+        CFT_REQUIRE(t, sim && sim->slip_bottom == site && !sim->slip, "cf_init");
+        for (i = 0; i < 36; i++) {
+            const int a = cft_v_index(40, 1, i, 0);
+            sim->l0[a] = 0.0;
+            sim->k[a] = i < 35 ? chain_k[i] : 0x1.9999999999999p+509; /* f2 = DBL_MAX */
+        }
+        sim->x[35] = 32.0;
+        sim->y[35] = -3.0;
+        check_max_rule(t, sim, site ? "bottom slip" : "no slip", &acc, &fmax2);
+        CFT_CHECK(t, acc == DBL_MAX && fmax2 == DBL_MAX, "%s: not the state meant (sum %.17g, "
+                  "max %.17g)", site ? "bottom slip" : "no slip", acc, fmax2);
+        cft_sim_close(&sb);
+    }
+}
+
 /* A NaN in any one spring (its natural length: c = (k (len - NaN)) / len is NaN, and so is the
  * force on both its ends) makes the max node force squared NaN, CF_ERR_NAN (forces.h: NaN is a
  * fault, never a state to go on from), whichever lane of the chunked sums, peeled node or plain
@@ -908,6 +968,7 @@ void suite_verlet(cft *t)
     cft_run(t, "verlet/substrate_spring_forces_bits", CFT_QUICK, test_substrate_spring_forces);
     cft_run(t, "verlet/max_force_scalar_rule", CFT_QUICK, test_max_force_scalar_rule);
     cft_run(t, "verlet/max_force_scalar_rule_slip", CFT_QUICK, test_max_force_scalar_rule_slip);
+    cft_run(t, "verlet/max_force_near_overflow", CFT_QUICK, test_max_force_near_overflow);
     cft_run(t, "verlet/nan_in_any_spring", CFT_QUICK, test_nan_in_any_spring);
     cft_run(t, "verlet/fresh_lattice", CFT_QUICK, test_fresh_lattice);
     cft_run(t, "verlet/workspace_layout", CFT_QUICK, test_workspace_layout);
