@@ -470,6 +470,52 @@ static void test_fixed_updates(cft *t)
     cft_sim_close(&w);
 }
 
+/* The stagnation tests are strict (docs/model.md, Relaxation; relax_paper.c): the first k >= 1
+ * with |fmax(k) - fmax(k-1)| < ftol, or < ftol fmax(k-1) (stagnation_rel). A one-update run
+ * gives fmax(0) and fmax(1); with ftol exactly |fmax(1) - fmax(0)| (for stagnation_rel: a
+ * tolerance whose product with fmax(0) is exactly that change) the change at k = 1 is not
+ * below ftol, so the relaxation goes on past it; one ulp more and it stops at k = 1. fmax(1) is
+ * more than twice that ftol (the force is far from relaxed), so the force test stops neither. */
+static void test_stagnation_is_strict(cft *t)
+{
+    static const cf_criterion crits[] = {CF_CRIT_STAGNATION, CF_CRIT_STAGNATION_REL};
+    size_t c;
+    for (c = 0; c < 2; c++) {
+        cft_sim sb;
+        cf_sim *sim = make_dried1(&sb, 12, 3, 0.1, crits[c], 100000);
+        double f0, f1, d, tol;
+        int up;
+        CFT_REQUIRE(t, sim, "cf_init");
+        sim->sc.fixed_updates = 1;
+        CFT_REQUIRE(t, cfi_relax(sim) == CF_OK && sim->last_relax.updates == 1, "one update");
+        f0 = sim->last_relax.fmax_first;
+        f1 = sim->last_relax.fmax_last;
+        d = fabs(f1 - f0);
+        cft_sim_close(&sb);
+        tol = d;
+        if (crits[c] == CF_CRIT_STAGNATION_REL) {
+            tol = d / f0;
+            while (tol * f0 < d) tol = nextafter(tol, HUGE_VAL);
+            while (tol * f0 > d) tol = nextafter(tol, 0.0);
+        }
+        CFT_REQUIRE(t, d > 0.0 && f1 > 2.0 * tol && (crits[c] == CF_CRIT_STAGNATION || tol * f0 == d),
+                    "criterion %d: fmax %.17g then %.17g: not the state meant", (int)crits[c], f0, f1);
+        for (up = 0; up < 2; up++) {
+            cf_status st;
+            sim = make_dried1(&sb, 12, 3, 0.1, crits[c], 100000);
+            CFT_REQUIRE(t, sim, "cf_init");
+            sim->sc.ftol = up ? nextafter(tol, HUGE_VAL) : tol;
+            st = cfi_relax(sim);
+            CFT_CHECK(t, st == CF_OK && cft_same_bits(sim->last_relax.fmax_first, f0) &&
+                         (up ? sim->last_relax.updates == 1 : sim->last_relax.updates > 1),
+                      "criterion %d, ftol %s the change at k = 1: %s after %lld updates", (int)crits[c],
+                      up ? "one ulp above" : "equal to", cf_status_name(st),
+                      (long long)sim->last_relax.updates);
+            cft_sim_close(&sb);
+        }
+    }
+}
+
 /* A fresh film has had no relaxation: its record (sim.h, cf_relax_record: updates applied by
  * the last relaxation, its first, last-but-one and last max force) says 0 updates, and the forces
  * are those of the undeformed lattice, 0; the run has 0 updates and max force 0 too. cf_init must
@@ -512,6 +558,7 @@ void suite_convergence(cft *t)
     cft_run(t, "convergence/stagnation_rel_first_k", CFT_QUICK, test_relative_stagnation);
     cft_run(t, "convergence/fixed_updates", CFT_QUICK, test_fixed_updates);
     cft_run(t, "convergence/fresh_record", CFT_QUICK, test_fresh_record);
+    cft_run(t, "convergence/stagnation_is_strict", CFT_QUICK, test_stagnation_is_strict);
     cft_run(t, "convergence/force_criterion_paper_dt", CFT_FULL, test_force_criterion_paper_dt);
     cft_run(t, "convergence/stagnation_L8H4", CFT_FULL, test_stagnation_criterion_wider);
 }
