@@ -559,7 +559,8 @@ static cf_sim *displaced(cft_sim *sb, int L, int H, double vth, int i, int j, do
  *    component with its neighbour's is about -4 D^2, and a sum with it stays finite);
  *  - node (0, 1) moved by D in x, D^2 = 1.56e307: it feels -3 D (no left spring), f2 = 9 D^2,
  *    and its two neighbours D each: the sum, 11 D^2 = 1.716e308, is finite and the answer the
- *    max, 9 D^2 (one more D^2 in the sum would overflow it);
+ *    max, 9 D^2 (one more D^2 in the sum would overflow it); the same with slip on the bottom
+ *    row, whose sum is bottom_slip's;
  *  - a node at x = NaN: the answer is NaN (fmax2, NaN-blind, would be finite). */
 static void test_max_force_scalar_rule(cft *t)
 {
@@ -585,6 +586,20 @@ static void test_max_force_scalar_rule(cft *t)
     CFT_CHECK(t, fmax2 > 1.4e308 && acc < DBL_MAX && acc + fmax2 / 9.0 == HUGE_VAL, "corner: not "
               "the state meant (sum %.17g, max %.17g)", acc, fmax2);
     cft_sim_close(&sb);
+    {
+        cf_scene s; /* the same with slip on the bottom row (gate, vth 1: row 1's fx are 0 or D) */
+        cft_film_scene(&s, 12, 4);
+        s.vth = 1.0;
+        s.slip_site = CF_SLIP_BOTTOM;
+        s.criterion = CF_CRIT_FORCE;
+        sim = cft_sim_open(&sb, &s);
+        CFT_REQUIRE(t, sim && sim->slip_bottom, "cf_init");
+        sim->x[cft_node(12, 0, 1)] += sqrt(1.56e307);
+        check_max_rule(t, sim, "corner, bottom slip", &acc, &fmax2);
+        CFT_CHECK(t, fmax2 > 1.4e308 && acc < DBL_MAX && acc + fmax2 / 9.0 == HUGE_VAL, "corner, "
+                  "bottom slip: not the state meant (sum %.17g, max %.17g)", acc, fmax2);
+        cft_sim_close(&sb);
+    }
     sim = displaced(&sb, 12, 4, HUGE_VAL, 5, 2, 0.0, 0.0, 5, 2, 0.0, 0.0);
     CFT_REQUIRE(t, sim, "cf_init");
     sim->x[cft_node(12, 5, 2)] = NAN;
@@ -865,6 +880,68 @@ static void test_substrate_spring_forces(cft *t)
               "branches: gate %d pinned, %d moving; coulomb %d pinned, %d moving", gp, gm, cp, cm);
 }
 
+/* Slip on the sample's bottom row (slip_site = bottom, docs/model.md, Slip): the substrate is
+ * fixed, a row-1 node keeps its force in y and is pinned in x while |Fx| <= vth, else feels Fx
+ * (gate) or Fx - sign(Fx) vth (Coulomb). On a perturbed film, every node's force bit for bit
+ * against the hand computation, and the max f^2 the scalar rule's. vth is set to |Fx| of one
+ * row-1 node exactly, which must then be pinned (the bound is <=), so the data has nodes on
+ * both sides of it and one on it. */
+static void check_bottom_slip(cft *t, int L, int H, cf_slip_rule rule, int *pinned, int *moving)
+{
+    cf_scene sc;
+    cft_sim w;
+    cf_sim *sim;
+    double *fx, *fy, acc, fmax2, want, got, vth;
+    int n, bad = 0;
+    cft_film_scene(&sc, L, H);
+    sc.vth = 0.01;
+    sc.slip_site = CF_SLIP_BOTTOM;
+    sc.slip_rule = rule;
+    sc.criterion = CF_CRIT_FORCE;
+    sim = cft_sim_open(&w, &sc);
+    CFT_REQUIRE(t, sim && sim->slip_bottom && !sim->slip, "cf_init");
+    perturb(sim, 6000 + (uint64_t)(L * H), 0.1, 0.85, 1.0);
+    fx = malloc((size_t)sim->nodes * sizeof *fx);
+    fy = malloc((size_t)sim->nodes * sizeof *fy);
+    CFT_REQUIRE(t, fx && fy, "malloc");
+    hand_forces(sim, sim->x, sim->y, spring_force, fx, fy);
+    vth = sim->sc.vth = fabs(fx[L + L / 2]);
+    for (n = L; n < 2 * L; n++) {
+        if (fabs(fx[n]) <= vth) { fx[n] = 0.0; ++*pinned; }
+        else {
+            ++*moving;
+            if (rule == CF_SLIP_COULOMB) fx[n] = fx[n] > 0.0 ? fx[n] - vth : fx[n] + vth;
+        }
+    }
+    want = scalar_max_rule(sim, fx, fy, &acc, &fmax2);
+    got = cfi_forces(sim);
+    for (n = L; n < sim->nodes; n++)
+        if ((!cft_same_bits(sim->fx[n], fx[n]) || !cft_same_bits(sim->fy[n], fy[n])) && bad++ < 5)
+            cft_fail(t, __FILE__, __LINE__, "bottom slip %s L%d H%d: node %d force (%.17g, %.17g), "
+                     "by hand (%.17g, %.17g)", rule == CF_SLIP_COULOMB ? "coulomb" : "gate", L, H,
+                     n, sim->fx[n], sim->fy[n], fx[n], fy[n]);
+    CFT_CHECK(t, cft_same_bits(got, want), "bottom slip L%d H%d: max f^2 %.17g, by hand %.17g", L,
+              H, got, want);
+    CFT_CHECK(t, sim->fx[L + L / 2] == 0.0, "bottom slip L%d H%d: the node at |Fx| = vth moves",
+              L, H);
+    free(fx);
+    free(fy);
+    cft_sim_close(&w);
+}
+
+static void test_bottom_slip_forces(cft *t)
+{
+    static const int widths[] = {2, 3, 9, 10, 11, 17, 20};
+    size_t w;
+    int gp = 0, gm = 0, cp = 0, cm = 0;
+    for (w = 0; w < sizeof widths / sizeof widths[0]; w++) {
+        check_bottom_slip(t, widths[w], 2, CF_SLIP_GATE, &gp, &gm);
+        check_bottom_slip(t, widths[w], 3, CF_SLIP_COULOMB, &cp, &cm);
+    }
+    CFT_CHECK(t, gp > 7 && gm > 0 && cp > 7 && cm > 0, "the data does not exercise both "
+              "branches: gate %d pinned, %d moving; coulomb %d pinned, %d moving", gp, gm, cp, cm);
+}
+
 /* F = -grad E by central differences: E(x + h e) - E(x - h e) over 2h, h = 1e-5. Truncation
  * error ~ h^2 E''' ~ 1e-10 and rounding ~ eps E / h ~ 1e-11 for these lattices, so 1e-8 is a
  * safe bound; a wrong sign, a missing spring or a factor 2 shows as ~1e-2 or more. */
@@ -966,6 +1043,7 @@ void suite_verlet(cft *t)
     cft_run(t, "verlet/200_updates_bits", CFT_QUICK, test_many_updates);
     cft_run(t, "verlet/slip_substrate_forces_bits", CFT_QUICK, test_slip_forces);
     cft_run(t, "verlet/substrate_spring_forces_bits", CFT_QUICK, test_substrate_spring_forces);
+    cft_run(t, "verlet/slip_bottom_forces_bits", CFT_QUICK, test_bottom_slip_forces);
     cft_run(t, "verlet/max_force_scalar_rule", CFT_QUICK, test_max_force_scalar_rule);
     cft_run(t, "verlet/max_force_scalar_rule_slip", CFT_QUICK, test_max_force_scalar_rule_slip);
     cft_run(t, "verlet/max_force_near_overflow", CFT_QUICK, test_max_force_near_overflow);
