@@ -420,7 +420,8 @@ static double hand_substrate_forces(const cf_sim *sim, double *fx, double *fy, i
 /* Slip on: substrate node i feels its adhesion spring's force on end a and the vertical hold
  * -ky y; horizontally it is pinned while |Fx| <= vth (gate: otherwise the full Fx; Coulomb:
  * Fx - sign(Fx) vth). These forces count towards the max, and the substrate then moves by
- * F dt^2 like every other node. By hand, bit for bit. */
+ * F dt^2 like every other node. By hand, bit for bit. vth NaN: vth is |Fx| of substrate node
+ * L / 2 exactly, and that node must be pinned. */
 static void check_slip(cft *t, int L, int H, cf_slip_rule rule, double vth, double ky, double ks,
                        int *pinned, int *moving)
 {
@@ -429,10 +430,11 @@ static void check_slip(cft *t, int L, int H, cf_slip_rule rule, double vth, doub
     cf_sim *sim;
     double *fx, *fy, want2, got2, dt2, f2;
     double *x0, *y0;
+    const int on_node = vth != vth; /* NaN: vth = |Fx| of substrate node L / 2 */
     int n;
     cf_status st;
     cft_film_scene(&sc, L, H);
-    sc.vth = vth;
+    sc.vth = on_node ? 0.01 : vth;
     sc.slip_ky = ky;
     sc.slip_rule = rule;
     sc.substrate_k = ks;
@@ -446,6 +448,14 @@ static void check_slip(cft *t, int L, int H, cf_slip_rule rule, double vth, doub
     x0 = malloc((size_t)sim->nodes * sizeof *x0);
     y0 = malloc((size_t)sim->nodes * sizeof *y0);
     CFT_REQUIRE(t, fx && fy && x0 && y0, "malloc");
+    if (on_node) { /* vth = |Fx| of substrate node L / 2 exactly: the gate (vth 0) passes it */
+        int p = 0, m = 0;
+        sim->sc.vth = 0.0;
+        sim->sc.slip_rule = CF_SLIP_GATE;
+        hand_substrate_forces(sim, fx, fy, &p, &m);
+        sim->sc.vth = vth = fabs(fx[L / 2]);
+        sim->sc.slip_rule = rule;
+    }
     want2 = hand_forces(sim, sim->x, sim->y, spring_force, fx, fy);
     f2 = hand_substrate_forces(sim, fx, fy, pinned, moving);
     if (f2 > want2) want2 = f2;
@@ -456,6 +466,8 @@ static void check_slip(cft *t, int L, int H, cf_slip_rule rule, double vth, doub
                   rule == CF_SLIP_COULOMB ? "coulomb" : "gate", L, n, sim->fx[n], sim->fy[n],
                   fx[n], fy[n]);
     CFT_CHECK(t, cft_same_bits(got2, want2), "slip: max f^2 %.17g, by hand %.17g", got2, want2);
+    CFT_CHECK(t, !on_node || sim->fx[L / 2] == 0.0, "slip L%d: substrate node %d at |Fx| = vth "
+              "moves", L, L / 2);
     /* one update moves the substrate too */
     memcpy(x0, sim->x, (size_t)sim->nodes * sizeof *x0);
     memcpy(y0, sim->y, (size_t)sim->nodes * sizeof *y0);
@@ -865,8 +877,10 @@ static void test_workspace_layout(cft *t)
 
 /* The same with springs in the substrate row (substrate_k > 0, docs/model.md, Slip): every
  * node of a perturbed film, the substrate too, bit for bit against the hand computation, the two
- * end nodes (one substrate spring each) among them; substrate_k 0.5 and 2 (dt 0.2 keeps
- * dt^2 (2 + slip_ky + 4 substrate_k) below 2). */
+ * end nodes (one substrate spring each) among them; substrate_k 0.5, 1 and 2 (dt 0.2 keeps
+ * dt^2 (2 + slip_ky + 4 substrate_k) below 2). And films (with and without substrate springs)
+ * whose vth is exactly |Fx| of the middle substrate node, which must then be pinned (the bound
+ * is <=). */
 static void test_substrate_spring_forces(cft *t)
 {
     static const int widths[] = {2, 3, 9, 10, 11, 17};
@@ -875,6 +889,8 @@ static void test_substrate_spring_forces(cft *t)
     for (w = 0; w < sizeof widths / sizeof widths[0]; w++) {
         check_slip(t, widths[w], 2, CF_SLIP_GATE, 0.01, 1.0, 0.5, &gp, &gm);
         check_slip(t, widths[w], 3, CF_SLIP_COULOMB, 0.01, 2.0, 2.0, &cp, &cm);
+        check_slip(t, widths[w], 2, CF_SLIP_GATE, NAN, 1.0, 0.0, &gp, &gm);
+        check_slip(t, widths[w], 3, CF_SLIP_COULOMB, NAN, 2.0, 1.0, &cp, &cm);
     }
     CFT_CHECK(t, gp > 0 && gm > 0 && cp > 0 && cm > 0, "the data does not exercise both "
               "branches: gate %d pinned, %d moving; coulomb %d pinned, %d moving", gp, gm, cp, cm);
