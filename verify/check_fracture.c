@@ -633,6 +633,32 @@ static void test_break_modes(cft *t)
                one_max, us_total, us_max);
 }
 
+/* Rule 4 at the very first spring: spring 0, (0, 1)-(1, 1), and its mirror (L - 2, 1)-(L - 1, 1)
+ * at the same strain are at the same distance L - 2 from the centre, so the lowest canonical
+ * index, 0, breaks; then, spring 0 already broken in place of a tie, the mirror. A candidate
+ * found first at index 0 must be kept against one at an equal distance, as at any other index. */
+static void test_mirror_pair_at_spring_0(cft *t)
+{
+    cf_scene s;
+    cft_sim w;
+    cf_sim *sim;
+    int cand, b;
+    cft_film_scene(&s, 9, 2);
+    sim = cft_sim_open(&w, &s);
+    CFT_REQUIRE(t, sim, "cf_init failed");
+    b = mirror_of(sim, 0);
+    CFT_REQUIRE(t, b == cft_h_index(9, 7, 1), "set-up: mirror of spring 0 is %d", b);
+    set_strain(sim, 0, 0.2);
+    set_strain(sim, b, 0.2);
+    CFT_REQUIRE(t, strain(sim, 0) == strain(sim, b), "set-up: equal strains");
+    cand = cfi_break_candidate(sim);
+    CFT_CHECK(t, cand == 0, "mirror pair of spring 0 and %d: want 0, got %d", b, cand);
+    cft_break_by_hand(sim, 0);
+    cand = cfi_break_candidate(sim);
+    CFT_CHECK(t, cand == b, "spring 0 broken: want its mirror %d, got %d", b, cand);
+    cft_sim_close(&w);
+}
+
 void suite_fracture(cft *t)
 {
     cft_run(t, "fracture/undeformed_no_candidate", CFT_QUICK, test_undeformed_no_candidate);
@@ -642,6 +668,7 @@ void suite_fracture(cft *t)
     cft_run(t, "fracture/highest_strain_wins", CFT_QUICK, test_highest_wins);
     cft_run(t, "fracture/tie_tolerance", CFT_QUICK, test_tie_tolerance);
     cft_run(t, "fracture/mirror_pairs_lowest_index", CFT_QUICK, test_mirror_pairs);
+    cft_run(t, "fracture/mirror_pair_at_spring_0", CFT_QUICK, test_mirror_pair_at_spring_0);
     cft_run(t, "fracture/centre_of_undeformed_lattice", CFT_QUICK, test_undeformed_midpoint);
     cft_run(t, "fracture/first_break_central_L12H3", CFT_QUICK, test_first_break_even_small);
     cft_run(t, "fracture/first_break_central_L20H8", CFT_FULL, test_first_break_even_default);
