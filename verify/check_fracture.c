@@ -177,6 +177,32 @@ static void test_threshold_strict(cft *t)
     cft_sim_close(&w);
 }
 
+/* The threshold stays strict inside a tie: with S1 = 1, a spring near the centre at natural
+ * length 1/2 has strain (1 - 1/2) / (1/2) = 1 exactly, not above S1, so it is no candidate
+ * even though a candidate far from the centre (spring 0, natural length one ulp below 1/2:
+ * strain 1 + 2^-52) shares the highest strain within tie_tol (1e-9) with it: spring 0 breaks. */
+static void test_threshold_strict_in_a_tie(cft *t)
+{
+    cf_scene s;
+    cft_sim w;
+    cf_sim *sim;
+    int centre, cand;
+    cft_film_scene(&s, 9, 1);
+    s.S1 = 1.0;
+    sim = cft_sim_open(&w, &s);
+    CFT_REQUIRE(t, sim, "cf_init failed");
+    centre = cft_h_index(9, 4, 1);
+    sim->l0[centre] = 0.5;
+    sim->l0[0] = nextafter(0.5, 0.0);
+    CFT_REQUIRE(t, strain(sim, centre) == 1.0 && strain(sim, 0) > 1.0 &&
+                   strain(sim, 0) - 1.0 < 1e-9 * strain(sim, 0),
+                "set-up: strains %.17g, %.17g", strain(sim, centre), strain(sim, 0));
+    cand = cfi_break_candidate(sim);
+    CFT_CHECK(t, cand == 0, "strain == S1 near the centre tied with a candidate: want spring 0, "
+              "got %d", cand);
+    cft_sim_close(&w);
+}
+
 /* ---- tension only vs |strain| ---------------------------------------------------------- */
 
 static void test_tension_only(cft *t)
@@ -664,6 +690,7 @@ void suite_fracture(cft *t)
     cft_run(t, "fracture/undeformed_no_candidate", CFT_QUICK, test_undeformed_no_candidate);
     cft_run(t, "fracture/thresholds_S1_S2", CFT_QUICK, test_thresholds);
     cft_run(t, "fracture/threshold_is_strict", CFT_QUICK, test_threshold_strict);
+    cft_run(t, "fracture/threshold_strict_in_a_tie", CFT_QUICK, test_threshold_strict_in_a_tie);
     cft_run(t, "fracture/tension_only_vs_abs", CFT_QUICK, test_tension_only);
     cft_run(t, "fracture/highest_strain_wins", CFT_QUICK, test_highest_wins);
     cft_run(t, "fracture/tie_tolerance", CFT_QUICK, test_tie_tolerance);
