@@ -685,6 +685,37 @@ static void test_mirror_pair_at_spring_0(cft *t)
     cft_sim_close(&w);
 }
 
+/* Breaking a spring (docs/model.md, Breaking): it is marked broken with stiffness 0, the event
+ * (timestep, index, strain at the break, the run's updates) is appended to the history, and the
+ * state is marked as changed since the last relaxation (sim.h: dirty), so that the next step
+ * relaxes even when drying no longer changes any length (with breaks = one the break's step does
+ * not relax after it); a checkpoint carries that mark. */
+static void test_break_spring_record(cft *t)
+{
+    cf_scene s;
+    cft_sim w;
+    cf_sim *sim;
+    int a;
+    cft_film_scene(&s, 6, 2);
+    sim = cft_sim_open(&w, &s);
+    CFT_REQUIRE(t, sim && sim->dirty == 0 && sim->n_breaks == 0, "cf_init failed");
+    a = cft_v_index(6, 2, 2, 0);
+    set_strain(sim, a, 0.5);
+    sim->T = 7;
+    sim->updates = 1234;
+    cfi_break_spring(sim, a);
+    CFT_CHECK(t, sim->broken[a] == 1 && sim->k[a] == 0.0, "spring %d: broken %d, k %g", a,
+              sim->broken[a], sim->k[a]);
+    CFT_CHECK(t, sim->n_breaks == 1 && sim->history[0].timestep == 7 && sim->history[0].spring == a &&
+                 sim->history[0].strain == strain(sim, a) && sim->history[0].updates == 1234,
+              "event: %d breaks, T %d, spring %d, strain %g, updates %lld", sim->n_breaks,
+              sim->history[0].timestep, sim->history[0].spring, sim->history[0].strain,
+              (long long)sim->history[0].updates);
+    CFT_CHECK(t, sim->dirty == 1, "after a break the state is marked %d, want 1 (changed)",
+              sim->dirty);
+    cft_sim_close(&w);
+}
+
 void suite_fracture(cft *t)
 {
     cft_run(t, "fracture/undeformed_no_candidate", CFT_QUICK, test_undeformed_no_candidate);
@@ -696,6 +727,7 @@ void suite_fracture(cft *t)
     cft_run(t, "fracture/tie_tolerance", CFT_QUICK, test_tie_tolerance);
     cft_run(t, "fracture/mirror_pairs_lowest_index", CFT_QUICK, test_mirror_pairs);
     cft_run(t, "fracture/mirror_pair_at_spring_0", CFT_QUICK, test_mirror_pair_at_spring_0);
+    cft_run(t, "fracture/break_spring_record", CFT_QUICK, test_break_spring_record);
     cft_run(t, "fracture/centre_of_undeformed_lattice", CFT_QUICK, test_undeformed_midpoint);
     cft_run(t, "fracture/first_break_central_L12H3", CFT_QUICK, test_first_break_even_small);
     cft_run(t, "fracture/first_break_central_L20H8", CFT_FULL, test_first_break_even_default);
