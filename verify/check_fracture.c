@@ -203,6 +203,33 @@ static void test_threshold_strict_in_a_tie(cft *t)
     cft_sim_close(&w);
 }
 
+/* Each spring against its own threshold, strictly: with S1 = 0.25 < S2 = 1, an adhesion spring
+ * at strain exactly S2 (natural length 1/2) is no candidate, and does not hide the one candidate,
+ * a horizontal spring at strain 0.6 > S1 (natural length 0.625), by its larger strain: the
+ * horizontal spring breaks. */
+static void test_threshold_strict_per_kind(cft *t)
+{
+    cf_scene s;
+    cft_sim w;
+    cf_sim *sim;
+    int adh, hor, cand;
+    cft_film_scene(&s, 9, 2);
+    s.S1 = 0.25;
+    s.S2 = 1.0;
+    sim = cft_sim_open(&w, &s);
+    CFT_REQUIRE(t, sim, "cf_init failed");
+    adh = cft_v_index(9, 2, 4, 0);
+    hor = cft_h_index(9, 1, 2);
+    sim->l0[adh] = 0.5;
+    sim->l0[hor] = 0.625;
+    CFT_REQUIRE(t, strain(sim, adh) == 1.0 && strain(sim, hor) > 0.25 && strain(sim, hor) < 1.0,
+                "set-up: strains %.17g, %.17g", strain(sim, adh), strain(sim, hor));
+    cand = cfi_break_candidate(sim);
+    CFT_CHECK(t, cand == hor, "adhesion at exactly S2, horizontal above S1: want %d, got %d", hor,
+              cand);
+    cft_sim_close(&w);
+}
+
 /* ---- tension only vs |strain| ---------------------------------------------------------- */
 
 static void test_tension_only(cft *t)
@@ -722,6 +749,7 @@ void suite_fracture(cft *t)
     cft_run(t, "fracture/thresholds_S1_S2", CFT_QUICK, test_thresholds);
     cft_run(t, "fracture/threshold_is_strict", CFT_QUICK, test_threshold_strict);
     cft_run(t, "fracture/threshold_strict_in_a_tie", CFT_QUICK, test_threshold_strict_in_a_tie);
+    cft_run(t, "fracture/threshold_strict_per_kind", CFT_QUICK, test_threshold_strict_per_kind);
     cft_run(t, "fracture/tension_only_vs_abs", CFT_QUICK, test_tension_only);
     cft_run(t, "fracture/highest_strain_wins", CFT_QUICK, test_highest_wins);
     cft_run(t, "fracture/tie_tolerance", CFT_QUICK, test_tie_tolerance);
