@@ -516,12 +516,51 @@ static void test_stagnation_is_strict(cft *t)
     }
 }
 
+/* The force test is strict too (relax_paper.c: stop at the first k with fmax(k) < ftol): with
+ * ftol exactly fmax(0) the relaxation takes an update (fmax(0) is not below it), and stops after
+ * it when fmax(1) < fmax(0). A relaxation that stops at k = 0 (ftol above fmax(0)) records
+ * fmax_prev = fmax_first (sim.h: "= first if 0 updates"). */
+static void test_force_criterion_is_strict(cft *t)
+{
+    cft_sim sb;
+    cf_sim *sim = make_dried1(&sb, 12, 3, 0.1, CF_CRIT_FORCE, 100000);
+    double f0, f1;
+    cf_status st;
+    CFT_REQUIRE(t, sim, "cf_init");
+    sim->sc.fixed_updates = 1;
+    CFT_REQUIRE(t, cfi_relax(sim) == CF_OK && sim->last_relax.updates == 1, "one update");
+    f0 = sim->last_relax.fmax_first;
+    f1 = sim->last_relax.fmax_last;
+    cft_sim_close(&sb);
+    CFT_REQUIRE(t, f0 > 0.0 && f1 < f0, "fmax %.17g then %.17g: not the state meant", f0, f1);
+    sim = make_dried1(&sb, 12, 3, 0.1, CF_CRIT_FORCE, 100000);
+    CFT_REQUIRE(t, sim, "cf_init");
+    sim->sc.ftol = f0;
+    st = cfi_relax(sim);
+    CFT_CHECK(t, st == CF_OK && sim->last_relax.updates == 1, "ftol = fmax(0): %s after %lld "
+              "updates, want 1", cf_status_name(st), (long long)sim->last_relax.updates);
+    cft_sim_close(&sb);
+    sim = make_dried1(&sb, 12, 3, 0.1, CF_CRIT_FORCE, 100000);
+    CFT_REQUIRE(t, sim, "cf_init");
+    sim->sc.ftol = nextafter(f0, HUGE_VAL);
+    st = cfi_relax(sim);
+    CFT_CHECK(t, st == CF_OK && sim->last_relax.updates == 0 &&
+                 cft_same_bits(sim->last_relax.fmax_first, f0) &&
+                 cft_same_bits(sim->last_relax.fmax_prev, f0) &&
+                 cft_same_bits(sim->last_relax.fmax_last, f0),
+              "ftol one ulp above fmax(0): %s after %lld updates, record %.17g %.17g %.17g",
+              cf_status_name(st), (long long)sim->last_relax.updates, sim->last_relax.fmax_first,
+              sim->last_relax.fmax_prev, sim->last_relax.fmax_last);
+    cft_sim_close(&sb);
+}
+
 /* A fresh film has had no relaxation: its record (sim.h, cf_relax_record: updates applied by
  * the last relaxation, its first, last-but-one and last max force) says 0 updates, and the forces
- * are those of the undeformed lattice, 0; the run has 0 updates and max force 0 too. cf_init must
- * write each of them, so its workspace is filled with 0xA5 bytes first (a record left as the
- * buffer held it would read as -2.5e-127 and a count of -6.5e18). A checkpoint carries the
- * record, so a fresh film's save depends on it. */
+ * are those of the undeformed lattice, 0; the run has 0 updates and max force 0 too, and the
+ * rest of the run's state is that of a run not begun. cf_init must write each of them, so its
+ * workspace is filled with 0xA5 bytes first (a field left as the buffer held it would read as
+ * -2.5e-127, a count of -6.5e18 or -1.5e9). A checkpoint carries all of them, so a fresh film's
+ * save depends on them. */
 static void test_fresh_record(cft *t)
 {
     cf_scene s;
@@ -540,6 +579,31 @@ static void test_fresh_record(cft *t)
               "a fresh film's record: max forces %g %g %g, the run's %g",
               sim->last_relax.fmax_first, sim->last_relax.fmax_prev, sim->last_relax.fmax_last,
               sim->fmax);
+    /* the run's state: no timestep, no break, nothing completed, no error, nothing changed since
+     * a relaxation (the undeformed lattice is at rest); the drying constants of the scene */
+    CFT_CHECK(t, sim->T == 0 && sim->n_breaks == 0 && sim->t_crack == 0 && sim->t_peel == 0 &&
+                 sim->t_hcrack == 0 && sim->done == 0 && sim->error == CF_OK && sim->dirty == 0,
+              "a fresh film: T %d, %d breaks, t_crack %d, t_peel %d, t_hcrack %d, done %d, error "
+              "%d, dirty %d", sim->T, sim->n_breaks, sim->t_crack, sim->t_peel, sim->t_hcrack,
+              sim->done, (int)sim->error, sim->dirty);
+    CFT_CHECK(t, sim->d_min == cf_dry_min(s.b, s.r) &&
+                 sim->layer_step_sat == cf_dry_saturation_step(s.b, s.r, s.dry_tol),
+              "a fresh film: d_min %.17g, saturation step %d", sim->d_min, sim->layer_step_sat);
+    /* a failed cf_init or cf_workspace_bytes sets its output to NULL or 0 first (clayfilm.h,
+     * NULL POINTERS: an output it was given is set to 0 first) */
+    {
+        cf_scene bad = s;
+        size_t nb = 99;
+        cf_sim *other = sim;
+        bad.L = 1;
+        CFT_CHECK(t, cf_workspace_bytes(&bad, &nb) != CF_OK && nb == 0, "cf_workspace_bytes of a "
+                  "bad scene: %zu bytes", nb);
+        CFT_CHECK(t, cf_init(&bad, mem, n, &other) != CF_OK && other == NULL, "cf_init of a bad "
+                  "scene left its output set");
+        other = sim;
+        CFT_CHECK(t, cf_init(&s, mem, n - 1, &other) == CF_ERR_WORKSPACE && other == NULL,
+                  "cf_init with a short workspace left its output set");
+    }
     free(mem);
 }
 
@@ -559,6 +623,7 @@ void suite_convergence(cft *t)
     cft_run(t, "convergence/fixed_updates", CFT_QUICK, test_fixed_updates);
     cft_run(t, "convergence/fresh_record", CFT_QUICK, test_fresh_record);
     cft_run(t, "convergence/stagnation_is_strict", CFT_QUICK, test_stagnation_is_strict);
+    cft_run(t, "convergence/force_criterion_is_strict", CFT_QUICK, test_force_criterion_is_strict);
     cft_run(t, "convergence/force_criterion_paper_dt", CFT_FULL, test_force_criterion_paper_dt);
     cft_run(t, "convergence/stagnation_L8H4", CFT_FULL, test_stagnation_criterion_wider);
 }
