@@ -117,6 +117,10 @@ static void check_forces_exact(cft *t, cf_sim *sim, const char *what)
     }
     CFT_CHECK(t, cft_same_bits(got2, want2), "%s: cfi_forces returned max f^2 %.17g, by hand %.17g",
               what, got2, want2);
+    for (n = 0; n < sim->L; n++) /* a checkpoint carries these too */
+        if ((!cft_same_bits(sim->fx[n], 0.0) || !cft_same_bits(sim->fy[n], 0.0)) && bad++ < 5)
+            cft_fail(t, __FILE__, __LINE__, "%s: fixed substrate node %d has force (%.17g, %.17g)",
+                     what, n, sim->fx[n], sim->fy[n]);
     free(fx);
     free(fy);
 }
