@@ -524,9 +524,9 @@ static void test_newton_noise_floor_high_energy(cft *t)
 }
 
 /* The 2 x 1 film of the hand-made Levenberg-Marquardt steps below: free nodes A (node 2) and B
- * (node 3) at (xa, ya) and (1 - xa, ya) over the substrate nodes P (0, 0) and Q (1, 0), the
- * adhesion springs P-A and Q-B of natural length 0.018, the spring A-B of 0.76, every k = 1. */
-static cf_sim *mirror_film(cft_sim *r, double xa, double ya)
+ * (node 3) at (0, la) and (1, la) over the substrate nodes P (0, 0) and Q (1, 0), the adhesion
+ * springs P-A and Q-B of natural length la (so at rest), the spring A-B of lh, every k = 1. */
+static cf_sim *mirror_film(cft_sim *r, double la, double lh)
 {
     cf_scene s;
     cf_sim *sim;
@@ -535,46 +535,47 @@ static cf_sim *mirror_film(cft_sim *r, double xa, double ya)
     s.criterion = CF_CRIT_FORCE;
     s.ftol = 1e-10;
     if (!(sim = cft_sim_open(r, &s))) return NULL;
-    sim->x[2] = xa;
-    sim->y[2] = ya;
-    sim->x[3] = 1.0 - xa;
-    sim->y[3] = ya;
-    sim->l0[cft_h_index(2, 0, 1)] = 0.76;
-    sim->l0[cft_v_index(2, 1, 0, 0)] = 0.018;
-    sim->l0[cft_v_index(2, 1, 1, 0)] = 0.018;
+    sim->x[2] = 0.0;
+    sim->y[2] = la;
+    sim->x[3] = 1.0;
+    sim->y[3] = la;
+    sim->l0[cft_h_index(2, 0, 1)] = lh;
+    sim->l0[cft_v_index(2, 1, 0, 0)] = la;
+    sim->l0[cft_v_index(2, 1, 1, 0)] = la;
     return sim;
 }
 
-/* Energy of mirror_film's state: the two adhesion springs and A-B, 1 - 2 xa long. */
-static double mirror_energy(double xa, double ya)
+/* Energy of a mirror_film state with A at (xa, ya) and B at (1 - xa, ya): the two adhesion
+ * springs and A-B, 1 - 2 xa long. */
+static double mirror_energy(double la, double lh, double xa, double ya)
 {
-    const double da = sqrt(xa * xa + ya * ya) - 0.018, dab = 1.0 - 2.0 * xa - 0.76;
+    const double da = sqrt(xa * xa + ya * ya) - la, dab = 1.0 - 2.0 * xa - lh;
     return da * da + 0.5 * dab * dab;
 }
 
 /* One step of newton as relax_newton.c's header states it (MU_MIN = 0.01, DMAX = 0.1), computed
- * independently for mirror_film's state, which each step keeps (A's step s, B's its mirror
- * image): the force on A is F = -(|A| - 0.018) u + (1 - 2 xa - 0.76) (1, 0), u = A / |A|; A's
- * rows of (K+ + mu I) s = F are (Bp + mu I) s + Bab (s - s_B) = F with Bp the projected block
- * of P-A and Bab = diag(1, 1 - 0.76 / len) that of the horizontal A-B, and s - s_B = (2 sx, 0):
- * the 2 x 2 system (Bp + diag(2 + mu, mu)) s = F, solved by Cramer's rule. s.K+.s spring by
+ * independently for a mirror_film state, which each step keeps (A's step s, B's its mirror
+ * image): the force on A is F = -(|A| - la) u + (1 - 2 xa - lh) (1, 0), u = A / |A|; A's rows
+ * of (K+ + mu I) s = F are (Bp + mu I) s + Bab (s - s_B) = F with Bp the projected block of
+ * P-A and Bab = diag(1, 1 - lh / len) that of the horizontal A-B, and s - s_B = (2 sx, 0): the
+ * 2 x 2 system (Bp + diag(2 + mu, mu)) s = F, solved by Cramer's rule. s.K+.s spring by
  * spring: 2 s.Bp.s (both adhesion springs) + 4 sx^2 (A-B, stretched by 2 sx along its axis).
  * Returns rho (the step taken when rho > 0, as newton accepts it), *mu updated. */
-static double mirror_lm_step(double *xa, double *ya, double *mu)
+static double mirror_lm_step(double la, double lh, double *xa, double *ya, double *mu)
 {
     const double len = sqrt(*xa * *xa + *ya * *ya), ux = *xa / len, uy = *ya / len;
-    const double tr = 1.0 - 0.018 / len, tp = tr > 0.0 ? tr : 0.0;
+    const double tr = 1.0 - la / len, tp = tr > 0.0 ? tr : 0.0;
     const double bxx = ux * ux + tp * (1.0 - ux * ux), byy = uy * uy + tp * (1.0 - uy * uy);
     const double bxy = (1.0 - tp) * ux * uy;
     const double m11 = bxx + 2.0 + *mu, m22 = byy + *mu, det = m11 * m22 - bxy * bxy;
-    const double fx = -(len - 0.018) * ux + (1.0 - 2.0 * *xa - 0.76), fy = -(len - 0.018) * uy;
+    const double fx = -(len - la) * ux + (1.0 - 2.0 * *xa - lh), fy = -(len - la) * uy;
     const double sx = (fx * m22 - bxy * fy) / det, sy = (m11 * fy - bxy * fx) / det;
     const double d = sqrt(sx * sx + sy * sy), t = d > 0.1 ? 0.1 / d : 1.0;
     const double fs = 2.0 * (fx * sx + fy * sy);
     const double sks = 2.0 * (bxx * sx * sx + 2.0 * bxy * sx * sy + byy * sy * sy) + 4.0 * sx * sx;
     const double pred = t * fs - 0.5 * t * t * sks;
     const double nx = *xa + t * sx, ny = *ya + t * sy;
-    const double rho = (mirror_energy(*xa, *ya) - mirror_energy(nx, ny)) / pred;
+    const double rho = (mirror_energy(la, lh, *xa, *ya) - mirror_energy(la, lh, nx, ny)) / pred;
     if (rho > 0.0) {
         const double c = 2.0 * rho - 1.0, shrink = 1.0 - c * c * c;
         *mu *= shrink > 1.0 / 3.0 ? shrink : 1.0 / 3.0;
@@ -585,80 +586,94 @@ static double mirror_lm_step(double *xa, double *ya, double *mu)
     return rho;
 }
 
-/* newton's Levenberg-Marquardt steps and mu updates against a computation by hand. The state
- * (mirror_film): A = (0, 0.018), B = (1, 0.018), so P-A and Q-B are at their natural length
- * (no force, and in K+ only their axial stiffness, along y) and A-B is 1 long, stretched by
- * 0.24: F_A = (0.24, 0), F_B = (-0.24, 0). With mu = MU_START = 1 the x rows are
- * [[2, -1], [-1, 2]] s = (0.24, -0.24): s_A = (0.08, 0), s_B = (-0.08, 0), below DMAX, t = 1.
- * pred = F.s - s.K+.s / 2 = 0.0384 - 0.0256 / 2 = 0.0256; after the step A-B is stretched by
- * 0.08 and each adhesion spring is sqrt(0.018^2 + 0.08^2) = 0.082 long (9, 40, 41), stretched
- * by 0.064: E = 0.24^2 / 2 = 0.0288 -> 0.08^2 / 2 + 0.064^2 = 0.007296, act = 0.021504,
- * rho = 0.84: the short springs the step swings cost what K+ (no transverse stiffness at their
- * natural length) does not see. Accepted, mu <- 1 - (2 rho - 1)^3 = 1 - 0.68^3 = 0.685568, far
- * from the 1/3 clip. mirror_lm_step, the same steps computed independently (a 2 x 2 system by
- * symmetry, s.K+.s spring by spring), must give these numbers from the start, and the
- * solver's positions after caps 1, 2 and 3 must be its iterates (within 1e-12; steps 2 and 3
- * are accepted there, rho 0.997) and mirror images (B = (1 - xa, ya)). The second step shows the
- * mu after the first: mu 1/3 instead moves A by 3e-3 more in y. Fails on Nielsen's shrink as
- * 1 - c (mu 1/3 after step 1), on the energy as 1.5 sum for 0.5 sum (rho 2.52: mu 1/3) and on
- * F.s dropped from pred (pred 0.0064, rho 3.36: mu 1/3). */
+/* newton's Levenberg-Marquardt steps and mu updates against a computation by hand. A
+ * mirror_film state: A-B is 1 long, stretched by d = 1 - lh, F_A = (d, 0), F_B = (-d, 0); the
+ * adhesion springs, at their natural length la, have no force and in K+ only their axial
+ * stiffness, along y. With mu = MU_START = 1 the x rows are [[2, -1], [-1, 2]] s = (d, -d):
+ * s_A = (a, 0), s_B = (-a, 0), a = d / 3 (below DMAX: t = 1), pred = F.s - s.K+.s / 2 =
+ * 2 d a - 4 a^2 / 2 = 4 a^2. After the step A-B is stretched by a, each adhesion spring is
+ * sqrt(la^2 + a^2) long: act = 4 a^2 - (sqrt(la^2 + a^2) - la)^2, the cost of the short
+ * springs the step swings, which K+ (no transverse stiffness at their natural length) does not
+ * see. With (la, a, sqrt(la^2 + a^2)) a Pythagorean triple, rho = 1 - ((hyp - la) / 2 a)^2:
+ *   la 0.018, a 0.08 (9, 40, 41: lh 0.76): rho = 1 - 0.4^2 = 0.84, c = 2 rho - 1 = 0.68,
+ *     mu <- 1 - c^3 = 0.685568, above 2/3;
+ *   la 0.025, a 0.06 (5, 12, 13: lh 0.82): rho = 1 - (1/3)^2 = 8/9, c = 7/9,
+ *     mu <- 1 - 343/729 = 386/729 = 0.529, between the 1/3 clip and 2/3.
+ * mirror_lm_step, the same steps computed independently (a 2 x 2 system by symmetry, s.K+.s
+ * spring by spring), must give these numbers from the start, and the solver's positions after
+ * caps 1, 2 and 3 must be its iterates (within 1e-12; steps 2 and 3 are accepted there, rho
+ * 0.99) and mirror images (B = (1 - xa, ya)). The second step shows the mu after the first:
+ * mu 1/3 instead moves A by 3e-3 more in y. Fails on Nielsen's shrink as 1 - c (mu 1/3 after
+ * step 1 in both states), on the energy as 1.5 sum for 0.5 sum (rho 2.52 and 2.67: mu 1/3), on
+ * F.s dropped from pred (pred 0.5 mu s.s: rho 3.36 and 3.56: mu 1/3) and on the clip at 2/3
+ * (the second state). */
 static void test_newton_lm_steps_by_hand(cft *t)
 {
-    double xa = 0.0, ya = 0.018, mu = 1.0, rho;
-    int c, ok_ref;
-    rho = mirror_lm_step(&xa, &ya, &mu);
-    ok_ref = fabs(rho - 0.84) < 1e-14 && fabs(mu - 0.685568) < 1e-14 &&
-             fabs(xa - 0.08) < 1e-15 && fabs(ya - 0.018) < 1e-15;
-    CFT_CHECK(t, ok_ref, "reference step 1: rho %.17g, mu %.17g, A (%.17g, %.17g), want 0.84, "
-                         "0.685568, (0.08, 0.018)", rho, mu, xa, ya);
-    xa = 0.0;
-    ya = 0.018;
-    mu = 1.0;
-    for (c = 1; c <= 3; c++) {
-        cft_sim r;
-        cf_sim *sim;
-        cf_status st;
-        double ex;
-        CFT_REQUIRE(t, (sim = mirror_film(&r, 0.0, 0.018)) != NULL, "2 x 1 film");
-        rho = mirror_lm_step(&xa, &ya, &mu);
-        CFT_CHECK(t, rho > 0.5, "reference step %d: rho %g, not an accepted step", c, rho);
-        sim->sc.max_updates = c;
-        st = cfi_relax(sim);
-        ex = fabs(sim->x[2] - xa) + fabs(sim->y[2] - ya) + fabs(sim->x[3] - (1.0 - xa)) +
-             fabs(sim->y[3] - ya);
-        if (t->verbose)
-            printf("    cap %d: A (%.15f, %.15f), reference (%.15f, %.15f), rho %.6f, mu "
-                   "after %.6f\n", c, sim->x[2], sim->y[2], xa, ya, rho, mu);
-        CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT && sim->last_relax.updates == c,
-                  "cap %d: %s after %lld evaluations", c, cf_status_name(st),
-                  (long long)sim->last_relax.updates);
-        CFT_CHECK(t, ex < 1e-12, "cap %d: A (%.17g, %.17g), B (%.17g, %.17g): want A (%.17g, "
-                                 "%.17g) and B its mirror image (sum of differences %.3g)", c,
-                  sim->x[2], sim->y[2], sim->x[3], sim->y[3], xa, ya, ex);
-        cft_sim_close(&r);
+    static const struct {
+        double la, lh, a, rho, mu;
+    } cases[] = {{0.018, 0.76, 0.08, 0.84, 0.685568},
+                 {0.025, 0.82, 0.06, 8.0 / 9.0, 386.0 / 729.0}};
+    size_t k;
+    for (k = 0; k < sizeof cases / sizeof cases[0]; k++) {
+        const double la = cases[k].la, lh = cases[k].lh;
+        double xa = 0.0, ya = la, mu = 1.0, rho;
+        int c;
+        rho = mirror_lm_step(la, lh, &xa, &ya, &mu);
+        CFT_CHECK(t, fabs(rho - cases[k].rho) < 1e-14 && fabs(mu - cases[k].mu) < 1e-14 &&
+                         fabs(xa - cases[k].a) < 1e-15 && fabs(ya - la) < 1e-15,
+                  "la %g, reference step 1: rho %.17g, mu %.17g, A (%.17g, %.17g), want %.17g, "
+                  "%.17g, (%g, %g)", la, rho, mu, xa, ya, cases[k].rho, cases[k].mu,
+                  cases[k].a, la);
+        xa = 0.0;
+        ya = la;
+        mu = 1.0;
+        for (c = 1; c <= 3; c++) {
+            cft_sim r;
+            cf_sim *sim;
+            cf_status st;
+            double ex;
+            CFT_REQUIRE(t, (sim = mirror_film(&r, la, lh)) != NULL, "2 x 1 film");
+            rho = mirror_lm_step(la, lh, &xa, &ya, &mu);
+            CFT_CHECK(t, rho > 0.5, "la %g, reference step %d: rho %g, not an accepted step", la,
+                      c, rho);
+            sim->sc.max_updates = c;
+            st = cfi_relax(sim);
+            ex = fabs(sim->x[2] - xa) + fabs(sim->y[2] - ya) + fabs(sim->x[3] - (1.0 - xa)) +
+                 fabs(sim->y[3] - ya);
+            if (t->verbose)
+                printf("    la %g, cap %d: A (%.15f, %.15f), reference (%.15f, %.15f), rho "
+                       "%.6f, mu after %.6f\n", la, c, sim->x[2], sim->y[2], xa, ya, rho, mu);
+            CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT && sim->last_relax.updates == c,
+                      "la %g, cap %d: %s after %lld evaluations", la, c, cf_status_name(st),
+                      (long long)sim->last_relax.updates);
+            CFT_CHECK(t, ex < 1e-12, "la %g, cap %d: A (%.17g, %.17g), B (%.17g, %.17g): want A "
+                                     "(%.17g, %.17g) and B its mirror image (differences %.3g)",
+                      la, c, sim->x[2], sim->y[2], sim->x[3], sim->y[3], xa, ya, ex);
+            cft_sim_close(&r);
+        }
     }
 }
 
 /* "Stops at the first force evaluation with fmax < ftol" (relax_newton.c), strictly: with ftol
- * equal to the max force after the first step of mirror_film's state (taken from a cap-1 run,
- * the same bits a second run computes; by hand F_A = -0.064 (0.08, 0.018) / 0.082 + (0.08, 0)
- * = (1.44 / 82) (1, -0.8), |F_A| = 0.0224890), newton must not stop there but go on to CF_OK
- * with fmax below it, after more than one evaluation. Fails on `f <= tol` after a step (CF_OK
- * at fmax = ftol). */
+ * equal to the max force after the first step of mirror_film(0.018, 0.76) (taken from a cap-1
+ * run, the same bits a second run computes; by hand F_A = -0.064 (0.08, 0.018) / 0.082 +
+ * (0.08, 0) = (1.44 / 82) (1, -0.8), |F_A| = 0.0224890), newton must not stop there but go on
+ * to CF_OK with fmax below it, after more than one evaluation. Fails on `f <= tol` after a step
+ * (CF_OK at fmax = ftol). */
 static void test_newton_stops_strictly_below_ftol(cft *t)
 {
     cft_sim r;
     cf_sim *sim;
     cf_status st;
     double f1;
-    CFT_REQUIRE(t, (sim = mirror_film(&r, 0.0, 0.018)) != NULL, "2 x 1 film");
+    CFT_REQUIRE(t, (sim = mirror_film(&r, 0.018, 0.76)) != NULL, "2 x 1 film");
     sim->sc.max_updates = 1;
     st = cfi_relax(sim);
     f1 = sim->last_relax.fmax_last;
     cft_sim_close(&r);
     CFT_REQUIRE(t, st == CF_ERR_UPDATE_LIMIT && fabs(f1 - 1.44 / 82.0 * sqrt(1.64)) < 1e-15,
                 "cap 1: %s, fmax %.17g (by hand 0.0224890)", cf_status_name(st), f1);
-    CFT_REQUIRE(t, (sim = mirror_film(&r, 0.0, 0.018)) != NULL, "2 x 1 film");
+    CFT_REQUIRE(t, (sim = mirror_film(&r, 0.018, 0.76)) != NULL, "2 x 1 film");
     sim->sc.ftol = f1;
     sim->sc.max_updates = 1000;
     st = cfi_relax(sim);
@@ -674,7 +689,7 @@ static void test_newton_stops_strictly_below_ftol(cft *t)
 
 /* A relaxation that takes no step still leaves its readings (sim.h: fmax_prev "= first if 0
  * updates"): a film at rest (the 2 x 1 lattice as built, every force 0, below ftol at once) and
- * mirror_film's state with a cap of 0 (CF_ERR_UPDATE_LIMIT before any step; fmax 0.24 by
+ * mirror_film(0.018, 0.76) with a cap of 0 (CF_ERR_UPDATE_LIMIT before any step; fmax 0.24 by
  * hand) must record 0 updates and fmax_first = fmax_prev = fmax_last, whatever the record
  * held before (set to -1). Fails on newton not setting prev before its loop. */
 static void test_newton_readings_without_steps(cft *t)
@@ -686,7 +701,7 @@ static void test_newton_readings_without_steps(cft *t)
         cf_status st;
         const double want = c ? 0.24 : 0.0;
         if (c) {
-            CFT_REQUIRE(t, (sim = mirror_film(&r, 0.0, 0.018)) != NULL, "2 x 1 film");
+            CFT_REQUIRE(t, (sim = mirror_film(&r, 0.018, 0.76)) != NULL, "2 x 1 film");
             sim->sc.max_updates = 0; /* below the scene's range: the private copy */
         } else {
             cf_scene s;
