@@ -524,9 +524,10 @@ static void test_newton_noise_floor_high_energy(cft *t)
 }
 
 /* The 2 x 1 film of the hand-made Levenberg-Marquardt steps below: free nodes A (node 2) and B
- * (node 3) at (0, la) and (1, la) over the substrate nodes P (0, 0) and Q (1, 0), the adhesion
- * springs P-A and Q-B of natural length la (so at rest), the spring A-B of lh, every k = 1. */
-static cf_sim *mirror_film(cft_sim *r, double la, double lh)
+ * (node 3) at (0, ya) and (1, ya) over the substrate nodes P (0, 0) and Q (1, 0), the adhesion
+ * springs P-A and Q-B of natural length la (at rest when ya = la), the spring A-B of lh, every
+ * k = 1. */
+static cf_sim *mirror_film(cft_sim *r, double la, double lh, double ya)
 {
     cf_scene s;
     cf_sim *sim;
@@ -536,9 +537,9 @@ static cf_sim *mirror_film(cft_sim *r, double la, double lh)
     s.ftol = 1e-10;
     if (!(sim = cft_sim_open(r, &s))) return NULL;
     sim->x[2] = 0.0;
-    sim->y[2] = la;
+    sim->y[2] = ya;
     sim->x[3] = 1.0;
-    sim->y[3] = la;
+    sim->y[3] = ya;
     sim->l0[cft_h_index(2, 0, 1)] = lh;
     sim->l0[cft_v_index(2, 1, 0, 0)] = la;
     sim->l0[cft_v_index(2, 1, 1, 0)] = la;
@@ -587,78 +588,89 @@ static double mirror_lm_step(double la, double lh, double *xa, double *ya, doubl
 }
 
 /* newton's Levenberg-Marquardt steps and mu updates against a computation by hand. A
- * mirror_film state: A-B is 1 long, stretched by d = 1 - lh, F_A = (d, 0), F_B = (-d, 0); the
- * adhesion springs, at their natural length la, have no force and in K+ only their axial
- * stiffness, along y. With mu = MU_START = 1 the x rows are [[2, -1], [-1, 2]] s = (d, -d):
- * s_A = (a, 0), s_B = (-a, 0), a = d / 3 (below DMAX: t = 1), pred = F.s - s.K+.s / 2 =
- * 2 d a - 4 a^2 / 2 = 4 a^2. After the step A-B is stretched by a, each adhesion spring is
- * sqrt(la^2 + a^2) long: act = 4 a^2 - (sqrt(la^2 + a^2) - la)^2, the cost of the short
- * springs the step swings, which K+ (no transverse stiffness at their natural length) does not
- * see. With (la, a, sqrt(la^2 + a^2)) a Pythagorean triple, rho = 1 - ((hyp - la) / 2 a)^2:
- *   la 0.018, a 0.08 (9, 40, 41: lh 0.76): rho = 1 - 0.4^2 = 0.84, c = 2 rho - 1 = 0.68,
- *     mu <- 1 - c^3 = 0.685568, above 2/3;
- *   la 0.025, a 0.06 (5, 12, 13: lh 0.82): rho = 1 - (1/3)^2 = 8/9, c = 7/9,
- *     mu <- 1 - 343/729 = 386/729 = 0.529, between the 1/3 clip and 2/3.
- * mirror_lm_step, the same steps computed independently (a 2 x 2 system by symmetry, s.K+.s
- * spring by spring), must give these numbers from the start, and the solver's positions after
- * caps 1, 2 and 3 must be its iterates (within 1e-12; steps 2 and 3 are accepted there, rho
- * 0.99) and mirror images (B = (1 - xa, ya)). The second step shows the mu after the first:
- * mu 1/3 instead moves A by 3e-3 more in y. Fails on Nielsen's shrink as 1 - c (mu 1/3 after
- * step 1 in both states), on the energy as 1.5 sum for 0.5 sum (rho 2.52 and 2.67: mu 1/3), on
- * F.s dropped from pred (pred 0.5 mu s.s: rho 3.36 and 3.56: mu 1/3) and on the clip at 2/3
- * (the second state). */
+ * mirror_film state with A at (0, ya): A-B is 1 long, stretched by d = 1 - lh; each adhesion
+ * spring, along y, is stretched by e = ya - la. F_A = (d, -e), F_B = (-d, -e), and in K+ the
+ * adhesion block is Bp = diag(tp, 1), tp = 1 - la / ya (0 at rest). The mirror steps solve
+ * (Bp + diag(2 + mu, mu)) s_A = F_A (mirror_lm_step's comment): at mu = MU_START = 1,
+ * s_A = (d / (3 + tp), -e / 2), below DMAX (t = 1). pred = F.s - s.K+.s / 2 with
+ * s.K+.s = 2 s_A.Bp.s_A + 4 sx^2; act = E - E' with E = (|A| - la)^2 + (1 - 2 xa - lh)^2 / 2.
+ * Each state puts A after the step on a Pythagorean triple, so |A| is exact there:
+ *   la 0.018, ya 0.018, lh 0.76 (d 0.24): s_A = (0.08, 0), A' = (0.08, 0.018), |A'| = 0.082
+ *     (9, 40, 41); pred = 0.0384 - 0.0256 / 2 = 0.0256, E = 0.0288 -> 0.08^2 / 2 + 0.064^2 =
+ *     0.007296, act = 0.021504, rho = 0.84, mu <- 1 - (2 rho - 1)^3 = 0.685568, above 2/3;
+ *   la 0.025, ya 0.025, lh 0.82 (d 0.18): s_A = (0.06, 0), A' = (0.06, 0.025), |A'| = 0.065
+ *     (5, 12, 13); pred = 0.0216 - 0.0144 / 2 = 0.0144, E = 0.0162 -> 0.0018 + 0.0016,
+ *     act = 0.0128, rho = 8/9, mu <- 386/729 = 0.529, between the 1/3 clip and 2/3;
+ *   la 0.018, ya 0.024, lh 0.766 (d 0.234, e 0.006, tp 1/4): s_A = (0.072, -0.003),
+ *     A' = (0.072, 0.021), |A'| = 0.075 (24, 7, 25); F.s = 2 (0.234 0.072 + 0.006 0.003) =
+ *     0.033732, s.K+.s = 2 (0.072^2 / 4 + 0.003^2) + 4 0.072^2 = 0.023346, pred = 0.022059;
+ *     E = 0.006^2 + 0.234^2 / 2 = 0.027414 -> 0.057^2 + 0.09^2 / 2 = 0.007299, act = 0.020115,
+ *     rho = 0.9119, mu <- 0.441: the y-force enters F.s here.
+ * In the first two the swing of the short adhesion springs, which K+ (no transverse stiffness at
+ * their natural length) does not see, is what makes rho < 1. mirror_lm_step, the same steps
+ * computed independently (a 2 x 2 system by symmetry, s.K+.s spring by spring), must give
+ * these numbers from the start, and the solver's positions after caps 1, 2 and 3 must be its
+ * iterates (within 1e-12; steps 2 and 3 are accepted there, rho 0.99) and mirror images
+ * (B = (1 - xa, ya)). The second step shows the mu after the first: mu 1/3 instead moves A by
+ * 3e-3 more in y. Fails on Nielsen's shrink as 1 - c (mu 1/3 after step 1 in every state), on
+ * the energy as 1.5 sum for 0.5 sum (rho 2.52, 2.67, 2.74: mu 1/3), on F.s dropped from pred
+ * (pred 0.5 mu s.s: rho 3.36, 3.56, 3.87: mu 1/3), on the clip compared with 2/3 (the second and
+ * third states) and on F.s taking fy times the x step (the third: rho 0.931, mu 0.360). */
 static void test_newton_lm_steps_by_hand(cft *t)
 {
     static const struct {
-        double la, lh, a, rho, mu;
-    } cases[] = {{0.018, 0.76, 0.08, 0.84, 0.685568},
-                 {0.025, 0.82, 0.06, 8.0 / 9.0, 386.0 / 729.0}};
+        double la, ya, lh, ax, ay, act, pred; /* the state; A after step 1, act, pred by hand */
+    } cases[] = {{0.018, 0.018, 0.76, 0.08, 0.018, 0.021504, 0.0256},
+                 {0.025, 0.025, 0.82, 0.06, 0.025, 0.0128, 0.0144},
+                 {0.018, 0.024, 0.766, 0.072, 0.021, 0.020115, 0.022059}};
     size_t k;
     for (k = 0; k < sizeof cases / sizeof cases[0]; k++) {
-        const double la = cases[k].la, lh = cases[k].lh;
-        double xa = 0.0, ya = la, mu = 1.0, rho;
+        const double la = cases[k].la, lh = cases[k].lh, rho_hand = cases[k].act / cases[k].pred;
+        const double c_hand = 2.0 * rho_hand - 1.0, mu_hand = 1.0 - c_hand * c_hand * c_hand;
+        double xa = 0.0, ya = cases[k].ya, mu = 1.0, rho;
         int c;
         rho = mirror_lm_step(la, lh, &xa, &ya, &mu);
-        CFT_CHECK(t, fabs(rho - cases[k].rho) < 1e-14 && fabs(mu - cases[k].mu) < 1e-14 &&
-                         fabs(xa - cases[k].a) < 1e-15 && fabs(ya - la) < 1e-15,
-                  "la %g, reference step 1: rho %.17g, mu %.17g, A (%.17g, %.17g), want %.17g, "
-                  "%.17g, (%g, %g)", la, rho, mu, xa, ya, cases[k].rho, cases[k].mu,
-                  cases[k].a, la);
+        CFT_CHECK(t, fabs(rho - rho_hand) < 1e-13 && fabs(mu - mu_hand) < 1e-13 &&
+                         fabs(xa - cases[k].ax) < 1e-15 && fabs(ya - cases[k].ay) < 1e-15,
+                  "state %d, reference step 1: rho %.17g, mu %.17g, A (%.17g, %.17g), want "
+                  "%.17g, %.17g, (%g, %g)", (int)k, rho, mu, xa, ya, rho_hand, mu_hand,
+                  cases[k].ax, cases[k].ay);
         xa = 0.0;
-        ya = la;
+        ya = cases[k].ya;
         mu = 1.0;
         for (c = 1; c <= 3; c++) {
             cft_sim r;
             cf_sim *sim;
             cf_status st;
             double ex;
-            CFT_REQUIRE(t, (sim = mirror_film(&r, la, lh)) != NULL, "2 x 1 film");
+            CFT_REQUIRE(t, (sim = mirror_film(&r, la, lh, cases[k].ya)) != NULL, "2 x 1 film");
             rho = mirror_lm_step(la, lh, &xa, &ya, &mu);
-            CFT_CHECK(t, rho > 0.5, "la %g, reference step %d: rho %g, not an accepted step", la,
-                      c, rho);
+            CFT_CHECK(t, rho > 0.5, "state %d, reference step %d: rho %g, not an accepted step",
+                      (int)k, c, rho);
             sim->sc.max_updates = c;
             st = cfi_relax(sim);
             ex = fabs(sim->x[2] - xa) + fabs(sim->y[2] - ya) + fabs(sim->x[3] - (1.0 - xa)) +
                  fabs(sim->y[3] - ya);
             if (t->verbose)
-                printf("    la %g, cap %d: A (%.15f, %.15f), reference (%.15f, %.15f), rho "
-                       "%.6f, mu after %.6f\n", la, c, sim->x[2], sim->y[2], xa, ya, rho, mu);
+                printf("    state %d, cap %d: A (%.15f, %.15f), reference (%.15f, %.15f), rho "
+                       "%.6f, mu after %.6f\n", (int)k, c, sim->x[2], sim->y[2], xa, ya, rho,
+                       mu);
             CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT && sim->last_relax.updates == c,
-                      "la %g, cap %d: %s after %lld evaluations", la, c, cf_status_name(st),
-                      (long long)sim->last_relax.updates);
-            CFT_CHECK(t, ex < 1e-12, "la %g, cap %d: A (%.17g, %.17g), B (%.17g, %.17g): want A "
-                                     "(%.17g, %.17g) and B its mirror image (differences %.3g)",
-                      la, c, sim->x[2], sim->y[2], sim->x[3], sim->y[3], xa, ya, ex);
+                      "state %d, cap %d: %s after %lld evaluations", (int)k, c,
+                      cf_status_name(st), (long long)sim->last_relax.updates);
+            CFT_CHECK(t, ex < 1e-12, "state %d, cap %d: A (%.17g, %.17g), B (%.17g, %.17g): want "
+                                     "A (%.17g, %.17g) and B its mirror image (differences %.3g)",
+                      (int)k, c, sim->x[2], sim->y[2], sim->x[3], sim->y[3], xa, ya, ex);
             cft_sim_close(&r);
         }
     }
 }
 
 /* "Stops at the first force evaluation with fmax < ftol" (relax_newton.c), strictly: with ftol
- * equal to the max force after the first step of mirror_film(0.018, 0.76) (taken from a cap-1
- * run, the same bits a second run computes; by hand F_A = -0.064 (0.08, 0.018) / 0.082 +
- * (0.08, 0) = (1.44 / 82) (1, -0.8), |F_A| = 0.0224890), newton must not stop there but go on
- * to CF_OK with fmax below it, after more than one evaluation. Fails on `f <= tol` after a step
+ * equal to the max force after the first step of mirror_film(0.018, 0.76, 0.018) (taken from a
+ * cap-1 run, the same bits a second run computes; by hand F_A = -0.064 (0.08, 0.018) / 0.082 +
+ * (0.08, 0) = (1.44 / 82) (1, -0.8), |F_A| = 0.0224890), newton must not stop there but go on to
+ * CF_OK with fmax below it, after more than one evaluation. Fails on `f <= tol` after a step
  * (CF_OK at fmax = ftol). */
 static void test_newton_stops_strictly_below_ftol(cft *t)
 {
@@ -666,14 +678,14 @@ static void test_newton_stops_strictly_below_ftol(cft *t)
     cf_sim *sim;
     cf_status st;
     double f1;
-    CFT_REQUIRE(t, (sim = mirror_film(&r, 0.018, 0.76)) != NULL, "2 x 1 film");
+    CFT_REQUIRE(t, (sim = mirror_film(&r, 0.018, 0.76, 0.018)) != NULL, "2 x 1 film");
     sim->sc.max_updates = 1;
     st = cfi_relax(sim);
     f1 = sim->last_relax.fmax_last;
     cft_sim_close(&r);
     CFT_REQUIRE(t, st == CF_ERR_UPDATE_LIMIT && fabs(f1 - 1.44 / 82.0 * sqrt(1.64)) < 1e-15,
                 "cap 1: %s, fmax %.17g (by hand 0.0224890)", cf_status_name(st), f1);
-    CFT_REQUIRE(t, (sim = mirror_film(&r, 0.018, 0.76)) != NULL, "2 x 1 film");
+    CFT_REQUIRE(t, (sim = mirror_film(&r, 0.018, 0.76, 0.018)) != NULL, "2 x 1 film");
     sim->sc.ftol = f1;
     sim->sc.max_updates = 1000;
     st = cfi_relax(sim);
@@ -689,9 +701,9 @@ static void test_newton_stops_strictly_below_ftol(cft *t)
 
 /* A relaxation that takes no step still leaves its readings (sim.h: fmax_prev "= first if 0
  * updates"): a film at rest (the 2 x 1 lattice as built, every force 0, below ftol at once) and
- * mirror_film(0.018, 0.76) with a cap of 0 (CF_ERR_UPDATE_LIMIT before any step; fmax 0.24 by
- * hand) must record 0 updates and fmax_first = fmax_prev = fmax_last, whatever the record
- * held before (set to -1). Fails on newton not setting prev before its loop. */
+ * mirror_film(0.018, 0.76, 0.018) with a cap of 0 (CF_ERR_UPDATE_LIMIT before any step; fmax 0.24
+ * by hand) must record 0 updates and fmax_first = fmax_prev = fmax_last, whatever the record held
+ * before (set to -1). Fails on newton not setting prev before its loop. */
 static void test_newton_readings_without_steps(cft *t)
 {
     int c;
@@ -701,7 +713,7 @@ static void test_newton_readings_without_steps(cft *t)
         cf_status st;
         const double want = c ? 0.24 : 0.0;
         if (c) {
-            CFT_REQUIRE(t, (sim = mirror_film(&r, 0.018, 0.76)) != NULL, "2 x 1 film");
+            CFT_REQUIRE(t, (sim = mirror_film(&r, 0.018, 0.76, 0.018)) != NULL, "2 x 1 film");
             sim->sc.max_updates = 0; /* below the scene's range: the private copy */
         } else {
             cf_scene s;
@@ -724,6 +736,38 @@ static void test_newton_readings_without_steps(cft *t)
     }
 }
 
+/* A factorization that fails is retried with mu * MU_RAISE = 10 mu (relax_newton.c): the step
+ * after it is that of the raised shift. mirror_film(0.018, 0.76, 0.018) with A-B's stiffness -1
+ * (white-box): its x block in K+ is -1 [[1, -1], [-1, 1]] (u = (1, 0)), the adhesion springs at
+ * rest add nothing in x, so at mu = 1 the first pivot (A's x) is 1 - 1 = 0 < mu / 2 and the
+ * factorization fails; at mu = 10 the x rows are [[9, 1], [1, 9]] s = F = (-0.24, 0.24) (the
+ * spring pushes A and B apart: k (len - l0) = -0.24), s_A = (-0.24 / 8, 0) = (-0.03, 0), below
+ * DMAX, and the step is accepted (the energy, unbounded below, falls: act = 0.0159 > 0). After a
+ * cap of 1: CF_ERR_UPDATE_LIMIT after 1 evaluation (the failed factorization evaluates nothing),
+ * A = (-0.03, 0.018), B = (1.03, 0.018). Fails on MU_RAISE 5 (mu 5 factors: s_A = -0.24 / 3 =
+ * -0.08). */
+static void test_newton_factorization_retry(cft *t)
+{
+    cft_sim r;
+    cf_sim *sim;
+    cf_status st;
+    double ex;
+    CFT_REQUIRE(t, (sim = mirror_film(&r, 0.018, 0.76, 0.018)) != NULL, "2 x 1 film");
+    sim->k[cft_h_index(2, 0, 1)] = -1.0;
+    sim->sc.max_updates = 1;
+    st = cfi_relax(sim);
+    ex = fabs(sim->x[2] + 0.03) + fabs(sim->y[2] - 0.018) + fabs(sim->x[3] - 1.03) +
+         fabs(sim->y[3] - 0.018);
+    if (t->verbose)
+        printf("    k -1: %s after %lld, A (%.17g, %.17g), B (%.17g, %.17g)\n", cf_status_name(st),
+               (long long)sim->last_relax.updates, sim->x[2], sim->y[2], sim->x[3], sim->y[3]);
+    CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT && sim->last_relax.updates == 1 && ex < 1e-15,
+              "k -1, cap 1: %s after %lld, A (%.17g, %.17g), B (%.17g, %.17g): want A (-0.03, "
+              "0.018), B (1.03, 0.018)", cf_status_name(st), (long long)sim->last_relax.updates,
+              sim->x[2], sim->y[2], sim->x[3], sim->y[3]);
+    cft_sim_close(&r);
+}
+
 void suite_newton(cft *t)
 {
     cft_run(t, "newton/equilibrium", CFT_QUICK, test_newton_equilibrium);
@@ -738,5 +782,6 @@ void suite_newton(cft *t)
     cft_run(t, "newton/stops_strictly_below_ftol", CFT_QUICK,
             test_newton_stops_strictly_below_ftol);
     cft_run(t, "newton/readings_without_steps", CFT_QUICK, test_newton_readings_without_steps);
+    cft_run(t, "newton/factorization_retry", CFT_QUICK, test_newton_factorization_retry);
     cft_run(t, "newton/l20h8_force_history", CFT_FULL, test_newton_l20h8_force);
 }
