@@ -768,6 +768,55 @@ static void test_newton_factorization_retry(cft *t)
     cft_sim_close(&r);
 }
 
+/* Every evaluation newton counts is a point of the trace (include/clayfilm.h, TRACING): with
+ * every = 1 the records of a timestep are at updates 1, 2, ..., its count, one each, none lost,
+ * the evaluations of rejected steps and the ones that restore the forces after them included.
+ * The timestep: T = 1 of newton/rejected_step's film (L = 12, H = 2, b = 7.6793, r = 3, breaks
+ * until stable), whose relaxations reject steps (that test shows it). Fails on the restoring
+ * evaluation not passing its point (the record of its count then made one later). */
+static void test_newton_trace_every_evaluation(cft *t)
+{
+    enum { CAP = 50000 };
+    cf_scene s;
+    cft_sim r;
+    cf_trace_record *rec_buf = malloc(sizeof(cf_trace_record) * CAP);
+    const cf_trace_record *rec;
+    size_t n = 0, i, bad = 0;
+    uint64_t lost = 1;
+    cf_status st;
+    CFT_REQUIRE(t, rec_buf != NULL, "out of memory");
+    cft_film_scene(&s, 12, 2);
+    s.b = 7.6793;
+    s.r = 3.0;
+    s.criterion = CF_CRIT_FORCE;
+    s.breaks = CF_BREAK_UNTIL_STABLE;
+    s.solver = CF_SOLVER_NEWTON;
+    s.max_updates = 20000;
+    if (!cft_sim_open(&r, &s)) {
+        free(rec_buf);
+        CFT_REQUIRE(t, 0, "init");
+    }
+    CFT_CHECK(t, cf_trace_set(r.sim, rec_buf, CAP, 1) == CF_OK, "trace_set");
+    st = cf_step(r.sim);
+    rec = cf_trace_take(r.sim, &n, &lost);
+    CFT_CHECK(t, st == CF_OK && lost == 0 && (int64_t)n == r.sim->updates && n > 0,
+              "T = 1: %s, %lu records for %lld evaluations, %llu lost", cf_status_name(st),
+              (unsigned long)n, (long long)r.sim->updates, (unsigned long long)lost);
+    for (i = 0; i < n; i++)
+        if (rec[i].timestep != 1 || rec[i].update != (int64_t)i + 1) {
+            if (!bad)
+                CFT_CHECK(t, 0, "record %lu: timestep %d, update %lld, want 1, %lu",
+                          (unsigned long)i, rec[i].timestep, (long long)rec[i].update,
+                          (unsigned long)i + 1);
+            bad++;
+        }
+    if (t->verbose)
+        printf("    T = 1: %lu records, %lld evaluations, %lu out of place\n", (unsigned long)n,
+               (long long)r.sim->updates, (unsigned long)bad);
+    cft_sim_close(&r);
+    free(rec_buf);
+}
+
 void suite_newton(cft *t)
 {
     cft_run(t, "newton/equilibrium", CFT_QUICK, test_newton_equilibrium);
@@ -783,5 +832,6 @@ void suite_newton(cft *t)
             test_newton_stops_strictly_below_ftol);
     cft_run(t, "newton/readings_without_steps", CFT_QUICK, test_newton_readings_without_steps);
     cft_run(t, "newton/factorization_retry", CFT_QUICK, test_newton_factorization_retry);
+    cft_run(t, "newton/trace_every_evaluation", CFT_QUICK, test_newton_trace_every_evaluation);
     cft_run(t, "newton/l20h8_force_history", CFT_FULL, test_newton_l20h8_force);
 }
