@@ -817,6 +817,97 @@ static void test_newton_trace_every_evaluation(cft *t)
     free(rec_buf);
 }
 
+/* Rejected steps in a row raise mu by nu = 2, 4, 8, ... (relax_newton.c: mu <- mu nu,
+ * nu <- 2 nu): after k of them mu has grown by 2^(k (k + 1) / 2). Where the forces can fall no
+ * further (mirror_film(0.018, 0.76, 0.018) with ftol 1e-30, below any force rounding leaves)
+ * every step is rejected from some point on until mu passes MU_MAX = 1e12, and the relaxation
+ * ends with CF_ERR_DIVERGED. From mu >= MU_MIN = 0.01, k = 10 rejections reach
+ * 0.01 2^55 = 3.6e14 > 1e12, so the final run of rejections is at most 10 (a constant nu = 2
+ * would need k >= 40 from any mu below 1e0). Found from outside, as newton/rejected_step does:
+ * the relaxation redone with every cap c = 1..N (N its evaluations) stops at the positions the
+ * solver holds after c evaluations; the last accepted step is the last c whose positions differ
+ * from those of c - 1, and the N - c evaluations after it are the final run: k trials and the
+ * k - 1 evaluations that restore the forces between them (the last trial ends the relaxation),
+ * 2 k - 1. Fails on nu not doubling. */
+static void test_newton_rejections_double_nu(cft *t)
+{
+    cft_sim r;
+    cf_sim *sim;
+    cf_status st;
+    double xa, ya, xb, yb;
+    int64_t n_full, c, last_change = 0;
+    CFT_REQUIRE(t, (sim = mirror_film(&r, 0.018, 0.76, 0.018)) != NULL, "2 x 1 film");
+    sim->sc.ftol = 1e-30; /* below the scene's range: the private copy */
+    sim->sc.max_updates = 100000;
+    st = cfi_relax(sim);
+    n_full = sim->last_relax.updates;
+    cft_sim_close(&r);
+    CFT_REQUIRE(t, st == CF_ERR_DIVERGED && n_full > 1 && n_full < 1000,
+                "ftol 1e-30: %s after %lld evaluations, want CF_ERR_DIVERGED", cf_status_name(st),
+                (long long)n_full);
+    xa = 0.0, ya = 0.018, xb = 1.0, yb = 0.018;
+    for (c = 1; c <= n_full; c++) {
+        CFT_REQUIRE(t, (sim = mirror_film(&r, 0.018, 0.76, 0.018)) != NULL, "2 x 1 film");
+        sim->sc.ftol = 1e-30;
+        sim->sc.max_updates = c;
+        st = cfi_relax(sim);
+        if (sim->x[2] != xa || sim->y[2] != ya || sim->x[3] != xb || sim->y[3] != yb)
+            last_change = c;
+        xa = sim->x[2], ya = sim->y[2], xb = sim->x[3], yb = sim->y[3];
+        cft_sim_close(&r);
+        if (c < n_full && st != CF_ERR_UPDATE_LIMIT) {
+            CFT_CHECK(t, 0, "cap %lld: %s", (long long)c, cf_status_name(st));
+            return;
+        }
+    }
+    if (t->verbose)
+        printf("    ftol 1e-30: %lld evaluations, the last accepted step at %lld: a final run "
+               "of %lld evaluations\n", (long long)n_full, (long long)last_change,
+               (long long)(n_full - last_change));
+    CFT_CHECK(t, (n_full - last_change) % 2 == 1 && n_full - last_change <= 2 * 10 - 1,
+              "ftol 1e-30: %lld evaluations after the last accepted step (want 2 k - 1, k <= "
+              "10 rejections)", (long long)(n_full - last_change));
+}
+
+/* "A factorization that meets a pivot below mu/2 ... is retried" (relax_newton.c): a pivot of
+ * exactly mu / 2 is not below it, and the step is taken at that mu. The state, every number a
+ * power of 2 or a sum of few (exact in binary): mirror_film(0.0625, 0.96875, 0.0625) with A-B's
+ * stiffness -1/2 and Q-B's natural length 1/64 (white-box); every spring lies along an axis, so
+ * K+ has no xy terms and x and y solve apart. A-B (u = (1, 0), t = 1 - 31/32 = 1/32): x block
+ * -1/2, y block -1/64; P-A at rest (t = 0): y 1; Q-B stretched (t = 1 - 1/4 = 3/4): x 3/4, y 1.
+ * At mu = 1 the x rows are [[1/2, 1/2], [1/2, 5/4]]: the first pivot, A's x, is 1 - 1/2 =
+ * 1/2 = mu / 2 exactly; the next, B's x, 5/4 - 1/2 = 3/4. Forces: A-B pushes, k (len - l0) =
+ * -1/64: F_A = (-1/64, 0), F_B = (1/64, -3/64) (Q-B pulls B down by 1/16 - 1/64). x: det 3/8,
+ * s_Ax = (-5/256 - 1/128) / (3/8) = -7/96, s_Bx = (1/128 + 1/128) / (3/8) = 1/24; y: the rows
+ * [[127/64, 1/64], [1/64, 127/64]], det 63/16, s_Ay = (3/4096) / (63/16) = 1/5376,
+ * s_By = -(381/4096) / (63/16) = -127/5376. Every node moves less than DMAX (t = 1) and the
+ * energy falls (the pushing spring lengthens by 0.115), so after a cap of 1 A = (-7/96,
+ * 1/16 + 1/5376), B = (1 + 1/24, 1/16 - 127/5376). Fails on a pivot of mu / 2 taken as a
+ * failure (`s > mu / 2`: the step at mu = 10). */
+static void test_newton_pivot_at_half_mu(cft *t)
+{
+    cft_sim r;
+    cf_sim *sim;
+    cf_status st;
+    double ex;
+    CFT_REQUIRE(t, (sim = mirror_film(&r, 0.0625, 0.96875, 0.0625)) != NULL, "2 x 1 film");
+    sim->k[cft_h_index(2, 0, 1)] = -0.5;
+    sim->l0[cft_v_index(2, 1, 1, 0)] = 0.015625;
+    sim->sc.max_updates = 1;
+    st = cfi_relax(sim);
+    ex = fabs(sim->x[2] + 7.0 / 96.0) + fabs(sim->y[2] - (0.0625 + 1.0 / 5376.0)) +
+         fabs(sim->x[3] - (1.0 + 1.0 / 24.0)) + fabs(sim->y[3] - (0.0625 - 127.0 / 5376.0));
+    if (t->verbose)
+        printf("    pivot mu / 2: %s after %lld, A (%.17g, %.17g), B (%.17g, %.17g), off by %.3g\n",
+               cf_status_name(st), (long long)sim->last_relax.updates, sim->x[2], sim->y[2],
+               sim->x[3], sim->y[3], ex);
+    CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT && sim->last_relax.updates == 1 && ex < 1e-15,
+              "pivot mu / 2, cap 1: %s after %lld, A (%.17g, %.17g), B (%.17g, %.17g): want "
+              "A (-7/96, 1/16 + 1/5376), B (1 + 1/24, 1/16 - 127/5376)", cf_status_name(st),
+              (long long)sim->last_relax.updates, sim->x[2], sim->y[2], sim->x[3], sim->y[3]);
+    cft_sim_close(&r);
+}
+
 void suite_newton(cft *t)
 {
     cft_run(t, "newton/equilibrium", CFT_QUICK, test_newton_equilibrium);
@@ -833,5 +924,7 @@ void suite_newton(cft *t)
     cft_run(t, "newton/readings_without_steps", CFT_QUICK, test_newton_readings_without_steps);
     cft_run(t, "newton/factorization_retry", CFT_QUICK, test_newton_factorization_retry);
     cft_run(t, "newton/trace_every_evaluation", CFT_QUICK, test_newton_trace_every_evaluation);
+    cft_run(t, "newton/rejections_double_nu", CFT_QUICK, test_newton_rejections_double_nu);
+    cft_run(t, "newton/pivot_at_half_mu", CFT_QUICK, test_newton_pivot_at_half_mu);
     cft_run(t, "newton/l20h8_force_history", CFT_FULL, test_newton_l20h8_force);
 }
