@@ -908,6 +908,216 @@ static void test_newton_pivot_at_half_mu(cft *t)
     cft_sim_close(&r);
 }
 
+/* A 2 x 1 film computed densely: nodes P (0, 0), Q (1, 0) fixed, A, B free; springs A-B, P-A,
+ * Q-B (the canonical order of a 2 x 1 film: horizontal, then the adhesion springs). */
+typedef struct dense_film {
+    double p[4];        /* xa, ya, xb, yb */
+    double l0[3], k[3]; /* A-B, P-A, Q-B */
+} dense_film;
+
+/* Spring s's ends: (*ia, *ib) the unknown indices of its nodes' x (-1: fixed), d = b - a. */
+static void dense_spring(const dense_film *f, const double *p, int s, int *ia, int *ib, double *dx,
+                         double *dy)
+{
+    static const double fixed_x[3] = {0.0, 0.0, 1.0};
+    (void)f;
+    if (s == 0) {
+        *ia = 0;
+        *ib = 2;
+        *dx = p[2] - p[0];
+        *dy = p[3] - p[1];
+    } else {
+        *ia = -1;
+        *ib = s == 1 ? 0 : 2;
+        *dx = p[*ib] - fixed_x[s];
+        *dy = p[*ib + 1];
+    }
+}
+
+static double dense_energy(const dense_film *f, const double *p)
+{
+    double e = 0.0, dx, dy, d;
+    int s, ia, ib;
+    for (s = 0; s < 3; s++) {
+        dense_spring(f, p, s, &ia, &ib, &dx, &dy);
+        d = sqrt(dx * dx + dy * dy) - f->l0[s];
+        e += 0.5 * f->k[s] * d * d;
+    }
+    return e;
+}
+
+/* Forces F (= -grad E) and K+ (docs: relax_newton.c's header) at p. */
+static void dense_model(const dense_film *f, const double *p, double F[4], double K[4][4])
+{
+    int s, i, j, ia, ib;
+    for (i = 0; i < 4; i++) {
+        F[i] = 0.0;
+        for (j = 0; j < 4; j++) K[i][j] = 0.0;
+    }
+    for (s = 0; s < 3; s++) {
+        double dx, dy, len, u[2], tr, blk[2][2];
+        dense_spring(f, p, s, &ia, &ib, &dx, &dy);
+        len = sqrt(dx * dx + dy * dy);
+        u[0] = dx / len;
+        u[1] = dy / len;
+        tr = 1.0 - f->l0[s] / len;
+        if (tr < 0.0) tr = 0.0;
+        for (i = 0; i < 2; i++)
+            for (j = 0; j < 2; j++)
+                blk[i][j] = f->k[s] * (u[i] * u[j] + tr * ((i == j) - u[i] * u[j]));
+        for (i = 0; i < 2; i++) {
+            const double fi = f->k[s] * (len - f->l0[s]) * u[i]; /* pulls b towards a */
+            F[ib + i] -= fi;
+            if (ia >= 0) F[ia + i] += fi;
+            for (j = 0; j < 2; j++) {
+                K[ib + i][ib + j] += blk[i][j];
+                if (ia >= 0) {
+                    K[ia + i][ia + j] += blk[i][j];
+                    K[ia + i][ib + j] -= blk[i][j];
+                    K[ib + i][ia + j] -= blk[i][j];
+                }
+            }
+        }
+    }
+}
+
+/* x <- A^-1 b, Gaussian elimination with partial pivoting (A is destroyed). */
+static void dense_solve(double A[4][4], double b[4])
+{
+    int i, j, k;
+    for (k = 0; k < 4; k++) {
+        int piv = k;
+        for (i = k + 1; i < 4; i++)
+            if (fabs(A[i][k]) > fabs(A[piv][k])) piv = i;
+        for (j = 0; j < 4; j++) {
+            const double tmp = A[k][j];
+            A[k][j] = A[piv][j];
+            A[piv][j] = tmp;
+        }
+        {
+            const double tmp = b[k];
+            b[k] = b[piv];
+            b[piv] = tmp;
+        }
+        for (i = k + 1; i < 4; i++) {
+            const double m = A[i][k] / A[k][k];
+            for (j = k; j < 4; j++) A[i][j] -= m * A[k][j];
+            b[i] -= m * b[k];
+        }
+    }
+    for (i = 3; i >= 0; i--) {
+        double s = b[i];
+        for (j = i + 1; j < 4; j++) s -= A[i][j] * b[j];
+        b[i] = s / A[i][i];
+    }
+}
+
+/* One trial of newton (relax_newton.c's header: MU_MIN 0.01, DMAX 0.1, NOISE 1e-13) from f->p
+ * with shift *mu and factor *nu: accepted (f->p moves, mu shrinks, nu = 2) or rejected (mu *= nu,
+ * nu *= 2). Returns 1 when accepted; *rho and *energy_regime for the record. */
+static int dense_trial(dense_film *f, double *mu, double *nu, double *rho_out, int *energy_regime)
+{
+    double F[4], K[4][4], A[4][4], s[4], q[4], Fq[4], Kq[4][4], fs = 0.0, sks = 0.0, d2 = 0.0;
+    double t = 1.0, pred, e = dense_energy(f, f->p), ff = 0.0, ffq = 0.0, act, rho;
+    int i, j, accept;
+    dense_model(f, f->p, F, K);
+    for (i = 0; i < 4; i++)
+        for (j = 0; j < 4; j++) A[i][j] = K[i][j] + (i == j ? *mu : 0.0);
+    for (i = 0; i < 4; i++) s[i] = F[i];
+    dense_solve(A, s);
+    for (i = 0; i < 4; i += 2) {
+        const double m = s[i] * s[i] + s[i + 1] * s[i + 1];
+        if (m > d2) d2 = m;
+    }
+    if (d2 > 0.01) t = 0.1 / sqrt(d2);
+    for (i = 0; i < 4; i++) {
+        fs += F[i] * s[i];
+        for (j = 0; j < 4; j++) sks += s[i] * K[i][j] * s[j];
+    }
+    pred = t * fs - 0.5 * t * t * sks;
+    for (i = 0; i < 4; i++) q[i] = f->p[i] + t * s[i];
+    dense_model(f, q, Fq, Kq);
+    for (i = 0; i < 4; i++) {
+        ff += F[i] * F[i];
+        ffq += Fq[i] * Fq[i];
+    }
+    act = e - dense_energy(f, q);
+    *energy_regime = pred > 1e-13 * e;
+    accept = *energy_regime ? act > 0.0 : ffq < ff;
+    rho = *energy_regime ? act / pred : 1.0;
+    *rho_out = rho;
+    if (accept) {
+        const double c = 2.0 * rho - 1.0, shrink = 1.0 - c * c * c;
+        *mu *= shrink > 1.0 / 3.0 ? shrink : 1.0 / 3.0;
+        if (*mu < 0.01) *mu = 0.01;
+        *nu = 2.0;
+        for (i = 0; i < 4; i++) f->p[i] = q[i];
+    } else {
+        *mu *= *nu;
+        *nu *= 2.0;
+    }
+    return accept;
+}
+
+/* newton's rejected steps against an independent dense computation of the same rules: a 2 x 1
+ * film (white-box: A = (0.18, 0.01), B = (1.02, 0.02); natural lengths A-B 0.88, P-A 0.42, Q-B
+ * 0.44; stiffnesses 1, -1/8, -1/4: the adhesion springs, compressed and of negative stiffness,
+ * have a transverse stiffness K+ clips away, so K+'s model of the energy is poor and steps get
+ * rejected). dense_trial computes each trial from the rules of relax_newton.c's header with a
+ * dense 4 x 4 K+ and Gaussian elimination; its sequence from mu = 1, nu = 2 is rejected (rho
+ * -0.13), accepted at mu = 2 (rho 0.34), rejected at mu 2.06 (rho -0.07), accepted at mu 4.13
+ * (rho 0.59), every pred above NOISE E (so decided on the energy). The solver's positions after
+ * caps 1..6 must follow it within 1e-12: a rejected trial's evaluation and the one that
+ * restores the forces leave the positions where they were. The second trial shows the nu a
+ * relaxation starts with, the fourth the nu an accepted step resets. Fails on nu starting at -2
+ * (mu -2 at the second trial) and on the reset to 3 or 1 (mu 6.19 or 2.06 at the fourth). */
+static void test_newton_rejections_dense(cft *t)
+{
+    static const dense_film start = {{0.18, 0.01, 1.02, 0.02}, {0.88, 0.42, 0.44},
+                                     {1.0, -0.125, -0.25}};
+    static const char pattern[] = "RARA";
+    dense_film f = start;
+    double want[7][4], mu = 1.0, nu = 2.0;
+    int c = 0, i, k;
+    for (k = 0; k < 4; k++) {
+        double rho;
+        int regime, accepted = dense_trial(&f, &mu, &nu, &rho, &regime);
+        CFT_CHECK(t, accepted == (pattern[k] == 'A') && regime,
+                  "reference trial %d: %s (rho %g, energy regime %d), want %c", k + 1,
+                  accepted ? "accepted" : "rejected", rho, regime, pattern[k]);
+        memcpy(want[++c], f.p, sizeof f.p);
+        if (!accepted) memcpy(want[++c], f.p, sizeof f.p);
+    }
+    for (k = 1; k <= c; k++) {
+        cft_sim r;
+        cf_sim *sim;
+        cf_status st;
+        double ex = 0.0;
+        CFT_REQUIRE(t, (sim = mirror_film(&r, 0.42, 0.88, 0.01)) != NULL, "2 x 1 film");
+        sim->x[2] = start.p[0];
+        sim->y[2] = start.p[1];
+        sim->x[3] = start.p[2];
+        sim->y[3] = start.p[3];
+        sim->l0[cft_v_index(2, 1, 1, 0)] = start.l0[2];
+        sim->k[cft_h_index(2, 0, 1)] = start.k[0];
+        sim->k[cft_v_index(2, 1, 0, 0)] = start.k[1];
+        sim->k[cft_v_index(2, 1, 1, 0)] = start.k[2];
+        sim->sc.max_updates = k;
+        st = cfi_relax(sim);
+        for (i = 0; i < 2; i++)
+            ex += fabs(sim->x[2 + i] - want[k][2 * i]) + fabs(sim->y[2 + i] - want[k][2 * i + 1]);
+        if (t->verbose)
+            printf("    cap %d: A (%.15f, %.15f), B (%.15f, %.15f), off by %.3g\n", k, sim->x[2],
+                   sim->y[2], sim->x[3], sim->y[3], ex);
+        CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT && sim->last_relax.updates == k && ex < 1e-12,
+                  "cap %d: %s after %lld, A (%.17g, %.17g), B (%.17g, %.17g), want A (%.17g, "
+                  "%.17g), B (%.17g, %.17g)", k, cf_status_name(st),
+                  (long long)sim->last_relax.updates, sim->x[2], sim->y[2], sim->x[3], sim->y[3],
+                  want[k][0], want[k][1], want[k][2], want[k][3]);
+        cft_sim_close(&r);
+    }
+}
+
 void suite_newton(cft *t)
 {
     cft_run(t, "newton/equilibrium", CFT_QUICK, test_newton_equilibrium);
@@ -926,5 +1136,6 @@ void suite_newton(cft *t)
     cft_run(t, "newton/trace_every_evaluation", CFT_QUICK, test_newton_trace_every_evaluation);
     cft_run(t, "newton/rejections_double_nu", CFT_QUICK, test_newton_rejections_double_nu);
     cft_run(t, "newton/pivot_at_half_mu", CFT_QUICK, test_newton_pivot_at_half_mu);
+    cft_run(t, "newton/rejections_dense", CFT_QUICK, test_newton_rejections_dense);
     cft_run(t, "newton/l20h8_force_history", CFT_FULL, test_newton_l20h8_force);
 }
