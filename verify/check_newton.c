@@ -605,7 +605,11 @@ static double mirror_lm_step(double la, double lh, double *xa, double *ya, doubl
  *     A' = (0.072, 0.021), |A'| = 0.075 (24, 7, 25); F.s = 2 (0.234 0.072 + 0.006 0.003) =
  *     0.033732, s.K+.s = 2 (0.072^2 / 4 + 0.003^2) + 4 0.072^2 = 0.023346, pred = 0.022059;
  *     E = 0.006^2 + 0.234^2 / 2 = 0.027414 -> 0.057^2 + 0.09^2 / 2 = 0.007299, act = 0.020115,
- *     rho = 0.9119, mu <- 0.441: the y-force enters F.s here.
+ *     rho = 0.9119, mu <- 0.441: the y-force enters F.s here;
+ *   la 0.0225, ya 0.0225, lh 0.625 (d 0.375): s_A = (0.125, 0), beyond DMAX: t = 0.8, A' =
+ *     (0.1, 0.0225), |A'| = 0.1025 (9, 40, 41); pred = t F.s - t^2 s.K+.s / 2 = 0.8 0.09375 -
+ *     0.64 0.0625 / 2 = 0.055, E = 0.0703125 -> 0.175^2 / 2 + 0.08^2 = 0.0217125,
+ *     act = 0.0486, rho = 0.8836, mu <- 0.548.
  * In the first two the swing of the short adhesion springs, which K+ (no transverse stiffness at
  * their natural length) does not see, is what makes rho < 1. mirror_lm_step, the same steps
  * computed independently (a 2 x 2 system by symmetry, s.K+.s spring by spring), must give
@@ -615,14 +619,16 @@ static double mirror_lm_step(double la, double lh, double *xa, double *ya, doubl
  * 3e-3 more in y. Fails on Nielsen's shrink as 1 - c (mu 1/3 after step 1 in every state), on
  * the energy as 1.5 sum for 0.5 sum (rho 2.52, 2.67, 2.74: mu 1/3), on F.s dropped from pred
  * (pred 0.5 mu s.s: rho 3.36, 3.56, 3.87: mu 1/3), on the clip compared with 2/3 (the second and
- * third states) and on F.s taking fy times the x step (the third: rho 0.931, mu 0.360). */
+ * third states), on F.s taking fy times the x step (the third: rho 0.931, mu 0.360) and on
+ * pred's t^2 as t (the fourth: pred 0.04375, rho 1.11, mu 1/3). */
 static void test_newton_lm_steps_by_hand(cft *t)
 {
     static const struct {
         double la, ya, lh, ax, ay, act, pred; /* the state; A after step 1, act, pred by hand */
     } cases[] = {{0.018, 0.018, 0.76, 0.08, 0.018, 0.021504, 0.0256},
                  {0.025, 0.025, 0.82, 0.06, 0.025, 0.0128, 0.0144},
-                 {0.018, 0.024, 0.766, 0.072, 0.021, 0.020115, 0.022059}};
+                 {0.018, 0.024, 0.766, 0.072, 0.021, 0.020115, 0.022059},
+                 {0.0225, 0.0225, 0.625, 0.1, 0.0225, 0.0486, 0.055}};
     size_t k;
     for (k = 0; k < sizeof cases / sizeof cases[0]; k++) {
         const double la = cases[k].la, lh = cases[k].lh, rho_hand = cases[k].act / cases[k].pred;
@@ -1068,9 +1074,11 @@ static int dense_trial(dense_film *f, double *mu, double *nu, double *rho_out, i
  * -0.13), accepted at mu = 2 (rho 0.34), rejected at mu 2.06 (rho -0.07), accepted at mu 4.13
  * (rho 0.59), every pred above NOISE E (so decided on the energy). The solver's positions after
  * caps 1..6 must follow it within 1e-12: a rejected trial's evaluation and the one that
- * restores the forces leave the positions where they were. The second trial shows the nu a
- * relaxation starts with, the fourth the nu an accepted step resets. Fails on nu starting at -2
- * (mu -2 at the second trial) and on the reset to 3 or 1 (mu 6.19 or 2.06 at the fourth). */
+ * restores the forces leave the positions where they were; the max force reported is that of
+ * the positions left (recomputed from them, within 1e-14), a cap on a rejected trial included.
+ * The second trial shows the nu a relaxation starts with, the fourth the nu an accepted step
+ * resets. Fails on nu starting at -2 (mu -2 at the second trial), on the reset to 3 or 1 (mu
+ * 6.19 or 2.06 at the fourth) and on a capped rejected trial reporting the trial's fmax. */
 static void test_newton_rejections_dense(cft *t)
 {
     static const dense_film start = {{0.18, 0.01, 1.02, 0.02}, {0.88, 0.42, 0.44},
@@ -1092,7 +1100,7 @@ static void test_newton_rejections_dense(cft *t)
         cft_sim r;
         cf_sim *sim;
         cf_status st;
-        double ex = 0.0;
+        double ex = 0.0, fp;
         CFT_REQUIRE(t, (sim = mirror_film(&r, 0.42, 0.88, 0.01)) != NULL, "2 x 1 film");
         sim->x[2] = start.p[0];
         sim->y[2] = start.p[1];
@@ -1109,6 +1117,10 @@ static void test_newton_rejections_dense(cft *t)
         if (t->verbose)
             printf("    cap %d: A (%.15f, %.15f), B (%.15f, %.15f), off by %.3g\n", k, sim->x[2],
                    sim->y[2], sim->x[3], sim->y[3], ex);
+        fp = cft_max_force_from_positions(sim);
+        CFT_CHECK(t, fabs(sim->last_relax.fmax_last - fp) < 1e-14 &&
+                         sim->fmax == sim->last_relax.fmax_last,
+                  "cap %d: fmax %.17g, at the positions %.17g", k, sim->last_relax.fmax_last, fp);
         CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT && sim->last_relax.updates == k && ex < 1e-12,
                   "cap %d: %s after %lld, A (%.17g, %.17g), B (%.17g, %.17g), want A (%.17g, "
                   "%.17g), B (%.17g, %.17g)", k, cf_status_name(st),
