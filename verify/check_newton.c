@@ -5,10 +5,13 @@
  * criterion force with the paper scheme's break history spring for spring, its rejected steps
  * and its stop when the forces can fall no further, and the scenes and states it refuses. White
  * box through sim.h. */
+#define _DEFAULT_SOURCE /* mmap's MAP_ANONYMOUS, for newton/workspace_end */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/mman.h>
+#include <unistd.h>
 
 #include "forces.h" /* white-box: the kernel */
 #include "runner.h"
@@ -1130,6 +1133,67 @@ static void test_newton_rejections_dense(cft *t)
     }
 }
 
+/* "All state lives in one caller-provided workspace" (include/clayfilm.h): newton reads and
+ * writes nothing past its end. The band is the last thing in the workspace (the solver scratch
+ * comes last, and a 2 x 1 film's band, 4 rows of bw + 1 = 4 doubles, fills its 4 arrays of
+ * 4 doubles exactly), so a read one row past it falls beyond the buffer. The workspace is put
+ * so that it ends where an unmapped page begins (mmap, mprotect): the three relaxations of
+ * newton/lm_steps_by_hand's first state (caps 1, 2, 3) must run there as in a malloc'd
+ * workspace, bit for bit, instead of faulting. Fails (a crash) on the forward or the back
+ * substitution taking a row past the last. */
+static void test_newton_workspace_end(cft *t)
+{
+#if defined(MAP_ANONYMOUS) || defined(MAP_ANON)
+    const long page = sysconf(_SC_PAGESIZE);
+    cf_scene s;
+    size_t bytes = 0, span;
+    unsigned char *map;
+    int c;
+    cft_film_scene(&s, 2, 1);
+    s.solver = CF_SOLVER_NEWTON;
+    s.criterion = CF_CRIT_FORCE;
+    s.ftol = 1e-10;
+    CFT_REQUIRE(t, page > 0 && cf_workspace_bytes(&s, &bytes) == CF_OK, "workspace size");
+    span = (bytes + (size_t)page - 1) / (size_t)page * (size_t)page;
+#ifndef MAP_ANONYMOUS
+#define MAP_ANONYMOUS MAP_ANON
+#endif
+    map = mmap(NULL, span + (size_t)page, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS,
+               -1, 0);
+    CFT_REQUIRE(t, map != MAP_FAILED, "mmap");
+    if (mprotect(map + span, (size_t)page, PROT_NONE) != 0) {
+        munmap(map, span + (size_t)page);
+        CFT_REQUIRE(t, 0, "mprotect");
+    }
+    for (c = 1; c <= 3; c++) {
+        cft_sim r;
+        cf_sim *ref, *sim = NULL;
+        cf_status st_ref, st;
+        CFT_REQUIRE(t, (ref = mirror_film(&r, 0.018, 0.76, 0.018)) != NULL, "2 x 1 film");
+        CFT_CHECK(t, cf_init(&s, map + span - bytes, bytes, &sim) == CF_OK, "cf_init at the end");
+        if (sim) {
+            sim->x[2] = ref->x[2];
+            sim->y[2] = ref->y[2];
+            sim->x[3] = ref->x[3];
+            sim->y[3] = ref->y[3];
+            memcpy(sim->l0, ref->l0, sizeof(double) * (size_t)ref->springs);
+            sim->sc.max_updates = ref->sc.max_updates = c;
+            st_ref = cfi_relax(ref);
+            st = cfi_relax(sim);
+            CFT_CHECK(t, st == st_ref && !memcmp(sim->x, ref->x, sizeof(double) * 4) &&
+                             !memcmp(sim->y, ref->y, sizeof(double) * 4),
+                      "cap %d: at the workspace's end %s, A (%.17g, %.17g); in malloc'd memory "
+                      "%s, A (%.17g, %.17g)", c, cf_status_name(st), sim->x[2], sim->y[2],
+                      cf_status_name(st_ref), ref->x[2], ref->y[2]);
+        }
+        cft_sim_close(&r);
+    }
+    munmap(map, span + (size_t)page);
+#else
+    CFT_CHECK(t, 1, "no anonymous mmap here: not checked");
+#endif
+}
+
 void suite_newton(cft *t)
 {
     cft_run(t, "newton/equilibrium", CFT_QUICK, test_newton_equilibrium);
@@ -1149,5 +1213,6 @@ void suite_newton(cft *t)
     cft_run(t, "newton/rejections_double_nu", CFT_QUICK, test_newton_rejections_double_nu);
     cft_run(t, "newton/pivot_at_half_mu", CFT_QUICK, test_newton_pivot_at_half_mu);
     cft_run(t, "newton/rejections_dense", CFT_QUICK, test_newton_rejections_dense);
+    cft_run(t, "newton/workspace_end", CFT_QUICK, test_newton_workspace_end);
     cft_run(t, "newton/l20h8_force_history", CFT_FULL, test_newton_l20h8_force);
 }
