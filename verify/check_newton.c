@@ -612,7 +612,10 @@ static double mirror_lm_step(double la, double lh, double *xa, double *ya, doubl
  *   la 0.0225, ya 0.0225, lh 0.625 (d 0.375): s_A = (0.125, 0), beyond DMAX: t = 0.8, A' =
  *     (0.1, 0.0225), |A'| = 0.1025 (9, 40, 41); pred = t F.s - t^2 s.K+.s / 2 = 0.8 0.09375 -
  *     0.64 0.0625 / 2 = 0.055, E = 0.0703125 -> 0.175^2 / 2 + 0.08^2 = 0.0217125,
- *     act = 0.0486, rho = 0.8836, mu <- 0.548.
+ *     act = 0.0486, rho = 0.8836, mu <- 0.548;
+ *   the first state shrunk by lambda = 2^-22 / 0.24 (d = 2^-22, la = 0.075 2^-22): lengths
+ *     scale by lambda, energies by lambda^2, so rho = 0.84 and mu <- 0.685568 again, but E is
+ *     2.8e-14 and pred 2.3e-14, far above NOISE E and below NOISE times anything near 0.5.
  * In the first two the swing of the short adhesion springs, which K+ (no transverse stiffness at
  * their natural length) does not see, is what makes rho < 1. mirror_lm_step, the same steps
  * computed independently (a 2 x 2 system by symmetry, s.K+.s spring by spring), must give
@@ -622,16 +625,21 @@ static double mirror_lm_step(double la, double lh, double *xa, double *ya, doubl
  * 3e-3 more in y. Fails on Nielsen's shrink as 1 - c (mu 1/3 after step 1 in every state), on
  * the energy as 1.5 sum for 0.5 sum (rho 2.52, 2.67, 2.74: mu 1/3), on F.s dropped from pred
  * (pred 0.5 mu s.s: rho 3.36, 3.56, 3.87: mu 1/3), on the clip compared with 2/3 (the second and
- * third states), on F.s taking fy times the x step (the third: rho 0.931, mu 0.360) and on
- * pred's t^2 as t (the fourth: pred 0.04375, rho 1.11, mu 1/3). */
+ * third states), on F.s taking fy times the x step (the third: rho 0.931, mu 0.360), on
+ * pred's t^2 as t (the fourth: pred 0.04375, rho 1.11, mu 1/3) and on the energy sum starting
+ * at 1 (the fifth: E + 0.5 puts pred below NOISE E, the step is judged on the forces with rho 1:
+ * mu 1/3). */
 static void test_newton_lm_steps_by_hand(cft *t)
 {
     static const struct {
         double la, ya, lh, ax, ay, act, pred; /* the state; A after step 1, act, pred by hand */
-    } cases[] = {{0.018, 0.018, 0.76, 0.08, 0.018, 0.021504, 0.0256},
-                 {0.025, 0.025, 0.82, 0.06, 0.025, 0.0128, 0.0144},
-                 {0.018, 0.024, 0.766, 0.072, 0.021, 0.020115, 0.022059},
-                 {0.0225, 0.0225, 0.625, 0.1, 0.0225, 0.0486, 0.055}};
+        double tol; /* of rho and mu by hand: the fifth's energies round at 1e-16 / 1e-7 */
+    } cases[] = {{0.018, 0.018, 0.76, 0.08, 0.018, 0.021504, 0.0256, 1e-13},
+                 {0.025, 0.025, 0.82, 0.06, 0.025, 0.0128, 0.0144, 1e-13},
+                 {0.018, 0.024, 0.766, 0.072, 0.021, 0.020115, 0.022059, 1e-13},
+                 {0.0225, 0.0225, 0.625, 0.1, 0.0225, 0.0486, 0.055, 1e-13},
+                 {0.075 * 0x1p-22, 0.075 * 0x1p-22, 1.0 - 0x1p-22, 0x1p-22 / 3.0, 0.075 * 0x1p-22,
+                  0.021504 / (0.24 * 0.24) * 0x1p-44, 0.0256 / (0.24 * 0.24) * 0x1p-44, 1e-8}};
     size_t k;
     for (k = 0; k < sizeof cases / sizeof cases[0]; k++) {
         const double la = cases[k].la, lh = cases[k].lh, rho_hand = cases[k].act / cases[k].pred;
@@ -639,7 +647,7 @@ static void test_newton_lm_steps_by_hand(cft *t)
         double xa = 0.0, ya = cases[k].ya, mu = 1.0, rho;
         int c;
         rho = mirror_lm_step(la, lh, &xa, &ya, &mu);
-        CFT_CHECK(t, fabs(rho - rho_hand) < 1e-13 && fabs(mu - mu_hand) < 1e-13 &&
+        CFT_CHECK(t, fabs(rho - rho_hand) < cases[k].tol && fabs(mu - mu_hand) < cases[k].tol &&
                          fabs(xa - cases[k].ax) < 1e-15 && fabs(ya - cases[k].ay) < 1e-15,
                   "state %d, reference step 1: rho %.17g, mu %.17g, A (%.17g, %.17g), want "
                   "%.17g, %.17g, (%g, %g)", (int)k, rho, mu, xa, ya, rho_hand, mu_hand,
