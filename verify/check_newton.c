@@ -1029,15 +1029,38 @@ static void dense_solve(double A[4][4], double b[4])
     }
 }
 
-/* One trial of newton (relax_newton.c's header: MU_MIN 0.01, DMAX 0.1, NOISE 1e-13) from f->p
- * with shift *mu and factor *nu: accepted (f->p moves, mu shrinks, nu = 2) or rejected (mu *= nu,
- * nu *= 2). Returns 1 when accepted; *rho and *energy_regime for the record. */
-static int dense_trial(dense_film *f, double *mu, double *nu, double *rho_out, int *energy_regime)
+/* 1 when every pivot of the Cholesky factorization of K + mu I (the unknowns in the order xa, ya,
+ * xb, yb, the solver's for a 2 x 1 film) is at least mu / 2. */
+static int dense_pivots_ok(double K[4][4], double mu)
+{
+    double g[4][4];
+    int r, c, k;
+    for (r = 0; r < 4; r++)
+        for (c = 0; c <= r; c++) {
+            double s = K[r][c] + (r == c ? mu : 0.0);
+            for (k = 0; k < c; k++) s -= g[r][k] * g[c][k];
+            if (c < r) {
+                g[r][c] = s / g[c][c];
+            } else {
+                if (!(s >= 0.5 * mu)) return 0;
+                g[r][r] = sqrt(s);
+            }
+        }
+    return 1;
+}
+
+/* One trial of newton (relax_newton.c's header: MU_MIN 0.01, DMAX 0.1, NOISE 1e-13, MU_RAISE
+ * 10) from f->p with shift *mu and factor *nu: mu raised tenfold while a pivot is below mu / 2,
+ * then accepted (f->p moves, mu shrinks, nu = 2) or rejected (mu *= nu, nu *= 2). Returns 1 when
+ * accepted; *rho and *energy_regime for the record, q the trial's positions (may be NULL). */
+static int dense_trial_at(dense_film *f, double *mu, double *nu, double *rho_out,
+                          int *energy_regime, double *q_out)
 {
     double F[4], K[4][4], A[4][4], s[4], q[4], Fq[4], Kq[4][4], fs = 0.0, sks = 0.0, d2 = 0.0;
     double t = 1.0, pred, e = dense_energy(f, f->p), ff = 0.0, ffq = 0.0, act, rho;
     int i, j, accept;
     dense_model(f, f->p, F, K);
+    while (!dense_pivots_ok(K, *mu)) *mu *= 10.0;
     for (i = 0; i < 4; i++)
         for (j = 0; j < 4; j++) A[i][j] = K[i][j] + (i == j ? *mu : 0.0);
     for (i = 0; i < 4; i++) s[i] = F[i];
@@ -1058,6 +1081,7 @@ static int dense_trial(dense_film *f, double *mu, double *nu, double *rho_out, i
         ff += F[i] * F[i];
         ffq += Fq[i] * Fq[i];
     }
+    if (q_out) memcpy(q_out, q, sizeof q);
     act = e - dense_energy(f, q);
     *energy_regime = pred > 1e-13 * e;
     accept = *energy_regime ? act > 0.0 : ffq < ff;
@@ -1074,6 +1098,27 @@ static int dense_trial(dense_film *f, double *mu, double *nu, double *rho_out, i
         *nu *= 2.0;
     }
     return accept;
+}
+
+static int dense_trial(dense_film *f, double *mu, double *nu, double *rho_out, int *energy_regime)
+{
+    return dense_trial_at(f, mu, nu, rho_out, energy_regime, NULL);
+}
+
+/* A newton sim of dense_film f's state (white-box: positions, natural lengths, stiffnesses). */
+static cf_sim *dense_film_open(cft_sim *r, const dense_film *f)
+{
+    cf_sim *sim = mirror_film(r, f->l0[1], f->l0[0], f->p[1]);
+    if (!sim) return NULL;
+    sim->x[2] = f->p[0];
+    sim->y[2] = f->p[1];
+    sim->x[3] = f->p[2];
+    sim->y[3] = f->p[3];
+    sim->l0[cft_v_index(2, 1, 1, 0)] = f->l0[2];
+    sim->k[cft_h_index(2, 0, 1)] = f->k[0];
+    sim->k[cft_v_index(2, 1, 0, 0)] = f->k[1];
+    sim->k[cft_v_index(2, 1, 1, 0)] = f->k[2];
+    return sim;
 }
 
 /* newton's rejected steps against an independent dense computation of the same rules: a 2 x 1
@@ -1112,15 +1157,7 @@ static void test_newton_rejections_dense(cft *t)
         cf_sim *sim;
         cf_status st;
         double ex = 0.0, fp;
-        CFT_REQUIRE(t, (sim = mirror_film(&r, 0.42, 0.88, 0.01)) != NULL, "2 x 1 film");
-        sim->x[2] = start.p[0];
-        sim->y[2] = start.p[1];
-        sim->x[3] = start.p[2];
-        sim->y[3] = start.p[3];
-        sim->l0[cft_v_index(2, 1, 1, 0)] = start.l0[2];
-        sim->k[cft_h_index(2, 0, 1)] = start.k[0];
-        sim->k[cft_v_index(2, 1, 0, 0)] = start.k[1];
-        sim->k[cft_v_index(2, 1, 1, 0)] = start.k[2];
+        CFT_REQUIRE(t, (sim = dense_film_open(&r, &start)) != NULL, "2 x 1 film");
         sim->sc.max_updates = k;
         st = cfi_relax(sim);
         for (i = 0; i < 2; i++)
@@ -1141,14 +1178,17 @@ static void test_newton_rejections_dense(cft *t)
     }
 }
 
-/* "All state lives in one caller-provided workspace" (include/clayfilm.h): newton reads and
- * writes nothing past its end. The band is the last thing in the workspace (the solver scratch
+/* "All state lives in one caller-provided workspace" (include/clayfilm.h) and "every result is
+ * a function of the scene alone": newton reads nothing past the workspace's end, nor anything
+ * in it it has not written. The band is the last thing in the workspace (the solver scratch
  * comes last, and a 2 x 1 film's band, 4 rows of bw + 1 = 4 doubles, fills its 4 arrays of
  * 4 doubles exactly), so a read one row past it falls beyond the buffer. The workspace is put
- * so that it ends where an unmapped page begins (mmap, mprotect): the three relaxations of
- * newton/lm_steps_by_hand's first state (caps 1, 2, 3) must run there as in a malloc'd
- * workspace, bit for bit, instead of faulting. Fails (a crash) on the forward or the back
- * substitution taking a row past the last. */
+ * so that it ends where an unmapped page begins (mmap, mprotect), and filled with 0xff bytes
+ * (every double a NaN) before cf_init: the three relaxations of newton/lm_steps_by_hand's first
+ * state (caps 1, 2, 3) must run there as in a malloc'd workspace, bit for bit. Fails (a crash)
+ * on the forward or the back substitution taking a row past the last, and (NaN positions, an
+ * error) on the forward substitution starting its rows at column r - bw < 0, which reads the
+ * bytes below the right-hand side (times zeros of the band: 0 NaN is NaN). */
 static void test_newton_workspace_end(cft *t)
 {
 #if defined(MAP_ANONYMOUS) || defined(MAP_ANON)
@@ -1178,6 +1218,7 @@ static void test_newton_workspace_end(cft *t)
         cf_sim *ref, *sim = NULL;
         cf_status st_ref, st;
         CFT_REQUIRE(t, (ref = mirror_film(&r, 0.018, 0.76, 0.018)) != NULL, "2 x 1 film");
+        memset(map, 0xff, span); /* every double a NaN until the core writes it */
         CFT_CHECK(t, cf_init(&s, map + span - bytes, bytes, &sim) == CF_OK, "cf_init at the end");
         if (sim) {
             sim->x[2] = ref->x[2];
@@ -1202,6 +1243,46 @@ static void test_newton_workspace_end(cft *t)
 #endif
 }
 
+/* "Stops at the first force evaluation with fmax < ftol, whether its step is then accepted or
+ * not" (relax_newton.c): a 2 x 1 state (white-box: A = (0, 0.03), B = (0.71, 0.14); natural
+ * lengths A-B 1.01, P-A 0.82, Q-B 0.32; stiffnesses 1/2, -3/8, 1) whose first trial the rules
+ * reject (dense_trial_at: rho -0.17, the energy rises) though it lowers the max force from 0.350
+ * to 0.253. With ftol 0.3 newton must stop there: CF_OK after 1 evaluation at the trial's
+ * positions (the reference's within 1e-12; their max force, recomputed, below 0.3), not go
+ * back and on. Fails on the stop after a step taken only with an evaluation error
+ * (`st != CF_OK && f < tol`). */
+static void test_newton_stops_on_a_rejected_trial(cft *t)
+{
+    static const dense_film start = {{0.0, 0.03, 0.71, 0.14}, {1.01, 0.82, 0.32},
+                                     {0.5, -0.375, 1.0}};
+    dense_film f = start;
+    double mu = 1.0, nu = 2.0, rho, fp, q[4], ex;
+    int regime, accepted = dense_trial_at(&f, &mu, &nu, &rho, &regime, q);
+    cft_sim r;
+    cf_sim *sim;
+    cf_status st;
+    CFT_CHECK(t, !accepted && regime && mu == 2.0,
+              "reference: the first trial %s (rho %g, energy regime %d, mu after %g), want "
+              "rejected at mu 1", accepted ? "accepted" : "rejected", rho, regime, mu);
+    CFT_REQUIRE(t, (sim = dense_film_open(&r, &start)) != NULL, "2 x 1 film");
+    sim->sc.ftol = 0.3;
+    st = cfi_relax(sim);
+    fp = cft_max_force_from_positions(sim);
+    ex = fabs(sim->x[2] - q[0]) + fabs(sim->y[2] - q[1]) + fabs(sim->x[3] - q[2]) +
+         fabs(sim->y[3] - q[3]);
+    if (t->verbose)
+        printf("    ftol 0.3: %s after %lld, fmax first %.4f, last %.4f (at the positions %.4f), "
+               "%.3g from the trial\n", cf_status_name(st), (long long)sim->last_relax.updates,
+               sim->last_relax.fmax_first, sim->last_relax.fmax_last, fp, ex);
+    CFT_CHECK(t, st == CF_OK && sim->last_relax.updates == 1 && sim->last_relax.fmax_first > 0.3 &&
+                     sim->last_relax.fmax_last < 0.3 && fp < 0.3 && ex < 1e-12,
+              "ftol 0.3: %s after %lld evaluations, fmax first %g, last %g, at the positions %g, "
+              "%.3g from the trial: want CF_OK after 1 at the trial", cf_status_name(st),
+              (long long)sim->last_relax.updates, sim->last_relax.fmax_first,
+              sim->last_relax.fmax_last, fp, ex);
+    cft_sim_close(&r);
+}
+
 void suite_newton(cft *t)
 {
     cft_run(t, "newton/equilibrium", CFT_QUICK, test_newton_equilibrium);
@@ -1222,5 +1303,7 @@ void suite_newton(cft *t)
     cft_run(t, "newton/pivot_at_half_mu", CFT_QUICK, test_newton_pivot_at_half_mu);
     cft_run(t, "newton/rejections_dense", CFT_QUICK, test_newton_rejections_dense);
     cft_run(t, "newton/workspace_end", CFT_QUICK, test_newton_workspace_end);
+    cft_run(t, "newton/stops_on_a_rejected_trial", CFT_QUICK,
+            test_newton_stops_on_a_rejected_trial);
     cft_run(t, "newton/l20h8_force_history", CFT_FULL, test_newton_l20h8_force);
 }
