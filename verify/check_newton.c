@@ -1133,8 +1133,9 @@ static cf_sim *dense_film_open(cft_sim *r, const dense_film *f)
  * restores the forces leave the positions where they were; the max force reported is that of
  * the positions left (recomputed from them, within 1e-14), a cap on a rejected trial included.
  * The second trial shows the nu a relaxation starts with, the fourth the nu an accepted step
- * resets. Fails on nu starting at -2 (mu -2 at the second trial), on the reset to 3 or 1 (mu
- * 6.19 or 2.06 at the fourth) and on a capped rejected trial reporting the trial's fmax. */
+ * resets. Fails on nu starting at -2 (mu -2 at the second trial, which newton_step's retry
+ * then multiplies by 10 without end: a hang, a timeout), on the reset to 3 or 1 (mu 6.19 or
+ * 2.06 at the fourth) and on a capped rejected trial reporting the trial's fmax. */
 static void test_newton_rejections_dense(cft *t)
 {
     static const dense_film start = {{0.18, 0.01, 1.02, 0.02}, {0.88, 0.42, 0.44},
