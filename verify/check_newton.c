@@ -615,7 +615,10 @@ static double mirror_lm_step(double la, double lh, double *xa, double *ya, doubl
  *     act = 0.0486, rho = 0.8836, mu <- 0.548;
  *   the first state shrunk by lambda = 2^-22 / 0.24 (d = 2^-22, la = 0.075 2^-22): lengths
  *     scale by lambda, energies by lambda^2, so rho = 0.84 and mu <- 0.685568 again, but E is
- *     2.8e-14 and pred 2.3e-14, far above NOISE E and below NOISE times anything near 0.5.
+ *     2.8e-14 and pred 2.3e-14, far above NOISE E and below NOISE times anything near 0.5;
+ *   la 0.084, ya 0.084, lh 0.76 (d 0.24): s_A = (0.08, 0), A' = (0.08, 0.084), |A'| = 0.116
+ *     (20, 21, 29); pred 0.0256, act = 0.0256 - 0.032^2 = 0.024576, rho = 0.96, c = 0.92,
+ *     1 - c^3 = 0.2213: mu <- 1/3, the clip.
  * In the first two the swing of the short adhesion springs, which K+ (no transverse stiffness at
  * their natural length) does not see, is what makes rho < 1. mirror_lm_step, the same steps
  * computed independently (a 2 x 2 system by symmetry, s.K+.s spring by spring), must give
@@ -628,7 +631,7 @@ static double mirror_lm_step(double la, double lh, double *xa, double *ya, doubl
  * third states), on F.s taking fy times the x step (the third: rho 0.931, mu 0.360), on
  * pred's t^2 as t (the fourth: pred 0.04375, rho 1.11, mu 1/3) and on the energy sum starting
  * at 1 (the fifth: E + 0.5 puts pred below NOISE E, the step is judged on the forces with rho 1:
- * mu 1/3). */
+ * mu 1/3) and on the clip compared with 1/6 (the sixth: mu 0.2213). */
 static void test_newton_lm_steps_by_hand(cft *t)
 {
     static const struct {
@@ -639,11 +642,13 @@ static void test_newton_lm_steps_by_hand(cft *t)
                  {0.018, 0.024, 0.766, 0.072, 0.021, 0.020115, 0.022059, 1e-13},
                  {0.0225, 0.0225, 0.625, 0.1, 0.0225, 0.0486, 0.055, 1e-13},
                  {0.075 * 0x1p-22, 0.075 * 0x1p-22, 1.0 - 0x1p-22, 0x1p-22 / 3.0, 0.075 * 0x1p-22,
-                  0.021504 / (0.24 * 0.24) * 0x1p-44, 0.0256 / (0.24 * 0.24) * 0x1p-44, 1e-8}};
+                  0.021504 / (0.24 * 0.24) * 0x1p-44, 0.0256 / (0.24 * 0.24) * 0x1p-44, 1e-8},
+                 {0.084, 0.084, 0.76, 0.08, 0.084, 0.024576, 0.0256, 1e-13}};
     size_t k;
     for (k = 0; k < sizeof cases / sizeof cases[0]; k++) {
         const double la = cases[k].la, lh = cases[k].lh, rho_hand = cases[k].act / cases[k].pred;
-        const double c_hand = 2.0 * rho_hand - 1.0, mu_hand = 1.0 - c_hand * c_hand * c_hand;
+        const double c_hand = 2.0 * rho_hand - 1.0, shrink = 1.0 - c_hand * c_hand * c_hand;
+        const double mu_hand = shrink > 1.0 / 3.0 ? shrink : 1.0 / 3.0;
         double xa = 0.0, ya = cases[k].ya, mu = 1.0, rho;
         int c;
         rho = mirror_lm_step(la, lh, &xa, &ya, &mu);
@@ -1133,51 +1138,94 @@ static cf_sim *dense_film_open(cft_sim *r, const dense_film *f)
  * restores the forces leave the positions where they were; the max force reported is that of
  * the positions left (recomputed from them, within 1e-14), a cap on a rejected trial included.
  * The second trial shows the nu a relaxation starts with, the fourth the nu an accepted step
- * resets. Fails on nu starting at -2 (mu -2 at the second trial, which newton_step's retry
- * then multiplies by 10 without end: a hang, a timeout), on the reset to 3 or 1 (mu 6.19 or
- * 2.06 at the fourth) and on a capped rejected trial reporting the trial's fmax. */
+ * resets. A second state (A = (0.05, 0.25), B = (0.06, 0.23); natural lengths 0.93, 0.24, 1;
+ * stiffnesses -1/8, 1, 1) is rejected twice, then accepted at mu = 1 2 4 = 8: its third trial
+ * shows nu doubling. Fails on nu starting at -2 (mu -2 at the second trial, which newton_step's
+ * retry then multiplies by 10 without end: a hang, a timeout), on the reset to 3 or 1 (mu 6.19
+ * or 2.06 at the fourth), on nu tripling (mu 12 at the second state's third trial) and on a
+ * capped rejected trial reporting the trial's fmax. */
 static void test_newton_rejections_dense(cft *t)
 {
-    static const dense_film start = {{0.18, 0.01, 1.02, 0.02}, {0.88, 0.42, 0.44},
-                                     {1.0, -0.125, -0.25}};
-    static const char pattern[] = "RARA";
-    dense_film f = start;
-    double want[7][4], mu = 1.0, nu = 2.0;
-    int c = 0, i, k;
-    for (k = 0; k < 4; k++) {
-        double rho;
-        int regime, accepted = dense_trial(&f, &mu, &nu, &rho, &regime);
-        CFT_CHECK(t, accepted == (pattern[k] == 'A') && regime,
-                  "reference trial %d: %s (rho %g, energy regime %d), want %c", k + 1,
-                  accepted ? "accepted" : "rejected", rho, regime, pattern[k]);
-        memcpy(want[++c], f.p, sizeof f.p);
-        if (!accepted) memcpy(want[++c], f.p, sizeof f.p);
-    }
-    for (k = 1; k <= c; k++) {
-        cft_sim r;
-        cf_sim *sim;
-        cf_status st;
-        double ex = 0.0, fp;
-        CFT_REQUIRE(t, (sim = dense_film_open(&r, &start)) != NULL, "2 x 1 film");
-        sim->sc.max_updates = k;
-        st = cfi_relax(sim);
-        for (i = 0; i < 2; i++)
-            ex += fabs(sim->x[2 + i] - want[k][2 * i]) + fabs(sim->y[2 + i] - want[k][2 * i + 1]);
-        if (t->verbose)
-            printf("    cap %d: A (%.15f, %.15f), B (%.15f, %.15f), off by %.3g\n", k, sim->x[2],
-                   sim->y[2], sim->x[3], sim->y[3], ex);
-        fp = cft_max_force_from_positions(sim);
-        CFT_CHECK(t, fabs(sim->last_relax.fmax_last - fp) < 1e-14 &&
-                         sim->fmax == sim->last_relax.fmax_last,
-                  "cap %d: fmax %.17g, at the positions %.17g", k, sim->last_relax.fmax_last, fp);
-        CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT && sim->last_relax.updates == k && ex < 1e-12,
-                  "cap %d: %s after %lld, A (%.17g, %.17g), B (%.17g, %.17g), want A (%.17g, "
-                  "%.17g), B (%.17g, %.17g)", k, cf_status_name(st),
-                  (long long)sim->last_relax.updates, sim->x[2], sim->y[2], sim->x[3], sim->y[3],
-                  want[k][0], want[k][1], want[k][2], want[k][3]);
-        cft_sim_close(&r);
+    static const struct {
+        dense_film start;
+        const char *pattern;
+    } cases[] = {{{{0.18, 0.01, 1.02, 0.02}, {0.88, 0.42, 0.44}, {1.0, -0.125, -0.25}}, "RARA"},
+                 {{{0.05, 0.25, 0.06, 0.23}, {0.93, 0.24, 1.0}, {-0.125, 1.0, 1.0}}, "RRA"}};
+    size_t m;
+    for (m = 0; m < sizeof cases / sizeof cases[0]; m++) {
+        const dense_film *start = &cases[m].start;
+        const char *pattern = cases[m].pattern;
+        dense_film f = *start;
+        double want[7][4], mu = 1.0, nu = 2.0;
+        int c = 0, i, k;
+        for (k = 0; pattern[k]; k++) {
+            double rho;
+            int regime, accepted = dense_trial(&f, &mu, &nu, &rho, &regime);
+            CFT_CHECK(t, accepted == (pattern[k] == 'A') && regime,
+                      "state %d, reference trial %d: %s (rho %g, energy regime %d), want %c",
+                      (int)m, k + 1, accepted ? "accepted" : "rejected", rho, regime,
+                      pattern[k]);
+            memcpy(want[++c], f.p, sizeof f.p);
+            if (!accepted) memcpy(want[++c], f.p, sizeof f.p);
+        }
+        for (k = 1; k <= c; k++) {
+            cft_sim r;
+            cf_sim *sim;
+            cf_status st;
+            double ex = 0.0, fp;
+            CFT_REQUIRE(t, (sim = dense_film_open(&r, start)) != NULL, "2 x 1 film");
+            sim->sc.max_updates = k;
+            st = cfi_relax(sim);
+            for (i = 0; i < 2; i++)
+                ex += fabs(sim->x[2 + i] - want[k][2 * i]) +
+                      fabs(sim->y[2 + i] - want[k][2 * i + 1]);
+            if (t->verbose)
+                printf("    state %d, cap %d: A (%.15f, %.15f), B (%.15f, %.15f), off by %.3g\n",
+                       (int)m, k, sim->x[2], sim->y[2], sim->x[3], sim->y[3], ex);
+            fp = cft_max_force_from_positions(sim);
+            CFT_CHECK(t, fabs(sim->last_relax.fmax_last - fp) < 1e-14 &&
+                             sim->fmax == sim->last_relax.fmax_last,
+                      "state %d, cap %d: fmax %.17g, at the positions %.17g", (int)m, k,
+                      sim->last_relax.fmax_last, fp);
+            CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT && sim->last_relax.updates == k && ex < 1e-12,
+                      "state %d, cap %d: %s after %lld, A (%.17g, %.17g), B (%.17g, %.17g), want "
+                      "A (%.17g, %.17g), B (%.17g, %.17g)", (int)m, k, cf_status_name(st),
+                      (long long)sim->last_relax.updates, sim->x[2], sim->y[2], sim->x[3],
+                      sim->y[3], want[k][0], want[k][1], want[k][2], want[k][3]);
+            cft_sim_close(&r);
+        }
     }
 }
+
+#if defined(MAP_ANONYMOUS) || defined(MAP_ANON)
+/* The first byte of the workspace ws (bytes long) that differs from its copy `before` outside
+ * what a relaxation may write (the sim struct, positions, forces, spring forces, the solver
+ * scratch to the end), or -1. */
+static long stray_write(const cf_sim *sim, const unsigned char *ws, const unsigned char *before,
+                        size_t bytes)
+{
+    const unsigned char *own[7];
+    size_t len[7], i;
+    int k;
+    own[0] = (const unsigned char *)sim;
+    len[0] = sizeof *sim;
+    own[1] = (const unsigned char *)sim->x;
+    own[2] = (const unsigned char *)sim->y;
+    own[3] = (const unsigned char *)sim->fx;
+    own[4] = (const unsigned char *)sim->fy;
+    for (k = 1; k <= 4; k++) len[k] = sizeof(double) * (size_t)sim->nodes;
+    own[5] = (const unsigned char *)sim->sfx;
+    own[6] = (const unsigned char *)sim->sfy;
+    len[5] = len[6] = sizeof(double) * (size_t)sim->springs;
+    for (i = 0; i < bytes && ws + i < (const unsigned char *)sim->solver_scratch; i++) {
+        int mine = 0;
+        for (k = 0; k < 7; k++)
+            if (ws + i >= own[k] && ws + i < own[k] + len[k]) mine = 1;
+        if (!mine && ws[i] != before[i]) return (long)i;
+    }
+    return -1;
+}
+#endif
 
 /* "All state lives in one caller-provided workspace" (include/clayfilm.h) and "every result is
  * a function of the scene alone": newton reads nothing past the workspace's end, nor anything
@@ -1189,14 +1237,18 @@ static void test_newton_rejections_dense(cft *t)
  * state (caps 1, 2, 3) must run there as in a malloc'd workspace, bit for bit. Fails (a crash)
  * on the forward or the back substitution taking a row past the last, and (NaN positions, an
  * error) on the forward substitution starting its rows at column r - bw < 0, which reads the
- * bytes below the right-hand side (times zeros of the band: 0 NaN is NaN). */
+ * bytes below the right-hand side (times zeros of the band: 0 NaN is NaN). Nor does it write
+ * outside its own: every byte of the workspace but the sim struct, the positions, the forces
+ * and the solver scratch is as before the relaxation. Fails on x0 two arrays below the solver
+ * scratch (`cfi_solver_scratch(sim, -2)`: the positions saved over the topology's scratch). */
 static void test_newton_workspace_end(cft *t)
 {
 #if defined(MAP_ANONYMOUS) || defined(MAP_ANON)
     const long page = sysconf(_SC_PAGESIZE);
     cf_scene s;
     size_t bytes = 0, span;
-    unsigned char *map;
+    unsigned char *map, *before;
+    long stray;
     int c;
     cft_film_scene(&s, 2, 1);
     s.solver = CF_SOLVER_NEWTON;
@@ -1210,6 +1262,10 @@ static void test_newton_workspace_end(cft *t)
     map = mmap(NULL, span + (size_t)page, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS,
                -1, 0);
     CFT_REQUIRE(t, map != MAP_FAILED, "mmap");
+    if (!(before = malloc(bytes))) {
+        munmap(map, span + (size_t)page);
+        CFT_REQUIRE(t, 0, "out of memory");
+    }
     if (mprotect(map + span, (size_t)page, PROT_NONE) != 0) {
         munmap(map, span + (size_t)page);
         CFT_REQUIRE(t, 0, "mprotect");
@@ -1228,8 +1284,12 @@ static void test_newton_workspace_end(cft *t)
             sim->y[3] = ref->y[3];
             memcpy(sim->l0, ref->l0, sizeof(double) * (size_t)ref->springs);
             sim->sc.max_updates = ref->sc.max_updates = c;
+            memcpy(before, map + span - bytes, bytes);
             st_ref = cfi_relax(ref);
             st = cfi_relax(sim);
+            CFT_CHECK(t, (stray = stray_write(sim, map + span - bytes, before, bytes)) < 0,
+                      "cap %d: the relaxation changed byte %ld of the workspace, outside the sim, "
+                      "positions, forces and solver scratch", c, stray);
             CFT_CHECK(t, st == st_ref && !memcmp(sim->x, ref->x, sizeof(double) * 4) &&
                              !memcmp(sim->y, ref->y, sizeof(double) * 4),
                       "cap %d: at the workspace's end %s, A (%.17g, %.17g); in malloc'd memory "
@@ -1239,6 +1299,7 @@ static void test_newton_workspace_end(cft *t)
         cft_sim_close(&r);
     }
     munmap(map, span + (size_t)page);
+    free(before);
 #else
     CFT_CHECK(t, 1, "no anonymous mmap here: not checked");
 #endif
@@ -1284,6 +1345,38 @@ static void test_newton_stops_on_a_rejected_trial(cft *t)
     cft_sim_close(&r);
 }
 
+/* "beyond MU_MAX ... the relaxation stops with CF_ERR_DIVERGED" (relax_newton.c): a shift of
+ * exactly MU_MAX = 1e12 is not beyond it. mirror_film(0.25, 1, 0.5) with A-B's stiffness -2e11
+ * (white-box; A-B at its natural length 1, so no force and no transverse term): A's x pivot is
+ * mu + 1/2 - 2e11 (the adhesion spring, stretched from 0.25 to 0.5, gives x stiffness 1/2), below
+ * mu / 2 for every mu = 1, 10, ..., 1e11, so the factorization is retried up to mu = 10^12
+ * exactly (each product exact); there every pivot is at least 7.5e11 >= mu / 2. The step: the
+ * y rows are (1 + mu) s = F_y = -1/4 (the adhesion springs pull A and B down), x has no force:
+ * A and B move down by 0.25 / (1e12 + 1) and the energy falls (accepted). After a cap of 1:
+ * CF_ERR_UPDATE_LIMIT after 1 evaluation at those positions. Fails on giving up at mu = MU_MAX
+ * (`*mu >= MU_MAX`: CF_ERR_DIVERGED after 0). */
+static void test_newton_shift_at_mu_max(cft *t)
+{
+    cft_sim r;
+    cf_sim *sim;
+    cf_status st;
+    const double y_want = 0.5 - 0.25 / (1e12 + 1.0);
+    CFT_REQUIRE(t, (sim = mirror_film(&r, 0.25, 1.0, 0.5)) != NULL, "2 x 1 film");
+    sim->k[cft_h_index(2, 0, 1)] = -2e11;
+    sim->sc.max_updates = 1;
+    st = cfi_relax(sim);
+    if (t->verbose)
+        printf("    k -2e11: %s after %lld, A (%.17g, %.17g), want y %.17g\n", cf_status_name(st),
+               (long long)sim->last_relax.updates, sim->x[2], sim->y[2], y_want);
+    CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT && sim->last_relax.updates == 1 &&
+                     sim->x[2] == 0.0 && sim->x[3] == 1.0 && fabs(sim->y[2] - y_want) < 1e-16 &&
+                     fabs(sim->y[3] - y_want) < 1e-16,
+              "k -2e11, cap 1: %s after %lld, A (%.17g, %.17g), B (%.17g, %.17g): want the step "
+              "at mu 1e12, y %.17g", cf_status_name(st), (long long)sim->last_relax.updates,
+              sim->x[2], sim->y[2], sim->x[3], sim->y[3], y_want);
+    cft_sim_close(&r);
+}
+
 void suite_newton(cft *t)
 {
     cft_run(t, "newton/equilibrium", CFT_QUICK, test_newton_equilibrium);
@@ -1306,5 +1399,6 @@ void suite_newton(cft *t)
     cft_run(t, "newton/workspace_end", CFT_QUICK, test_newton_workspace_end);
     cft_run(t, "newton/stops_on_a_rejected_trial", CFT_QUICK,
             test_newton_stops_on_a_rejected_trial);
+    cft_run(t, "newton/shift_at_mu_max", CFT_QUICK, test_newton_shift_at_mu_max);
     cft_run(t, "newton/l20h8_force_history", CFT_FULL, test_newton_l20h8_force);
 }
