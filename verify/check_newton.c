@@ -1105,9 +1105,17 @@ static int dense_trial_at(dense_film *f, double *mu, double *nu, double *rho_out
     return accept;
 }
 
-static int dense_trial(dense_film *f, double *mu, double *nu, double *rho_out, int *energy_regime)
+/* The max node force of dense_film f at positions p. */
+static double dense_fmax(const dense_film *f, const double *p)
 {
-    return dense_trial_at(f, mu, nu, rho_out, energy_regime, NULL);
+    double F[4], K[4][4], m = 0.0;
+    int i;
+    dense_model(f, p, F, K);
+    for (i = 0; i < 4; i += 2) {
+        const double v = sqrt(F[i] * F[i] + F[i + 1] * F[i + 1]);
+        if (v > m) m = v;
+    }
+    return m;
 }
 
 /* A newton sim of dense_film f's state (white-box: positions, natural lengths, stiffnesses). */
@@ -1130,20 +1138,22 @@ static cf_sim *dense_film_open(cft_sim *r, const dense_film *f)
  * film (white-box: A = (0.18, 0.01), B = (1.02, 0.02); natural lengths A-B 0.88, P-A 0.42, Q-B
  * 0.44; stiffnesses 1, -1/8, -1/4: the adhesion springs, compressed and of negative stiffness,
  * have a transverse stiffness K+ clips away, so K+'s model of the energy is poor and steps get
- * rejected). dense_trial computes each trial from the rules of relax_newton.c's header with a
+ * rejected). dense_trial_at computes each trial from the rules of relax_newton.c's header with a
  * dense 4 x 4 K+ and Gaussian elimination; its sequence from mu = 1, nu = 2 is rejected (rho
  * -0.13), accepted at mu = 2 (rho 0.34), rejected at mu 2.06 (rho -0.07), accepted at mu 4.13
  * (rho 0.59), every pred above NOISE E (so decided on the energy). The solver's positions after
  * caps 1..6 must follow it within 1e-12: a rejected trial's evaluation and the one that
  * restores the forces leave the positions where they were; the max force reported is that of
- * the positions left (recomputed from them, within 1e-14), a cap on a rejected trial included.
+ * the positions left (recomputed from them, within 1e-14), a cap on a rejected trial included,
+ * and fmax_prev that of the evaluation before the last (sim.h), a rejected trial's included.
  * The second trial shows the nu a relaxation starts with, the fourth the nu an accepted step
  * resets. A second state (A = (0.05, 0.25), B = (0.06, 0.23); natural lengths 0.93, 0.24, 1;
  * stiffnesses -1/8, 1, 1) is rejected twice, then accepted at mu = 1 2 4 = 8: its third trial
  * shows nu doubling. Fails on nu starting at -2 (mu -2 at the second trial, which newton_step's
  * retry then multiplies by 10 without end: a hang, a timeout), on the reset to 3 or 1 (mu 6.19
- * or 2.06 at the fourth), on nu tripling (mu 12 at the second state's third trial) and on a
- * capped rejected trial reporting the trial's fmax. */
+ * or 2.06 at the fourth), on nu tripling (mu 12 at the second state's third trial), on a
+ * capped rejected trial reporting the trial's fmax, and on a restoring evaluation leaving
+ * fmax_prev at the point before the trial. */
 static void test_newton_rejections_dense(cft *t)
 {
     static const struct {
@@ -1156,17 +1166,22 @@ static void test_newton_rejections_dense(cft *t)
         const dense_film *start = &cases[m].start;
         const char *pattern = cases[m].pattern;
         dense_film f = *start;
-        double want[7][4], mu = 1.0, nu = 2.0;
+        double want[7][4], f_eval[7], mu = 1.0, nu = 2.0;
         int c = 0, i, k;
+        f_eval[0] = dense_fmax(&f, f.p);
         for (k = 0; pattern[k]; k++) {
-            double rho;
-            int regime, accepted = dense_trial(&f, &mu, &nu, &rho, &regime);
+            double rho, q[4];
+            int regime, accepted = dense_trial_at(&f, &mu, &nu, &rho, &regime, q);
             CFT_CHECK(t, accepted == (pattern[k] == 'A') && regime,
                       "state %d, reference trial %d: %s (rho %g, energy regime %d), want %c",
                       (int)m, k + 1, accepted ? "accepted" : "rejected", rho, regime,
                       pattern[k]);
             memcpy(want[++c], f.p, sizeof f.p);
-            if (!accepted) memcpy(want[++c], f.p, sizeof f.p);
+            f_eval[c] = dense_fmax(&f, q); /* the trial's evaluation */
+            if (!accepted) {
+                memcpy(want[++c], f.p, sizeof f.p);
+                f_eval[c] = dense_fmax(&f, f.p); /* the restoring one */
+            }
         }
         for (k = 1; k <= c; k++) {
             cft_sim r;
@@ -1187,6 +1202,9 @@ static void test_newton_rejections_dense(cft *t)
                              sim->fmax == sim->last_relax.fmax_last,
                       "state %d, cap %d: fmax %.17g, at the positions %.17g", (int)m, k,
                       sim->last_relax.fmax_last, fp);
+            CFT_CHECK(t, fabs(sim->last_relax.fmax_prev - f_eval[k - 1]) < 1e-14,
+                      "state %d, cap %d: fmax_prev %.17g, the evaluation before's %.17g", (int)m,
+                      k, sim->last_relax.fmax_prev, f_eval[k - 1]);
             CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT && sim->last_relax.updates == k && ex < 1e-12,
                       "state %d, cap %d: %s after %lld, A (%.17g, %.17g), B (%.17g, %.17g), want "
                       "A (%.17g, %.17g), B (%.17g, %.17g)", (int)m, k, cf_status_name(st),
