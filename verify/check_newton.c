@@ -1217,13 +1217,13 @@ static void test_newton_rejections_dense(cft *t)
 
 #if defined(MAP_ANONYMOUS) || defined(MAP_ANON)
 /* The first byte of the workspace ws (bytes long) that differs from its copy `before` outside
- * what a relaxation may write (the sim struct, positions, forces, spring forces, the solver
- * scratch to the end), or -1. */
+ * what a relaxation may write (the sim struct, positions, forces, spring forces, newton's solver
+ * scratch arrays; not the alignment slack after them), or -1. */
 static long stray_write(const cf_sim *sim, const unsigned char *ws, const unsigned char *before,
                         size_t bytes)
 {
-    const unsigned char *own[7];
-    size_t len[7], i;
+    const unsigned char *own[8];
+    size_t len[8], i;
     int k;
     own[0] = (const unsigned char *)sim;
     len[0] = sizeof *sim;
@@ -1235,9 +1235,12 @@ static long stray_write(const cf_sim *sim, const unsigned char *ws, const unsign
     own[5] = (const unsigned char *)sim->sfx;
     own[6] = (const unsigned char *)sim->sfy;
     len[5] = len[6] = sizeof(double) * (size_t)sim->springs;
-    for (i = 0; i < bytes && ws + i < (const unsigned char *)sim->solver_scratch; i++) {
+    own[7] = (const unsigned char *)sim->solver_scratch;
+    len[7] = sizeof(double) * (size_t)sim->solver_stride *
+             (size_t)cfi_newton_scratch_arrays(sim->L, sim->H);
+    for (i = 0; i < bytes; i++) {
         int mine = 0;
-        for (k = 0; k < 7; k++)
+        for (k = 0; k < 8; k++)
             if (ws + i >= own[k] && ws + i < own[k] + len[k]) mine = 1;
         if (!mine && ws[i] != before[i]) return (long)i;
     }
@@ -1257,8 +1260,10 @@ static long stray_write(const cf_sim *sim, const unsigned char *ws, const unsign
  * error) on the forward substitution starting its rows at column r - bw < 0, which reads the
  * bytes below the right-hand side (times zeros of the band: 0 NaN is NaN). Nor does it write
  * outside its own: every byte of the workspace but the sim struct, the positions, the forces
- * and the solver scratch is as before the relaxation. Fails on x0 two arrays below the solver
- * scratch (`cfi_solver_scratch(sim, -2)`: the positions saved over the topology's scratch). */
+ * and the solver scratch arrays (the alignment slack after them included) is as before the
+ * relaxation. Fails on x0 two arrays below the solver scratch (`cfi_solver_scratch(sim, -2)`:
+ * the positions saved over the topology's scratch) and on the band's zeroing one double on
+ * (`b->a[e + 1]`: a 0 written into the slack past the band). */
 static void test_newton_workspace_end(cft *t)
 {
 #if defined(MAP_ANONYMOUS) || defined(MAP_ANON)
