@@ -1255,7 +1255,8 @@ static long stray_write(const cf_sim *sim, const unsigned char *ws, const unsign
  * 4 doubles exactly), so a read one row past it falls beyond the buffer. The workspace is put
  * so that it ends where an unmapped page begins (mmap, mprotect), and filled with 0xff bytes
  * (every double a NaN) before cf_init: the three relaxations of newton/lm_steps_by_hand's first
- * state (caps 1, 2, 3) must run there as in a malloc'd workspace, bit for bit. Fails (a crash)
+ * state (caps 1, 2, 3) and the six of newton/rejections_dense's first (caps 1..6, two rejected
+ * steps) must run there as in a malloc'd workspace, bit for bit. Fails (a crash)
  * on the forward or the back substitution taking a row past the last, and (NaN positions, an
  * error) on the forward substitution starting its rows at column r - bw < 0, which reads the
  * bytes below the right-hand side (times zeros of the band: 0 NaN is NaN). Nor does it write
@@ -1263,7 +1264,9 @@ static long stray_write(const cf_sim *sim, const unsigned char *ws, const unsign
  * and the solver scratch arrays (the alignment slack after them included) is as before the
  * relaxation. Fails on x0 two arrays below the solver scratch (`cfi_solver_scratch(sim, -2)`:
  * the positions saved over the topology's scratch) and on the band's zeroing one double on
- * (`b->a[e + 1]`: a 0 written into the slack past the band). */
+ * (`b->a[e + 1]`: a 0 written into the slack past the band), and on the restore after a
+ * rejected step running one node too far (`i <= count`: substrate node 0's y set from a
+ * scratch double newton never wrote). */
 static void test_newton_workspace_end(cft *t)
 {
 #if defined(MAP_ANONYMOUS) || defined(MAP_ANON)
@@ -1293,11 +1296,17 @@ static void test_newton_workspace_end(cft *t)
         munmap(map, span + (size_t)page);
         CFT_REQUIRE(t, 0, "mprotect");
     }
-    for (c = 1; c <= 3; c++) {
+    for (c = 1; c <= 3 + 6; c++) {
+        static const dense_film rejecting = {{0.18, 0.01, 1.02, 0.02}, {0.88, 0.42, 0.44},
+                                             {1.0, -0.125, -0.25}};
         cft_sim r;
         cf_sim *ref, *sim = NULL;
         cf_status st_ref, st;
-        CFT_REQUIRE(t, (ref = mirror_film(&r, 0.018, 0.76, 0.018)) != NULL, "2 x 1 film");
+        if (c <= 3)
+            ref = mirror_film(&r, 0.018, 0.76, 0.018);
+        else
+            ref = dense_film_open(&r, &rejecting);
+        CFT_REQUIRE(t, ref != NULL, "2 x 1 film");
         memset(map, 0xff, span); /* every double a NaN until the core writes it */
         CFT_CHECK(t, cf_init(&s, map + span - bytes, bytes, &sim) == CF_OK, "cf_init at the end");
         if (sim) {
@@ -1306,7 +1315,8 @@ static void test_newton_workspace_end(cft *t)
             sim->x[3] = ref->x[3];
             sim->y[3] = ref->y[3];
             memcpy(sim->l0, ref->l0, sizeof(double) * (size_t)ref->springs);
-            sim->sc.max_updates = ref->sc.max_updates = c;
+            memcpy(sim->k, ref->k, sizeof(double) * (size_t)ref->springs);
+            sim->sc.max_updates = ref->sc.max_updates = c <= 3 ? c : c - 3;
             memcpy(before, map + span - bytes, bytes);
             st_ref = cfi_relax(ref);
             st = cfi_relax(sim);
