@@ -618,7 +618,10 @@ static double mirror_lm_step(double la, double lh, double *xa, double *ya, doubl
  *     2.8e-14 and pred 2.3e-14, far above NOISE E and below NOISE times anything near 0.5;
  *   la 0.084, ya 0.084, lh 0.76 (d 0.24): s_A = (0.08, 0), A' = (0.08, 0.084), |A'| = 0.116
  *     (20, 21, 29); pred 0.0256, act = 0.0256 - 0.032^2 = 0.024576, rho = 0.96, c = 0.92,
- *     1 - c^3 = 0.2213: mu <- 1/3, the clip.
+ *     1 - c^3 = 0.2213: mu <- 1/3, the clip;
+ *   la 0.065, ya 0.065, lh 0.784 (d 0.216): s_A = (0.072, 0), |A'| = 0.097 (65, 72, 97);
+ *     pred 0.020736, act = 0.020736 - 0.032^2 = 0.019712, rho = 0.9506, 1 - c^3 = 0.268:
+ *     mu <- 1/3, the clip, from just above 1/4.
  * In the first two the swing of the short adhesion springs, which K+ (no transverse stiffness at
  * their natural length) does not see, is what makes rho < 1. mirror_lm_step, the same steps
  * computed independently (a 2 x 2 system by symmetry, s.K+.s spring by spring), must give
@@ -631,7 +634,7 @@ static double mirror_lm_step(double la, double lh, double *xa, double *ya, doubl
  * third states), on F.s taking fy times the x step (the third: rho 0.931, mu 0.360), on
  * pred's t^2 as t (the fourth: pred 0.04375, rho 1.11, mu 1/3) and on the energy sum starting
  * at 1 (the fifth: E + 0.5 puts pred below NOISE E, the step is judged on the forces with rho 1:
- * mu 1/3) and on the clip compared with 1/6 (the sixth: mu 0.2213). */
+ * mu 1/3) and on the clip compared with 1/6 or 1/4 (the sixth: mu 0.2213; the seventh: 0.268). */
 static void test_newton_lm_steps_by_hand(cft *t)
 {
     static const struct {
@@ -643,7 +646,8 @@ static void test_newton_lm_steps_by_hand(cft *t)
                  {0.0225, 0.0225, 0.625, 0.1, 0.0225, 0.0486, 0.055, 1e-13},
                  {0.075 * 0x1p-22, 0.075 * 0x1p-22, 1.0 - 0x1p-22, 0x1p-22 / 3.0, 0.075 * 0x1p-22,
                   0.021504 / (0.24 * 0.24) * 0x1p-44, 0.0256 / (0.24 * 0.24) * 0x1p-44, 1e-8},
-                 {0.084, 0.084, 0.76, 0.08, 0.084, 0.024576, 0.0256, 1e-13}};
+                 {0.084, 0.084, 0.76, 0.08, 0.084, 0.024576, 0.0256, 1e-13},
+                 {0.065, 0.065, 0.784, 0.072, 0.065, 0.019712, 0.020736, 1e-13}};
     size_t k;
     for (k = 0; k < sizeof cases / sizeof cases[0]; k++) {
         const double la = cases[k].la, lh = cases[k].lh, rho_hand = cases[k].act / cases[k].pred;
@@ -1410,6 +1414,46 @@ static void test_newton_shift_at_mu_max(cft *t)
     cft_sim_close(&r);
 }
 
+/* A pivot below mu / 2 but not far below it is still a failure: the state of
+ * newton/pivot_at_half_mu with A-B's stiffness -5/8 and Q-B's natural length 1/256 (t = 15/16).
+ * At mu = 1 the first pivot is 1 - 5/8 = 3/8, between mu / 4 and mu / 2, and the next, B's x,
+ * (1 - 5/8 + 15/16) - (5/8)^2 / (3/8) = 0.27, above mu / 4: a threshold of mu / 4 (or any
+ * below 3/8) would step at mu = 1. newton retries at mu = 10: x rows [[75/8, 5/8], [5/8, 165/16]]
+ * s = (-5/256, 5/256) (A-B, 1/32 longer than its natural length, pushes: -5/8 1/32), y rows
+ * [[1 + 10 - 5/256, 5/256], [5/256, 1 + 10 - 5/256]] s = (0, -15/256) (Q-B pulls B down by
+ * 1/16 - 1/256). Cramer's rule gives the step; after a cap of 1 A and B are there. Fails on the
+ * threshold mu / 4 or -mu / 2 (the step at mu = 1). */
+static void test_newton_pivot_below_half_mu(cft *t)
+{
+    const double kab = -0.625, tb = 0.9375, mu = 10.0, fx = kab * (1.0 - 0.96875);
+    const double fby = -(0.0625 - 0.00390625), yab = kab * (1.0 - 0.96875);
+    const double a11 = mu + kab, a22 = mu + kab + tb, a12 = -kab, det = a11 * a22 - a12 * a12;
+    const double sax = (fx * a22 - a12 * -fx) / det, sbx = (a11 * -fx - a12 * fx) / det;
+    const double b11 = mu + 1.0 + yab, b12 = -yab, dety = b11 * b11 - b12 * b12;
+    const double say = (0.0 - b12 * fby) / dety, sby = (b11 * fby) / dety;
+    cft_sim r;
+    cf_sim *sim;
+    cf_status st;
+    double ex;
+    CFT_REQUIRE(t, (sim = mirror_film(&r, 0.0625, 0.96875, 0.0625)) != NULL, "2 x 1 film");
+    sim->k[cft_h_index(2, 0, 1)] = kab;
+    sim->l0[cft_v_index(2, 1, 1, 0)] = 0.00390625;
+    sim->sc.max_updates = 1;
+    st = cfi_relax(sim);
+    ex = fabs(sim->x[2] - sax) + fabs(sim->y[2] - (0.0625 + say)) +
+         fabs(sim->x[3] - (1.0 + sbx)) + fabs(sim->y[3] - (0.0625 + sby));
+    if (t->verbose)
+        printf("    pivot 3/8: %s after %lld, A (%.17g, %.17g), B (%.17g, %.17g), off by %.3g\n",
+               cf_status_name(st), (long long)sim->last_relax.updates, sim->x[2], sim->y[2],
+               sim->x[3], sim->y[3], ex);
+    CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT && sim->last_relax.updates == 1 && ex < 1e-15,
+              "pivot 3/8, cap 1: %s after %lld, A (%.17g, %.17g), B (%.17g, %.17g): want the "
+              "step at mu = 10, A (%.17g, %.17g)", cf_status_name(st),
+              (long long)sim->last_relax.updates, sim->x[2], sim->y[2], sim->x[3], sim->y[3], sax,
+              0.0625 + say);
+    cft_sim_close(&r);
+}
+
 void suite_newton(cft *t)
 {
     cft_run(t, "newton/equilibrium", CFT_QUICK, test_newton_equilibrium);
@@ -1428,6 +1472,7 @@ void suite_newton(cft *t)
     cft_run(t, "newton/trace_every_evaluation", CFT_QUICK, test_newton_trace_every_evaluation);
     cft_run(t, "newton/rejections_double_nu", CFT_QUICK, test_newton_rejections_double_nu);
     cft_run(t, "newton/pivot_at_half_mu", CFT_QUICK, test_newton_pivot_at_half_mu);
+    cft_run(t, "newton/pivot_below_half_mu", CFT_QUICK, test_newton_pivot_below_half_mu);
     cft_run(t, "newton/rejections_dense", CFT_QUICK, test_newton_rejections_dense);
     cft_run(t, "newton/workspace_end", CFT_QUICK, test_newton_workspace_end);
     cft_run(t, "newton/stops_on_a_rejected_trial", CFT_QUICK,
