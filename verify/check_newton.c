@@ -5,10 +5,13 @@
  * criterion force with the paper scheme's break history spring for spring, its rejected steps
  * and its stop when the forces can fall no further, and the scenes and states it refuses. White
  * box through sim.h. */
+#define _DEFAULT_SOURCE /* mmap's MAP_ANONYMOUS, for newton/workspace_end */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/mman.h>
+#include <unistd.h>
 
 #include "forces.h" /* white-box: the kernel */
 #include "runner.h"
@@ -523,6 +526,934 @@ static void test_newton_noise_floor_high_energy(cft *t)
     }
 }
 
+/* The 2 x 1 film of the hand-made Levenberg-Marquardt steps below: free nodes A (node 2) and B
+ * (node 3) at (0, ya) and (1, ya) over the substrate nodes P (0, 0) and Q (1, 0), the adhesion
+ * springs P-A and Q-B of natural length la (at rest when ya = la), the spring A-B of lh, every
+ * k = 1. */
+static cf_sim *mirror_film(cft_sim *r, double la, double lh, double ya)
+{
+    cf_scene s;
+    cf_sim *sim;
+    cft_film_scene(&s, 2, 1);
+    s.solver = CF_SOLVER_NEWTON;
+    s.criterion = CF_CRIT_FORCE;
+    s.ftol = 1e-10;
+    if (!(sim = cft_sim_open(r, &s))) return NULL;
+    sim->x[2] = 0.0;
+    sim->y[2] = ya;
+    sim->x[3] = 1.0;
+    sim->y[3] = ya;
+    sim->l0[cft_h_index(2, 0, 1)] = lh;
+    sim->l0[cft_v_index(2, 1, 0, 0)] = la;
+    sim->l0[cft_v_index(2, 1, 1, 0)] = la;
+    return sim;
+}
+
+/* Energy of a mirror_film state with A at (xa, ya) and B at (1 - xa, ya): the two adhesion
+ * springs and A-B, 1 - 2 xa long. */
+static double mirror_energy(double la, double lh, double xa, double ya)
+{
+    const double da = sqrt(xa * xa + ya * ya) - la, dab = 1.0 - 2.0 * xa - lh;
+    return da * da + 0.5 * dab * dab;
+}
+
+/* One step of newton as relax_newton.c's header states it (MU_MIN = 0.01, DMAX = 0.1), computed
+ * independently for a mirror_film state, which each step keeps (A's step s, B's its mirror
+ * image): the force on A is F = -(|A| - la) u + (1 - 2 xa - lh) (1, 0), u = A / |A|; A's rows
+ * of (K+ + mu I) s = F are (Bp + mu I) s + Bab (s - s_B) = F with Bp the projected block of
+ * P-A and Bab = diag(1, 1 - lh / len) that of the horizontal A-B, and s - s_B = (2 sx, 0): the
+ * 2 x 2 system (Bp + diag(2 + mu, mu)) s = F, solved by Cramer's rule. s.K+.s spring by
+ * spring: 2 s.Bp.s (both adhesion springs) + 4 sx^2 (A-B, stretched by 2 sx along its axis).
+ * Returns rho (the step taken when rho > 0, as newton accepts it), *mu updated. */
+static double mirror_lm_step(double la, double lh, double *xa, double *ya, double *mu)
+{
+    const double len = sqrt(*xa * *xa + *ya * *ya), ux = *xa / len, uy = *ya / len;
+    const double tr = 1.0 - la / len, tp = tr > 0.0 ? tr : 0.0;
+    const double bxx = ux * ux + tp * (1.0 - ux * ux), byy = uy * uy + tp * (1.0 - uy * uy);
+    const double bxy = (1.0 - tp) * ux * uy;
+    const double m11 = bxx + 2.0 + *mu, m22 = byy + *mu, det = m11 * m22 - bxy * bxy;
+    const double fx = -(len - la) * ux + (1.0 - 2.0 * *xa - lh), fy = -(len - la) * uy;
+    const double sx = (fx * m22 - bxy * fy) / det, sy = (m11 * fy - bxy * fx) / det;
+    const double d = sqrt(sx * sx + sy * sy), t = d > 0.1 ? 0.1 / d : 1.0;
+    const double fs = 2.0 * (fx * sx + fy * sy);
+    const double sks = 2.0 * (bxx * sx * sx + 2.0 * bxy * sx * sy + byy * sy * sy) + 4.0 * sx * sx;
+    const double pred = t * fs - 0.5 * t * t * sks;
+    const double nx = *xa + t * sx, ny = *ya + t * sy;
+    const double rho = (mirror_energy(la, lh, *xa, *ya) - mirror_energy(la, lh, nx, ny)) / pred;
+    if (rho > 0.0) {
+        const double c = 2.0 * rho - 1.0, shrink = 1.0 - c * c * c;
+        *mu *= shrink > 1.0 / 3.0 ? shrink : 1.0 / 3.0;
+        if (*mu < 0.01) *mu = 0.01;
+        *xa = nx;
+        *ya = ny;
+    }
+    return rho;
+}
+
+/* newton's Levenberg-Marquardt steps and mu updates against a computation by hand. A
+ * mirror_film state with A at (0, ya): A-B is 1 long, stretched by d = 1 - lh; each adhesion
+ * spring, along y, is stretched by e = ya - la. F_A = (d, -e), F_B = (-d, -e), and in K+ the
+ * adhesion block is Bp = diag(tp, 1), tp = 1 - la / ya (0 at rest). The mirror steps solve
+ * (Bp + diag(2 + mu, mu)) s_A = F_A (mirror_lm_step's comment): at mu = MU_START = 1,
+ * s_A = (d / (3 + tp), -e / 2), below DMAX (t = 1). pred = F.s - s.K+.s / 2 with
+ * s.K+.s = 2 s_A.Bp.s_A + 4 sx^2; act = E - E' with E = (|A| - la)^2 + (1 - 2 xa - lh)^2 / 2.
+ * Each state puts A after the step on a Pythagorean triple, so |A| is exact there:
+ *   la 0.018, ya 0.018, lh 0.76 (d 0.24): s_A = (0.08, 0), A' = (0.08, 0.018), |A'| = 0.082
+ *     (9, 40, 41); pred = 0.0384 - 0.0256 / 2 = 0.0256, E = 0.0288 -> 0.08^2 / 2 + 0.064^2 =
+ *     0.007296, act = 0.021504, rho = 0.84, mu <- 1 - (2 rho - 1)^3 = 0.685568, above 2/3;
+ *   la 0.025, ya 0.025, lh 0.82 (d 0.18): s_A = (0.06, 0), A' = (0.06, 0.025), |A'| = 0.065
+ *     (5, 12, 13); pred = 0.0216 - 0.0144 / 2 = 0.0144, E = 0.0162 -> 0.0018 + 0.0016,
+ *     act = 0.0128, rho = 8/9, mu <- 386/729 = 0.529, between the 1/3 clip and 2/3;
+ *   la 0.018, ya 0.024, lh 0.766 (d 0.234, e 0.006, tp 1/4): s_A = (0.072, -0.003),
+ *     A' = (0.072, 0.021), |A'| = 0.075 (24, 7, 25); F.s = 2 (0.234 0.072 + 0.006 0.003) =
+ *     0.033732, s.K+.s = 2 (0.072^2 / 4 + 0.003^2) + 4 0.072^2 = 0.023346, pred = 0.022059;
+ *     E = 0.006^2 + 0.234^2 / 2 = 0.027414 -> 0.057^2 + 0.09^2 / 2 = 0.007299, act = 0.020115,
+ *     rho = 0.9119, mu <- 0.441: the y-force enters F.s here;
+ *   la 0.0225, ya 0.0225, lh 0.625 (d 0.375): s_A = (0.125, 0), beyond DMAX: t = 0.8, A' =
+ *     (0.1, 0.0225), |A'| = 0.1025 (9, 40, 41); pred = t F.s - t^2 s.K+.s / 2 = 0.8 0.09375 -
+ *     0.64 0.0625 / 2 = 0.055, E = 0.0703125 -> 0.175^2 / 2 + 0.08^2 = 0.0217125,
+ *     act = 0.0486, rho = 0.8836, mu <- 0.548;
+ *   the first state shrunk by lambda = 2^-22 / 0.24 (d = 2^-22, la = 0.075 2^-22): lengths
+ *     scale by lambda, energies by lambda^2, so rho = 0.84 and mu <- 0.685568 again, but E is
+ *     2.8e-14 and pred 2.3e-14, far above NOISE E and below NOISE times anything near 0.5;
+ *   la 0.084, ya 0.084, lh 0.76 (d 0.24): s_A = (0.08, 0), A' = (0.08, 0.084), |A'| = 0.116
+ *     (20, 21, 29); pred 0.0256, act = 0.0256 - 0.032^2 = 0.024576, rho = 0.96, c = 0.92,
+ *     1 - c^3 = 0.2213: mu <- 1/3, the clip;
+ *   la 0.065, ya 0.065, lh 0.784 (d 0.216): s_A = (0.072, 0), |A'| = 0.097 (65, 72, 97);
+ *     pred 0.020736, act = 0.020736 - 0.032^2 = 0.019712, rho = 0.9506, 1 - c^3 = 0.268:
+ *     mu <- 1/3, the clip, from just above 1/4.
+ * In the first two the swing of the short adhesion springs, which K+ (no transverse stiffness at
+ * their natural length) does not see, is what makes rho < 1. mirror_lm_step, the same steps
+ * computed independently (a 2 x 2 system by symmetry, s.K+.s spring by spring), must give
+ * these numbers from the start, and the solver's positions after caps 1, 2 and 3 must be its
+ * iterates (within 1e-12; steps 2 and 3 are accepted there, rho 0.99) and mirror images
+ * (B = (1 - xa, ya)). The second step shows the mu after the first: mu 1/3 instead moves A by
+ * 3e-3 more in y. Fails on Nielsen's shrink as 1 - c (mu 1/3 after step 1 in every state), on
+ * the energy as 1.5 sum for 0.5 sum (rho 2.52, 2.67, 2.74: mu 1/3), on F.s dropped from pred
+ * (pred 0.5 mu s.s: rho 3.36, 3.56, 3.87: mu 1/3), on the clip compared with 2/3 (the second and
+ * third states), on F.s taking fy times the x step (the third: rho 0.931, mu 0.360), on
+ * pred's t^2 as t (the fourth: pred 0.04375, rho 1.11, mu 1/3) and on the energy sum starting
+ * at 1 (the fifth: E + 0.5 puts pred below NOISE E, the step is judged on the forces with rho 1:
+ * mu 1/3) and on the clip compared with 1/6 or 1/4 (the sixth: mu 0.2213; the seventh: 0.268). */
+static void test_newton_lm_steps_by_hand(cft *t)
+{
+    static const struct {
+        double la, ya, lh, ax, ay, act, pred; /* the state; A after step 1, act, pred by hand */
+        double tol; /* of rho and mu by hand: the fifth's energies round at 1e-16 / 1e-7 */
+    } cases[] = {{0.018, 0.018, 0.76, 0.08, 0.018, 0.021504, 0.0256, 1e-13},
+                 {0.025, 0.025, 0.82, 0.06, 0.025, 0.0128, 0.0144, 1e-13},
+                 {0.018, 0.024, 0.766, 0.072, 0.021, 0.020115, 0.022059, 1e-13},
+                 {0.0225, 0.0225, 0.625, 0.1, 0.0225, 0.0486, 0.055, 1e-13},
+                 {0.075 * 0x1p-22, 0.075 * 0x1p-22, 1.0 - 0x1p-22, 0x1p-22 / 3.0, 0.075 * 0x1p-22,
+                  0.021504 / (0.24 * 0.24) * 0x1p-44, 0.0256 / (0.24 * 0.24) * 0x1p-44, 1e-8},
+                 {0.084, 0.084, 0.76, 0.08, 0.084, 0.024576, 0.0256, 1e-13},
+                 {0.065, 0.065, 0.784, 0.072, 0.065, 0.019712, 0.020736, 1e-13}};
+    size_t k;
+    for (k = 0; k < sizeof cases / sizeof cases[0]; k++) {
+        const double la = cases[k].la, lh = cases[k].lh, rho_hand = cases[k].act / cases[k].pred;
+        const double c_hand = 2.0 * rho_hand - 1.0, shrink = 1.0 - c_hand * c_hand * c_hand;
+        const double mu_hand = shrink > 1.0 / 3.0 ? shrink : 1.0 / 3.0;
+        double xa = 0.0, ya = cases[k].ya, mu = 1.0, rho;
+        int c;
+        rho = mirror_lm_step(la, lh, &xa, &ya, &mu);
+        CFT_CHECK(t, fabs(rho - rho_hand) < cases[k].tol && fabs(mu - mu_hand) < cases[k].tol &&
+                         fabs(xa - cases[k].ax) < 1e-15 && fabs(ya - cases[k].ay) < 1e-15,
+                  "state %d, reference step 1: rho %.17g, mu %.17g, A (%.17g, %.17g), want "
+                  "%.17g, %.17g, (%g, %g)", (int)k, rho, mu, xa, ya, rho_hand, mu_hand,
+                  cases[k].ax, cases[k].ay);
+        xa = 0.0;
+        ya = cases[k].ya;
+        mu = 1.0;
+        for (c = 1; c <= 3; c++) {
+            cft_sim r;
+            cf_sim *sim;
+            cf_status st;
+            double ex;
+            CFT_REQUIRE(t, (sim = mirror_film(&r, la, lh, cases[k].ya)) != NULL, "2 x 1 film");
+            rho = mirror_lm_step(la, lh, &xa, &ya, &mu);
+            CFT_CHECK(t, rho > 0.5, "state %d, reference step %d: rho %g, not an accepted step",
+                      (int)k, c, rho);
+            sim->sc.max_updates = c;
+            st = cfi_relax(sim);
+            ex = fabs(sim->x[2] - xa) + fabs(sim->y[2] - ya) + fabs(sim->x[3] - (1.0 - xa)) +
+                 fabs(sim->y[3] - ya);
+            if (t->verbose)
+                printf("    state %d, cap %d: A (%.15f, %.15f), reference (%.15f, %.15f), rho "
+                       "%.6f, mu after %.6f\n", (int)k, c, sim->x[2], sim->y[2], xa, ya, rho,
+                       mu);
+            CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT && sim->last_relax.updates == c,
+                      "state %d, cap %d: %s after %lld evaluations", (int)k, c,
+                      cf_status_name(st), (long long)sim->last_relax.updates);
+            CFT_CHECK(t, ex < 1e-12, "state %d, cap %d: A (%.17g, %.17g), B (%.17g, %.17g): want "
+                                     "A (%.17g, %.17g) and B its mirror image (differences %.3g)",
+                      (int)k, c, sim->x[2], sim->y[2], sim->x[3], sim->y[3], xa, ya, ex);
+            cft_sim_close(&r);
+        }
+    }
+}
+
+/* "Stops at the first force evaluation with fmax < ftol" (relax_newton.c), strictly: with ftol
+ * equal to the max force after the first step of mirror_film(0.018, 0.76, 0.018) (taken from a
+ * cap-1 run, the same bits a second run computes; by hand F_A = -0.064 (0.08, 0.018) / 0.082 +
+ * (0.08, 0) = (1.44 / 82) (1, -0.8), |F_A| = 0.0224890), newton must not stop there but go on to
+ * CF_OK with fmax below it, after more than one evaluation. Fails on `f <= tol` after a step
+ * (CF_OK at fmax = ftol). */
+static void test_newton_stops_strictly_below_ftol(cft *t)
+{
+    cft_sim r;
+    cf_sim *sim;
+    cf_status st;
+    double f1;
+    CFT_REQUIRE(t, (sim = mirror_film(&r, 0.018, 0.76, 0.018)) != NULL, "2 x 1 film");
+    sim->sc.max_updates = 1;
+    st = cfi_relax(sim);
+    f1 = sim->last_relax.fmax_last;
+    cft_sim_close(&r);
+    CFT_REQUIRE(t, st == CF_ERR_UPDATE_LIMIT && fabs(f1 - 1.44 / 82.0 * sqrt(1.64)) < 1e-15,
+                "cap 1: %s, fmax %.17g (by hand 0.0224890)", cf_status_name(st), f1);
+    CFT_REQUIRE(t, (sim = mirror_film(&r, 0.018, 0.76, 0.018)) != NULL, "2 x 1 film");
+    sim->sc.ftol = f1;
+    sim->sc.max_updates = 1000;
+    st = cfi_relax(sim);
+    if (t->verbose)
+        printf("    ftol %.17g: %s after %lld evaluations, fmax %.17g\n", f1, cf_status_name(st),
+               (long long)sim->last_relax.updates, sim->last_relax.fmax_last);
+    CFT_CHECK(t, st == CF_OK && sim->last_relax.updates > 1 && sim->last_relax.fmax_last < f1 &&
+                     sim->fmax < f1,
+              "ftol = the first step's fmax %.17g: %s after %lld evaluations, fmax %.17g", f1,
+              cf_status_name(st), (long long)sim->last_relax.updates, sim->last_relax.fmax_last);
+    cft_sim_close(&r);
+}
+
+/* A relaxation that takes no step still leaves its readings (sim.h: fmax_prev "= first if 0
+ * updates"): a film at rest (the 2 x 1 lattice as built, every force 0, below ftol at once) and
+ * mirror_film(0.018, 0.76, 0.018) with a cap of 0 (CF_ERR_UPDATE_LIMIT before any step; fmax 0.24
+ * by hand) must record 0 updates and fmax_first = fmax_prev = fmax_last, whatever the record held
+ * before (set to -1). Fails on newton not setting prev before its loop. */
+static void test_newton_readings_without_steps(cft *t)
+{
+    int c;
+    for (c = 0; c < 2; c++) {
+        cft_sim r;
+        cf_sim *sim;
+        cf_status st;
+        const double want = c ? 0.24 : 0.0;
+        if (c) {
+            CFT_REQUIRE(t, (sim = mirror_film(&r, 0.018, 0.76, 0.018)) != NULL, "2 x 1 film");
+            sim->sc.max_updates = 0; /* below the scene's range: the private copy */
+        } else {
+            cf_scene s;
+            cft_film_scene(&s, 2, 1);
+            s.solver = CF_SOLVER_NEWTON;
+            s.criterion = CF_CRIT_FORCE;
+            CFT_REQUIRE(t, (sim = cft_sim_open(&r, &s)) != NULL, "2 x 1 film");
+        }
+        sim->last_relax.fmax_first = sim->last_relax.fmax_prev = sim->last_relax.fmax_last = -1.0;
+        st = cfi_relax(sim);
+        CFT_CHECK(t, st == (c ? CF_ERR_UPDATE_LIMIT : CF_OK) && sim->last_relax.updates == 0 &&
+                         fabs(sim->last_relax.fmax_first - want) < 1e-15 &&
+                         sim->last_relax.fmax_prev == sim->last_relax.fmax_first &&
+                         sim->last_relax.fmax_last == sim->last_relax.fmax_first,
+                  "%s: %s after %lld, fmax first %.17g, prev %.17g, last %.17g (want %g)",
+                  c ? "cap 0" : "at rest", cf_status_name(st),
+                  (long long)sim->last_relax.updates, sim->last_relax.fmax_first,
+                  sim->last_relax.fmax_prev, sim->last_relax.fmax_last, want);
+        cft_sim_close(&r);
+    }
+}
+
+/* A factorization that fails is retried with mu * MU_RAISE = 10 mu (relax_newton.c): the step
+ * after it is that of the raised shift. mirror_film(0.018, 0.76, 0.018) with A-B's stiffness -1
+ * (white-box): its x block in K+ is -1 [[1, -1], [-1, 1]] (u = (1, 0)), the adhesion springs at
+ * rest add nothing in x, so at mu = 1 the first pivot (A's x) is 1 - 1 = 0 < mu / 2 and the
+ * factorization fails; at mu = 10 the x rows are [[9, 1], [1, 9]] s = F = (-0.24, 0.24) (the
+ * spring pushes A and B apart: k (len - l0) = -0.24), s_A = (-0.24 / 8, 0) = (-0.03, 0), below
+ * DMAX, and the step is accepted (the energy, unbounded below, falls: act = 0.0159 > 0). After a
+ * cap of 1: CF_ERR_UPDATE_LIMIT after 1 evaluation (the failed factorization evaluates nothing),
+ * A = (-0.03, 0.018), B = (1.03, 0.018). Fails on MU_RAISE 5 (mu 5 factors: s_A = -0.24 / 3 =
+ * -0.08). */
+static void test_newton_factorization_retry(cft *t)
+{
+    cft_sim r;
+    cf_sim *sim;
+    cf_status st;
+    double ex;
+    CFT_REQUIRE(t, (sim = mirror_film(&r, 0.018, 0.76, 0.018)) != NULL, "2 x 1 film");
+    sim->k[cft_h_index(2, 0, 1)] = -1.0;
+    sim->sc.max_updates = 1;
+    st = cfi_relax(sim);
+    ex = fabs(sim->x[2] + 0.03) + fabs(sim->y[2] - 0.018) + fabs(sim->x[3] - 1.03) +
+         fabs(sim->y[3] - 0.018);
+    if (t->verbose)
+        printf("    k -1: %s after %lld, A (%.17g, %.17g), B (%.17g, %.17g)\n", cf_status_name(st),
+               (long long)sim->last_relax.updates, sim->x[2], sim->y[2], sim->x[3], sim->y[3]);
+    CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT && sim->last_relax.updates == 1 && ex < 1e-15,
+              "k -1, cap 1: %s after %lld, A (%.17g, %.17g), B (%.17g, %.17g): want A (-0.03, "
+              "0.018), B (1.03, 0.018)", cf_status_name(st), (long long)sim->last_relax.updates,
+              sim->x[2], sim->y[2], sim->x[3], sim->y[3]);
+    cft_sim_close(&r);
+}
+
+/* Every evaluation newton counts is a point of the trace (include/clayfilm.h, TRACING): with
+ * every = 1 the records of a timestep are at updates 1, 2, ..., its count, one each, none lost,
+ * the evaluations of rejected steps and the ones that restore the forces after them included.
+ * The timestep: T = 1 of newton/rejected_step's film (L = 12, H = 2, b = 7.6793, r = 3, breaks
+ * until stable), whose relaxations reject steps (that test shows it). Fails on the restoring
+ * evaluation not passing its point (the record of its count then made one later). */
+static void test_newton_trace_every_evaluation(cft *t)
+{
+    enum { CAP = 50000 };
+    cf_scene s;
+    cft_sim r;
+    cf_trace_record *rec_buf = malloc(sizeof(cf_trace_record) * CAP);
+    const cf_trace_record *rec;
+    size_t n = 0, i, bad = 0;
+    uint64_t lost = 1;
+    cf_status st;
+    CFT_REQUIRE(t, rec_buf != NULL, "out of memory");
+    cft_film_scene(&s, 12, 2);
+    s.b = 7.6793;
+    s.r = 3.0;
+    s.criterion = CF_CRIT_FORCE;
+    s.breaks = CF_BREAK_UNTIL_STABLE;
+    s.solver = CF_SOLVER_NEWTON;
+    s.max_updates = 20000;
+    if (!cft_sim_open(&r, &s)) {
+        free(rec_buf);
+        CFT_REQUIRE(t, 0, "init");
+    }
+    CFT_CHECK(t, cf_trace_set(r.sim, rec_buf, CAP, 1) == CF_OK, "trace_set");
+    st = cf_step(r.sim);
+    rec = cf_trace_take(r.sim, &n, &lost);
+    CFT_CHECK(t, st == CF_OK && lost == 0 && (int64_t)n == r.sim->updates && n > 0,
+              "T = 1: %s, %lu records for %lld evaluations, %llu lost", cf_status_name(st),
+              (unsigned long)n, (long long)r.sim->updates, (unsigned long long)lost);
+    for (i = 0; i < n; i++)
+        if (rec[i].timestep != 1 || rec[i].update != (int64_t)i + 1) {
+            if (!bad)
+                CFT_CHECK(t, 0, "record %lu: timestep %d, update %lld, want 1, %lu",
+                          (unsigned long)i, rec[i].timestep, (long long)rec[i].update,
+                          (unsigned long)i + 1);
+            bad++;
+        }
+    if (t->verbose)
+        printf("    T = 1: %lu records, %lld evaluations, %lu out of place\n", (unsigned long)n,
+               (long long)r.sim->updates, (unsigned long)bad);
+    cft_sim_close(&r);
+    free(rec_buf);
+}
+
+/* Rejected steps in a row raise mu by nu = 2, 4, 8, ... (relax_newton.c: mu <- mu nu,
+ * nu <- 2 nu): after k of them mu has grown by 2^(k (k + 1) / 2). Where the forces can fall no
+ * further (mirror_film(0.018, 0.76, 0.018) with ftol 1e-30, below any force rounding leaves)
+ * every step is rejected from some point on until mu passes MU_MAX = 1e12, and the relaxation
+ * ends with CF_ERR_DIVERGED. From mu >= MU_MIN = 0.01, k = 10 rejections reach
+ * 0.01 2^55 = 3.6e14 > 1e12, so the final run of rejections is at most 10 (a constant nu = 2
+ * would need k >= 40 from any mu below 1e0). Found from outside, as newton/rejected_step does:
+ * the relaxation redone with every cap c = 1..N (N its evaluations) stops at the positions the
+ * solver holds after c evaluations; the last accepted step is the last c whose positions differ
+ * from those of c - 1, and the N - c evaluations after it are the final run: k trials and the
+ * k - 1 evaluations that restore the forces between them (the last trial ends the relaxation),
+ * 2 k - 1. Fails on nu not doubling. */
+static void test_newton_rejections_double_nu(cft *t)
+{
+    cft_sim r;
+    cf_sim *sim;
+    cf_status st;
+    double xa, ya, xb, yb;
+    int64_t n_full, c, last_change = 0;
+    CFT_REQUIRE(t, (sim = mirror_film(&r, 0.018, 0.76, 0.018)) != NULL, "2 x 1 film");
+    sim->sc.ftol = 1e-30; /* below the scene's range: the private copy */
+    sim->sc.max_updates = 100000;
+    st = cfi_relax(sim);
+    n_full = sim->last_relax.updates;
+    cft_sim_close(&r);
+    CFT_REQUIRE(t, st == CF_ERR_DIVERGED && n_full > 1 && n_full < 1000,
+                "ftol 1e-30: %s after %lld evaluations, want CF_ERR_DIVERGED", cf_status_name(st),
+                (long long)n_full);
+    xa = 0.0, ya = 0.018, xb = 1.0, yb = 0.018;
+    for (c = 1; c <= n_full; c++) {
+        CFT_REQUIRE(t, (sim = mirror_film(&r, 0.018, 0.76, 0.018)) != NULL, "2 x 1 film");
+        sim->sc.ftol = 1e-30;
+        sim->sc.max_updates = c;
+        st = cfi_relax(sim);
+        if (sim->x[2] != xa || sim->y[2] != ya || sim->x[3] != xb || sim->y[3] != yb)
+            last_change = c;
+        xa = sim->x[2], ya = sim->y[2], xb = sim->x[3], yb = sim->y[3];
+        cft_sim_close(&r);
+        if (c < n_full && st != CF_ERR_UPDATE_LIMIT) {
+            CFT_CHECK(t, 0, "cap %lld: %s", (long long)c, cf_status_name(st));
+            return;
+        }
+    }
+    if (t->verbose)
+        printf("    ftol 1e-30: %lld evaluations, the last accepted step at %lld: a final run "
+               "of %lld evaluations\n", (long long)n_full, (long long)last_change,
+               (long long)(n_full - last_change));
+    CFT_CHECK(t, (n_full - last_change) % 2 == 1 && n_full - last_change <= 2 * 10 - 1,
+              "ftol 1e-30: %lld evaluations after the last accepted step (want 2 k - 1, k <= "
+              "10 rejections)", (long long)(n_full - last_change));
+}
+
+/* "A factorization that meets a pivot below mu/2 ... is retried" (relax_newton.c): a pivot of
+ * exactly mu / 2 is not below it, and the step is taken at that mu. The state, every number a
+ * power of 2 or a sum of few (exact in binary): mirror_film(0.0625, 0.96875, 0.0625) with A-B's
+ * stiffness -1/2 and Q-B's natural length 1/64 (white-box); every spring lies along an axis, so
+ * K+ has no xy terms and x and y solve apart. A-B (u = (1, 0), t = 1 - 31/32 = 1/32): x block
+ * -1/2, y block -1/64; P-A at rest (t = 0): y 1; Q-B stretched (t = 1 - 1/4 = 3/4): x 3/4, y 1.
+ * At mu = 1 the x rows are [[1/2, 1/2], [1/2, 5/4]]: the first pivot, A's x, is 1 - 1/2 =
+ * 1/2 = mu / 2 exactly; the next, B's x, 5/4 - 1/2 = 3/4. Forces: A-B pushes, k (len - l0) =
+ * -1/64: F_A = (-1/64, 0), F_B = (1/64, -3/64) (Q-B pulls B down by 1/16 - 1/64). x: det 3/8,
+ * s_Ax = (-5/256 - 1/128) / (3/8) = -7/96, s_Bx = (1/128 + 1/128) / (3/8) = 1/24; y: the rows
+ * [[127/64, 1/64], [1/64, 127/64]], det 63/16, s_Ay = (3/4096) / (63/16) = 1/5376,
+ * s_By = -(381/4096) / (63/16) = -127/5376. Every node moves less than DMAX (t = 1) and the
+ * energy falls (the pushing spring lengthens by 0.115), so after a cap of 1 A = (-7/96,
+ * 1/16 + 1/5376), B = (1 + 1/24, 1/16 - 127/5376). Fails on a pivot of mu / 2 taken as a
+ * failure (`s > mu / 2`: the step at mu = 10). */
+static void test_newton_pivot_at_half_mu(cft *t)
+{
+    cft_sim r;
+    cf_sim *sim;
+    cf_status st;
+    double ex;
+    CFT_REQUIRE(t, (sim = mirror_film(&r, 0.0625, 0.96875, 0.0625)) != NULL, "2 x 1 film");
+    sim->k[cft_h_index(2, 0, 1)] = -0.5;
+    sim->l0[cft_v_index(2, 1, 1, 0)] = 0.015625;
+    sim->sc.max_updates = 1;
+    st = cfi_relax(sim);
+    ex = fabs(sim->x[2] + 7.0 / 96.0) + fabs(sim->y[2] - (0.0625 + 1.0 / 5376.0)) +
+         fabs(sim->x[3] - (1.0 + 1.0 / 24.0)) + fabs(sim->y[3] - (0.0625 - 127.0 / 5376.0));
+    if (t->verbose)
+        printf("    pivot mu / 2: %s after %lld, A (%.17g, %.17g), B (%.17g, %.17g), off by %.3g\n",
+               cf_status_name(st), (long long)sim->last_relax.updates, sim->x[2], sim->y[2],
+               sim->x[3], sim->y[3], ex);
+    CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT && sim->last_relax.updates == 1 && ex < 1e-15,
+              "pivot mu / 2, cap 1: %s after %lld, A (%.17g, %.17g), B (%.17g, %.17g): want "
+              "A (-7/96, 1/16 + 1/5376), B (1 + 1/24, 1/16 - 127/5376)", cf_status_name(st),
+              (long long)sim->last_relax.updates, sim->x[2], sim->y[2], sim->x[3], sim->y[3]);
+    cft_sim_close(&r);
+}
+
+/* A 2 x 1 film computed densely: nodes P (0, 0), Q (1, 0) fixed, A, B free; springs A-B, P-A,
+ * Q-B (the canonical order of a 2 x 1 film: horizontal, then the adhesion springs). */
+typedef struct dense_film {
+    double p[4];        /* xa, ya, xb, yb */
+    double l0[3], k[3]; /* A-B, P-A, Q-B */
+} dense_film;
+
+/* Spring s's ends: (*ia, *ib) the unknown indices of its nodes' x (-1: fixed), d = b - a. */
+static void dense_spring(const dense_film *f, const double *p, int s, int *ia, int *ib, double *dx,
+                         double *dy)
+{
+    static const double fixed_x[3] = {0.0, 0.0, 1.0};
+    (void)f;
+    if (s == 0) {
+        *ia = 0;
+        *ib = 2;
+        *dx = p[2] - p[0];
+        *dy = p[3] - p[1];
+    } else {
+        *ia = -1;
+        *ib = s == 1 ? 0 : 2;
+        *dx = p[*ib] - fixed_x[s];
+        *dy = p[*ib + 1];
+    }
+}
+
+static double dense_energy(const dense_film *f, const double *p)
+{
+    double e = 0.0, dx, dy, d;
+    int s, ia, ib;
+    for (s = 0; s < 3; s++) {
+        dense_spring(f, p, s, &ia, &ib, &dx, &dy);
+        d = sqrt(dx * dx + dy * dy) - f->l0[s];
+        e += 0.5 * f->k[s] * d * d;
+    }
+    return e;
+}
+
+/* Forces F (= -grad E) and K+ (docs: relax_newton.c's header) at p. */
+static void dense_model(const dense_film *f, const double *p, double F[4], double K[4][4])
+{
+    int s, i, j, ia, ib;
+    for (i = 0; i < 4; i++) {
+        F[i] = 0.0;
+        for (j = 0; j < 4; j++) K[i][j] = 0.0;
+    }
+    for (s = 0; s < 3; s++) {
+        double dx, dy, len, u[2], tr, blk[2][2];
+        dense_spring(f, p, s, &ia, &ib, &dx, &dy);
+        len = sqrt(dx * dx + dy * dy);
+        u[0] = dx / len;
+        u[1] = dy / len;
+        tr = 1.0 - f->l0[s] / len;
+        if (tr < 0.0) tr = 0.0;
+        for (i = 0; i < 2; i++)
+            for (j = 0; j < 2; j++)
+                blk[i][j] = f->k[s] * (u[i] * u[j] + tr * ((i == j) - u[i] * u[j]));
+        for (i = 0; i < 2; i++) {
+            const double fi = f->k[s] * (len - f->l0[s]) * u[i]; /* pulls b towards a */
+            F[ib + i] -= fi;
+            if (ia >= 0) F[ia + i] += fi;
+            for (j = 0; j < 2; j++) {
+                K[ib + i][ib + j] += blk[i][j];
+                if (ia >= 0) {
+                    K[ia + i][ia + j] += blk[i][j];
+                    K[ia + i][ib + j] -= blk[i][j];
+                    K[ib + i][ia + j] -= blk[i][j];
+                }
+            }
+        }
+    }
+}
+
+/* x <- A^-1 b, Gaussian elimination with partial pivoting (A is destroyed). */
+static void dense_solve(double A[4][4], double b[4])
+{
+    int i, j, k;
+    for (k = 0; k < 4; k++) {
+        int piv = k;
+        for (i = k + 1; i < 4; i++)
+            if (fabs(A[i][k]) > fabs(A[piv][k])) piv = i;
+        for (j = 0; j < 4; j++) {
+            const double tmp = A[k][j];
+            A[k][j] = A[piv][j];
+            A[piv][j] = tmp;
+        }
+        {
+            const double tmp = b[k];
+            b[k] = b[piv];
+            b[piv] = tmp;
+        }
+        for (i = k + 1; i < 4; i++) {
+            const double m = A[i][k] / A[k][k];
+            for (j = k; j < 4; j++) A[i][j] -= m * A[k][j];
+            b[i] -= m * b[k];
+        }
+    }
+    for (i = 3; i >= 0; i--) {
+        double s = b[i];
+        for (j = i + 1; j < 4; j++) s -= A[i][j] * b[j];
+        b[i] = s / A[i][i];
+    }
+}
+
+/* 1 when every pivot of the Cholesky factorization of K + mu I (the unknowns in the order xa, ya,
+ * xb, yb, the solver's for a 2 x 1 film) is at least mu / 2. */
+static int dense_pivots_ok(double K[4][4], double mu)
+{
+    double g[4][4];
+    int r, c, k;
+    for (r = 0; r < 4; r++)
+        for (c = 0; c <= r; c++) {
+            double s = K[r][c] + (r == c ? mu : 0.0);
+            for (k = 0; k < c; k++) s -= g[r][k] * g[c][k];
+            if (c < r) {
+                g[r][c] = s / g[c][c];
+            } else {
+                if (!(s >= 0.5 * mu)) return 0;
+                g[r][r] = sqrt(s);
+            }
+        }
+    return 1;
+}
+
+/* One trial of newton (relax_newton.c's header: MU_MIN 0.01, DMAX 0.1, NOISE 1e-13, MU_RAISE
+ * 10) from f->p with shift *mu and factor *nu: mu raised tenfold while a pivot is below mu / 2,
+ * then accepted (f->p moves, mu shrinks, nu = 2) or rejected (mu *= nu, nu *= 2). Returns 1 when
+ * accepted; *rho and *energy_regime for the record, q the trial's positions (may be NULL). */
+static int dense_trial_at(dense_film *f, double *mu, double *nu, double *rho_out,
+                          int *energy_regime, double *q_out)
+{
+    double F[4], K[4][4], A[4][4], s[4], q[4], Fq[4], Kq[4][4], fs = 0.0, sks = 0.0, d2 = 0.0;
+    double t = 1.0, pred, e = dense_energy(f, f->p), ff = 0.0, ffq = 0.0, act, rho;
+    int i, j, accept;
+    dense_model(f, f->p, F, K);
+    while (!dense_pivots_ok(K, *mu)) *mu *= 10.0;
+    for (i = 0; i < 4; i++)
+        for (j = 0; j < 4; j++) A[i][j] = K[i][j] + (i == j ? *mu : 0.0);
+    for (i = 0; i < 4; i++) s[i] = F[i];
+    dense_solve(A, s);
+    for (i = 0; i < 4; i += 2) {
+        const double m = s[i] * s[i] + s[i + 1] * s[i + 1];
+        if (m > d2) d2 = m;
+    }
+    if (d2 > 0.01) t = 0.1 / sqrt(d2);
+    for (i = 0; i < 4; i++) {
+        fs += F[i] * s[i];
+        for (j = 0; j < 4; j++) sks += s[i] * K[i][j] * s[j];
+    }
+    pred = t * fs - 0.5 * t * t * sks;
+    for (i = 0; i < 4; i++) q[i] = f->p[i] + t * s[i];
+    dense_model(f, q, Fq, Kq);
+    for (i = 0; i < 4; i++) {
+        ff += F[i] * F[i];
+        ffq += Fq[i] * Fq[i];
+    }
+    if (q_out) memcpy(q_out, q, sizeof q);
+    act = e - dense_energy(f, q);
+    *energy_regime = pred > 1e-13 * e;
+    accept = *energy_regime ? act > 0.0 : ffq < ff;
+    rho = *energy_regime ? act / pred : 1.0;
+    *rho_out = rho;
+    if (accept) {
+        const double c = 2.0 * rho - 1.0, shrink = 1.0 - c * c * c;
+        *mu *= shrink > 1.0 / 3.0 ? shrink : 1.0 / 3.0;
+        if (*mu < 0.01) *mu = 0.01;
+        *nu = 2.0;
+        for (i = 0; i < 4; i++) f->p[i] = q[i];
+    } else {
+        *mu *= *nu;
+        *nu *= 2.0;
+    }
+    return accept;
+}
+
+/* The max node force of dense_film f at positions p. */
+static double dense_fmax(const dense_film *f, const double *p)
+{
+    double F[4], K[4][4], m = 0.0;
+    int i;
+    dense_model(f, p, F, K);
+    for (i = 0; i < 4; i += 2) {
+        const double v = sqrt(F[i] * F[i] + F[i + 1] * F[i + 1]);
+        if (v > m) m = v;
+    }
+    return m;
+}
+
+/* A newton sim of dense_film f's state (white-box: positions, natural lengths, stiffnesses). */
+static cf_sim *dense_film_open(cft_sim *r, const dense_film *f)
+{
+    cf_sim *sim = mirror_film(r, f->l0[1], f->l0[0], f->p[1]);
+    if (!sim) return NULL;
+    sim->x[2] = f->p[0];
+    sim->y[2] = f->p[1];
+    sim->x[3] = f->p[2];
+    sim->y[3] = f->p[3];
+    sim->l0[cft_v_index(2, 1, 1, 0)] = f->l0[2];
+    sim->k[cft_h_index(2, 0, 1)] = f->k[0];
+    sim->k[cft_v_index(2, 1, 0, 0)] = f->k[1];
+    sim->k[cft_v_index(2, 1, 1, 0)] = f->k[2];
+    return sim;
+}
+
+/* newton's rejected steps against an independent dense computation of the same rules: a 2 x 1
+ * film (white-box: A = (0.18, 0.01), B = (1.02, 0.02); natural lengths A-B 0.88, P-A 0.42, Q-B
+ * 0.44; stiffnesses 1, -1/8, -1/4: the adhesion springs, compressed and of negative stiffness,
+ * have a transverse stiffness K+ clips away, so K+'s model of the energy is poor and steps get
+ * rejected). dense_trial_at computes each trial from the rules of relax_newton.c's header with a
+ * dense 4 x 4 K+ and Gaussian elimination; its sequence from mu = 1, nu = 2 is rejected (rho
+ * -0.13), accepted at mu = 2 (rho 0.34), rejected at mu 2.06 (rho -0.07), accepted at mu 4.13
+ * (rho 0.59), every pred above NOISE E (so decided on the energy). The solver's positions after
+ * caps 1..6 must follow it within 1e-12: a rejected trial's evaluation and the one that
+ * restores the forces leave the positions where they were; the max force reported is that of
+ * the positions left (recomputed from them, within 1e-14), a cap on a rejected trial included,
+ * and fmax_prev that of the evaluation before the last (sim.h), a rejected trial's included.
+ * The second trial shows the nu a relaxation starts with, the fourth the nu an accepted step
+ * resets. A second state (A = (0.05, 0.25), B = (0.06, 0.23); natural lengths 0.93, 0.24, 1;
+ * stiffnesses -1/8, 1, 1) is rejected twice, then accepted at mu = 1 2 4 = 8: its third trial
+ * shows nu doubling. Fails on nu starting at -2 (mu -2 at the second trial, which newton_step's
+ * retry then multiplies by 10 without end: a hang, a timeout), on the reset to 3 or 1 (mu 6.19
+ * or 2.06 at the fourth), on nu tripling (mu 12 at the second state's third trial), on a
+ * capped rejected trial reporting the trial's fmax, and on a restoring evaluation leaving
+ * fmax_prev at the point before the trial. */
+static void test_newton_rejections_dense(cft *t)
+{
+    static const struct {
+        dense_film start;
+        const char *pattern;
+    } cases[] = {{{{0.18, 0.01, 1.02, 0.02}, {0.88, 0.42, 0.44}, {1.0, -0.125, -0.25}}, "RARA"},
+                 {{{0.05, 0.25, 0.06, 0.23}, {0.93, 0.24, 1.0}, {-0.125, 1.0, 1.0}}, "RRA"}};
+    size_t m;
+    for (m = 0; m < sizeof cases / sizeof cases[0]; m++) {
+        const dense_film *start = &cases[m].start;
+        const char *pattern = cases[m].pattern;
+        dense_film f = *start;
+        double want[7][4], f_eval[7], mu = 1.0, nu = 2.0;
+        int c = 0, i, k;
+        f_eval[0] = dense_fmax(&f, f.p);
+        for (k = 0; pattern[k]; k++) {
+            double rho, q[4];
+            int regime, accepted = dense_trial_at(&f, &mu, &nu, &rho, &regime, q);
+            CFT_CHECK(t, accepted == (pattern[k] == 'A') && regime,
+                      "state %d, reference trial %d: %s (rho %g, energy regime %d), want %c",
+                      (int)m, k + 1, accepted ? "accepted" : "rejected", rho, regime,
+                      pattern[k]);
+            memcpy(want[++c], f.p, sizeof f.p);
+            f_eval[c] = dense_fmax(&f, q); /* the trial's evaluation */
+            if (!accepted) {
+                memcpy(want[++c], f.p, sizeof f.p);
+                f_eval[c] = dense_fmax(&f, f.p); /* the restoring one */
+            }
+        }
+        for (k = 1; k <= c; k++) {
+            cft_sim r;
+            cf_sim *sim;
+            cf_status st;
+            double ex = 0.0, fp;
+            CFT_REQUIRE(t, (sim = dense_film_open(&r, start)) != NULL, "2 x 1 film");
+            sim->sc.max_updates = k;
+            st = cfi_relax(sim);
+            for (i = 0; i < 2; i++)
+                ex += fabs(sim->x[2 + i] - want[k][2 * i]) +
+                      fabs(sim->y[2 + i] - want[k][2 * i + 1]);
+            if (t->verbose)
+                printf("    state %d, cap %d: A (%.15f, %.15f), B (%.15f, %.15f), off by %.3g\n",
+                       (int)m, k, sim->x[2], sim->y[2], sim->x[3], sim->y[3], ex);
+            fp = cft_max_force_from_positions(sim);
+            CFT_CHECK(t, fabs(sim->last_relax.fmax_last - fp) < 1e-14 &&
+                             sim->fmax == sim->last_relax.fmax_last,
+                      "state %d, cap %d: fmax %.17g, at the positions %.17g", (int)m, k,
+                      sim->last_relax.fmax_last, fp);
+            CFT_CHECK(t, fabs(sim->last_relax.fmax_prev - f_eval[k - 1]) < 1e-14,
+                      "state %d, cap %d: fmax_prev %.17g, the evaluation before's %.17g", (int)m,
+                      k, sim->last_relax.fmax_prev, f_eval[k - 1]);
+            CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT && sim->last_relax.updates == k && ex < 1e-12,
+                      "state %d, cap %d: %s after %lld, A (%.17g, %.17g), B (%.17g, %.17g), want "
+                      "A (%.17g, %.17g), B (%.17g, %.17g)", (int)m, k, cf_status_name(st),
+                      (long long)sim->last_relax.updates, sim->x[2], sim->y[2], sim->x[3],
+                      sim->y[3], want[k][0], want[k][1], want[k][2], want[k][3]);
+            cft_sim_close(&r);
+        }
+    }
+}
+
+#if defined(MAP_ANONYMOUS) || defined(MAP_ANON)
+/* The first byte of the workspace ws (bytes long) that differs from its copy `before` outside
+ * what a relaxation may write (the sim struct, positions, forces, spring forces, newton's solver
+ * scratch arrays; not the alignment slack after them), or -1. */
+static long stray_write(const cf_sim *sim, const unsigned char *ws, const unsigned char *before,
+                        size_t bytes)
+{
+    const unsigned char *own[8];
+    size_t len[8], i;
+    int k;
+    own[0] = (const unsigned char *)sim;
+    len[0] = sizeof *sim;
+    own[1] = (const unsigned char *)sim->x;
+    own[2] = (const unsigned char *)sim->y;
+    own[3] = (const unsigned char *)sim->fx;
+    own[4] = (const unsigned char *)sim->fy;
+    for (k = 1; k <= 4; k++) len[k] = sizeof(double) * (size_t)sim->nodes;
+    own[5] = (const unsigned char *)sim->sfx;
+    own[6] = (const unsigned char *)sim->sfy;
+    len[5] = len[6] = sizeof(double) * (size_t)sim->springs;
+    own[7] = (const unsigned char *)sim->solver_scratch;
+    len[7] = sizeof(double) * (size_t)sim->solver_stride *
+             (size_t)cfi_newton_scratch_arrays(sim->L, sim->H);
+    for (i = 0; i < bytes; i++) {
+        int mine = 0;
+        for (k = 0; k < 8; k++)
+            if (ws + i >= own[k] && ws + i < own[k] + len[k]) mine = 1;
+        if (!mine && ws[i] != before[i]) return (long)i;
+    }
+    return -1;
+}
+#endif
+
+/* "All state lives in one caller-provided workspace" (include/clayfilm.h) and "every result is
+ * a function of the scene alone": newton reads nothing past the workspace's end, nor anything
+ * in it it has not written. The band is the last thing in the workspace (the solver scratch
+ * comes last, and a 2 x 1 film's band, 4 rows of bw + 1 = 4 doubles, fills its 4 arrays of
+ * 4 doubles exactly), so a read one row past it falls beyond the buffer. The workspace is put
+ * so that it ends where an unmapped page begins (mmap, mprotect), and filled with 0xff bytes
+ * (every double a NaN) before cf_init: the three relaxations of newton/lm_steps_by_hand's first
+ * state (caps 1, 2, 3) and the six of newton/rejections_dense's first (caps 1..6, two rejected
+ * steps) must run there as in a malloc'd workspace, bit for bit. Fails (a crash)
+ * on the forward or the back substitution taking a row past the last, and (NaN positions, an
+ * error) on the forward substitution starting its rows at column r - bw < 0, which reads the
+ * bytes below the right-hand side (times zeros of the band: 0 NaN is NaN). Nor does it write
+ * outside its own: every byte of the workspace but the sim struct, the positions, the forces
+ * and the solver scratch arrays (the alignment slack after them included) is as before the
+ * relaxation. Fails on x0 two arrays below the solver scratch (`cfi_solver_scratch(sim, -2)`:
+ * the positions saved over the topology's scratch) and on the band's zeroing one double on
+ * (`b->a[e + 1]`: a 0 written into the slack past the band), and on the restore after a
+ * rejected step running one node too far (`i <= count`: substrate node 0's y set from a
+ * scratch double newton never wrote). */
+static void test_newton_workspace_end(cft *t)
+{
+#if defined(MAP_ANONYMOUS) || defined(MAP_ANON)
+    const long page = sysconf(_SC_PAGESIZE);
+    cf_scene s;
+    size_t bytes = 0, span;
+    unsigned char *map, *before;
+    long stray;
+    int c;
+    cft_film_scene(&s, 2, 1);
+    s.solver = CF_SOLVER_NEWTON;
+    s.criterion = CF_CRIT_FORCE;
+    s.ftol = 1e-10;
+    CFT_REQUIRE(t, page > 0 && cf_workspace_bytes(&s, &bytes) == CF_OK, "workspace size");
+    span = (bytes + (size_t)page - 1) / (size_t)page * (size_t)page;
+#ifndef MAP_ANONYMOUS
+#define MAP_ANONYMOUS MAP_ANON
+#endif
+    map = mmap(NULL, span + (size_t)page, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS,
+               -1, 0);
+    CFT_REQUIRE(t, map != MAP_FAILED, "mmap");
+    if (!(before = malloc(bytes))) {
+        munmap(map, span + (size_t)page);
+        CFT_REQUIRE(t, 0, "out of memory");
+    }
+    if (mprotect(map + span, (size_t)page, PROT_NONE) != 0) {
+        munmap(map, span + (size_t)page);
+        CFT_REQUIRE(t, 0, "mprotect");
+    }
+    for (c = 1; c <= 3 + 6; c++) {
+        static const dense_film rejecting = {{0.18, 0.01, 1.02, 0.02}, {0.88, 0.42, 0.44},
+                                             {1.0, -0.125, -0.25}};
+        cft_sim r;
+        cf_sim *ref, *sim = NULL;
+        cf_status st_ref, st;
+        if (c <= 3)
+            ref = mirror_film(&r, 0.018, 0.76, 0.018);
+        else
+            ref = dense_film_open(&r, &rejecting);
+        CFT_REQUIRE(t, ref != NULL, "2 x 1 film");
+        memset(map, 0xff, span); /* every double a NaN until the core writes it */
+        CFT_CHECK(t, cf_init(&s, map + span - bytes, bytes, &sim) == CF_OK, "cf_init at the end");
+        if (sim) {
+            sim->x[2] = ref->x[2];
+            sim->y[2] = ref->y[2];
+            sim->x[3] = ref->x[3];
+            sim->y[3] = ref->y[3];
+            memcpy(sim->l0, ref->l0, sizeof(double) * (size_t)ref->springs);
+            memcpy(sim->k, ref->k, sizeof(double) * (size_t)ref->springs);
+            sim->sc.max_updates = ref->sc.max_updates = c <= 3 ? c : c - 3;
+            memcpy(before, map + span - bytes, bytes);
+            st_ref = cfi_relax(ref);
+            st = cfi_relax(sim);
+            CFT_CHECK(t, (stray = stray_write(sim, map + span - bytes, before, bytes)) < 0,
+                      "cap %d: the relaxation changed byte %ld of the workspace, outside the sim, "
+                      "positions, forces and solver scratch", c, stray);
+            CFT_CHECK(t, st == st_ref && !memcmp(sim->x, ref->x, sizeof(double) * 4) &&
+                             !memcmp(sim->y, ref->y, sizeof(double) * 4),
+                      "cap %d: at the workspace's end %s, A (%.17g, %.17g); in malloc'd memory "
+                      "%s, A (%.17g, %.17g)", c, cf_status_name(st), sim->x[2], sim->y[2],
+                      cf_status_name(st_ref), ref->x[2], ref->y[2]);
+        }
+        cft_sim_close(&r);
+    }
+    munmap(map, span + (size_t)page);
+    free(before);
+#else
+    CFT_CHECK(t, 1, "no anonymous mmap here: not checked");
+#endif
+}
+
+/* "Stops at the first force evaluation with fmax < ftol, whether its step is then accepted or
+ * not" (relax_newton.c): a 2 x 1 state (white-box: A = (0, 0.03), B = (0.71, 0.14); natural
+ * lengths A-B 1.01, P-A 0.82, Q-B 0.32; stiffnesses 1/2, -3/8, 1) whose first trial the rules
+ * reject (dense_trial_at: rho -0.17, the energy rises) though it lowers the max force from 0.350
+ * to 0.253. With ftol 0.3 newton must stop there: CF_OK after 1 evaluation at the trial's
+ * positions (the reference's within 1e-12; their max force, recomputed, below 0.3), not go
+ * back and on. Fails on the stop after a step taken only with an evaluation error
+ * (`st != CF_OK && f < tol`). */
+static void test_newton_stops_on_a_rejected_trial(cft *t)
+{
+    static const dense_film start = {{0.0, 0.03, 0.71, 0.14}, {1.01, 0.82, 0.32},
+                                     {0.5, -0.375, 1.0}};
+    dense_film f = start;
+    double mu = 1.0, nu = 2.0, rho, fp, q[4], ex;
+    int regime, accepted = dense_trial_at(&f, &mu, &nu, &rho, &regime, q);
+    cft_sim r;
+    cf_sim *sim;
+    cf_status st;
+    CFT_CHECK(t, !accepted && regime && mu == 2.0,
+              "reference: the first trial %s (rho %g, energy regime %d, mu after %g), want "
+              "rejected at mu 1", accepted ? "accepted" : "rejected", rho, regime, mu);
+    CFT_REQUIRE(t, (sim = dense_film_open(&r, &start)) != NULL, "2 x 1 film");
+    sim->sc.ftol = 0.3;
+    st = cfi_relax(sim);
+    fp = cft_max_force_from_positions(sim);
+    ex = fabs(sim->x[2] - q[0]) + fabs(sim->y[2] - q[1]) + fabs(sim->x[3] - q[2]) +
+         fabs(sim->y[3] - q[3]);
+    if (t->verbose)
+        printf("    ftol 0.3: %s after %lld, fmax first %.4f, last %.4f (at the positions %.4f), "
+               "%.3g from the trial\n", cf_status_name(st), (long long)sim->last_relax.updates,
+               sim->last_relax.fmax_first, sim->last_relax.fmax_last, fp, ex);
+    CFT_CHECK(t, st == CF_OK && sim->last_relax.updates == 1 && sim->last_relax.fmax_first > 0.3 &&
+                     sim->last_relax.fmax_last < 0.3 && fp < 0.3 && ex < 1e-12,
+              "ftol 0.3: %s after %lld evaluations, fmax first %g, last %g, at the positions %g, "
+              "%.3g from the trial: want CF_OK after 1 at the trial", cf_status_name(st),
+              (long long)sim->last_relax.updates, sim->last_relax.fmax_first,
+              sim->last_relax.fmax_last, fp, ex);
+    cft_sim_close(&r);
+}
+
+/* "beyond MU_MAX ... the relaxation stops with CF_ERR_DIVERGED" (relax_newton.c): a shift of
+ * exactly MU_MAX = 1e12 is not beyond it. mirror_film(0.25, 1, 0.5) with A-B's stiffness -2e11
+ * (white-box; A-B at its natural length 1, so no force and no transverse term): A's x pivot is
+ * mu + 1/2 - 2e11 (the adhesion spring, stretched from 0.25 to 0.5, gives x stiffness 1/2), below
+ * mu / 2 for every mu = 1, 10, ..., 1e11, so the factorization is retried up to mu = 10^12
+ * exactly (each product exact); there every pivot is at least 7.5e11 >= mu / 2. The step: the
+ * y rows are (1 + mu) s = F_y = -1/4 (the adhesion springs pull A and B down), x has no force:
+ * A and B move down by 0.25 / (1e12 + 1) and the energy falls (accepted). After a cap of 1:
+ * CF_ERR_UPDATE_LIMIT after 1 evaluation at those positions. Fails on giving up at mu = MU_MAX
+ * (`*mu >= MU_MAX`: CF_ERR_DIVERGED after 0). */
+static void test_newton_shift_at_mu_max(cft *t)
+{
+    cft_sim r;
+    cf_sim *sim;
+    cf_status st;
+    const double y_want = 0.5 - 0.25 / (1e12 + 1.0);
+    CFT_REQUIRE(t, (sim = mirror_film(&r, 0.25, 1.0, 0.5)) != NULL, "2 x 1 film");
+    sim->k[cft_h_index(2, 0, 1)] = -2e11;
+    sim->sc.max_updates = 1;
+    st = cfi_relax(sim);
+    if (t->verbose)
+        printf("    k -2e11: %s after %lld, A (%.17g, %.17g), want y %.17g\n", cf_status_name(st),
+               (long long)sim->last_relax.updates, sim->x[2], sim->y[2], y_want);
+    CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT && sim->last_relax.updates == 1 &&
+                     sim->x[2] == 0.0 && sim->x[3] == 1.0 && fabs(sim->y[2] - y_want) < 1e-16 &&
+                     fabs(sim->y[3] - y_want) < 1e-16,
+              "k -2e11, cap 1: %s after %lld, A (%.17g, %.17g), B (%.17g, %.17g): want the step "
+              "at mu 1e12, y %.17g", cf_status_name(st), (long long)sim->last_relax.updates,
+              sim->x[2], sim->y[2], sim->x[3], sim->y[3], y_want);
+    cft_sim_close(&r);
+}
+
+/* A pivot below mu / 2 but not far below it is still a failure: the state of
+ * newton/pivot_at_half_mu with A-B's stiffness -5/8 and Q-B's natural length 1/256 (t = 15/16).
+ * At mu = 1 the first pivot is 1 - 5/8 = 3/8, between mu / 4 and mu / 2, and the next, B's x,
+ * (1 - 5/8 + 15/16) - (5/8)^2 / (3/8) = 0.27, above mu / 4: a threshold of mu / 4 (or any
+ * below 3/8) would step at mu = 1. newton retries at mu = 10: x rows [[75/8, 5/8], [5/8, 165/16]]
+ * s = (-5/256, 5/256) (A-B, 1/32 longer than its natural length, pushes: -5/8 1/32), y rows
+ * [[1 + 10 - 5/256, 5/256], [5/256, 1 + 10 - 5/256]] s = (0, -15/256) (Q-B pulls B down by
+ * 1/16 - 1/256). Cramer's rule gives the step; after a cap of 1 A and B are there. Fails on the
+ * threshold mu / 4 or -mu / 2 (the step at mu = 1). */
+static void test_newton_pivot_below_half_mu(cft *t)
+{
+    const double kab = -0.625, tb = 0.9375, mu = 10.0, fx = kab * (1.0 - 0.96875);
+    const double fby = -(0.0625 - 0.00390625), yab = kab * (1.0 - 0.96875);
+    const double a11 = mu + kab, a22 = mu + kab + tb, a12 = -kab, det = a11 * a22 - a12 * a12;
+    const double sax = (fx * a22 - a12 * -fx) / det, sbx = (a11 * -fx - a12 * fx) / det;
+    const double b11 = mu + 1.0 + yab, b12 = -yab, dety = b11 * b11 - b12 * b12;
+    const double say = (0.0 - b12 * fby) / dety, sby = (b11 * fby) / dety;
+    cft_sim r;
+    cf_sim *sim;
+    cf_status st;
+    double ex;
+    CFT_REQUIRE(t, (sim = mirror_film(&r, 0.0625, 0.96875, 0.0625)) != NULL, "2 x 1 film");
+    sim->k[cft_h_index(2, 0, 1)] = kab;
+    sim->l0[cft_v_index(2, 1, 1, 0)] = 0.00390625;
+    sim->sc.max_updates = 1;
+    st = cfi_relax(sim);
+    ex = fabs(sim->x[2] - sax) + fabs(sim->y[2] - (0.0625 + say)) +
+         fabs(sim->x[3] - (1.0 + sbx)) + fabs(sim->y[3] - (0.0625 + sby));
+    if (t->verbose)
+        printf("    pivot 3/8: %s after %lld, A (%.17g, %.17g), B (%.17g, %.17g), off by %.3g\n",
+               cf_status_name(st), (long long)sim->last_relax.updates, sim->x[2], sim->y[2],
+               sim->x[3], sim->y[3], ex);
+    CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT && sim->last_relax.updates == 1 && ex < 1e-15,
+              "pivot 3/8, cap 1: %s after %lld, A (%.17g, %.17g), B (%.17g, %.17g): want the "
+              "step at mu = 10, A (%.17g, %.17g)", cf_status_name(st),
+              (long long)sim->last_relax.updates, sim->x[2], sim->y[2], sim->x[3], sim->y[3], sax,
+              0.0625 + say);
+    cft_sim_close(&r);
+}
+
 void suite_newton(cft *t)
 {
     cft_run(t, "newton/equilibrium", CFT_QUICK, test_newton_equilibrium);
@@ -533,5 +1464,19 @@ void suite_newton(cft *t)
     cft_run(t, "newton/stall", CFT_QUICK, test_newton_stall);
     cft_run(t, "newton/noise_floor", CFT_QUICK, test_newton_noise_floor);
     cft_run(t, "newton/noise_floor_high_energy", CFT_QUICK, test_newton_noise_floor_high_energy);
+    cft_run(t, "newton/lm_steps_by_hand", CFT_QUICK, test_newton_lm_steps_by_hand);
+    cft_run(t, "newton/stops_strictly_below_ftol", CFT_QUICK,
+            test_newton_stops_strictly_below_ftol);
+    cft_run(t, "newton/readings_without_steps", CFT_QUICK, test_newton_readings_without_steps);
+    cft_run(t, "newton/factorization_retry", CFT_QUICK, test_newton_factorization_retry);
+    cft_run(t, "newton/trace_every_evaluation", CFT_QUICK, test_newton_trace_every_evaluation);
+    cft_run(t, "newton/rejections_double_nu", CFT_QUICK, test_newton_rejections_double_nu);
+    cft_run(t, "newton/pivot_at_half_mu", CFT_QUICK, test_newton_pivot_at_half_mu);
+    cft_run(t, "newton/pivot_below_half_mu", CFT_QUICK, test_newton_pivot_below_half_mu);
+    cft_run(t, "newton/rejections_dense", CFT_QUICK, test_newton_rejections_dense);
+    cft_run(t, "newton/workspace_end", CFT_QUICK, test_newton_workspace_end);
+    cft_run(t, "newton/stops_on_a_rejected_trial", CFT_QUICK,
+            test_newton_stops_on_a_rejected_trial);
+    cft_run(t, "newton/shift_at_mu_max", CFT_QUICK, test_newton_shift_at_mu_max);
     cft_run(t, "newton/l20h8_force_history", CFT_FULL, test_newton_l20h8_force);
 }
