@@ -1055,6 +1055,71 @@ static void test_flow2_switch_at_start(cft *t)
     check_perturbed_against_paper(t, &at_start);
 }
 
+/* Going back restores every node that moves, the substrate's too when it slides (relax_flow.c,
+ * restore: rows 0..H with slip on the substrate). A 2 x 1 film with slip on the substrate (gate,
+ * vth 0.02) and substrate node (0, 0) moved by hand to (0.05, 0.3): its adhesion spring, 0.70
+ * long, pushes it by 0.298 away from node (0, 1), and its hold pulls it by 0.3 down, so it has
+ * the max force, 0.598, and Fx = 0.298 * 0.05 / 0.70 = 0.0212 > vth: it slides. As it relaxes
+ * its Fx falls to vth: a gate switch of the node with the max force, and flow2:100 goes back to
+ * the long step's start (measured: the step from evaluation 23, its predictor and end 24 and 25,
+ * going back 26). A cap stops a relaxation before an evaluation that would pass it, so the
+ * relaxation capped at c + 3 ends where the one capped at c does exactly when it went back
+ * after a long step from c. Such a c is found from the sample nodes alone (rows 1..H, which any
+ * going back restores); the substrate row must then be where it was at c too, bit for bit,
+ * though it moved during the step. Caps 1..40. */
+#define GOING_BACK_CAPS 40
+static void test_flow2_going_back_substrate(cft *t)
+{
+    double px[GOING_BACK_CAPS + 1][4], py[GOING_BACK_CAPS + 1][4];
+    int c, n, found = 0;
+    for (c = 1; c <= GOING_BACK_CAPS; c++) {
+        cf_scene s;
+        cft_sim w;
+        cf_sim *sim;
+        cft_film_scene(&s, 2, 1);
+        s.vth = 0.02;
+        s.slip_site = CF_SLIP_SUBSTRATE;
+        s.slip_rule = CF_SLIP_GATE;
+        s.solver = CF_SOLVER_FLOW2;
+        s.flow_m = 100;
+        s.ftol = 1e-7;
+        s.max_updates = c;
+        sim = cft_sim_open(&w, &s);
+        CFT_REQUIRE(t, sim != NULL && sim->nodes == 4 && sim->slip, "init");
+        sim->x[cft_node(2, 0, 0)] = 0.05;
+        sim->y[cft_node(2, 0, 0)] = 0.3;
+        CFT_REQUIRE(t, cfi_relax(sim) == CF_ERR_UPDATE_LIMIT, "cap %d: the relaxation ended", c);
+        for (n = 0; n < 4; n++) {
+            px[c][n] = sim->x[n];
+            py[c][n] = sim->y[n];
+        }
+        cft_sim_close(&w);
+    }
+    for (c = 1; c + 3 <= GOING_BACK_CAPS; c++) {
+        int back = 1, sample_moved = 0, substrate_moved = 0, substrate_back = 1;
+        for (n = 0; n < 4; n++) {
+            const int same_end = px[c + 3][n] == px[c][n] && py[c + 3][n] == py[c][n];
+            const int same_step = px[c + 2][n] == px[c][n] && py[c + 2][n] == py[c][n];
+            if (n >= 2) {
+                back = back && same_end;
+                sample_moved = sample_moved || !same_step;
+            } else {
+                substrate_back = substrate_back && same_end;
+                substrate_moved = substrate_moved || !same_step;
+            }
+        }
+        if (!back || !sample_moved) continue;
+        found++;
+        CFT_CHECK(t, substrate_moved, "going back after evaluation %d: the substrate did not move "
+                                      "in the step", c);
+        CFT_CHECK(t, substrate_back, "going back after evaluation %d: the substrate node (0, 0) "
+                  "at (%.17g, %.17g), not at the step's start (%.17g, %.17g)", c, px[c + 3][0],
+                  py[c + 3][0], px[c][0], py[c][0]);
+    }
+    CFT_CHECK(t, found > 0, "flow2 did not go back in the first %d evaluations (the film changed?)",
+              GOING_BACK_CAPS);
+}
+
 void suite_flow(cft *t)
 {
     cft_run(t, "flow/m1_is_paper_bit_for_bit", CFT_QUICK, test_m1_is_paper);
@@ -1080,4 +1145,5 @@ void suite_flow(cft *t)
     cft_run(t, "flow/flow2_counts_evaluations", CFT_QUICK, test_flow2_counts_evaluations);
     cft_run(t, "flow/flow2_stops_inside_a_step", CFT_QUICK, test_flow2_stops_inside_a_step);
     cft_run(t, "flow/nan_is_an_error", CFT_QUICK, test_flow_nan);
+    cft_run(t, "flow/flow2_going_back_substrate", CFT_QUICK, test_flow2_going_back_substrate);
 }
