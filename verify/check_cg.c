@@ -341,19 +341,19 @@ static void test_line_search_fails(cft *t)
               "chains 1e-13: evaluation 21 not at x20 + %g F20 (off by %g)", tmax, worst21);
 }
 
-/* The step cap: no node moves by more than DMAX = 0.1 in one line search. The 4 x 2 film at
- * rest with its top-right node pulled 0.5 to the right: the force there is about (-0.55,
- * -0.11), the largest component of the film's (its left neighbour's is +0.5), so the first
- * trial step from t = 1 is cut to 0.1 / 0.55 and moves that node by exactly 0.1 in x and every
- * other coordinate by less. One evaluation (max_updates = 1) is that trial point. */
-static void test_step_cap(cft *t)
+/* The step cap: no node moves by more than DMAX = 0.1 in one line search. A 4 x 2 film at rest
+ * with node (i, j) pulled by (ux, uy): the first trial step from t = 1 is cut to 0.1 over the
+ * largest component of the force, which must be the pulled node's along the pull, so that node
+ * moves by exactly 0.1 along it and every other coordinate by less. One evaluation
+ * (max_updates = 1) is that trial point. */
+static void check_step_cap(cft *t, const char *what, int i, int j, double ux, double uy)
 {
     cf_scene s;
     cft_sim w;
     cf_sim *sim;
     cf_status st;
-    double x0[15], y0[15], dmax = 0.0, dcorner;
-    int n, corner;
+    double x0[15], y0[15], dmax = 0.0, dpull, dacross;
+    int n, pulled;
     cft_film_scene(&s, 4, 2);
     s.solver = CF_SOLVER_CG;
     s.criterion = CF_CRIT_FORCE;
@@ -361,23 +361,107 @@ static void test_step_cap(cft *t)
     s.max_updates = 1;
     sim = cft_sim_open(&w, &s);
     CFT_REQUIRE(t, sim != NULL && sim->nodes <= 15, "init");
-    corner = cft_node(4, 3, 2);
-    sim->x[corner] += 0.5;
+    pulled = cft_node(4, i, j);
+    sim->x[pulled] += ux;
+    sim->y[pulled] += uy;
     for (n = 0; n < sim->nodes; n++) {
         x0[n] = sim->x[n];
         y0[n] = sim->y[n];
     }
     st = cfi_relax(sim);
-    CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT, "one evaluation: %s", cf_status_name(st));
+    CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT, "%s: one evaluation: %s", what, cf_status_name(st));
     for (n = 0; n < sim->nodes; n++) {
         const double u = fabs(sim->x[n] - x0[n]), v = fabs(sim->y[n] - y0[n]);
-        if (n != corner) dmax = u > dmax ? u : v > dmax ? v : dmax;
+        if (n != pulled) dmax = u > dmax ? u : v > dmax ? v : dmax;
     }
-    dcorner = fabs(sim->x[corner] - x0[corner]);
-    CFT_CHECK(t, fabs(dcorner - 0.1) < 1e-12, "the pulled node moved %.17g in x, not 0.1", dcorner);
-    CFT_CHECK(t, dmax < dcorner && fabs(sim->y[corner] - y0[corner]) < dcorner,
-              "another coordinate moved %.17g (the pulled node's x %.17g)", dmax, dcorner);
+    dpull = ux != 0.0 ? fabs(sim->x[pulled] - x0[pulled]) : fabs(sim->y[pulled] - y0[pulled]);
+    dacross = ux != 0.0 ? fabs(sim->y[pulled] - y0[pulled]) : fabs(sim->x[pulled] - x0[pulled]);
+    CFT_CHECK(t, fabs(dpull - 0.1) < 1e-12, "%s: the pulled node moved %.17g along the pull, not "
+              "0.1", what, dpull);
+    CFT_CHECK(t, dmax < dpull && dacross < dpull,
+              "%s: another coordinate moved %.17g, the pulled node %.17g across the pull (along "
+              "it %.17g)", what, dmax, dacross, dpull);
     cft_sim_close(&w);
+}
+
+/* The top-right node pulled 0.5 to the right: the force there is about (-0.55, -0.11), the
+ * largest component of the film's (its left neighbour's is +0.5). */
+static void test_step_cap(cft *t) { check_step_cap(t, "pulled right", 3, 2, 0.5, 0.0); }
+
+/* The same from other pulls of 0.5, for max_abs's choice between a node's |dx| and |dy| (a pulled
+ * spring of the film at rest has tension 0.5; one of length sqrt(1.25), 0.118, along (1, 0.5) /
+ * sqrt(1.25): components 0.1056 and 0.0528):
+ * - the top-left node up, to (0, 2.5): the force there is (0.1056, -0.5528), at node (1, 2)
+ *   (-0.1056, 0.0528), at node (0, 1) (0, 0.5), none elsewhere. The largest component is a y
+ *   whose node's x is larger than the next node's y.
+ * - the top-left node to the left, to (-0.5, 2): the mirror of that in x and y, (0.5528,
+ *   -0.1056) there, (-0.5, 0) at (1, 2), (-0.0528, 0.1056) at (0, 1): the largest is an x whose
+ *   node's y is larger than the previous node's x (0, at the right end of row 1).
+ * - node (1, 2) up, to (1, 2.5): (0, -0.6056) there (the two slanted springs' x cancel),
+ *   (+-0.1056, 0.0528) at its neighbours in the row, (0, 0.5) at (1, 1): the largest is the y of
+ *   a node after one whose x is larger than its y.
+ * A cap from any other component than the largest would be 0.1 / 0.5 or less and move the
+ * pulled node by 0.11 or more. */
+static void test_step_cap_pulls(cft *t)
+{
+    check_step_cap(t, "top-left node pulled up", 0, 2, 0.0, 0.5);
+    check_step_cap(t, "top-left node pulled left", 0, 2, -0.5, 0.0);
+    check_step_cap(t, "node (1, 2) pulled up", 1, 2, 0.0, 0.5);
+}
+
+/* What a relaxation leaves in last_relax, read against a second run from the same state: the
+ * one node of cg/line_search_extrapolates (k = 0.1, 0.01 above rest, the root at the third
+ * evaluation), relaxed in n evaluations; the same relaxation capped at n - 1 evaluations must
+ * stop there with the update limit, and its last fmax is the full run's fmax_prev, bit for bit
+ * (the runs are the same up to there). And from the film at rest (no force): no evaluation, and
+ * both readings are the start's fmax, 0. */
+static void test_readings(cft *t)
+{
+    const int nd = cft_node(2, 0, 1);
+    cf_scene s;
+    double last[2];
+    int64_t n[2];
+    cf_status st[2];
+    int run;
+    cft_film_scene(&s, 2, 1);
+    s.k = 0.1;
+    s.solver = CF_SOLVER_CG;
+    s.criterion = CF_CRIT_FORCE;
+    s.ftol = 1e-12;
+    s.max_updates = 1000;
+    for (run = 0; run < 2; run++) {
+        cft_sim w;
+        cf_sim *sim = cft_sim_open(&w, &s);
+        CFT_REQUIRE(t, sim != NULL, "init");
+        cft_break_by_hand(sim, cft_h_index(2, 0, 1));
+        sim->y[nd] = 1.01;
+        st[run] = cfi_relax_cg(sim);
+        n[run] = sim->last_relax.updates;
+        last[run] = run ? sim->last_relax.fmax_last : sim->last_relax.fmax_prev;
+        cft_sim_close(&w);
+        CFT_REQUIRE(t, st[0] == CF_OK && n[0] > 2, "cg: relaxation %s after %lld evaluations",
+                    cf_status_name(st[0]), (long long)n[0]);
+        s.max_updates = n[0] - 1;
+    }
+    CFT_CHECK(t, st[1] == CF_ERR_UPDATE_LIMIT && n[1] == n[0] - 1,
+              "cg: capped at %lld: %s after %lld", (long long)(n[0] - 1), cf_status_name(st[1]),
+              (long long)n[1]);
+    CFT_CHECK(t, cft_same_bits(last[0], last[1]),
+              "cg: fmax_prev %.17g, but the evaluation before the last had fmax %.17g", last[0],
+              last[1]);
+    {
+        cft_sim w;
+        cf_sim *sim = cft_sim_open(&w, &s);
+        CFT_REQUIRE(t, sim != NULL, "init");
+        sim->last_relax.fmax_prev = sim->last_relax.fmax_last = -1.0;
+        st[0] = cfi_relax_cg(sim);
+        CFT_CHECK(t, st[0] == CF_OK && sim->last_relax.updates == 0 &&
+                         sim->last_relax.fmax_prev == 0.0 && sim->last_relax.fmax_last == 0.0,
+                  "cg at rest: %s after %lld updates, fmax_prev %g, fmax_last %g",
+                  cf_status_name(st[0]), (long long)sim->last_relax.updates,
+                  sim->last_relax.fmax_prev, sim->last_relax.fmax_last);
+        cft_sim_close(&w);
+    }
 }
 
 void suite_cg(cft *t)
@@ -393,4 +477,6 @@ void suite_cg(cft *t)
     cft_run(t, "cg/restart_uphill", CFT_QUICK, test_restart_uphill);
     cft_run(t, "cg/line_search_fails", CFT_QUICK, test_line_search_fails);
     cft_run(t, "cg/step_cap", CFT_QUICK, test_step_cap);
+    cft_run(t, "cg/step_cap_pulls", CFT_QUICK, test_step_cap_pulls);
+    cft_run(t, "cg/readings", CFT_QUICK, test_readings);
 }
