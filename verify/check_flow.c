@@ -1120,6 +1120,88 @@ static void test_flow2_going_back_substrate(cft *t)
               GOING_BACK_CAPS);
 }
 
+/* A switch of a node that the sliding rule does not govern does not send flow2 back
+ * (relax_flow.c, gate_switch: the nodes under the rule, here the substrate row, only). A 2 x 1
+ * film with slip on the substrate (gate, vth 0.01) and substrate springs (substrate_k 1): node
+ * (0, 1) raised to (0, 1.5) with its horizontal spring broken, so that its one spring is its
+ * adhesion spring, vertical, with tension 0.5; node (1, 1) moved to (1.5, 1), so that its slanted
+ * adhesion spring pulls (1, 0) to the right and, through the substrate spring, (0, 0) after it.
+ * While (0, 0) is pinned its x stays 0, and so node (0, 1)'s Fx is exactly 0 (its spring is
+ * vertical); the long step in which (0, 0) starts to slide (measured: the step from evaluation
+ * 181 of flow2:100) makes that Fx non-zero while (0, 1) holds the max force at both ends (it
+ * relaxes from 0.5 down; (0, 0), 0.26 there against 0.33, has less). That is the pattern of a
+ * gate switch of the node with the max force, but of a sample node, so flow2 must not go back
+ * there: the relaxation capped at c + 3 does not end where the one capped at c does (c the
+ * step's start; a cap stops a relaxation before an evaluation that would pass it). Checked too,
+ * so that nothing else may send it back there: (0, 0), which does switch, has not the max force
+ * at either end; fmax falls at every evaluation up to the step's end (no change of direction)
+ * and by more than ftol flow_m in the step (no stagnation inside it). Caps 1..200. */
+#define NOT_RULE_CAPS 200
+static void test_flow2_switch_off_the_rule(cft *t)
+{
+    static double px[NOT_RULE_CAPS + 1][4], py[NOT_RULE_CAPS + 1][4], pfx[NOT_RULE_CAPS + 1][4],
+        pf2[NOT_RULE_CAPS + 1][4], fmax[NOT_RULE_CAPS + 1];
+    static int64_t evals[NOT_RULE_CAPS + 1];
+    const int sub = cft_node(2, 0, 0), above = cft_node(2, 0, 1);
+    int c, n, found = 0;
+    for (c = 1; c <= NOT_RULE_CAPS; c++) {
+        cf_scene s;
+        cft_sim w;
+        cf_sim *sim;
+        cft_film_scene(&s, 2, 1);
+        s.vth = 0.01;
+        s.slip_site = CF_SLIP_SUBSTRATE;
+        s.slip_rule = CF_SLIP_GATE;
+        s.substrate_k = 1.0;
+        s.solver = CF_SOLVER_FLOW2;
+        s.flow_m = 100;
+        s.ftol = 1e-7;
+        s.max_updates = c;
+        sim = cft_sim_open(&w, &s);
+        CFT_REQUIRE(t, sim != NULL && sim->nodes == 4, "init");
+        cft_break_by_hand(sim, cft_h_index(2, 0, 1));
+        sim->y[above] = 1.5;
+        sim->x[cft_node(2, 1, 1)] = 1.5;
+        CFT_REQUIRE(t, cfi_relax(sim) == CF_ERR_UPDATE_LIMIT, "cap %d: the relaxation ended", c);
+        for (n = 0; n < 4; n++) {
+            px[c][n] = sim->x[n];
+            py[c][n] = sim->y[n];
+            pfx[c][n] = sim->fx[n];
+            pf2[c][n] = sim->fx[n] * sim->fx[n] + sim->fy[n] * sim->fy[n];
+        }
+        fmax[c] = sim->fmax;
+        evals[c] = sim->last_relax.updates;
+        cft_sim_close(&w);
+    }
+    for (c = 1; c + 3 <= NOT_RULE_CAPS; c++) {
+        int back = 1, k;
+        double worst_rise = -1.0;
+        /* a long step from c: nothing fits under a cap of c + 1, both evaluations under c + 2 */
+        if (!(evals[c] == c && evals[c + 1] == c && evals[c + 2] == c + 2)) continue;
+        if (!(pfx[c][sub] == 0.0 && pfx[c + 2][sub] != 0.0)) continue;
+        found++;
+        for (k = 0; k < 4; k++)
+            if (k != above && (pf2[c][k] >= pf2[c][above] || pf2[c + 2][k] >= pf2[c + 2][above]))
+                break;
+        CFT_REQUIRE(t, pfx[c][above] == 0.0 && pfx[c + 2][above] != 0.0 && k == 4,
+                    "the step from %d: node (0, 1) Fx %g -> %g, not the only max force at both "
+                    "ends (node %d has as much)", c, pfx[c][above], pfx[c + 2][above], k);
+        for (k = 2; k <= c + 2; k++)
+            if (fmax[k] - fmax[k - 1] > worst_rise) worst_rise = fmax[k] - fmax[k - 1];
+        CFT_REQUIRE(t, worst_rise <= 0.0 && fmax[c] - fmax[c + 2] > 1e-7 * 100,
+                    "the step from %d: fmax rises by %g up to it, falls by %g in it", c,
+                    worst_rise, fmax[c] - fmax[c + 2]);
+        for (n = 0; n < 4; n++)
+            if (px[c + 3][n] != px[c][n] || py[c + 3][n] != py[c][n]) back = 0;
+        CFT_CHECK(t, !back, "flow2 went back after the step from evaluation %d (node (0, 1)'s "
+                            "switch taken for the sliding rule's)", c);
+        if (t->verbose) printf("    (0, 0) starts to slide in the step from evaluation %d\n", c);
+        break;
+    }
+    CFT_CHECK(t, found == 1, "no long step in the first %d evaluations in which (0, 0) starts to "
+                             "slide (the film changed?)", NOT_RULE_CAPS);
+}
+
 void suite_flow(cft *t)
 {
     cft_run(t, "flow/m1_is_paper_bit_for_bit", CFT_QUICK, test_m1_is_paper);
@@ -1146,4 +1228,5 @@ void suite_flow(cft *t)
     cft_run(t, "flow/flow2_stops_inside_a_step", CFT_QUICK, test_flow2_stops_inside_a_step);
     cft_run(t, "flow/nan_is_an_error", CFT_QUICK, test_flow_nan);
     cft_run(t, "flow/flow2_going_back_substrate", CFT_QUICK, test_flow2_going_back_substrate);
+    cft_run(t, "flow/flow2_switch_off_the_rule", CFT_QUICK, test_flow2_switch_off_the_rule);
 }
