@@ -464,6 +464,64 @@ static void test_readings(cft *t)
     }
 }
 
+/* fmax equal to ftol is not below it (relax_cg.c: cg stops at the first evaluation with fmax <
+ * ftol, and only that ends a line search early), in two setups of one node on its adhesion spring
+ * (a 2 x 1 film, the horizontal spring broken), each with ftol set to the fmax of its first trial
+ * exactly (read from a run capped at that one evaluation):
+ * - cg/line_search_extrapolates' (k = 0.1, 0.01 above rest, F0 = -0.001; fmax 0.0009 at t = 1):
+ *   that trial is neither a stop nor an accepted step (its slope, 0.9 s0, is far from 0), so the
+ *   search goes on to its second trial, t = 4, as with any smaller ftol, where fmax is 0.0006 <
+ *   ftol: the end, at y0 + 4 F0 after 2 evaluations.
+ * - cg/restart_uphill's (k = 2, 0.095 above rest; fmax 0.01 at the step cap t = 0.1 / 0.19):
+ *   that trial is an accepted step (an overshoot by 0.0526 s0 < ETA s0) but not the end, so a
+ *   second search follows, along F1 from the last step (cg/restart_uphill): y1 + t F1, where
+ *   fmax is 0.0526 * 0.01 < ftol, the end after 2 evaluations. */
+static void test_ftol_is_strict(cft *t)
+{
+    static const struct { double k, y0, fmax1; const char *what; } cases[2] = {
+        {0.1, 1.01, 0.0009, "extrapolating search"}, {2.0, 1.095, 0.01, "accepted step"}};
+    const int nd = cft_node(2, 0, 1);
+    int c, run;
+    for (c = 0; c < 2; c++) {
+        const double y0 = cases[c].y0, f0 = -cases[c].k * (y0 - 1.0);
+        cf_scene s;
+        double first = 0.0, y1 = 0.0, f1 = 0.0, want = 0.0;
+        cft_film_scene(&s, 2, 1);
+        s.k = cases[c].k;
+        s.solver = CF_SOLVER_CG;
+        s.criterion = CF_CRIT_FORCE;
+        s.ftol = 1e-12;
+        for (run = 0; run < 2; run++) {
+            cft_sim w;
+            cf_sim *sim;
+            cf_status st;
+            s.max_updates = run ? 1000 : 1;
+            if (run) s.ftol = first;
+            sim = cft_sim_open(&w, &s);
+            CFT_REQUIRE(t, sim != NULL, "init");
+            cft_break_by_hand(sim, cft_h_index(2, 0, 1));
+            sim->y[nd] = y0;
+            st = cfi_relax_cg(sim);
+            if (!run) {
+                first = sim->last_relax.fmax_last;
+                y1 = sim->y[nd];
+                f1 = sim->fy[nd];
+                CFT_REQUIRE(t, st == CF_ERR_UPDATE_LIMIT && fabs(first - cases[c].fmax1) < 1e-12,
+                            "%s: the first trial: %s, fmax %.17g (want %g)", cases[c].what,
+                            cf_status_name(st), first, cases[c].fmax1);
+                want = c ? y1 + 0.1 / fabs(f0) * f1 : y0 + 4.0 * f0;
+            } else {
+                const double e = sim->y[nd] - want;
+                CFT_CHECK(t, st == CF_OK && sim->last_relax.updates == 2 && e * e < 1e-28,
+                          "%s, ftol = the first trial's fmax: %s after %lld evaluations at y = "
+                          "%.17g, want ok after 2 at %.17g", cases[c].what, cf_status_name(st),
+                          (long long)sim->last_relax.updates, sim->y[nd], want);
+            }
+            cft_sim_close(&w);
+        }
+    }
+}
+
 void suite_cg(cft *t)
 {
     cft_run(t, "cg/rejects", CFT_QUICK, test_rejects);
@@ -479,4 +537,5 @@ void suite_cg(cft *t)
     cft_run(t, "cg/step_cap", CFT_QUICK, test_step_cap);
     cft_run(t, "cg/step_cap_pulls", CFT_QUICK, test_step_cap_pulls);
     cft_run(t, "cg/readings", CFT_QUICK, test_readings);
+    cft_run(t, "cg/ftol_is_strict", CFT_QUICK, test_ftol_is_strict);
 }
