@@ -3,6 +3,7 @@
  * equilibrium of timestep 1 near flow's at its largest stable step in few evaluations, the
  * whole run of golden/small_force with a pinned hash and the paper's break timesteps, and the
  * scenes it refuses. The checks it shares with cg are in util.c. */
+#include <stdlib.h>
 #include <string.h>
 
 #include "runner.h"
@@ -86,10 +87,52 @@ static void test_readings(cft *t)
     }
 }
 
+/* fire writes nothing outside its workspace: its velocities are the last arrays of the layout,
+ * so a write past them lands in the alignment slack, or past the caller's buffer when the start
+ * was rounded up by more than the slack left. The node of test_readings (a 2 x 1 film: 4 nodes,
+ * so no padding after the arrays) relaxed by fire in a workspace of exactly cf_workspace_bytes()
+ * bytes at each of the 16 alignments of its start, between canaries of 64 bytes that must stay
+ * as they were. */
+static void test_inside_workspace(cft *t)
+{
+    enum { GUARD = 64 };
+    const int nd = cft_node(2, 0, 1);
+    cf_scene s;
+    size_t need = 0, k;
+    int off;
+    cft_film_scene(&s, 2, 1);
+    s.solver = CF_SOLVER_FIRE;
+    s.criterion = CF_CRIT_FORCE;
+    s.ftol = 1e-10;
+    s.max_updates = 100000;
+    CFT_REQUIRE(t, cf_workspace_bytes(&s, &need) == CF_OK, "workspace");
+    for (off = 0; off < 16; off++) {
+        const size_t total = need + 2 * GUARD + 16;
+        unsigned char *buf = (unsigned char *)malloc(total);
+        cf_sim *sim = NULL;
+        cf_status st;
+        int intact = 1;
+        CFT_REQUIRE(t, buf != NULL, "malloc");
+        memset(buf, 0x5a, total);
+        CFT_REQUIRE(t, cf_init(&s, buf + GUARD + off, need, &sim) == CF_OK, "offset %d: init", off);
+        cft_break_by_hand(sim, cft_h_index(2, 0, 1));
+        sim->y[nd] = 1.05;
+        st = cfi_relax_fire(sim);
+        for (k = 0; k < total; k++)
+            if ((k < (size_t)(GUARD + off) || k >= GUARD + off + need) && buf[k] != 0x5a) intact = 0;
+        CFT_CHECK(t, st == CF_OK && sim->last_relax.updates > 0 && intact,
+                  "offset %d: %s after %lld evaluations, bytes outside the workspace %s", off,
+                  cf_status_name(st), (long long)sim->last_relax.updates,
+                  intact ? "intact" : "changed");
+        free(buf);
+    }
+}
+
 void suite_fire(cft *t)
 {
     cft_run(t, "fire/rejects", CFT_QUICK, test_rejects);
     cft_run(t, "fire/equilibrium", CFT_QUICK, test_equilibrium);
     cft_run(t, "fire/small_force", CFT_QUICK, test_small_force);
     cft_run(t, "fire/readings", CFT_QUICK, test_readings);
+    cft_run(t, "fire/inside_workspace", CFT_QUICK, test_inside_workspace);
 }
