@@ -4,6 +4,7 @@
  * whole run of golden/small_force with a pinned hash and the paper's break timesteps, and the
  * scenes it refuses. The checks it shares with fire are in util.c. */
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "runner.h"
@@ -522,6 +523,45 @@ static void test_ftol_is_strict(cft *t)
     }
 }
 
+/* cg writes nothing outside its workspace: its old force is the last array of the layout, so a
+ * write past it lands in the alignment slack, or past the caller's buffer when the start was
+ * rounded up by more than the slack left (as fire/inside_workspace, for cg's arrays). The node of
+ * test_readings (a 2 x 1 film: 4 nodes, no padding after the arrays) relaxed by cg in a workspace
+ * of exactly cf_workspace_bytes() bytes at each of the 16 alignments of its start, between
+ * canaries of 64 bytes that must stay as they were. */
+static void test_inside_workspace(cft *t)
+{
+    enum { GUARD = 64 };
+    cf_scene s;
+    size_t need = 0, k;
+    int off;
+    cft_film_scene(&s, 2, 1);
+    s.k = 0.1;
+    s.solver = CF_SOLVER_CG;
+    s.criterion = CF_CRIT_FORCE;
+    s.ftol = 1e-12;
+    CFT_REQUIRE(t, cf_workspace_bytes(&s, &need) == CF_OK, "workspace");
+    for (off = 0; off < 16; off++) {
+        const size_t total = need + 2 * GUARD + 16;
+        unsigned char *buf = (unsigned char *)malloc(total);
+        cf_sim *sim = NULL;
+        cf_status st;
+        int changed = 0;
+        CFT_REQUIRE(t, buf != NULL, "malloc");
+        memset(buf, 0x5a, total);
+        CFT_REQUIRE(t, cf_init(&s, buf + GUARD + off, need, &sim) == CF_OK, "offset %d: init", off);
+        cft_break_by_hand(sim, cft_h_index(2, 0, 1));
+        sim->y[cft_node(2, 0, 1)] = 1.01;
+        st = cfi_relax_cg(sim);
+        for (k = 0; k < total; k++)
+            changed += (k < (size_t)(GUARD + off) || k >= GUARD + off + need) && buf[k] != 0x5a;
+        CFT_CHECK(t, st == CF_OK && sim->last_relax.updates == 3 && !changed,
+                  "offset %d: %s after %lld evaluations (want 3), %d bytes outside the workspace "
+                  "changed", off, cf_status_name(st), (long long)sim->last_relax.updates, changed);
+        free(buf);
+    }
+}
+
 void suite_cg(cft *t)
 {
     cft_run(t, "cg/rejects", CFT_QUICK, test_rejects);
@@ -538,4 +578,5 @@ void suite_cg(cft *t)
     cft_run(t, "cg/step_cap_pulls", CFT_QUICK, test_step_cap_pulls);
     cft_run(t, "cg/readings", CFT_QUICK, test_readings);
     cft_run(t, "cg/ftol_is_strict", CFT_QUICK, test_ftol_is_strict);
+    cft_run(t, "cg/inside_workspace", CFT_QUICK, test_inside_workspace);
 }
