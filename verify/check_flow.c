@@ -723,9 +723,11 @@ static void test_flow_readings_bounds(cft *t)
 }
 
 /* max_updates is a hard cap for flow and flow2 too: a relaxation never takes more evaluations
- * than it allows (flow2's long step costs two, its going back one), and ends CF_OK only with
- * its criterion met. Caps 1..40 (long steps start within the first few evaluations) and the
- * last few up to past the uncapped count, for each reading. */
+ * than it allows (flow2's long step costs two, its going back and a single update one), and ends
+ * CF_OK only with its criterion met; and CF_ERR_UPDATE_LIMIT is for a relaxation that needs more
+ * than max_updates (include/clayfilm.h), so a cap of the uncapped count or more must let it end
+ * as uncapped. Caps 1..40 (long steps start within the first few evaluations) and the last few
+ * up to past the uncapped count, for each reading. */
 static void test_flow_update_cap(cft *t)
 {
     static const struct { cf_solver solver; int m; cf_criterion crit; int64_t fixed; } cases[] = {
@@ -740,7 +742,7 @@ static void test_flow_update_cap(cft *t)
         cf_scene s;
         cf_status st;
         cf_relax_record rec;
-        int64_t full, cap, over = 0, early = 0;
+        int64_t full, cap, over = 0, early = 0, cut = 0;
         cft_small_film(&s);
         s.solver = cases[i].solver;
         s.flow_m = cases[i].m;
@@ -758,12 +760,15 @@ static void test_flow_update_cap(cft *t)
             if (n > cap) over++;
             if (st == CF_OK && n != full) early++;
             if (st != CF_OK && st != CF_ERR_UPDATE_LIMIT) early++;
+            if (cap >= full && !(st == CF_OK && n == full)) cut++;
         }
         if (t->verbose) printf("    case %d: %lld evaluations uncapped\n", (int)i,
                                           (long long)full);
         CFT_CHECK(t, over == 0, "case %d: %lld caps exceeded", (int)i, (long long)over);
         CFT_CHECK(t, early == 0, "case %d: %lld caps gave another end than the uncapped run's or "
                   "the limit", (int)i, (long long)early);
+        CFT_CHECK(t, cut == 0, "case %d: %lld caps of at least the %lld evaluations needed did "
+                  "not let the relaxation end", (int)i, (long long)cut, (long long)full);
     }
 }
 
