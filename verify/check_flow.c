@@ -1069,13 +1069,15 @@ static void test_flow2_switch_at_start(cft *t)
  * the long step's start (measured: the step from evaluation 23, its predictor and end 24 and 25,
  * going back 26). A cap stops a relaxation before an evaluation that would pass it, so the
  * relaxation capped at c + 3 ends where the one capped at c does exactly when it went back
- * after a long step from c. Such a c is found from the sample nodes alone (rows 1..H, which any
- * going back restores); the substrate row must then be where it was at c too, bit for bit,
- * though it moved during the step. Caps 1..40. */
+ * after a long step from c. Such a c is found from the sample positions alone (rows 1..H, which
+ * any going back restores); the substrate row must then be where it was at c too, bit for bit,
+ * though it moved during the step, and going back being an evaluation there, the forces and
+ * fmax must be the step start's too, not its end's. Caps 1..40. */
 #define GOING_BACK_CAPS 40
 static void test_flow2_going_back_substrate(cft *t)
 {
-    double px[GOING_BACK_CAPS + 1][4], py[GOING_BACK_CAPS + 1][4];
+    double px[GOING_BACK_CAPS + 1][4], py[GOING_BACK_CAPS + 1][4], pfx[GOING_BACK_CAPS + 1][4],
+        pfy[GOING_BACK_CAPS + 1][4], fmax[GOING_BACK_CAPS + 1];
     int c, n, found = 0;
     for (c = 1; c <= GOING_BACK_CAPS; c++) {
         cf_scene s;
@@ -1097,14 +1099,19 @@ static void test_flow2_going_back_substrate(cft *t)
         for (n = 0; n < 4; n++) {
             px[c][n] = sim->x[n];
             py[c][n] = sim->y[n];
+            pfx[c][n] = sim->fx[n];
+            pfy[c][n] = sim->fy[n];
         }
+        fmax[c] = sim->fmax;
         cft_sim_close(&w);
     }
     for (c = 1; c + 3 <= GOING_BACK_CAPS; c++) {
-        int back = 1, sample_moved = 0, substrate_moved = 0, substrate_back = 1;
+        int back = 1, sample_moved = 0, substrate_moved = 0, substrate_back = 1, forces_back = 1;
         for (n = 0; n < 4; n++) {
             const int same_end = px[c + 3][n] == px[c][n] && py[c + 3][n] == py[c][n];
             const int same_step = px[c + 2][n] == px[c][n] && py[c + 2][n] == py[c][n];
+            forces_back = forces_back && cft_same_bits(pfx[c + 3][n], pfx[c][n]) &&
+                          cft_same_bits(pfy[c + 3][n], pfy[c][n]);
             if (n >= 2) {
                 back = back && same_end;
                 sample_moved = sample_moved || !same_step;
@@ -1120,6 +1127,10 @@ static void test_flow2_going_back_substrate(cft *t)
         CFT_CHECK(t, substrate_back, "going back after evaluation %d: the substrate node (0, 0) "
                   "at (%.17g, %.17g), not at the step's start (%.17g, %.17g)", c, px[c + 3][0],
                   py[c + 3][0], px[c][0], py[c][0]);
+        CFT_CHECK(t, forces_back && cft_same_bits(fmax[c + 3], fmax[c]),
+                  "going back after evaluation %d: the forces are not the step start's (fmax "
+                  "%.17g, at the start %.17g, at the step's end %.17g)", c, fmax[c + 3], fmax[c],
+                  fmax[c + 2]);
     }
     CFT_CHECK(t, found > 0, "flow2 did not go back in the first %d evaluations (the film changed?)",
               GOING_BACK_CAPS);
