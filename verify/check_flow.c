@@ -1072,13 +1072,15 @@ static void test_flow2_switch_at_start(cft *t)
  * after a long step from c. Such a c is found from the sample positions alone (rows 1..H, which
  * any going back restores); the substrate row must then be where it was at c too, bit for bit,
  * though it moved during the step, and going back being an evaluation there, the forces and
- * fmax must be the step start's too, not its end's. Caps 1..40. */
+ * fmax must be the step start's too, not its end's. And every long step moves it. Caps 1..40. */
 #define GOING_BACK_CAPS 40
 static void test_flow2_going_back_substrate(cft *t)
 {
     double px[GOING_BACK_CAPS + 1][4], py[GOING_BACK_CAPS + 1][4], pfx[GOING_BACK_CAPS + 1][4],
         pfy[GOING_BACK_CAPS + 1][4], fmax[GOING_BACK_CAPS + 1];
-    int c, n, found = 0;
+    int64_t evals[GOING_BACK_CAPS + 1];
+    int ended[GOING_BACK_CAPS + 1];
+    int c, n, found = 0, long_steps = 0, still = 0;
     for (c = 1; c <= GOING_BACK_CAPS; c++) {
         cf_scene s;
         cft_sim w;
@@ -1095,7 +1097,7 @@ static void test_flow2_going_back_substrate(cft *t)
         CFT_REQUIRE(t, sim != NULL && sim->nodes == 4 && sim->slip, "init");
         sim->x[cft_node(2, 0, 0)] = 0.05;
         sim->y[cft_node(2, 0, 0)] = 0.3;
-        CFT_REQUIRE(t, cfi_relax(sim) == CF_ERR_UPDATE_LIMIT, "cap %d: the relaxation ended", c);
+        ended[c] = cfi_relax(sim) != CF_ERR_UPDATE_LIMIT;
         for (n = 0; n < 4; n++) {
             px[c][n] = sim->x[n];
             py[c][n] = sim->y[n];
@@ -1103,8 +1105,20 @@ static void test_flow2_going_back_substrate(cft *t)
             pfy[c][n] = sim->fy[n];
         }
         fmax[c] = sim->fmax;
+        evals[c] = sim->last_relax.updates;
         cft_sim_close(&w);
     }
+    /* every long step (from c: nothing fits under a cap of c + 1) moves (0, 0), whose force is
+     * never 0 here, as any node that can move */
+    for (c = 1; c + 2 <= GOING_BACK_CAPS; c++)
+        if (evals[c] == c && evals[c + 1] == c && evals[c + 2] == c + 2) {
+            long_steps++;
+            still += px[c + 2][0] == px[c][0] && py[c + 2][0] == py[c][0];
+        }
+    CFT_CHECK(t, long_steps > 0 && still == 0, "%d of %d long steps leave the substrate node "
+              "(0, 0) where it was", still, long_steps);
+    for (c = 1; c <= GOING_BACK_CAPS; c++)
+        CFT_REQUIRE(t, !ended[c], "cap %d: the relaxation ended", c);
     for (c = 1; c + 3 <= GOING_BACK_CAPS; c++) {
         int back = 1, sample_moved = 0, substrate_moved = 0, substrate_back = 1, forces_back = 1;
         for (n = 0; n < 4; n++) {
