@@ -723,9 +723,11 @@ static void test_flow_readings_bounds(cft *t)
 }
 
 /* max_updates is a hard cap for flow and flow2 too: a relaxation never takes more evaluations
- * than it allows (flow2's long step costs two, its going back one), and ends CF_OK only with
- * its criterion met. Caps 1..40 (long steps start within the first few evaluations) and the
- * last few up to past the uncapped count, for each reading. */
+ * than it allows (flow2's long step costs two, its going back and a single update one), and ends
+ * CF_OK only with its criterion met; and CF_ERR_UPDATE_LIMIT is for a relaxation that needs more
+ * than max_updates (include/clayfilm.h), so a cap of the uncapped count or more must let it end
+ * as uncapped. Caps 1..40 (long steps start within the first few evaluations) and the last few
+ * up to past the uncapped count, for each reading. */
 static void test_flow_update_cap(cft *t)
 {
     static const struct { cf_solver solver; int m; cf_criterion crit; int64_t fixed; } cases[] = {
@@ -740,7 +742,7 @@ static void test_flow_update_cap(cft *t)
         cf_scene s;
         cf_status st;
         cf_relax_record rec;
-        int64_t full, cap, over = 0, early = 0;
+        int64_t full, cap, over = 0, early = 0, cut = 0;
         cft_small_film(&s);
         s.solver = cases[i].solver;
         s.flow_m = cases[i].m;
@@ -758,12 +760,15 @@ static void test_flow_update_cap(cft *t)
             if (n > cap) over++;
             if (st == CF_OK && n != full) early++;
             if (st != CF_OK && st != CF_ERR_UPDATE_LIMIT) early++;
+            if (cap >= full && !(st == CF_OK && n == full)) cut++;
         }
         if (t->verbose) printf("    case %d: %lld evaluations uncapped\n", (int)i,
                                           (long long)full);
         CFT_CHECK(t, over == 0, "case %d: %lld caps exceeded", (int)i, (long long)over);
         CFT_CHECK(t, early == 0, "case %d: %lld caps gave another end than the uncapped run's or "
                   "the limit", (int)i, (long long)early);
+        CFT_CHECK(t, cut == 0, "case %d: %lld caps of at least the %lld evaluations needed did "
+                  "not let the relaxation end", (int)i, (long long)cut, (long long)full);
     }
 }
 
@@ -1055,6 +1060,178 @@ static void test_flow2_switch_at_start(cft *t)
     check_perturbed_against_paper(t, &at_start);
 }
 
+/* Going back restores every node that moves, the substrate's too when it slides (relax_flow.c,
+ * restore: rows 0..H with slip on the substrate). A 2 x 1 film with slip on the substrate (gate,
+ * vth 0.02) and substrate node (0, 0) moved by hand to (0.05, 0.3): its adhesion spring, 0.70
+ * long, pushes it by 0.298 away from node (0, 1), and its hold pulls it by 0.3 down, so it has
+ * the max force, 0.598, and Fx = 0.298 * 0.05 / 0.70 = 0.0212 > vth: it slides. As it relaxes
+ * its Fx falls to vth: a gate switch of the node with the max force, and flow2:100 goes back to
+ * the long step's start (measured: the step from evaluation 23, its predictor and end 24 and 25,
+ * going back 26). A cap stops a relaxation before an evaluation that would pass it, so the
+ * relaxation capped at c + 3 ends where the one capped at c does exactly when it went back
+ * after a long step from c. Such a c is found from the sample positions alone (rows 1..H, which
+ * any going back restores); the substrate row must then be where it was at c too, bit for bit,
+ * though it moved during the step, and going back being an evaluation there, the forces and
+ * fmax must be the step start's too, not its end's. And every long step moves it. Caps 1..40. */
+#define GOING_BACK_CAPS 40
+static void test_flow2_going_back_substrate(cft *t)
+{
+    double px[GOING_BACK_CAPS + 1][4], py[GOING_BACK_CAPS + 1][4], pfx[GOING_BACK_CAPS + 1][4],
+        pfy[GOING_BACK_CAPS + 1][4], fmax[GOING_BACK_CAPS + 1];
+    int64_t evals[GOING_BACK_CAPS + 1];
+    int ended[GOING_BACK_CAPS + 1];
+    int c, n, found = 0, long_steps = 0, still = 0;
+    for (c = 1; c <= GOING_BACK_CAPS; c++) {
+        cf_scene s;
+        cft_sim w;
+        cf_sim *sim;
+        cft_film_scene(&s, 2, 1);
+        s.vth = 0.02;
+        s.slip_site = CF_SLIP_SUBSTRATE;
+        s.slip_rule = CF_SLIP_GATE;
+        s.solver = CF_SOLVER_FLOW2;
+        s.flow_m = 100;
+        s.ftol = 1e-7;
+        s.max_updates = c;
+        sim = cft_sim_open(&w, &s);
+        CFT_REQUIRE(t, sim != NULL && sim->nodes == 4 && sim->slip, "init");
+        sim->x[cft_node(2, 0, 0)] = 0.05;
+        sim->y[cft_node(2, 0, 0)] = 0.3;
+        ended[c] = cfi_relax(sim) != CF_ERR_UPDATE_LIMIT;
+        for (n = 0; n < 4; n++) {
+            px[c][n] = sim->x[n];
+            py[c][n] = sim->y[n];
+            pfx[c][n] = sim->fx[n];
+            pfy[c][n] = sim->fy[n];
+        }
+        fmax[c] = sim->fmax;
+        evals[c] = sim->last_relax.updates;
+        cft_sim_close(&w);
+    }
+    /* every long step (from c: nothing fits under a cap of c + 1) moves (0, 0), whose force is
+     * never 0 here, as any node that can move */
+    for (c = 1; c + 2 <= GOING_BACK_CAPS; c++)
+        if (evals[c] == c && evals[c + 1] == c && evals[c + 2] == c + 2) {
+            long_steps++;
+            still += px[c + 2][0] == px[c][0] && py[c + 2][0] == py[c][0];
+        }
+    CFT_CHECK(t, long_steps > 0 && still == 0, "%d of %d long steps leave the substrate node "
+              "(0, 0) where it was", still, long_steps);
+    for (c = 1; c <= GOING_BACK_CAPS; c++)
+        CFT_REQUIRE(t, !ended[c], "cap %d: the relaxation ended", c);
+    for (c = 1; c + 3 <= GOING_BACK_CAPS; c++) {
+        int back = 1, sample_moved = 0, substrate_moved = 0, substrate_back = 1, forces_back = 1;
+        for (n = 0; n < 4; n++) {
+            const int same_end = px[c + 3][n] == px[c][n] && py[c + 3][n] == py[c][n];
+            const int same_step = px[c + 2][n] == px[c][n] && py[c + 2][n] == py[c][n];
+            forces_back = forces_back && cft_same_bits(pfx[c + 3][n], pfx[c][n]) &&
+                          cft_same_bits(pfy[c + 3][n], pfy[c][n]);
+            if (n >= 2) {
+                back = back && same_end;
+                sample_moved = sample_moved || !same_step;
+            } else {
+                substrate_back = substrate_back && same_end;
+                substrate_moved = substrate_moved || !same_step;
+            }
+        }
+        if (!back || !sample_moved) continue;
+        found++;
+        CFT_CHECK(t, substrate_moved, "going back after evaluation %d: the substrate did not move "
+                                      "in the step", c);
+        CFT_CHECK(t, substrate_back, "going back after evaluation %d: the substrate node (0, 0) "
+                  "at (%.17g, %.17g), not at the step's start (%.17g, %.17g)", c, px[c + 3][0],
+                  py[c + 3][0], px[c][0], py[c][0]);
+        CFT_CHECK(t, forces_back && cft_same_bits(fmax[c + 3], fmax[c]),
+                  "going back after evaluation %d: the forces are not the step start's (fmax "
+                  "%.17g, at the start %.17g, at the step's end %.17g)", c, fmax[c + 3], fmax[c],
+                  fmax[c + 2]);
+    }
+    CFT_CHECK(t, found > 0, "flow2 did not go back in the first %d evaluations (the film changed?)",
+              GOING_BACK_CAPS);
+}
+
+/* A switch of a node that the sliding rule does not govern does not send flow2 back
+ * (relax_flow.c, gate_switch: the nodes under the rule, here the substrate row, only). A 2 x 1
+ * film with slip on the substrate (gate, vth 0.01) and substrate springs (substrate_k 1): node
+ * (0, 1) raised to (0, 1.5) with its horizontal spring broken, so that its one spring is its
+ * adhesion spring, vertical, with tension 0.5; node (1, 1) moved to (1.5, 1), so that its slanted
+ * adhesion spring pulls (1, 0) to the right and, through the substrate spring, (0, 0) after it.
+ * While (0, 0) is pinned its x stays 0, and so node (0, 1)'s Fx is exactly 0 (its spring is
+ * vertical); the long step in which (0, 0) starts to slide (measured: the step from evaluation
+ * 181 of flow2:100) makes that Fx non-zero while (0, 1) holds the max force at both ends (it
+ * relaxes from 0.5 down; (0, 0), 0.26 there against 0.33, has less). That is the pattern of a
+ * gate switch of the node with the max force, but of a sample node, so flow2 must not go back
+ * there: the relaxation capped at c + 3 does not end where the one capped at c does (c the
+ * step's start; a cap stops a relaxation before an evaluation that would pass it). Checked too,
+ * so that nothing else may send it back there: (0, 0), which does switch, has not the max force
+ * at either end; fmax falls at every evaluation up to the step's end (no change of direction)
+ * and by more than ftol flow_m in the step (no stagnation inside it). Caps 1..200. */
+#define NOT_RULE_CAPS 200
+static void test_flow2_switch_off_the_rule(cft *t)
+{
+    static double px[NOT_RULE_CAPS + 1][4], py[NOT_RULE_CAPS + 1][4], pfx[NOT_RULE_CAPS + 1][4],
+        pf2[NOT_RULE_CAPS + 1][4], fmax[NOT_RULE_CAPS + 1];
+    static int64_t evals[NOT_RULE_CAPS + 1];
+    const int sub = cft_node(2, 0, 0), above = cft_node(2, 0, 1);
+    int c, n, found = 0;
+    for (c = 1; c <= NOT_RULE_CAPS; c++) {
+        cf_scene s;
+        cft_sim w;
+        cf_sim *sim;
+        cft_film_scene(&s, 2, 1);
+        s.vth = 0.01;
+        s.slip_site = CF_SLIP_SUBSTRATE;
+        s.slip_rule = CF_SLIP_GATE;
+        s.substrate_k = 1.0;
+        s.solver = CF_SOLVER_FLOW2;
+        s.flow_m = 100;
+        s.ftol = 1e-7;
+        s.max_updates = c;
+        sim = cft_sim_open(&w, &s);
+        CFT_REQUIRE(t, sim != NULL && sim->nodes == 4, "init");
+        cft_break_by_hand(sim, cft_h_index(2, 0, 1));
+        sim->y[above] = 1.5;
+        sim->x[cft_node(2, 1, 1)] = 1.5;
+        CFT_REQUIRE(t, cfi_relax(sim) == CF_ERR_UPDATE_LIMIT, "cap %d: the relaxation ended", c);
+        for (n = 0; n < 4; n++) {
+            px[c][n] = sim->x[n];
+            py[c][n] = sim->y[n];
+            pfx[c][n] = sim->fx[n];
+            pf2[c][n] = sim->fx[n] * sim->fx[n] + sim->fy[n] * sim->fy[n];
+        }
+        fmax[c] = sim->fmax;
+        evals[c] = sim->last_relax.updates;
+        cft_sim_close(&w);
+    }
+    for (c = 1; c + 3 <= NOT_RULE_CAPS; c++) {
+        int back = 1, k;
+        double worst_rise = -1.0;
+        /* a long step from c: nothing fits under a cap of c + 1, both evaluations under c + 2 */
+        if (!(evals[c] == c && evals[c + 1] == c && evals[c + 2] == c + 2)) continue;
+        if (!(pfx[c][sub] == 0.0 && pfx[c + 2][sub] != 0.0)) continue;
+        found++;
+        for (k = 0; k < 4; k++)
+            if (k != above && (pf2[c][k] >= pf2[c][above] || pf2[c + 2][k] >= pf2[c + 2][above]))
+                break;
+        CFT_REQUIRE(t, pfx[c][above] == 0.0 && pfx[c + 2][above] != 0.0 && k == 4,
+                    "the step from %d: node (0, 1) Fx %g -> %g, not the only max force at both "
+                    "ends (node %d has as much)", c, pfx[c][above], pfx[c + 2][above], k);
+        for (k = 2; k <= c + 2; k++)
+            if (fmax[k] - fmax[k - 1] > worst_rise) worst_rise = fmax[k] - fmax[k - 1];
+        CFT_REQUIRE(t, worst_rise <= 0.0 && fmax[c] - fmax[c + 2] > 1e-7 * 100,
+                    "the step from %d: fmax rises by %g up to it, falls by %g in it", c,
+                    worst_rise, fmax[c] - fmax[c + 2]);
+        for (n = 0; n < 4; n++)
+            if (px[c + 3][n] != px[c][n] || py[c + 3][n] != py[c][n]) back = 0;
+        CFT_CHECK(t, !back, "flow2 went back after the step from evaluation %d (node (0, 1)'s "
+                            "switch taken for the sliding rule's)", c);
+        if (t->verbose) printf("    (0, 0) starts to slide in the step from evaluation %d\n", c);
+        break;
+    }
+    CFT_CHECK(t, found == 1, "no long step in the first %d evaluations in which (0, 0) starts to "
+                             "slide (the film changed?)", NOT_RULE_CAPS);
+}
+
 void suite_flow(cft *t)
 {
     cft_run(t, "flow/m1_is_paper_bit_for_bit", CFT_QUICK, test_m1_is_paper);
@@ -1080,4 +1257,6 @@ void suite_flow(cft *t)
     cft_run(t, "flow/flow2_counts_evaluations", CFT_QUICK, test_flow2_counts_evaluations);
     cft_run(t, "flow/flow2_stops_inside_a_step", CFT_QUICK, test_flow2_stops_inside_a_step);
     cft_run(t, "flow/nan_is_an_error", CFT_QUICK, test_flow_nan);
+    cft_run(t, "flow/flow2_going_back_substrate", CFT_QUICK, test_flow2_going_back_substrate);
+    cft_run(t, "flow/flow2_switch_off_the_rule", CFT_QUICK, test_flow2_switch_off_the_rule);
 }
