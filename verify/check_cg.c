@@ -418,51 +418,14 @@ static void test_step_cap_pulls(cft *t)
  * both readings are the start's fmax, 0. */
 static void test_readings(cft *t)
 {
-    const int nd = cft_node(2, 0, 1);
     cf_scene s;
-    double last[2];
-    int64_t n[2];
-    cf_status st[2];
-    int run;
     cft_film_scene(&s, 2, 1);
     s.k = 0.1;
     s.solver = CF_SOLVER_CG;
     s.criterion = CF_CRIT_FORCE;
     s.ftol = 1e-12;
     s.max_updates = 1000;
-    for (run = 0; run < 2; run++) {
-        cft_sim w;
-        cf_sim *sim = cft_sim_open(&w, &s);
-        CFT_REQUIRE(t, sim != NULL, "init");
-        cft_break_by_hand(sim, cft_h_index(2, 0, 1));
-        sim->y[nd] = 1.01;
-        st[run] = cfi_relax_cg(sim);
-        n[run] = sim->last_relax.updates;
-        last[run] = run ? sim->last_relax.fmax_last : sim->last_relax.fmax_prev;
-        cft_sim_close(&w);
-        CFT_REQUIRE(t, st[0] == CF_OK && n[0] > 2, "cg: relaxation %s after %lld evaluations",
-                    cf_status_name(st[0]), (long long)n[0]);
-        s.max_updates = n[0] - 1;
-    }
-    CFT_CHECK(t, st[1] == CF_ERR_UPDATE_LIMIT && n[1] == n[0] - 1,
-              "cg: capped at %lld: %s after %lld", (long long)(n[0] - 1), cf_status_name(st[1]),
-              (long long)n[1]);
-    CFT_CHECK(t, cft_same_bits(last[0], last[1]),
-              "cg: fmax_prev %.17g, but the evaluation before the last had fmax %.17g", last[0],
-              last[1]);
-    {
-        cft_sim w;
-        cf_sim *sim = cft_sim_open(&w, &s);
-        CFT_REQUIRE(t, sim != NULL, "init");
-        sim->last_relax.fmax_prev = sim->last_relax.fmax_last = -1.0;
-        st[0] = cfi_relax_cg(sim);
-        CFT_CHECK(t, st[0] == CF_OK && sim->last_relax.updates == 0 &&
-                         sim->last_relax.fmax_prev == 0.0 && sim->last_relax.fmax_last == 0.0,
-                  "cg at rest: %s after %lld updates, fmax_prev %g, fmax_last %g",
-                  cf_status_name(st[0]), (long long)sim->last_relax.updates,
-                  sim->last_relax.fmax_prev, sim->last_relax.fmax_last);
-        cft_sim_close(&w);
-    }
+    cft_check_readings(t, "cg", &s, 1.01);
 }
 
 /* fmax equal to ftol is not below it (relax_cg.c: cg stops at the first evaluation with fmax <
@@ -531,35 +494,13 @@ static void test_ftol_is_strict(cft *t)
  * canaries of 64 bytes that must stay as they were. */
 static void test_inside_workspace(cft *t)
 {
-    enum { GUARD = 64 };
     cf_scene s;
-    size_t need = 0, k;
-    int off;
     cft_film_scene(&s, 2, 1);
     s.k = 0.1;
     s.solver = CF_SOLVER_CG;
     s.criterion = CF_CRIT_FORCE;
     s.ftol = 1e-12;
-    CFT_REQUIRE(t, cf_workspace_bytes(&s, &need) == CF_OK, "workspace");
-    for (off = 0; off < 16; off++) {
-        const size_t total = need + 2 * GUARD + 16;
-        unsigned char *buf = (unsigned char *)malloc(total);
-        cf_sim *sim = NULL;
-        cf_status st;
-        int changed = 0;
-        CFT_REQUIRE(t, buf != NULL, "malloc");
-        memset(buf, 0x5a, total);
-        CFT_REQUIRE(t, cf_init(&s, buf + GUARD + off, need, &sim) == CF_OK, "offset %d: init", off);
-        cft_break_by_hand(sim, cft_h_index(2, 0, 1));
-        sim->y[cft_node(2, 0, 1)] = 1.01;
-        st = cfi_relax_cg(sim);
-        for (k = 0; k < total; k++)
-            changed += (k < (size_t)(GUARD + off) || k >= GUARD + off + need) && buf[k] != 0x5a;
-        CFT_CHECK(t, st == CF_OK && sim->last_relax.updates == 3 && !changed,
-                  "offset %d: %s after %lld evaluations (want 3), %d bytes outside the workspace "
-                  "changed", off, cf_status_name(st), (long long)sim->last_relax.updates, changed);
-        free(buf);
-    }
+    cft_check_inside_workspace(t, "cg", &s, 1.01, 3);
 }
 
 void suite_cg(cft *t)

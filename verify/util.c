@@ -417,3 +417,84 @@ int cft_check_perturbed(cft *t, cf_solver solver, const char *name, int count, d
     cft_sim_close(&w);
     return ok;
 }
+
+/* ---- one node on its adhesion spring ---------------------------------------------------- */
+
+cf_sim *cft_one_node_open(cft_sim *w, const cf_scene *s, double y)
+{
+    cf_sim *sim = cft_sim_open(w, s);
+    if (!sim) return NULL;
+    cft_break_by_hand(sim, cft_h_index(2, 0, 1));
+    sim->y[cft_node(2, 0, 1)] = y;
+    return sim;
+}
+
+void cft_check_readings(cft *t, const char *what, const cf_scene *scene, double y)
+{
+    cf_scene s = *scene;
+    double last[2];
+    int64_t n[2];
+    cf_status st[2];
+    int run;
+    for (run = 0; run < 2; run++) {
+        cft_sim w;
+        cf_sim *sim = cft_one_node_open(&w, &s, y);
+        CFT_REQUIRE(t, sim != NULL, "init");
+        st[run] = cfi_relax(sim);
+        n[run] = sim->last_relax.updates;
+        last[run] = run ? sim->last_relax.fmax_last : sim->last_relax.fmax_prev;
+        cft_sim_close(&w);
+        CFT_REQUIRE(t, st[0] == CF_OK && n[0] > 2, "%s: relaxation %s after %lld evaluations",
+                    what, cf_status_name(st[0]), (long long)n[0]);
+        s.max_updates = n[0] - 1;
+    }
+    CFT_CHECK(t, st[1] == CF_ERR_UPDATE_LIMIT && n[1] == n[0] - 1,
+              "%s: capped at %lld: %s after %lld", what, (long long)(n[0] - 1),
+              cf_status_name(st[1]), (long long)n[1]);
+    CFT_CHECK(t, cft_same_bits(last[0], last[1]),
+              "%s: fmax_prev %.17g, but the evaluation before the last had fmax %.17g", what,
+              last[0], last[1]);
+    {
+        cft_sim w;
+        cf_sim *sim = cft_sim_open(&w, &s);
+        CFT_REQUIRE(t, sim != NULL, "init");
+        sim->last_relax.fmax_prev = sim->last_relax.fmax_last = -1.0;
+        st[0] = cfi_relax(sim);
+        CFT_CHECK(t, st[0] == CF_OK && sim->last_relax.updates == 0 &&
+                         sim->last_relax.fmax_prev == 0.0 && sim->last_relax.fmax_last == 0.0,
+                  "%s at rest: %s after %lld updates, fmax_prev %g, fmax_last %g", what,
+                  cf_status_name(st[0]), (long long)sim->last_relax.updates,
+                  sim->last_relax.fmax_prev, sim->last_relax.fmax_last);
+        cft_sim_close(&w);
+    }
+}
+
+void cft_check_inside_workspace(cft *t, const char *what, const cf_scene *s, double y,
+                                int64_t updates)
+{
+    enum { GUARD = 64 };
+    size_t need = 0, k;
+    int off;
+    CFT_REQUIRE(t, cf_workspace_bytes(s, &need) == CF_OK, "workspace");
+    for (off = 0; off < 16; off++) {
+        const size_t total = need + 2 * GUARD + 16;
+        unsigned char *buf = (unsigned char *)malloc(total);
+        cf_sim *sim = NULL;
+        cf_status st;
+        int changed = 0;
+        CFT_REQUIRE(t, buf != NULL, "malloc");
+        memset(buf, 0x5a, total);
+        CFT_REQUIRE(t, cf_init(s, buf + GUARD + off, need, &sim) == CF_OK, "offset %d: init", off);
+        cft_break_by_hand(sim, cft_h_index(2, 0, 1));
+        sim->y[cft_node(2, 0, 1)] = y;
+        st = cfi_relax(sim);
+        for (k = 0; k < total; k++)
+            changed += (k < (size_t)(GUARD + off) || k >= GUARD + off + need) && buf[k] != 0x5a;
+        CFT_CHECK(t, st == CF_OK && sim->last_relax.updates > 0 &&
+                         (updates == 0 || sim->last_relax.updates == updates) && !changed,
+                  "%s, offset %d: %s after %lld evaluations, %d bytes outside the workspace "
+                  "changed", what, off, cf_status_name(st),
+                  (long long)sim->last_relax.updates, changed);
+        free(buf);
+    }
+}

@@ -65,6 +65,26 @@ void cft_dry_top_row(cf_sim *sim, double l);
 
 /* ---- runs and their comparison ------------------------------------------------------------ */
 
+/* One node on its adhesion spring alone: a 2 x 1 film of scene s (which sets the solver,
+ * criterion, ftol, k, cap) with its horizontal spring broken by hand and node (0, 1) at height
+ * y. The solver checks below relax it with cfi_relax. */
+cf_sim *cft_one_node_open(cft_sim *w, const cf_scene *s, double y);
+
+/* What a relaxation leaves in last_relax: the one node relaxed in n > 2 evaluations, and the
+ * same relaxation capped at n - 1, which must stop there with the update limit, its last fmax
+ * the full run's fmax_prev bit for bit (the runs are the same up to there); and from the film at
+ * rest (no force), no evaluation and both readings the start's fmax, 0. */
+void cft_check_readings(cft *t, const char *what, const cf_scene *s, double y);
+
+/* The solver writes nothing outside its workspace: the one node relaxed in a workspace of
+ * exactly cf_workspace_bytes() bytes at each of the 16 alignments of its start, between canaries
+ * of 64 bytes that must stay as they were; it ends CF_OK after `updates` evaluations (0: any
+ * number > 0). A 2 x 1 film has 4 nodes, so no padding follows the last array: a write one past
+ * it lands in the alignment slack, or past the caller's buffer. */
+void cft_check_inside_workspace(cft *t, const char *what, const cf_scene *s, double y,
+                                int64_t updates);
+
+
 /* a and b are the same double, bit for bit (0.0 and -0.0 differ, a NaN equals its own bits). */
 int cft_same_bits(double a, double b);
 
