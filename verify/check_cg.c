@@ -410,6 +410,17 @@ static void test_step_cap_pulls(cft *t)
     check_step_cap(t, "node (1, 2) pulled up", 1, 2, 0.0, 0.5);
 }
 
+/* The one node of cg/line_search_extrapolates (k = 0.1), to ftol 1e-12. */
+static void one_node_scene(cf_scene *s)
+{
+    cft_film_scene(s, 2, 1);
+    s->k = 0.1;
+    s->solver = CF_SOLVER_CG;
+    s->criterion = CF_CRIT_FORCE;
+    s->ftol = 1e-12;
+    s->max_updates = 1000;
+}
+
 /* What a relaxation leaves in last_relax, read against a second run from the same state: the
  * one node of cg/line_search_extrapolates (k = 0.1, 0.01 above rest, the root at the third
  * evaluation), relaxed in n evaluations; the same relaxation capped at n - 1 evaluations must
@@ -419,12 +430,7 @@ static void test_step_cap_pulls(cft *t)
 static void test_readings(cft *t)
 {
     cf_scene s;
-    cft_film_scene(&s, 2, 1);
-    s.k = 0.1;
-    s.solver = CF_SOLVER_CG;
-    s.criterion = CF_CRIT_FORCE;
-    s.ftol = 1e-12;
-    s.max_updates = 1000;
+    one_node_scene(&s);
     cft_check_readings(t, "cg", &s, 1.01);
 }
 
@@ -495,11 +501,7 @@ static void test_ftol_is_strict(cft *t)
 static void test_inside_workspace(cft *t)
 {
     cf_scene s;
-    cft_film_scene(&s, 2, 1);
-    s.k = 0.1;
-    s.solver = CF_SOLVER_CG;
-    s.criterion = CF_CRIT_FORCE;
-    s.ftol = 1e-12;
+    one_node_scene(&s);
     cft_check_inside_workspace(t, "cg", &s, 1.01, 3);
 }
 

@@ -33,6 +33,16 @@ static void test_rejects(cft *t)
               "scene file with solver = fire, stagnation: '%s'", err);
 }
 
+/* One node on its adhesion spring, to ftol 1e-10. */
+static void one_node_scene(cf_scene *s)
+{
+    cft_film_scene(s, 2, 1);
+    s->solver = CF_SOLVER_FIRE;
+    s->criterion = CF_CRIT_FORCE;
+    s->ftol = 1e-10;
+    s->max_updates = 100000;
+}
+
 /* What a relaxation leaves in last_relax, read against a second run from the same state: one
  * node of a 2 x 1 film on its adhesion spring alone (the horizontal spring broken by hand), 0.05
  * above its rest length, relaxed to ftol 1e-10 in n evaluations; the same relaxation capped at
@@ -41,11 +51,7 @@ static void test_rejects(cft *t)
 static void test_readings(cft *t)
 {
     cf_scene s;
-    cft_film_scene(&s, 2, 1);
-    s.solver = CF_SOLVER_FIRE;
-    s.criterion = CF_CRIT_FORCE;
-    s.ftol = 1e-10;
-    s.max_updates = 100000;
+    one_node_scene(&s);
     cft_check_readings(t, "fire", &s, 1.05);
 }
 
@@ -58,11 +64,7 @@ static void test_readings(cft *t)
 static void test_inside_workspace(cft *t)
 {
     cf_scene s;
-    cft_film_scene(&s, 2, 1);
-    s.solver = CF_SOLVER_FIRE;
-    s.criterion = CF_CRIT_FORCE;
-    s.ftol = 1e-10;
-    s.max_updates = 100000;
+    one_node_scene(&s);
     cft_check_inside_workspace(t, "fire", &s, 1.05, 0);
 }
 
