@@ -762,6 +762,25 @@ static void test_newton_readings_without_steps(cft *t)
     }
 }
 
+/* After a relaxation capped at one evaluation (st its status): the update limit after exactly
+ * 1, with A = (want[0], want[1]) and B = (want[2], want[3]) to 1e-15 (a sum of the four
+ * differences). */
+static void check_one_step(cft *t, const char *what, const cf_sim *sim, cf_status st,
+                           const double want[4])
+{
+    const double ex = fabs(sim->x[2] - want[0]) + fabs(sim->y[2] - want[1]) +
+                      fabs(sim->x[3] - want[2]) + fabs(sim->y[3] - want[3]);
+    if (t->verbose)
+        printf("    %s: %s after %lld, A (%.17g, %.17g), B (%.17g, %.17g), off by %.3g\n", what,
+               cf_status_name(st), (long long)sim->last_relax.updates, sim->x[2], sim->y[2],
+               sim->x[3], sim->y[3], ex);
+    CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT && sim->last_relax.updates == 1 && ex < 1e-15,
+              "%s, cap 1: %s after %lld, A (%.17g, %.17g), B (%.17g, %.17g): want A (%.17g, "
+              "%.17g), B (%.17g, %.17g)", what, cf_status_name(st),
+              (long long)sim->last_relax.updates, sim->x[2], sim->y[2], sim->x[3], sim->y[3],
+              want[0], want[1], want[2], want[3]);
+}
+
 /* A factorization that fails is retried with mu * MU_RAISE = 10 mu (relax_newton.c): the step
  * after it is that of the raised shift. mirror_film(0.018, 0.76, 0.018) with A-B's stiffness -1
  * (white-box): its x block in K+ is -1 [[1, -1], [-1, 1]] (u = (1, 0)), the adhesion springs at
@@ -777,20 +796,14 @@ static void test_newton_factorization_retry(cft *t)
     cft_sim r;
     cf_sim *sim;
     cf_status st;
-    double ex;
     CFT_REQUIRE(t, (sim = mirror_film(&r, 0.018, 0.76, 0.018)) != NULL, "2 x 1 film");
     sim->k[cft_h_index(2, 0, 1)] = -1.0;
     sim->sc.max_updates = 1;
     st = cfi_relax(sim);
-    ex = fabs(sim->x[2] + 0.03) + fabs(sim->y[2] - 0.018) + fabs(sim->x[3] - 1.03) +
-         fabs(sim->y[3] - 0.018);
-    if (t->verbose)
-        printf("    k -1: %s after %lld, A (%.17g, %.17g), B (%.17g, %.17g)\n", cf_status_name(st),
-               (long long)sim->last_relax.updates, sim->x[2], sim->y[2], sim->x[3], sim->y[3]);
-    CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT && sim->last_relax.updates == 1 && ex < 1e-15,
-              "k -1, cap 1: %s after %lld, A (%.17g, %.17g), B (%.17g, %.17g): want A (-0.03, "
-              "0.018), B (1.03, 0.018)", cf_status_name(st), (long long)sim->last_relax.updates,
-              sim->x[2], sim->y[2], sim->x[3], sim->y[3]);
+    {
+        static const double want[4] = {-0.03, 0.018, 1.03, 0.018};
+        check_one_step(t, "k -1", sim, st, want);
+    }
     cft_sim_close(&r);
 }
 
@@ -915,22 +928,16 @@ static void test_newton_pivot_at_half_mu(cft *t)
     cft_sim r;
     cf_sim *sim;
     cf_status st;
-    double ex;
     CFT_REQUIRE(t, (sim = mirror_film(&r, 0.0625, 0.96875, 0.0625)) != NULL, "2 x 1 film");
     sim->k[cft_h_index(2, 0, 1)] = -0.5;
     sim->l0[cft_v_index(2, 1, 1, 0)] = 0.015625;
     sim->sc.max_updates = 1;
     st = cfi_relax(sim);
-    ex = fabs(sim->x[2] + 7.0 / 96.0) + fabs(sim->y[2] - (0.0625 + 1.0 / 5376.0)) +
-         fabs(sim->x[3] - (1.0 + 1.0 / 24.0)) + fabs(sim->y[3] - (0.0625 - 127.0 / 5376.0));
-    if (t->verbose)
-        printf("    pivot mu / 2: %s after %lld, A (%.17g, %.17g), B (%.17g, %.17g), off by %.3g\n",
-               cf_status_name(st), (long long)sim->last_relax.updates, sim->x[2], sim->y[2],
-               sim->x[3], sim->y[3], ex);
-    CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT && sim->last_relax.updates == 1 && ex < 1e-15,
-              "pivot mu / 2, cap 1: %s after %lld, A (%.17g, %.17g), B (%.17g, %.17g): want "
-              "A (-7/96, 1/16 + 1/5376), B (1 + 1/24, 1/16 - 127/5376)", cf_status_name(st),
-              (long long)sim->last_relax.updates, sim->x[2], sim->y[2], sim->x[3], sim->y[3]);
+    {
+        const double want[4] = {-7.0 / 96.0, 0.0625 + 1.0 / 5376.0, 1.0 + 1.0 / 24.0,
+                                0.0625 - 127.0 / 5376.0};
+        check_one_step(t, "pivot mu / 2", sim, st, want);
+    }
     cft_sim_close(&r);
 }
 
@@ -1434,23 +1441,15 @@ static void test_newton_pivot_below_half_mu(cft *t)
     cft_sim r;
     cf_sim *sim;
     cf_status st;
-    double ex;
     CFT_REQUIRE(t, (sim = mirror_film(&r, 0.0625, 0.96875, 0.0625)) != NULL, "2 x 1 film");
     sim->k[cft_h_index(2, 0, 1)] = kab;
     sim->l0[cft_v_index(2, 1, 1, 0)] = 0.00390625;
     sim->sc.max_updates = 1;
     st = cfi_relax(sim);
-    ex = fabs(sim->x[2] - sax) + fabs(sim->y[2] - (0.0625 + say)) +
-         fabs(sim->x[3] - (1.0 + sbx)) + fabs(sim->y[3] - (0.0625 + sby));
-    if (t->verbose)
-        printf("    pivot 3/8: %s after %lld, A (%.17g, %.17g), B (%.17g, %.17g), off by %.3g\n",
-               cf_status_name(st), (long long)sim->last_relax.updates, sim->x[2], sim->y[2],
-               sim->x[3], sim->y[3], ex);
-    CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT && sim->last_relax.updates == 1 && ex < 1e-15,
-              "pivot 3/8, cap 1: %s after %lld, A (%.17g, %.17g), B (%.17g, %.17g): want the "
-              "step at mu = 10, A (%.17g, %.17g)", cf_status_name(st),
-              (long long)sim->last_relax.updates, sim->x[2], sim->y[2], sim->x[3], sim->y[3], sax,
-              0.0625 + say);
+    {
+        const double want[4] = {sax, 0.0625 + say, 1.0 + sbx, 0.0625 + sby};
+        check_one_step(t, "pivot 3/8 (the step at mu = 10)", sim, st, want);
+    }
     cft_sim_close(&r);
 }
 
