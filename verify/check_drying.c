@@ -222,6 +222,41 @@ static void test_exp_log_special(cft *t)
                   log(near_pow2[i]));
 }
 
+/* cf_exp's underflow edge: the double x0 = -745.13321910194110842 is the first argument at
+ * which cf_exp stops returning 0 (clayfilm.h: "0 below -745.1332"). It lies 9.9e-14 above
+ * -1075 ln 2 = -745.13321910194120762 (bc -l: x0 = -6554261109157969 / 2^43), so e^x0 is
+ * 2^-1075 (1 + 9.9e-14), just above half the smallest subnormal 2^-1074: rounded to nearest
+ * it is 2^-1074, not 0. One double lower (x0 - 1.1e-13) is below -1075 ln 2, where e^x is
+ * under half of 2^-1074 and the answer is 0. */
+static void test_exp_underflow_edge(cft *t)
+{
+    const double x0 = -745.13321910194110842, tiny = from_bits(1); /* 2^-1074 */
+    CFT_CHECK(t, cf_exp(x0) == tiny, "cf_exp(%.17g) = %a, want 2^-1074 (e^x0 is just above "
+              "2^-1075)", x0, cf_exp(x0));
+    CFT_CHECK(t, cf_exp(nextafter(x0, -HUGE_VAL)) == 0.0, "cf_exp(%.17g) = %a, want 0",
+              nextafter(x0, -HUGE_VAL), cf_exp(nextafter(x0, -HUGE_VAL)));
+}
+
+/* detmath.c is fdlibm's e_log.c, so cf_log gives fdlibm's bits, not only an answer within
+ * 1 ulp. Check it on both sides of fdlibm's short-series branch, which it takes when the top
+ * 20 mantissa bits of x are 0x00000, 0xfffff or 0xffffe (|f| < 2^-20 around 1): x = 1 + 9 2^-25
+ * and 1 + 2669 2^-32 (top bits 0x00000: the short series) and x = 1 - 4413 2^-32 and
+ * 1 - 5030 2^-32 (top bits 0xffffd: the full polynomial). The two paths round differently
+ * there, each within 1 ulp. The expected bits are fdlibm's, computed by two ports of it that
+ * share no code with ours: Java's StrictMath.log (specified to be fdlibm) and V8's Math.log
+ * (node), which agree on all four. */
+static void test_log_fdlibm_bits(cft *t)
+{
+    static const double x[4] = {0x1.0000048p+0, 0x1.00000a6dp+0, 0x1.ffffdd86p-1,
+                                0x1.ffffd8b4p-1};
+    static const double fdlibm[4] = {0x1.1ffffd780007ap-22, 0x1.4d9ff934d99f4p-21,
+                                     -0x1.13d0094944b2cp-20, -0x1.3a600c107dbe1p-20};
+    int i;
+    for (i = 0; i < 4; i++)
+        CFT_CHECK(t, cf_log(x[i]) == fdlibm[i], "cf_log(%a) = %a, fdlibm gives %a", x[i],
+                  cf_log(x[i]), fdlibm[i]);
+}
+
 /* The exact arguments of the drying law, n = 0..400, with the core's own evaluation order:
  * ln r, then exp(-n ln r), then exp((b (p - 1)) / ln r). */
 static void test_exp_log_drying_arguments(cft *t)
@@ -575,6 +610,17 @@ static void test_saturation_step_cap(cft *t)
               "cap 10^7", n);
 }
 
+/* The cap of cf_dry_saturation_step (clayfilm.h: "at most 10^7"), quick: with r = 1 the law is
+ * 0 / 0 = NaN for every n >= 1 and d_min = e^(-b / 0) = e^-inf = 0, so d_0 - d_min = 1 is not
+ * below tol < 1 and no NaN compares below it: the scan runs to the cap and returns exactly
+ * 10^7. Each NaN evaluation is cheap (cf_exp returns NaN at once), 0.15 s in all. */
+static void test_saturation_cap_nan_law(cft *t)
+{
+    const int n = cf_dry_saturation_step(0.05, 1.0, 1e-7);
+    CFT_CHECK(t, n == 10000000, "cf_dry_saturation_step(0.05, 1, 1e-7) = %d, want the cap 10^7",
+              n);
+}
+
 void suite_drying(cft *t)
 {
     cft_run(t, "drying/exp_drying_range_1ulp", CFT_QUICK, test_exp_drying_range);
@@ -589,6 +635,9 @@ void suite_drying(cft *t)
     cft_run(t, "drying/front_schedule", CFT_QUICK, test_front_schedule);
     cft_run(t, "drying/front_with_adhesion", CFT_QUICK, test_front_with_adhesion);
     cft_run(t, "drying/exp_log_special_values", CFT_QUICK, test_exp_log_special);
+    cft_run(t, "drying/exp_underflow_edge", CFT_QUICK, test_exp_underflow_edge);
+    cft_run(t, "drying/log_fdlibm_bits_short_series", CFT_QUICK, test_log_fdlibm_bits);
+    cft_run(t, "drying/saturation_cap_nan_law", CFT_QUICK, test_saturation_cap_nan_law);
     cft_run(t, "drying/exp_full_domain_1ulp", CFT_FULL, test_exp_full_range);
     cft_run(t, "drying/log_full_domain_1ulp", CFT_FULL, test_log_full_range);
     cft_run(t, "drying/saturation_step_cap", CFT_FULL, test_saturation_step_cap);
