@@ -238,21 +238,29 @@ static void test_exp_underflow_edge(cft *t)
 }
 
 /* detmath.c is fdlibm's e_log.c, so cf_log gives fdlibm's bits, not only an answer within
- * 1 ulp. Check it on both sides of fdlibm's short-series branch, which it takes when the top
- * 20 mantissa bits of x are 0x00000, 0xfffff or 0xffffe (|f| < 2^-20 around 1): x = 1 + 9 2^-25
- * and 1 + 2669 2^-32 (top bits 0x00000: the short series) and x = 1 - 4413 2^-32 and
- * 1 - 5030 2^-32 (top bits 0xffffd: the full polynomial). The two paths round differently
- * there, each within 1 ulp. The expected bits are fdlibm's, computed by two ports of it that
- * share no code with ours: Java's StrictMath.log (specified to be fdlibm) and V8's Math.log
- * (node), which agree on all four. */
+ * 1 ulp. Check them beside fdlibm's two special branches, where the paths round differently
+ * (each within 1 ulp), with x given by its top 20 mantissa bits hx:
+ *  - the short series, taken for hx = 0x00000, 0xfffff, 0xffffe (|f| < 2^-20 around 1):
+ *    x = 1 + 9 2^-25 and 1 + 2669 2^-32 (hx 0x00000, in it), x = 1 - 4413 2^-32 and
+ *    1 - 5030 2^-32 (hx 0xffffd, just outside: the full polynomial);
+ *  - the half-square form, taken for hx in [0x6147a, 0x6b851] (mantissa 1.38..1.42, near
+ *    sqrt 2): x = 1.380859375 = 707/512 and 1.3974609375 = 5724/4096 (k = 0),
+ *    0.705078125 = 361/512 and 0.6907958984375 = 5659/8192 (mantissas 1.41 and 1.38 with
+ *    k = -1).
+ * The expected bits are fdlibm's, computed by two ports of it that share no code with ours:
+ * Java's StrictMath.log (specified to be fdlibm) and V8's Math.log (node), which agree on all
+ * eight. */
 static void test_log_fdlibm_bits(cft *t)
 {
-    static const double x[4] = {0x1.0000048p+0, 0x1.00000a6dp+0, 0x1.ffffdd86p-1,
-                                0x1.ffffd8b4p-1};
-    static const double fdlibm[4] = {0x1.1ffffd780007ap-22, 0x1.4d9ff934d99f4p-21,
-                                     -0x1.13d0094944b2cp-20, -0x1.3a600c107dbe1p-20};
+    static const double x[8] = {0x1.0000048p+0, 0x1.00000a6dp+0, 0x1.ffffdd86p-1,
+                                0x1.ffffd8b4p-1, 0x1.618p+0, 0x1.65cp+0, 0x1.69p-1,
+                                0x1.61bp-1};
+    static const double fdlibm[8] = {0x1.1ffffd780007ap-22, 0x1.4d9ff934d99f4p-21,
+                                     -0x1.13d0094944b2cp-20, -0x1.3a600c107dbe1p-20,
+                                     0x1.4a7373cecf998p-2, 0x1.56b0515a18324p-2,
+                                     -0x1.65d558d4ce00ap-2, -0x1.7ac9ea46b071ep-2};
     int i;
-    for (i = 0; i < 4; i++)
+    for (i = 0; i < 8; i++)
         CFT_CHECK(t, cf_log(x[i]) == fdlibm[i], "cf_log(%a) = %a, fdlibm gives %a", x[i],
                   cf_log(x[i]), fdlibm[i]);
 }
@@ -636,7 +644,7 @@ void suite_drying(cft *t)
     cft_run(t, "drying/front_with_adhesion", CFT_QUICK, test_front_with_adhesion);
     cft_run(t, "drying/exp_log_special_values", CFT_QUICK, test_exp_log_special);
     cft_run(t, "drying/exp_underflow_edge", CFT_QUICK, test_exp_underflow_edge);
-    cft_run(t, "drying/log_fdlibm_bits_short_series", CFT_QUICK, test_log_fdlibm_bits);
+    cft_run(t, "drying/log_fdlibm_bits", CFT_QUICK, test_log_fdlibm_bits);
     cft_run(t, "drying/saturation_cap_nan_law", CFT_QUICK, test_saturation_cap_nan_law);
     cft_run(t, "drying/exp_full_domain_1ulp", CFT_FULL, test_exp_full_range);
     cft_run(t, "drying/log_full_domain_1ulp", CFT_FULL, test_log_full_range);
