@@ -717,6 +717,44 @@ static void test_dried_needs_quiet_step_quick(cft *t)
     dried_needs_quiet_step(t, s);
 }
 
+/* A timestep in which no natural length changes does not relax (docs/model.md, open choices
+ * 14 and 31: skipped even with fixed_updates). L = 4, H = 1, adhesion_dries, td = 600: layer 1
+ * (the top row and nothing else) is at drying step T, the adhesion layer at step T - 600, and
+ * nothing breaks (S1 = S2 = 1e6). Layer 1's d_n - d_min ~ 0.3 r^-n falls below an ulp of d_min
+ * near n = 370, well before 600: from about n = 350 on, d_n stands still on some steps (it rounds
+ * to the same double) and then for good, so until T = 600 many timesteps change nothing. With
+ * fixed_updates = 1 every relaxation is exactly one update, so each cf_step must add one update
+ * when the law (cf_dry_length at the two layers' steps) says a length changed and none when it
+ * says none did; the run ends, dried, at T = 600 + 157 (the saturation step of 1e-7). */
+static void test_quiet_timestep_skips_relaxation(cft *t)
+{
+    cf_scene s;
+    ws w;
+    int T, quiet = 0, wrong = 0;
+    cft_film_scene(&s, 4, 1);
+    s.adhesion_dries = 1;
+    s.td = 600;
+    s.S1 = s.S2 = 1e6;
+    s.fixed_updates = 1;
+    CFT_REQUIRE(t, ws_open(&w, &s, 0, 0) == CF_OK, "cf_init");
+    for (T = 1; !cf_done(w.sim); T++) {
+        const int64_t before = w.sim->updates;
+        const int changed =
+            cf_dry_length(s.b, s.r, T) != cf_dry_length(s.b, s.r, T - 1) ||
+            cf_dry_length(s.b, s.r, T - s.td) != cf_dry_length(s.b, s.r, T - s.td - 1);
+        CFT_REQUIRE(t, cf_step(w.sim) == CF_OK && w.sim->T == T, "cf_step at T = %d", T);
+        if (!changed) quiet++;
+        if (w.sim->updates - before != (changed ? 1 : 0) && wrong++ < 3)
+            CFT_CHECK(t, 0, "T = %d: %lld updates, want %d (a length changed: %d)", T,
+                      (long long)(w.sim->updates - before), changed ? 1 : 0, changed);
+    }
+    CFT_CHECK(t, wrong == 0, "%d timesteps with the wrong number of updates", wrong);
+    CFT_CHECK(t, w.sim->T == 600 + 157 && w.sim->n_breaks == 0, "ended at T = %d with %d breaks, "
+              "want T = 757 and none", w.sim->T, w.sim->n_breaks);
+    CFT_CHECK(t, quiet > 100, "set-up: only %d quiet timesteps", quiet);
+    ws_close(&w);
+}
+
 /* stop = both ends at the later of t_crack and t_peel, not at the first; stop = dried goes on. */
 static void test_stop_both_quick(cft *t)
 {
@@ -878,6 +916,8 @@ void suite_engine(cft *t)
     cft_run(t, "engine/dried_needs_a_quiet_timestep_L6H2", CFT_QUICK,
             test_dried_needs_quiet_step_quick);
     cft_run(t, "engine/break_relax_failure_sticks", CFT_QUICK, test_break_relax_fails);
+    cft_run(t, "engine/quiet_timestep_skips_relaxation", CFT_QUICK,
+            test_quiet_timestep_skips_relaxation);
     cft_run(t, "engine/stop_first_L12H3_then_done", CFT_FULL, test_done_and_stop_first_small);
     cft_run(t, "engine/run_L12H3_stagnation_twice", CFT_FULL, test_run_stagnation);
     cft_run(t, "engine/run_L12H3_force_dt0.2", CFT_FULL, test_run_force);
