@@ -580,6 +580,32 @@ static void test_edge_joins_nothing(cft *t)
     }
 }
 
+/* The dual vertex at the right edge of one row is not the one at the left edge of the next
+ * (dual vertices (a, c), a = 0..L: L + 1 of them to a row). On a 4 x 3 film, crack A is the
+ * horizontal spring (1, 1) and the vertical springs (2, 1), (3, 1) above it: up row 1, then
+ * along it to the right edge, ending at dual vertex (4, 1). Crack B is the vertical spring
+ * (0, 2) and the horizontal spring (0, 3): from the left edge at dual vertex (0, 2) up through
+ * row 3. They share no vertex, so each reaches one row: no crack spans 2 rows (half of H = 3,
+ * rounded up), cracks_half 0 and cracks_through 0. Joined, they would reach rows 1 and 3. */
+static void test_row_ends_apart(cft *t)
+{
+    static const int h[][2] = {{1, 1}, {0, 3}}, v[][2] = {{2, 1}, {3, 1}, {0, 2}};
+    cf_scene s;
+    cft_sim w;
+    cf_sim *sim;
+    int k, cracked, peeled, hcracked;
+    cft_film_scene(&s, 4, 3);
+    sim = cft_sim_open(&w, &s);
+    CFT_REQUIRE(t, sim != NULL, "init");
+    for (k = 0; k < 2; k++) cft_break_by_hand(sim, cft_h_index(4, h[k][0], h[k][1]));
+    for (k = 0; k < 3; k++) cft_break_by_hand(sim, cft_v_index(4, 3, v[k][0], v[k][1]));
+    cfi_topology_update(sim, &cracked, &peeled, &hcracked);
+    CFT_CHECK(t, sim->cracks_half == 0 && sim->cracks_through == 0,
+              "cracks_half %d, cracks_through %d, want 0 and 0 (two cracks of one row each)",
+              sim->cracks_half, sim->cracks_through);
+    cft_sim_close(&w);
+}
+
 void suite_topology(cft *t)
 {
     cft_run(t, "topology/intact", CFT_QUICK, test_intact);
@@ -590,6 +616,7 @@ void suite_topology(cft *t)
     cft_run(t, "topology/staircase_dual_clusters", CFT_QUICK, test_staircase);
     cft_run(t, "topology/dual_adjacency", CFT_QUICK, test_dual_adjacency);
     cft_run(t, "topology/edge_joins_nothing", CFT_QUICK, test_edge_joins_nothing);
+    cft_run(t, "topology/row_ends_apart", CFT_QUICK, test_row_ends_apart);
     cft_run(t, "topology/peeled", CFT_QUICK, test_peeled);
     cft_run(t, "topology/horizontal_crack", CFT_QUICK, test_horizontal_crack);
     cft_run(t, "topology/small_pieces", CFT_QUICK, test_small_piece);
