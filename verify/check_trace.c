@@ -532,12 +532,79 @@ static void test_bad_input(cft *t)
               "--dump-at with --out");
 }
 
+/* A capture at update 1 of a timestep (clayfilm.h: update U >= 1 is the first point of T at
+ * which T's count reaches U) is taken there: at_update 1, the run's updates one past the
+ * previous timestep's, and the hash of the record made at the same point (records every
+ * update). Timestep 1 of the coarse film, whose relaxation takes more than one update. */
+static void test_capture_first_update(cft *t)
+{
+    enum { NODES = 4 * 12, SPRINGS = 3 * 11 + 3 * 12 };
+    static double x[NODES], y[NODES], nat[SPRINGS];
+    static unsigned char broken[SPRINGS];
+    cf_scene s;
+    cft_sim w;
+    cf_capture c;
+    const cf_trace_record *rec;
+    size_t n = 0;
+    coarse(&s);
+    memset(&c, 0, sizeof c);
+    c.timestep = 1;
+    c.update = 1;
+    c.x = x;
+    c.y = y;
+    c.natural = nat;
+    c.broken = broken;
+    CFT_REQUIRE(t, cft_sim_open(&w, &s) != NULL && cf_node_count(w.sim) == NODES &&
+                       cf_spring_count(w.sim) == SPRINGS, "cf_init");
+    CFT_REQUIRE(t, cf_trace_set(w.sim, records, MAX_RECORDS, 1) == CF_OK &&
+                       cf_capture_set(w.sim, &c) == CF_OK, "cf_trace_set, cf_capture_set");
+    CFT_REQUIRE(t, cf_step(w.sim) == CF_OK, "cf_step");
+    rec = cf_trace_take(w.sim, &n, NULL);
+    CFT_REQUIRE(t, n > 1 && rec[0].timestep == 1 && rec[0].update == 1,
+                "set-up: %lu records in timestep 1", (unsigned long)n);
+    CFT_CHECK(t, c.taken && c.at_update == 1 && c.updates == 1 && c.hash == rec[0].hash,
+              "capture at (1, 1): taken %d at %ld, run's updates %ld, hash %016llx, the "
+              "record's %016llx", c.taken, (long)c.at_update, (long)c.updates,
+              (unsigned long long)c.hash, (unsigned long long)rec[0].hash);
+    cft_sim_close(&w);
+}
+
+/* Records and capture are off after cf_init whatever the workspace held (clayfilm.h: the
+ * workspace is the caller's, and cf_trace_take gives NULL, count 0, lost 0 with records off):
+ * a workspace filled with 0xa5 bytes, then cf_trace_take before and after a timestep. */
+static void test_off_after_init(cft *t)
+{
+    cf_scene s;
+    size_t need = 0, n = 1;
+    uint64_t lost = 1;
+    unsigned char *mem;
+    cf_sim *sim = NULL;
+    const cf_trace_record *rec;
+    coarse(&s);
+    CFT_REQUIRE(t, cf_workspace_bytes(&s, &need) == CF_OK && (mem = malloc(need)) != NULL,
+                "workspace");
+    memset(mem, 0xa5, need);
+    CFT_REQUIRE(t, cf_init(&s, mem, need, &sim) == CF_OK, "cf_init");
+    rec = cf_trace_take(sim, &n, &lost);
+    CFT_CHECK(t, rec == NULL && n == 0 && lost == 0, "after cf_init: records %p, count %lu, "
+              "lost %lu", (const void *)rec, (unsigned long)n, (unsigned long)lost);
+    CFT_CHECK(t, cf_step(sim) == CF_OK, "cf_step");
+    n = 1;
+    lost = 1;
+    rec = cf_trace_take(sim, &n, &lost);
+    CFT_CHECK(t, rec == NULL && n == 0 && lost == 0, "after a timestep: records %p, count %lu, "
+              "lost %lu", (const void *)rec, (unsigned long)n, (unsigned long)lost);
+    free(mem);
+}
+
 void suite_trace(cft *t)
 {
     cft_run(t, "trace/records_every_update", CFT_QUICK, test_records_every_update);
     cft_run(t, "trace/every_solver", CFT_QUICK, test_every_solver);
     cft_run(t, "trace/full_buffer", CFT_QUICK, test_full_buffer);
     cft_run(t, "trace/capture", CFT_QUICK, test_capture);
+    cft_run(t, "trace/capture_first_update", CFT_QUICK, test_capture_first_update);
+    cft_run(t, "trace/off_after_init", CFT_QUICK, test_off_after_init);
     cft_run(t, "trace/resume", CFT_QUICK, test_resume);
     cft_run(t, "trace/diff_traces", CFT_QUICK, test_diff_traces);
     cft_run(t, "trace/diff_dumps", CFT_QUICK, test_diff_dumps);
