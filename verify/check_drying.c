@@ -246,21 +246,26 @@ static void test_exp_underflow_edge(cft *t)
  *  - the half-square form, taken for hx in [0x6147a, 0x6b851] (mantissa 1.38..1.42, near
  *    sqrt 2): x = 1.380859375 = 707/512 and 1.3974609375 = 5724/4096 (k = 0),
  *    0.705078125 = 361/512 and 0.6907958984375 = 5659/8192 (mantissas 1.41 and 1.38 with
- *    k = -1).
+ *    k = -1); and at the ends of the range, hx = 0x61479 (out), 0x6147a (in), 0x6b851 (in),
+ *    0x6b852 (out): x = 1 + 0x614796 2^-24, 1 + 0x6147a04 2^-28, 1 + 0x6b85102 2^-28,
+ *    1 + 0x6b8520b 2^-28.
  * The expected bits are fdlibm's, computed by two ports of it that share no code with ours:
  * Java's StrictMath.log (specified to be fdlibm) and V8's Math.log (node), which agree on all
- * eight. */
+ * twelve. */
 static void test_log_fdlibm_bits(cft *t)
 {
-    static const double x[8] = {0x1.0000048p+0, 0x1.00000a6dp+0, 0x1.ffffdd86p-1,
-                                0x1.ffffd8b4p-1, 0x1.618p+0, 0x1.65cp+0, 0x1.69p-1,
-                                0x1.61bp-1};
-    static const double fdlibm[8] = {0x1.1ffffd780007ap-22, 0x1.4d9ff934d99f4p-21,
-                                     -0x1.13d0094944b2cp-20, -0x1.3a600c107dbe1p-20,
-                                     0x1.4a7373cecf998p-2, 0x1.56b0515a18324p-2,
-                                     -0x1.65d558d4ce00ap-2, -0x1.7ac9ea46b071ep-2};
+    static const double x[12] = {0x1.0000048p+0, 0x1.00000a6dp+0, 0x1.ffffdd86p-1,
+                                 0x1.ffffd8b4p-1, 0x1.618p+0,     0x1.65cp+0,
+                                 0x1.69p-1,       0x1.61bp-1,     0x1.614796p+0,
+                                 0x1.6147a04p+0,  0x1.6b85102p+0, 0x1.6b8520bp+0};
+    static const double fdlibm[12] = {0x1.1ffffd780007ap-22, 0x1.4d9ff934d99f4p-21,
+                                      -0x1.13d0094944b2cp-20, -0x1.3a600c107dbe1p-20,
+                                      0x1.4a7373cecf998p-2,   0x1.56b0515a18324p-2,
+                                      -0x1.65d558d4ce00ap-2,  -0x1.7ac9ea46b071ep-2,
+                                      0x1.49cffbf1fbaaep-2,   0x1.49d019a7c951dp-2,
+                                      0x1.67126f31efc78p-2,   0x1.67129dd99a0ep-2};
     int i;
-    for (i = 0; i < 8; i++)
+    for (i = 0; i < 12; i++)
         CFT_CHECK(t, cf_log(x[i]) == fdlibm[i], "cf_log(%a) = %a, fdlibm gives %a", x[i],
                   cf_log(x[i]), fdlibm[i]);
 }
