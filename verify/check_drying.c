@@ -242,7 +242,8 @@ static void test_exp_underflow_edge(cft *t)
  * (each within 1 ulp), with x given by its top 20 mantissa bits hx:
  *  - the short series, taken for hx = 0x00000, 0xfffff, 0xffffe (|f| < 2^-20 around 1):
  *    x = 1 + 9 2^-25 and 1 + 2669 2^-32 (hx 0x00000, in it), x = 1 - 4413 2^-32 and
- *    1 - 5030 2^-32 (hx 0xffffd, just outside: the full polynomial);
+ *    1 - 5030 2^-32 (hx 0xffffd, just outside: the full polynomial), x = 1 + 5343 2^-32
+ *    (hx 0x00001, outside), 1 - 1863 2^-31 (hx 0xffffe, in) and 1 - 15 2^-25 (hx 0xfffff, in);
  *  - the half-square form, taken for hx in [0x6147a, 0x6b851] (mantissa 1.38..1.42, near
  *    sqrt 2): x = 1.380859375 = 707/512 and 1.3974609375 = 5724/4096 (k = 0),
  *    0.705078125 = 361/512 and 0.6907958984375 = 5659/8192 (mantissas 1.41 and 1.38 with
@@ -251,21 +252,24 @@ static void test_exp_underflow_edge(cft *t)
  *    1 + 0x6b8520b 2^-28.
  * The expected bits are fdlibm's, computed by two ports of it that share no code with ours:
  * Java's StrictMath.log (specified to be fdlibm) and V8's Math.log (node), which agree on all
- * twelve. */
+ * fifteen. */
 static void test_log_fdlibm_bits(cft *t)
 {
-    static const double x[12] = {0x1.0000048p+0, 0x1.00000a6dp+0, 0x1.ffffdd86p-1,
+    static const double x[15] = {0x1.0000048p+0, 0x1.00000a6dp+0, 0x1.ffffdd86p-1,
                                  0x1.ffffd8b4p-1, 0x1.618p+0,     0x1.65cp+0,
                                  0x1.69p-1,       0x1.61bp-1,     0x1.614796p+0,
-                                 0x1.6147a04p+0,  0x1.6b85102p+0, 0x1.6b8520bp+0};
-    static const double fdlibm[12] = {0x1.1ffffd780007ap-22, 0x1.4d9ff934d99f4p-21,
+                                 0x1.6147a04p+0,  0x1.6b85102p+0, 0x1.6b8520bp+0,
+                                 0x1.000014dfp+0, 0x1.ffffe2e4p-1, 0x1.fffff1p-1};
+    static const double fdlibm[15] = {0x1.1ffffd780007ap-22, 0x1.4d9ff934d99f4p-21,
                                       -0x1.13d0094944b2cp-20, -0x1.3a600c107dbe1p-20,
                                       0x1.4a7373cecf998p-2,   0x1.56b0515a18324p-2,
                                       -0x1.65d558d4ce00ap-2,  -0x1.7ac9ea46b071ep-2,
                                       0x1.49cffbf1fbaaep-2,   0x1.49d019a7c951dp-2,
-                                      0x1.67126f31efc78p-2,   0x1.67129dd99a0ep-2};
+                                      0x1.67126f31efc78p-2,   0x1.67129dd99a0ep-2,
+                                      0x1.4deff2632eb56p-20,  -0x1.d1c00d3d6cc07p-21,
+                                      -0x1.e000070800232p-22};
     int i;
-    for (i = 0; i < 12; i++)
+    for (i = 0; i < 15; i++)
         CFT_CHECK(t, cf_log(x[i]) == fdlibm[i], "cf_log(%a) = %a, fdlibm gives %a", x[i],
                   cf_log(x[i]), fdlibm[i]);
 }
