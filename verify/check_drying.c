@@ -249,29 +249,57 @@ static void test_exp_underflow_edge(cft *t)
  *    0.705078125 = 361/512 and 0.6907958984375 = 5659/8192 (mantissas 1.41 and 1.38 with
  *    k = -1); and at the ends of the range, hx = 0x61479 (out), 0x6147a (in), 0x6b851 (in),
  *    0x6b852 (out): x = 1 + 0x614796 2^-24, 1 + 0x6147a04 2^-28, 1 + 0x6b85102 2^-28,
- *    1 + 0x6b8520b 2^-28.
+ *    1 + 0x6b8520b 2^-28;
+ *  - the choice between x and x / 2, made at hx = 0x6a09c (x > 1.41421 keeps x / 2):
+ *    x = 1 + 0x6a09b78 2^-28 (hx 0x6a09b, kept) and 1 + 0x6a09c02 2^-28 (hx 0x6a09c, halved).
  * The expected bits are fdlibm's, computed by two ports of it that share no code with ours:
  * Java's StrictMath.log (specified to be fdlibm) and V8's Math.log (node), which agree on all
- * fifteen. */
+ * seventeen. */
 static void test_log_fdlibm_bits(cft *t)
 {
-    static const double x[15] = {0x1.0000048p+0, 0x1.00000a6dp+0, 0x1.ffffdd86p-1,
+    static const double x[17] = {0x1.0000048p+0, 0x1.00000a6dp+0, 0x1.ffffdd86p-1,
                                  0x1.ffffd8b4p-1, 0x1.618p+0,     0x1.65cp+0,
                                  0x1.69p-1,       0x1.61bp-1,     0x1.614796p+0,
                                  0x1.6147a04p+0,  0x1.6b85102p+0, 0x1.6b8520bp+0,
-                                 0x1.000014dfp+0, 0x1.ffffe2e4p-1, 0x1.fffff1p-1};
-    static const double fdlibm[15] = {0x1.1ffffd780007ap-22, 0x1.4d9ff934d99f4p-21,
+                                 0x1.000014dfp+0, 0x1.ffffe2e4p-1, 0x1.fffff1p-1,
+                                 0x1.6a09b78p+0,  0x1.6a09c02p+0};
+    static const double fdlibm[17] = {0x1.1ffffd780007ap-22, 0x1.4d9ff934d99f4p-21,
                                       -0x1.13d0094944b2cp-20, -0x1.3a600c107dbe1p-20,
                                       0x1.4a7373cecf998p-2,   0x1.56b0515a18324p-2,
                                       -0x1.65d558d4ce00ap-2,  -0x1.7ac9ea46b071ep-2,
                                       0x1.49cffbf1fbaaep-2,   0x1.49d019a7c951dp-2,
                                       0x1.67126f31efc78p-2,   0x1.67129dd99a0ep-2,
                                       0x1.4deff2632eb56p-20,  -0x1.d1c00d3d6cc07p-21,
-                                      -0x1.e000070800232p-22};
+                                      -0x1.e000070800232p-22, 0x1.62e3ab43fcf6ep-2,
+                                      0x1.62e3c3a92a9c1p-2};
     int i;
-    for (i = 0; i < 15; i++)
+    for (i = 0; i < 17; i++)
         CFT_CHECK(t, cf_log(x[i]) == fdlibm[i], "cf_log(%a) = %a, fdlibm gives %a", x[i],
                   cf_log(x[i]), fdlibm[i]);
+}
+
+/* cf_exp is fdlibm's e_exp.c, so it gives fdlibm's bits too. Points beside its branches:
+ *  - |x| < 3.7252902984e-9 (just under 2^-28) returns 1 + x, which is not always what the full
+ *    reduction gives there: x = -0x1.f2747681d9311p-29 and 0x1.cd07baf39545dp-29 (-3.6e-9 and
+ *    3.4e-9, where the two differ by 1 ulp);
+ *  - the overflow threshold 709.782712893383973096 itself, 2.4e-14 below ln(DBL_MAX) =
+ *    709.782712893383996732 (bc -l: l(2) * 1024 + l(1 - 2^-53)), so e^x is finite:
+ *    0x1.fffffffffff2ap+1023;
+ *  - the exponent add of the normal path at k = 14, 144, 1010 and -29 (x = 10, 100, 700, -20).
+ * The expected bits are Java's StrictMath.exp (specified to be fdlibm); V8's Math.exp agrees
+ * on all seven. */
+static void test_exp_fdlibm_bits(cft *t)
+{
+    static const double x[7] = {-0x1.f2747681d9311p-29, 0x1.cd07baf39545dp-29,
+                                709.782712893383973096, 10.0, 100.0, 700.0, -20.0};
+    static const double fdlibm[7] = {0x1.ffffffe0d8b89p-1,   0x1.0000000e683ddp+0,
+                                     0x1.fffffffffff2ap+1023, 0x1.5829dcf95056p+14,
+                                     0x1.3494a9b171bf5p+144, 0x1.d945df4f8ec8ep+1009,
+                                     0x1.1b48655f37267p-29};
+    int i;
+    for (i = 0; i < 7; i++)
+        CFT_CHECK(t, cf_exp(x[i]) == fdlibm[i], "cf_exp(%a) = %a, fdlibm gives %a", x[i],
+                  cf_exp(x[i]), fdlibm[i]);
 }
 
 /* The exact arguments of the drying law, n = 0..400, with the core's own evaluation order:
@@ -654,6 +682,7 @@ void suite_drying(cft *t)
     cft_run(t, "drying/exp_log_special_values", CFT_QUICK, test_exp_log_special);
     cft_run(t, "drying/exp_underflow_edge", CFT_QUICK, test_exp_underflow_edge);
     cft_run(t, "drying/log_fdlibm_bits", CFT_QUICK, test_log_fdlibm_bits);
+    cft_run(t, "drying/exp_fdlibm_bits", CFT_QUICK, test_exp_fdlibm_bits);
     cft_run(t, "drying/saturation_cap_nan_law", CFT_QUICK, test_saturation_cap_nan_law);
     cft_run(t, "drying/exp_full_domain_1ulp", CFT_FULL, test_exp_full_range);
     cft_run(t, "drying/log_full_domain_1ulp", CFT_FULL, test_log_full_range);
