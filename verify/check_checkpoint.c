@@ -342,6 +342,75 @@ static void test_rejects_resealed(cft *t)
     }
 }
 
+/* ub = ua (n bytes) with `extra` bytes of zeros inserted at `at` (extra records of a list),
+ * the u32 at `count_at` set to `count`, the length field and the trailer rewritten; returns
+ * the new length. A zero break event is timestep 0, spring 0, strain 0, updates 0. */
+static size_t grow_list(size_t n, size_t count_at, uint32_t count, size_t at, size_t extra)
+{
+    size_t i, m = n + extra;
+    memcpy(ub, ua, at);
+    memset(ub + at, 0, extra);
+    memcpy(ub + at + extra, ua + at, n - 8 - at);
+    for (i = 0; i < 8; i++) ub[8 + i] = (unsigned char)((uint64_t)m >> (8 * i));
+    put_u32(ub, count_at, count);
+    reseal(ub, m);
+    return m;
+}
+
+/* The two lists of a checkpoint are bounded each on its own, however well the bytes hold
+ * together: n_breaks at most the number of springs (each breaks once), n_widths at most L (the
+ * top row's openings; clayfilm.h, cf_crack_widths). The run of rejects_resealed (6 x 2, 22
+ * springs, broken by T = 20) saved, then one list made one record longer than its bound, with
+ * the records themselves added so that every field reads (zero events, zero widths), length
+ * and trailer rewritten: corrupt. The same edit to exactly the bound is accepted (the edit is
+ * refused, not the way it was made). */
+static void test_rejects_long_lists(cft *t)
+{
+    cf_scene s;
+    cft_sim w;
+    size_t n, m, base = 0, widths_at;
+    int springs, widths, breaks, L, c, T;
+    cft_film_scene(&s, 6, 2);
+    s.S2 = 0.01;
+    s.fixed_updates = 400;
+    CFT_REQUIRE(t, cft_sim_open(&w, &s) != NULL, "init");
+    for (T = 0; T < 20; T++) CFT_REQUIRE(t, cf_step(w.sim) == CF_OK, "step %d", T + 1);
+    springs = w.sim->springs;
+    widths = w.sim->n_widths;
+    breaks = w.sim->n_breaks;
+    L = w.sim->L;
+    n = save(t, w.sim, ua);
+    cft_sim_close(&w);
+    CFT_REQUIRE(t, n > 0 && breaks > 0 && breaks < springs && widths < L, "set-up: %d breaks, "
+                "%d widths", breaks, widths);
+    {
+        unsigned char key[12];
+        const uint32_t v[3] = {(uint32_t)s.L, (uint32_t)s.H, 20u};
+        size_t i;
+        for (i = 0; i < 12; i++) key[i] = (unsigned char)(v[i / 4] >> (8 * (i % 4)));
+        for (m = 16; m + 12 <= n && !base; m++)
+            if (!memcmp(ua + m, key, 12)) base = m;
+    }
+    CFT_REQUIRE(t, base > 0, "L, H, T not found in the checkpoint");
+    /* the scalars: L, H, T, updates (8 bytes), n_breaks at 20; n_widths at 120 (rejects_resealed);
+     * the events (24 bytes each) end where the widths (8 bytes each) begin, before the trailer */
+    widths_at = n - 8 - 8 * (size_t)widths;
+    for (c = 0; c < 2; c++) {
+        const uint32_t nb = (uint32_t)springs + (uint32_t)(1 - c);
+        m = grow_list(n, base + 20, nb, widths_at, 24 * (nb - (uint32_t)breaks));
+        CFT_CHECK(t, restore_into(&s, ub, m) == (c ? CF_OK : CF_ERR_CKPT_CORRUPT),
+                  "n_breaks = %u of %d springs, with its events: %s", nb, springs,
+                  cf_status_name(restore_into(&s, ub, m)));
+    }
+    for (c = 0; c < 2; c++) {
+        const uint32_t nw = (uint32_t)L + (uint32_t)(1 - c);
+        m = grow_list(n, base + 120, nw, n - 8, 8 * (nw - (uint32_t)widths));
+        CFT_CHECK(t, restore_into(&s, ub, m) == (c ? CF_OK : CF_ERR_CKPT_CORRUPT),
+                  "n_widths = %u with L = %d, with its widths: %s", nw, L,
+                  cf_status_name(restore_into(&s, ub, m)));
+    }
+}
+
 /* A field added to cf_scene or struct cf_sim must reach src/core/checkpoint.c: trip when the
  * sizes recorded with the current field lists change (LP64 x86-64/aarch64 only). */
 static void test_tripwire(cft *t)
@@ -869,6 +938,7 @@ void suite_checkpoint(cft *t)
     cft_run(t, "checkpoint/rejects", CFT_QUICK, test_rejects);
     cft_run(t, "checkpoint/rejects_resealed", CFT_QUICK, test_rejects_resealed);
     cft_run(t, "checkpoint/rejects_bad_break_spring", CFT_QUICK, test_rejects_bad_break_spring);
+    cft_run(t, "checkpoint/rejects_long_lists", CFT_QUICK, test_rejects_long_lists);
     cft_run(t, "checkpoint/rejects_other_scene_keys", CFT_QUICK, test_rejects_other_scene_keys);
     cft_run(t, "checkpoint/tripwire", CFT_QUICK, test_tripwire);
     cft_run(t, "checkpoint/error_restored", CFT_QUICK, test_error_restored);
