@@ -362,6 +362,20 @@ static void test_validate_ranges(cft *t)
         s.slip_ky = 7e4; /* 2.5e-5 * 70002 = 1.75 < 2 */
         CFT_CHECK(t, cf_scene_validate(&s, &field, 0) == CF_OK, "vth 1e-4, slip_ky 7e4, dt 0.005: "
                   "not CF_OK (field '%s')", field);
+        /* substrate_k's range [0, 1e6] (clayfilm.h) up to its end, where it needs slip on the
+         * substrate and a dt the bound 2 + slip_ky + 4 substrate_k = 4000003 allows:
+         * dt 5e-4 gives 2.5e-7 * 4000003 = 1.0 < 2; one double above 1e6 is refused on
+         * substrate_k (the dt bound still holds there) */
+        s.slip_ky = 1.0;
+        s.dt = 5e-4;
+        s.substrate_k = 1e6;
+        CFT_CHECK(t, cf_scene_validate(&s, &field, 0) == CF_OK, "substrate_k 1e6 (vth 1e-4, dt "
+                  "5e-4): not CF_OK (field '%s')", field);
+        s.substrate_k = nextafter(1e6, HUGE_VAL);
+        CFT_CHECK(t, cf_scene_validate(&s, &field, 0) == CF_ERR_RANGE &&
+                         !strcmp(field, "substrate_k"),
+                  "substrate_k 1e6 + 1 ulp: want CF_ERR_RANGE on substrate_k, got field '%s'",
+                  field);
     }
     for (c = 0; c < (int)(sizeof pair_cases / sizeof pair_cases[0]); c++) {
         cf_scene s;
