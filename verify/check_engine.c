@@ -273,6 +273,54 @@ static const pair_case pair_cases[] = {
     {"flow2, force, flow_m 10000", "flow_m", pair_flow2_force},
 };
 
+/* cf_scene_default gives the defaults include/clayfilm.h documents, field by field (the value
+ * in parentheses at the end of each field's comment), and the header's magic. scenes/default.scene
+ * is checked against cf_scene_default itself (check_scene.c); this ties both to the header. */
+static void test_scene_defaults_documented(cft *t)
+{
+    cf_scene s;
+    struct { const char *name; double got, want; } f[29];
+    int n = 0, i;
+    memset(&s, 0xa5, sizeof s);
+    cf_scene_default(&s);
+#define DOC(field, value) (f[n].name = #field, f[n].got = (double)s.field, f[n].want = (value), n++)
+    DOC(L, 20);
+    DOC(H, 8);
+    DOC(k, 1);
+    DOC(td, 1);
+    DOC(adhesion_dries, 0);
+    DOC(b, 0.05);
+    DOC(r, 1.1);
+    DOC(dry_tol, 1e-7);
+    DOC(dry_schedule, CF_DRY_LAG);
+    DOC(criterion, CF_CRIT_STAGNATION);
+    DOC(dt, 0.005);
+    DOC(ftol, 1e-7);
+    DOC(max_updates, 1e9);
+    DOC(fixed_updates, 0);
+    DOC(breaks, CF_BREAK_ONE);
+    DOC(tension_only, 1);
+    DOC(S1, 0.1);
+    DOC(S2, 0.05);
+    DOC(tie_tol, 1e-9);
+    DOC(slip_rule, CF_SLIP_GATE);
+    DOC(slip_site, CF_SLIP_SUBSTRATE);
+    DOC(vth, HUGE_VAL);
+    DOC(slip_ky, 1);
+    DOC(substrate_k, 0);
+    DOC(stop, CF_STOP_DRIED);
+    DOC(peel_rule, CF_PEEL_ALL);
+    DOC(max_steps, 100000);
+    DOC(solver, CF_SOLVER_PAPER);
+    DOC(flow_m, 100);
+#undef DOC
+    CFT_CHECK(t, s.magic == CF_SCENE_MAGIC, "magic %08x, want %08x", (unsigned)s.magic,
+              (unsigned)CF_SCENE_MAGIC);
+    for (i = 0; i < n; i++)
+        CFT_CHECK(t, f[i].got == f[i].want, "default %s = %.17g, clayfilm.h says %.17g",
+                  f[i].name, f[i].got, f[i].want);
+}
+
 static void test_validate_ranges(cft *t)
 {
     const double nan = strtod("nan", 0), inf = HUGE_VAL;
@@ -919,6 +967,7 @@ void suite_engine(cft *t)
     cft_run(t, "engine/workspace_exact_size", CFT_QUICK, test_workspace_size);
     cft_run(t, "engine/workspace_largest_lattice", CFT_QUICK, test_workspace_large);
     cft_run(t, "engine/validate_every_field", CFT_QUICK, test_validate_ranges);
+    cft_run(t, "engine/scene_defaults_documented", CFT_QUICK, test_scene_defaults_documented);
     cft_run(t, "engine/no_magic_is_arg_error", CFT_QUICK, test_no_magic);
     cft_run(t, "engine/other_header_is_arg_error", CFT_QUICK, test_other_header);
     cft_run(t, "engine/stop_first_then_done", CFT_QUICK, test_done_and_stop_first);
