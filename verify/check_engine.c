@@ -321,14 +321,17 @@ static void test_scene_defaults_documented(cft *t)
                   f[i].name, f[i].got, f[i].want);
 }
 
+/* Just above an upper bound of 1e6 (the next doubles above it are 1.2e-10 apart). */
+#define ABOVE_1E6 1000000.000001
+
 static void test_validate_ranges(cft *t)
 {
     const double nan = strtod("nan", 0), inf = HUGE_VAL;
     const range_case cases[] = {
         {"L", 4, 2, {1, 0, -5, 4097}, {2, 4096}},
         {"H", 3, 2, {0, -1, 4096}, {1, 4095}},
-        {"S1", 4, 2, {0, -0.1, nan, 2e6}, {1e6, 1e-300}},
-        {"S2", 4, 2, {0, -0.1, nan, 2e6}, {1e6, 1e-300}},
+        {"S1", 5, 2, {0, -0.1, nan, 2e6, ABOVE_1E6}, {1e6, 1e-300}},
+        {"S2", 5, 2, {0, -0.1, nan, 2e6, ABOVE_1E6}, {1e6, 1e-300}},
         {"td", 3, 2, {0, -1, 100001}, {1, 100000}},
         {"b", 4, 2, {0, -1, 10.000001, nan}, {0.6, 1e-9}}, /* b / ln 1.1 <= 7 */
         {"r", 4, 2, {1.0, 1.005, 100.5, nan}, {1.01, 100}}, /* b / ln 1.005 > 7 */
@@ -341,7 +344,7 @@ static void test_validate_ranges(cft *t)
         {"tension_only", 2, 2, {2, -1}, {0, 1}},
         {"tie_tol", 3, 2, {-1e-12, 0.0100001, nan}, {0, 0.01}},
         {"vth", 3, 3, {-1e-300, nan, -inf}, {0, inf, 1e-4}},
-        {"slip_ky", 4, 1, {0, -1, 2e6, nan}, {1e6}},
+        {"slip_ky", 5, 1, {0, -1, 2e6, nan, ABOVE_1E6}, {1e6}},
         {"slip_rule", 2, 2, {2, -1}, {0, 1}},
         {"stop", 2, 3, {3, -1}, {0, 1, 2}},
         {"max_steps", 3, 2, {0, -1, 100000001}, {1, 100000000}},
