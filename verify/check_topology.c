@@ -580,6 +580,42 @@ static void test_edge_joins_nothing(cft *t)
     }
 }
 
+/* The last column of springs counts like any other (6 x 3 film). A straight cut through the
+ * last horizontal spring of every row (column 4 of 0..4), opened by 0.5: pieces of 15 and 3
+ * nodes, both on row 1, so a crack; one opening at the right end of the top row, 1.5 wide (its
+ * bounding nodes are columns 4 and 5); one cluster through all 3 rows; only the 15-node piece
+ * has 2H = 6 nodes. The same with the adhesion spring of column 0 broken too changes none of
+ * that (node (0, 1) is still held by its row). Then two cuts from the bottom through rows 1-2
+ * at columns 1 and 3 with the adhesion springs of columns 2 and 3 broken between them: two
+ * clusters of 2 rows each (half of H = 3, rounded up), not one: adhesion springs belong to no
+ * cluster (the file's header). */
+static void test_edge_column(cft *t)
+{
+    const double want[1] = {1.5};
+    cft_sim w;
+    cf_sim *sim;
+    int c;
+    for (c = 0; c < 2; c++) {
+        sim = film(&w, 6, 3);
+        CFT_REQUIRE(t, sim, "cf_init failed");
+        cut(sim, 4, 1, 3);
+        open_at(sim, 4, 0.5);
+        if (c) cft_break_by_hand(sim, cft_v_index(6, 3, 0, 0));
+        check_topo(t, c ? "cut at the last column, adhesion 0 broken" : "cut at the last column",
+                   sim, ex(2, 1, 0, 0, 1, 1, 1, 0), 1, want);
+        cft_sim_close(&w);
+    }
+    sim = film(&w, 6, 3);
+    CFT_REQUIRE(t, sim, "cf_init failed");
+    cut(sim, 1, 1, 2);
+    cut(sim, 3, 1, 2);
+    cft_break_by_hand(sim, cft_v_index(6, 3, 2, 0));
+    cft_break_by_hand(sim, cft_v_index(6, 3, 3, 0));
+    check_topo(t, "two cuts from the bottom joined by broken adhesion springs", sim,
+               ex(1, 0, 0, 0, 0, 0, 2, 0), 0, 0);
+    cft_sim_close(&w);
+}
+
 /* The dual vertex at the right edge of one row is not the one at the left edge of the next
  * (dual vertices (a, c), a = 0..L: L + 1 of them to a row). On a 4 x 3 film, crack A is the
  * horizontal spring (1, 1) and the vertical springs (2, 1), (3, 1) above it: up row 1, then
@@ -617,6 +653,7 @@ void suite_topology(cft *t)
     cft_run(t, "topology/dual_adjacency", CFT_QUICK, test_dual_adjacency);
     cft_run(t, "topology/edge_joins_nothing", CFT_QUICK, test_edge_joins_nothing);
     cft_run(t, "topology/row_ends_apart", CFT_QUICK, test_row_ends_apart);
+    cft_run(t, "topology/edge_column", CFT_QUICK, test_edge_column);
     cft_run(t, "topology/peeled", CFT_QUICK, test_peeled);
     cft_run(t, "topology/horizontal_crack", CFT_QUICK, test_horizontal_crack);
     cft_run(t, "topology/small_pieces", CFT_QUICK, test_small_piece);
