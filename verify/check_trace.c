@@ -535,18 +535,27 @@ static void test_bad_input(cft *t)
 /* A capture at update 1 of a timestep (clayfilm.h: update U >= 1 is the first point of T at
  * which T's count reaches U) is taken there: at_update 1, the run's updates one past the
  * previous timestep's, and the hash of the record made at the same point (records every
- * update). Timestep 1 of the coarse film, whose relaxation takes more than one update. */
+ * update). Timestep 1 of the coarse film, whose relaxation takes more than one update. The
+ * arrays are filled with a sentinel and have one element more: the capture writes every
+ * element it is given and none past them; the substrate row is at its lattice place (no
+ * slip: x = i, y = 0), the natural lengths are those the timestep keeps to its end (drying is
+ * at its start) and nothing is broken (timestep 1 breaks nothing). */
 static void test_capture_first_update(cft *t)
 {
-    enum { NODES = 4 * 12, SPRINGS = 3 * 11 + 3 * 12 };
-    static double x[NODES], y[NODES], nat[SPRINGS];
-    static unsigned char broken[SPRINGS];
+    enum { L = 12, NODES = 4 * L, SPRINGS = 3 * 11 + 3 * 12 };
+    static double x[NODES + 1], y[NODES + 1], nat[SPRINGS + 1];
+    static unsigned char broken[SPRINGS + 1];
+    const double sentinel = -7.0;
     cf_scene s;
     cft_sim w;
     cf_capture c;
+    cf_result r;
     const cf_trace_record *rec;
     size_t n = 0;
+    int k, bad = 0;
     coarse(&s);
+    for (k = 0; k <= NODES; k++) x[k] = y[k] = sentinel;
+    for (k = 0; k <= SPRINGS; k++) nat[k] = sentinel, broken[k] = 0xee;
     memset(&c, 0, sizeof c);
     c.timestep = 1;
     c.update = 1;
@@ -560,40 +569,62 @@ static void test_capture_first_update(cft *t)
                        cf_capture_set(w.sim, &c) == CF_OK, "cf_trace_set, cf_capture_set");
     CFT_REQUIRE(t, cf_step(w.sim) == CF_OK, "cf_step");
     rec = cf_trace_take(w.sim, &n, NULL);
-    CFT_REQUIRE(t, n > 1 && rec[0].timestep == 1 && rec[0].update == 1,
-                "set-up: %lu records in timestep 1", (unsigned long)n);
+    cf_result_get(w.sim, &r);
+    CFT_REQUIRE(t, n > 1 && rec[0].timestep == 1 && rec[0].update == 1 && r.breaks == 0,
+                "set-up: %lu records in timestep 1, %d breaks", (unsigned long)n, r.breaks);
     CFT_CHECK(t, c.taken && c.at_update == 1 && c.updates == 1 && c.hash == rec[0].hash,
               "capture at (1, 1): taken %d at %ld, run's updates %ld, hash %016llx, the "
               "record's %016llx", c.taken, (long)c.at_update, (long)c.updates,
               (unsigned long long)c.hash, (unsigned long long)rec[0].hash);
+    for (k = 0; k < NODES; k++) {
+        if (x[k] == sentinel || y[k] == sentinel) bad++;
+        if (k < L && (x[k] != (double)k || y[k] != 0.0)) bad++;
+    }
+    for (k = 0; k < SPRINGS; k++) {
+        cf_spring_state sp;
+        cf_spring_info(w.sim, k, &sp);
+        if (nat[k] != sp.natural || broken[k] != 0) bad++;
+    }
+    CFT_CHECK(t, bad == 0, "capture at (1, 1): %d elements not written or wrong", bad);
+    CFT_CHECK(t, x[NODES] == sentinel && y[NODES] == sentinel && nat[SPRINGS] == sentinel &&
+                     broken[SPRINGS] == 0xee, "capture at (1, 1) wrote past the arrays");
     cft_sim_close(&w);
 }
 
 /* Records and capture are off after cf_init whatever the workspace held (clayfilm.h: the
  * workspace is the caller's, and cf_trace_take gives NULL, count 0, lost 0 with records off):
- * a workspace filled with 0xa5 bytes, then cf_trace_take before and after a timestep. */
+ * a workspace filled with 0xa5 bytes, and one filled with the 8-byte little-endian 1 (so
+ * that every 8-byte field left unset reads 1: a pointer 0x1, a record every update), then
+ * cf_trace_take before and after a timestep. */
 static void test_off_after_init(cft *t)
 {
     cf_scene s;
-    size_t need = 0, n = 1;
-    uint64_t lost = 1;
+    size_t need = 0, n, i;
+    uint64_t lost;
     unsigned char *mem;
     cf_sim *sim = NULL;
     const cf_trace_record *rec;
+    int fill;
     coarse(&s);
     CFT_REQUIRE(t, cf_workspace_bytes(&s, &need) == CF_OK && (mem = malloc(need)) != NULL,
                 "workspace");
-    memset(mem, 0xa5, need);
-    CFT_REQUIRE(t, cf_init(&s, mem, need, &sim) == CF_OK, "cf_init");
-    rec = cf_trace_take(sim, &n, &lost);
-    CFT_CHECK(t, rec == NULL && n == 0 && lost == 0, "after cf_init: records %p, count %lu, "
-              "lost %lu", (const void *)rec, (unsigned long)n, (unsigned long)lost);
-    CFT_CHECK(t, cf_step(sim) == CF_OK, "cf_step");
-    n = 1;
-    lost = 1;
-    rec = cf_trace_take(sim, &n, &lost);
-    CFT_CHECK(t, rec == NULL && n == 0 && lost == 0, "after a timestep: records %p, count %lu, "
-              "lost %lu", (const void *)rec, (unsigned long)n, (unsigned long)lost);
+    for (fill = 0; fill < 2; fill++) {
+        for (i = 0; i < need; i++) mem[i] = fill ? (i % 8 == 0) : 0xa5;
+        CFT_REQUIRE(t, cf_init(&s, mem, need, &sim) == CF_OK, "cf_init");
+        n = 1;
+        lost = 1;
+        rec = cf_trace_take(sim, &n, &lost);
+        CFT_CHECK(t, rec == NULL && n == 0 && lost == 0, "fill %d, after cf_init: records %p, "
+                  "count %lu, lost %lu", fill, (const void *)rec, (unsigned long)n,
+                  (unsigned long)lost);
+        CFT_CHECK(t, cf_step(sim) == CF_OK, "fill %d: cf_step", fill);
+        n = 1;
+        lost = 1;
+        rec = cf_trace_take(sim, &n, &lost);
+        CFT_CHECK(t, rec == NULL && n == 0 && lost == 0, "fill %d, after a timestep: records "
+                  "%p, count %lu, lost %lu", fill, (const void *)rec, (unsigned long)n,
+                  (unsigned long)lost);
+    }
     free(mem);
 }
 
