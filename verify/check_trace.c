@@ -539,7 +539,8 @@ static void test_bad_input(cft *t)
  * arrays are filled with a sentinel and have one element more: the capture writes every
  * element it is given and none past them; the substrate row is at its lattice place (no
  * slip: x = i, y = 0), the natural lengths are those the timestep keeps to its end (drying is
- * at its start) and nothing is broken (timestep 1 breaks nothing). */
+ * at its start) and nothing is broken (timestep 1 breaks nothing), so breaks, t_crack, t_peel
+ * and t_hcrack are 0 (set to -1 before). */
 static void test_capture_first_update(cft *t)
 {
     enum { L = 12, NODES = 4 * L, SPRINGS = 3 * 11 + 3 * 12 };
@@ -563,6 +564,7 @@ static void test_capture_first_update(cft *t)
     c.y = y;
     c.natural = nat;
     c.broken = broken;
+    c.breaks = c.t_crack = c.t_peel = c.t_hcrack = -1; /* the core's to write */
     CFT_REQUIRE(t, cft_sim_open(&w, &s) != NULL && cf_node_count(w.sim) == NODES &&
                        cf_spring_count(w.sim) == SPRINGS, "cf_init");
     CFT_REQUIRE(t, cf_trace_set(w.sim, records, MAX_RECORDS, 1) == CF_OK &&
@@ -570,6 +572,9 @@ static void test_capture_first_update(cft *t)
     CFT_REQUIRE(t, cf_step(w.sim) == CF_OK, "cf_step");
     rec = cf_trace_take(w.sim, &n, NULL);
     cf_result_get(w.sim, &r);
+    CFT_CHECK(t, c.breaks == 0 && c.t_crack == 0 && c.t_peel == 0 && c.t_hcrack == 0,
+              "capture at (1, 1): breaks %d, t_crack %d, t_peel %d, t_hcrack %d, want 0 (as "
+              "cf_result there: nothing broken yet)", c.breaks, c.t_crack, c.t_peel, c.t_hcrack);
     CFT_REQUIRE(t, n > 1 && rec[0].timestep == 1 && rec[0].update == 1 && r.breaks == 0,
                 "set-up: %lu records in timestep 1, %d breaks", (unsigned long)n, r.breaks);
     CFT_CHECK(t, c.taken && c.at_update == 1 && c.updates == 1 && c.hash == rec[0].hash,
