@@ -318,6 +318,18 @@ static void test_single_row(cft *t)
     cut(sim, 2, 1, 1);
     check_topo(t, "H=1 cut", sim, ex(2, 1, 0, 0, 1, 1, 1, 1), 0, 0);
     cft_sim_close(&w);
+    /* one node cut off: 1 < 2H = 2 nodes, so only the other piece (5 nodes) counts */
+    sim = film(&w, 6, 1);
+    CFT_REQUIRE(t, sim, "cf_init failed");
+    cut(sim, 0, 1, 1);
+    check_topo(t, "H=1, node 0 cut off", sim, ex(2, 1, 0, 0, 1, 1, 1, 0), 0, 0);
+    cft_sim_close(&w);
+    /* L = 2 cut in two: no piece of 2 nodes, cracks_pieces 0 (not -1) */
+    sim = film(&w, 2, 1);
+    CFT_REQUIRE(t, sim, "cf_init failed");
+    cut(sim, 0, 1, 1);
+    check_topo(t, "L=2 H=1 cut in two", sim, ex(2, 1, 0, 0, 1, 1, 1, 0), 0, 0);
+    cft_sim_close(&w);
 }
 
 /* ---- outcome logic --------------------------------------------------------------------- */
