@@ -342,6 +342,38 @@ static void test_rejects_resealed(cft *t)
     }
 }
 
+/* The frame of the bytes as src/core/checkpoint.c and docs/stability.md lay it out: "CFCK",
+ * CF_CHECKPOINT_VERSION as a u32, the total length as a u64 (all little-endian), and last the
+ * FNV-1a 64 of every byte before it (cf_fnv1a64, the public hash), little-endian. Read from a
+ * save of a 6 x 2 film after 3 timesteps, byte by byte. */
+static void test_frame(cft *t)
+{
+    cf_scene s;
+    cft_sim w;
+    size_t n, i;
+    uint64_t len = 0, sum = 0, version = 0;
+    int T;
+    cft_film_scene(&s, 6, 2);
+    s.fixed_updates = 50;
+    CFT_REQUIRE(t, cft_sim_open(&w, &s) != NULL, "init");
+    for (T = 0; T < 3; T++) CFT_REQUIRE(t, cf_step(w.sim) == CF_OK, "step %d", T + 1);
+    n = save(t, w.sim, ua);
+    cft_sim_close(&w);
+    CFT_REQUIRE(t, n > 24, "save");
+    for (i = 0; i < 4; i++) version |= (uint64_t)ua[4 + i] << (8 * i);
+    for (i = 0; i < 8; i++) len |= (uint64_t)ua[8 + i] << (8 * i);
+    for (i = 0; i < 8; i++) sum |= (uint64_t)ua[n - 8 + i] << (8 * i);
+    CFT_CHECK(t, !memcmp(ua, "CFCK", 4), "magic %02x %02x %02x %02x, want \"CFCK\"", ua[0], ua[1],
+              ua[2], ua[3]);
+    CFT_CHECK(t, version == CF_CHECKPOINT_VERSION, "version %llu, want %d",
+              (unsigned long long)version, CF_CHECKPOINT_VERSION);
+    CFT_CHECK(t, len == (uint64_t)n, "length field %llu, %lu bytes written",
+              (unsigned long long)len, (unsigned long)n);
+    CFT_CHECK(t, sum == cf_fnv1a64(CF_FNV1A64_INIT, ua, n - 8), "trailer %016llx is not the "
+              "FNV-1a 64 of the %lu bytes before it", (unsigned long long)sum,
+              (unsigned long)(n - 8));
+}
+
 /* ub = ua (n bytes) with `extra` bytes of zeros inserted at `at` (extra records of a list),
  * the u32 at `count_at` set to `count`, the length field and the trailer rewritten; returns
  * the new length. A zero break event is timestep 0, spring 0, strain 0, updates 0. */
@@ -939,6 +971,7 @@ void suite_checkpoint(cft *t)
     cft_run(t, "checkpoint/rejects_resealed", CFT_QUICK, test_rejects_resealed);
     cft_run(t, "checkpoint/rejects_bad_break_spring", CFT_QUICK, test_rejects_bad_break_spring);
     cft_run(t, "checkpoint/rejects_long_lists", CFT_QUICK, test_rejects_long_lists);
+    cft_run(t, "checkpoint/frame", CFT_QUICK, test_frame);
     cft_run(t, "checkpoint/rejects_other_scene_keys", CFT_QUICK, test_rejects_other_scene_keys);
     cft_run(t, "checkpoint/tripwire", CFT_QUICK, test_tripwire);
     cft_run(t, "checkpoint/error_restored", CFT_QUICK, test_error_restored);
