@@ -633,6 +633,43 @@ static void test_off_after_init(cft *t)
     free(mem);
 }
 
+/* cf_trace_set's contract (clayfilm.h, TRACING): CF_ERR_ARG for a NULL buffer with every >= 1,
+ * CF_ERR_RANGE for every < 0 or capacity 0 with every >= 1, and then nothing is changed (the
+ * records made stay to be taken); a new set drops the records not yet taken; every = 0 turns
+ * the records off even with a buffer (cf_trace_take: NULL, count 0, lost 0), and accepts a NULL
+ * one. A buffer of 4 records every update on the coarse film: timestep 1 fills it and loses the
+ * rest (it takes more than 4 updates). */
+static void test_set_arguments(cft *t)
+{
+    static cf_trace_record buf[4];
+    cf_scene s;
+    cft_sim w;
+    size_t n = 0;
+    uint64_t lost = 0;
+    const cf_trace_record *rec;
+    coarse(&s);
+    CFT_REQUIRE(t, cft_sim_open(&w, &s) != NULL, "cf_init");
+    CFT_REQUIRE(t, cf_trace_set(w.sim, buf, 4, 1) == CF_OK && cf_step(w.sim) == CF_OK, "set-up");
+    CFT_CHECK(t, cf_trace_set(w.sim, buf, 0, 1) == CF_ERR_RANGE, "capacity 0, every 1: not RANGE");
+    CFT_CHECK(t, cf_trace_set(w.sim, buf, 4, -1) == CF_ERR_RANGE, "every -1: not RANGE");
+    CFT_CHECK(t, cf_trace_set(w.sim, NULL, 4, 1) == CF_ERR_ARG, "NULL buffer, every 1: not ARG");
+    rec = cf_trace_take(w.sim, &n, &lost);
+    CFT_CHECK(t, rec == buf && n == 4 && lost > 0, "after the refused sets: records %p (buffer "
+              "%p), count %lu, lost %lu: changed", (const void *)rec, (const void *)buf,
+              (unsigned long)n, (unsigned long)lost);
+    CFT_REQUIRE(t, cf_step(w.sim) == CF_OK, "cf_step 2");
+    CFT_CHECK(t, cf_trace_set(w.sim, buf, 4, 1) == CF_OK, "set again");
+    rec = cf_trace_take(w.sim, &n, &lost);
+    CFT_CHECK(t, rec == buf && n == 0 && lost == 0, "a new set keeps %lu records, %lu lost",
+              (unsigned long)n, (unsigned long)lost);
+    CFT_CHECK(t, cf_trace_set(w.sim, buf, 4, 0) == CF_OK && cf_step(w.sim) == CF_OK, "off");
+    rec = cf_trace_take(w.sim, &n, &lost);
+    CFT_CHECK(t, rec == NULL && n == 0 && lost == 0, "every 0 with a buffer: records %p, count "
+              "%lu, lost %lu", (const void *)rec, (unsigned long)n, (unsigned long)lost);
+    CFT_CHECK(t, cf_trace_set(w.sim, NULL, 0, 0) == CF_OK, "NULL buffer, every 0: not OK");
+    cft_sim_close(&w);
+}
+
 void suite_trace(cft *t)
 {
     cft_run(t, "trace/records_every_update", CFT_QUICK, test_records_every_update);
@@ -641,6 +678,7 @@ void suite_trace(cft *t)
     cft_run(t, "trace/capture", CFT_QUICK, test_capture);
     cft_run(t, "trace/capture_first_update", CFT_QUICK, test_capture_first_update);
     cft_run(t, "trace/off_after_init", CFT_QUICK, test_off_after_init);
+    cft_run(t, "trace/set_arguments", CFT_QUICK, test_set_arguments);
     cft_run(t, "trace/resume", CFT_QUICK, test_resume);
     cft_run(t, "trace/diff_traces", CFT_QUICK, test_diff_traces);
     cft_run(t, "trace/diff_dumps", CFT_QUICK, test_diff_dumps);
