@@ -658,10 +658,14 @@ static void test_saturation_step_cap(cft *t)
 /* The cap of cf_dry_saturation_step (clayfilm.h: "at most 10^7"), quick: with r = 1 the law is
  * 0 / 0 = NaN for every n >= 1 and d_min = e^(-b / 0) = e^-inf = 0, so d_0 - d_min = 1 is not
  * below tol < 1 and no NaN compares below it: the scan runs to the cap and returns exactly
- * 10^7. Each NaN evaluation is cheap (cf_exp returns NaN at once), 0.15 s in all. */
+ * 10^7. Each NaN evaluation is cheap (cf_exp returns NaN at once), 0.15 s in all. d_0 is 1
+ * there too. */
 static void test_saturation_cap_nan_law(cft *t)
 {
     const int n = cf_dry_saturation_step(0.05, 1.0, 1e-7);
+    /* d_0 = 1 by definition (clayfilm.h), not by the formula: also where the law has no value */
+    CFT_CHECK(t, cf_dry_length(0.05, 1.0, 0) == 1.0, "d_0 with r = 1 is %g, want 1",
+              cf_dry_length(0.05, 1.0, 0));
     CFT_CHECK(t, n == 10000000, "cf_dry_saturation_step(0.05, 1, 1e-7) = %d, want the cap 10^7",
               n);
 }
