@@ -342,6 +342,86 @@ static void test_rejects_resealed(cft *t)
     }
 }
 
+/* The run-state fields of two sims that differ, each named on stdout (doubles by their bits). */
+static int state_differences(const cf_sim *x, const cf_sim *y)
+{
+    int bad = 0;
+#define SAME(f) (memcmp(&x->f, &y->f, sizeof x->f) ? (printf("    %s differs\n", #f), bad++) : 0)
+#define SAME_ARRAY(p, count) \
+    (memcmp(x->p, y->p, (size_t)(count) * sizeof *x->p) ? (printf("    %s differs\n", #p), bad++) : 0)
+    SAME(T);
+    SAME(updates);
+    SAME(n_breaks);
+    SAME(t_crack);
+    SAME(t_peel);
+    SAME(t_hcrack);
+    SAME(done);
+    SAME(error);
+    SAME(dirty);
+    SAME(d_min);
+    SAME(layer_step_sat);
+    SAME(last_relax.updates);
+    SAME(last_relax.fmax_first);
+    SAME(last_relax.fmax_prev);
+    SAME(last_relax.fmax_last);
+    SAME(fmax);
+    SAME(pieces);
+    SAME(cracks_top);
+    SAME(cracks_through);
+    SAME(cracks_half);
+    SAME(cracks_pieces);
+    SAME(n_widths);
+    SAME_ARRAY(x, x->nodes);
+    SAME_ARRAY(y, x->nodes);
+    SAME_ARRAY(fx, x->nodes);
+    SAME_ARRAY(fy, x->nodes);
+    SAME_ARRAY(sfx, x->springs);
+    SAME_ARRAY(sfy, x->springs);
+    SAME_ARRAY(l0, x->springs);
+    SAME_ARRAY(k, x->springs);
+    SAME_ARRAY(broken, x->springs);
+    SAME_ARRAY(history, x->n_breaks);
+    SAME_ARRAY(widths, x->n_widths);
+#undef SAME
+#undef SAME_ARRAY
+    return bad;
+}
+
+/* A restore gives back every field of the run state, not only what decides its future (the
+ * file's header: "everything that affects the future of a run is saved"; docs/stability.md
+ * lists the run scalars; the relaxation record is what cf_step leaves for a caller to read).
+ * White box: a 6 x 2 film saved at T = 20 (after its first breaks) and at its end (done, peeled,
+ * cracked), each restored into a fresh sim; every run scalar and array compared with the saved
+ * sim's, doubles by their bits. */
+static void test_restores_every_field(cft *t)
+{
+    cf_scene s;
+    cft_sim a, b;
+    size_t n;
+    int T, at;
+    cft_film_scene(&s, 6, 2);
+    s.S2 = 0.01;
+    s.fixed_updates = 400;
+    CFT_REQUIRE(t, cft_sim_open(&a, &s) != NULL, "init");
+    for (at = 0; at < 2; at++) {
+        if (at == 0)
+            for (T = 0; T < 20; T++) CFT_REQUIRE(t, cf_step(a.sim) == CF_OK, "step %d", T + 1);
+        else
+            CFT_REQUIRE(t, run_to_end(a.sim) == 0, "run to the end");
+        n = save(t, a.sim, ua);
+        CFT_REQUIRE(t, n > 0 && a.sim->n_breaks > 0 && cft_sim_open(&b, &s) != NULL &&
+                           cf_checkpoint_restore(b.sim, ua, n) == CF_OK,
+                    "save at T = %d with breaks, restore", a.sim->T);
+        CFT_REQUIRE(t, at == 0 || (a.sim->done && a.sim->t_peel && a.sim->t_crack),
+                    "set-up: the run ended (%d) at T = %d with t_crack %d, t_peel %d",
+                    a.sim->done, a.sim->T, a.sim->t_crack, a.sim->t_peel);
+        CFT_CHECK(t, state_differences(a.sim, b.sim) == 0, "T = %d: fields of the run state "
+                  "differ after the restore", a.sim->T);
+        cft_sim_close(&b);
+    }
+    cft_sim_close(&a);
+}
+
 /* The frame of the bytes as src/core/checkpoint.c and docs/stability.md lay it out: "CFCK",
  * CF_CHECKPOINT_VERSION as a u32, the total length as a u64 (all little-endian), and last the
  * FNV-1a 64 of every byte before it (cf_fnv1a64, the public hash), little-endian. Read from a
@@ -972,6 +1052,7 @@ void suite_checkpoint(cft *t)
     cft_run(t, "checkpoint/rejects_bad_break_spring", CFT_QUICK, test_rejects_bad_break_spring);
     cft_run(t, "checkpoint/rejects_long_lists", CFT_QUICK, test_rejects_long_lists);
     cft_run(t, "checkpoint/frame", CFT_QUICK, test_frame);
+    cft_run(t, "checkpoint/restores_every_field", CFT_QUICK, test_restores_every_field);
     cft_run(t, "checkpoint/rejects_other_scene_keys", CFT_QUICK, test_rejects_other_scene_keys);
     cft_run(t, "checkpoint/tripwire", CFT_QUICK, test_tripwire);
     cft_run(t, "checkpoint/error_restored", CFT_QUICK, test_error_restored);
