@@ -527,7 +527,8 @@ static void stop_first_then_done(cft *t, cf_scene *s)
     st = cf_run(w.sim);
     CFT_CHECK(t, st == CF_OK, "stop=first run: %s", cf_status_name(st));
     cf_result_get(w.sim, &r);
-    CFT_CHECK(t, cf_done(w.sim), "not done after cf_run");
+    CFT_CHECK(t, cf_done(w.sim) == 1, "cf_done %d after cf_run, want 1 (clayfilm.h)",
+              cf_done(w.sim));
     CFT_CHECK(t, r.t_crack > 0 || r.t_peel > 0, "stop=first ended with nothing completed");
     T = r.t_crack && r.t_peel ? (r.t_crack < r.t_peel ? r.t_crack : r.t_peel)
                               : (r.t_crack ? r.t_crack : r.t_peel);
@@ -831,6 +832,8 @@ static void test_stop_both_quick(cft *t)
     CFT_REQUIRE(t, ws_open(&w, &s, 0, 0) == CF_OK, "cf_init");
     CFT_REQUIRE(t, cf_run(w.sim) == CF_OK, "cf_run");
     cf_result_get(w.sim, &r);
+    /* clayfilm.h: cf_done is 1 when the run has ended by its stop rule */
+    CFT_CHECK(t, cf_done(w.sim) == 1, "stop=both: cf_done %d, want 1", cf_done(w.sim));
     ws_close(&w);
     CFT_REQUIRE(t, r.t_crack > 0 && r.t_peel > 0 && r.t_crack != r.t_peel,
                 "set-up: t_crack %d, t_peel %d (want both, apart)", r.t_crack, r.t_peel);
@@ -840,6 +843,7 @@ static void test_stop_both_quick(cft *t)
     CFT_REQUIRE(t, ws_open(&w, &s, 0, 0) == CF_OK, "cf_init");
     CFT_REQUIRE(t, cf_run(w.sim) == CF_OK, "cf_run");
     CFT_CHECK(t, w.sim->T > r.steps, "stop=dried ended at T=%d, as stop=both", w.sim->T);
+    CFT_CHECK(t, cf_done(w.sim) == 1, "stop=dried: cf_done %d, want 1", cf_done(w.sim));
     ws_close(&w);
 }
 
