@@ -442,6 +442,10 @@ static void test_dry_saturation(cft *t)
     CFT_CHECK(t, cf_dry_saturation_step(B_PAPER, R_PAPER, 1e-7) == 157,
               "cf_dry_saturation_step(0.05, 1.1, 1e-7) = %d, docs/model.md says 157",
               cf_dry_saturation_step(B_PAPER, R_PAPER, 1e-7));
+    /* the scan starts at n = 0: d_0 - d_min = 1 - 0.5918 = 0.408 is below tol 0.5 already */
+    CFT_CHECK(t, cf_dry_saturation_step(B_PAPER, R_PAPER, 0.5) == 0,
+              "cf_dry_saturation_step(0.05, 1.1, 0.5) = %d, want 0 (d_0 - d_min = 0.408)",
+              cf_dry_saturation_step(B_PAPER, R_PAPER, 0.5));
     for (ir = 0; ir < sizeof rs / sizeof rs[0]; ir++)
         for (ib = 0; ib < sizeof bs / sizeof bs[0]; ib++)
             for (it = 0; it < sizeof tols / sizeof tols[0]; it++) {
