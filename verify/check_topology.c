@@ -564,6 +564,31 @@ static void test_peel_side(cft *t)
     cft_sim_close(&w);
 }
 
+/* Each row-1 node is held by its own adhesion spring (peel_rule = side): a 4 x 1 film cut in
+ * two pieces of 2 nodes by the spring (1, 1); first the right piece's two adhesion springs
+ * broken, then (another film) the left piece's: each time that piece is held by nothing, so
+ * peeled, while the other piece holds. Both pieces are on row 1 (a crack), the one opening is
+ * in the top row (H = 1), one cluster spans the 1 row, and both pieces have 2H = 2 nodes. */
+static void test_peel_side_own_spring(cft *t)
+{
+    cf_scene s;
+    cft_sim w;
+    cf_sim *sim;
+    int side;
+    for (side = 0; side < 2; side++) {
+        cft_film_scene(&s, 4, 1);
+        s.peel_rule = CF_PEEL_SIDE;
+        sim = cft_sim_open(&w, &s);
+        CFT_REQUIRE(t, sim != 0, "no workspace");
+        cut(sim, 1, 1, 1);
+        cft_break_by_hand(sim, cft_v_index(4, 1, side ? 0 : 2, 0));
+        cft_break_by_hand(sim, cft_v_index(4, 1, side ? 1 : 3, 0));
+        check_topo(t, side ? "left piece's adhesion broken" : "right piece's adhesion broken",
+                   sim, ex(2, 1, 1, 0, 1, 1, 1, 1), 0, 0);
+        cft_sim_close(&w);
+    }
+}
+
 /* Two cracks that share no broken spring are two, also where each reaches the right edge: on a
  * 4 x 3 film the horizontal spring (1, 1) broken and the vertical springs (2, 1), (3, 1) above
  * it (a crack up row 1, then along it to the edge), the same in row 3 with (2, 2), (3, 2), and
@@ -672,6 +697,7 @@ void suite_topology(cft *t)
     cft_run(t, "topology/single_row", CFT_QUICK, test_single_row);
     cft_run(t, "topology/outcome_logic", CFT_QUICK, test_outcome);
     cft_run(t, "topology/peel_side", CFT_QUICK, test_peel_side);
+    cft_run(t, "topology/peel_side_own_spring", CFT_QUICK, test_peel_side_own_spring);
     cft_run(t, "topology/widths_follow_nodes", CFT_QUICK, test_widths_after_step);
     cft_run(t, "topology/widths_of_final_state_run", CFT_FULL, test_widths_current);
     cft_run(t, "topology/t_crack_first_timestep", CFT_FULL, test_completion_crack);
