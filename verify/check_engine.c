@@ -11,6 +11,7 @@
  * the paper's dt = 0.005 needs ~7e6 updates per timestep on it (minutes per run), so the whole
  * force-criterion run uses dt = 0.2 (updates scale as 1/dt^2; 2.5e6 updates in all). "tiny"
  * is L = 8, H = 1, which cracks through at T = 7 (7e5 updates): the cheap run for the quick tier. */
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -422,6 +423,28 @@ static void test_validate_ranges(cft *t)
         s.substrate_k = 1e6;
         CFT_CHECK(t, cf_scene_validate(&s, &field, 0) == CF_OK, "substrate_k 1e6 (vth 1e-4, dt "
                   "5e-4): not CF_OK (field '%s')", field);
+        /* vth = DBL_MAX is finite, so slip is on: refused with solver newton (which has none),
+         * and enough for substrate_k > 0 */
+        s.substrate_k = 0.0;
+        s.dt = 0.005;
+        s.vth = DBL_MAX;
+        s.solver = CF_SOLVER_NEWTON;
+        s.criterion = CF_CRIT_FORCE;
+        CFT_CHECK(t, cf_scene_validate(&s, &field, 0) == CF_ERR_RANGE && !strcmp(field, "vth"),
+                  "solver newton, vth DBL_MAX: want CF_ERR_RANGE on vth, got field '%s'", field);
+        s.solver = CF_SOLVER_PAPER;
+        s.criterion = CF_CRIT_STAGNATION;
+        s.substrate_k = 1.0;
+        CFT_CHECK(t, cf_scene_validate(&s, &field, 0) == CF_OK, "substrate_k 1, vth DBL_MAX: not "
+                  "CF_OK (field '%s')", field);
+        s.substrate_k = 0.0;
+        s.slip_ky = 1e6; /* the slip bound 2 + 1e6: dt 0.005 is too large, as with vth 1e-4 */
+        CFT_CHECK(t, cf_scene_validate(&s, &field, 0) == CF_ERR_RANGE && !strcmp(field, "dt"),
+                  "vth DBL_MAX, slip_ky 1e6, dt 0.005: want CF_ERR_RANGE on dt, got field '%s'",
+                  field);
+        s.slip_ky = 1.0;
+        s.vth = 1e-4;
+        s.dt = 5e-4;
         s.substrate_k = nextafter(1e6, HUGE_VAL);
         CFT_CHECK(t, cf_scene_validate(&s, &field, 0) == CF_ERR_RANGE &&
                          !strcmp(field, "substrate_k"),
