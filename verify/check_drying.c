@@ -442,6 +442,15 @@ static void test_dry_saturation(cft *t)
     CFT_CHECK(t, cf_dry_saturation_step(B_PAPER, R_PAPER, 1e-7) == 157,
               "cf_dry_saturation_step(0.05, 1.1, 1e-7) = %d, docs/model.md says 157",
               cf_dry_saturation_step(B_PAPER, R_PAPER, 1e-7));
+    /* "the first n with d_n - d_min < tol" is strict: with tol exactly d_5 - d_min (as the
+     * scan computes it) step 5 does not qualify, and step 6 (d_6 < d_5) does */
+    {
+        const double tol5 = cf_dry_length(B_PAPER, R_PAPER, 5) - cf_dry_min(B_PAPER, R_PAPER);
+        CFT_CHECK(t, cf_dry_length(B_PAPER, R_PAPER, 6) < cf_dry_length(B_PAPER, R_PAPER, 5) &&
+                         cf_dry_saturation_step(B_PAPER, R_PAPER, tol5) == 6,
+                  "tol = d_5 - d_min: saturation step %d, want 6",
+                  cf_dry_saturation_step(B_PAPER, R_PAPER, tol5));
+    }
     /* the scan starts at n = 0: d_0 - d_min = 1 - 0.5918 = 0.408 is below tol 0.5 already */
     CFT_CHECK(t, cf_dry_saturation_step(B_PAPER, R_PAPER, 0.5) == 0,
               "cf_dry_saturation_step(0.05, 1.1, 0.5) = %d, want 0 (d_0 - d_min = 0.408)",
