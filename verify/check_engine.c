@@ -451,6 +451,30 @@ static void test_validate_ranges(cft *t)
                   "substrate_k 1e6 + 1 ulp: want CF_ERR_RANGE on substrate_k, got field '%s'",
                   field);
     }
+    {
+        /* solver flow's bound on h = flow_m dt^2 8 (no slip): < 2 for criterion force alone,
+         * <= 1 with fixed_updates > 0 (clayfilm.h, flow_m); flow_m 7000 gives h = 1.4 */
+        cf_scene s;
+        const char *field = 0, *why = 0;
+        cf_scene_default(&s);
+        s.solver = CF_SOLVER_FLOW;
+        s.criterion = CF_CRIT_FORCE;
+        s.flow_m = 7000;
+        CFT_CHECK(t, cf_scene_validate(&s, &field, 0) == CF_OK, "flow, force, flow_m 7000 (h 1.4): "
+                  "not CF_OK (field '%s')", field);
+        s.fixed_updates = 5;
+        CFT_CHECK(t, cf_scene_validate(&s, &field, 0) == CF_ERR_RANGE && !strcmp(field, "flow_m"),
+                  "flow, force, fixed_updates 5, flow_m 7000 (h 1.4 > 1): want CF_ERR_RANGE on "
+                  "flow_m, got field '%s'", field);
+        /* r <= 1 is out of r's own range, (1, 100]: the message is that range, not the
+         * b / ln r rule (which needs ln r > 0 to mean anything) */
+        cf_scene_default(&s);
+        s.r = 1.0;
+        CFT_CHECK(t, cf_scene_validate(&s, &field, &why) == CF_ERR_RANGE && !strcmp(field, "r") &&
+                         !strcmp(why, "a number in (1, 100]"),
+                  "r = 1: field '%s', range '%s', want r and \"a number in (1, 100]\"", field,
+                  why ? why : "");
+    }
     for (c = 0; c < (int)(sizeof pair_cases / sizeof pair_cases[0]); c++) {
         cf_scene s;
         const char *field = 0, *why = 0;
