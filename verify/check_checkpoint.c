@@ -925,7 +925,7 @@ static void test_rejects_other_scene_keys(cft *t)
 
 /* A break event naming a spring that does not exist is corrupt, however well sealed: the run
  * of rejects_resealed (a 6 x 2 film broken by T = 20) saved, its first event's spring set to -1
- * and to the number of springs, resealed. The events are the 24 bytes each (timestep, spring,
+ * and to the number of springs, resealed; so is a broken flag of 2. The events are the 24 bytes each (timestep, spring,
  * strain, updates) before the crack widths (8 bytes each) and the trailer. */
 static void test_rejects_bad_break_spring(cft *t)
 {
@@ -953,6 +953,12 @@ static void test_rejects_bad_break_spring(cft *t)
         CFT_CHECK(t, restore_into(&s, ub, n) == CF_ERR_CKPT_CORRUPT,
                   "break event with spring %d of %d: not corrupt", c ? springs : -1, springs);
     }
+    /* a broken flag that is neither 0 nor 1 (spring 0's, the first of the springs bytes before
+     * the events) is corrupt too */
+    memcpy(ub, ua, n);
+    ub[n - 8 - 8 * (size_t)widths - 24 * (size_t)breaks - (size_t)springs] = 2;
+    reseal(ub, n);
+    CFT_CHECK(t, restore_into(&s, ub, n) == CF_ERR_CKPT_CORRUPT, "broken flag 2: not corrupt");
     /* the intact bytes resealed are accepted: the edit is refused, not the sealing */
     memcpy(ub, ua, n);
     reseal(ub, n);

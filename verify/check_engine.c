@@ -466,6 +466,15 @@ static void test_validate_ranges(cft *t)
         CFT_CHECK(t, cf_scene_validate(&s, &field, 0) == CF_ERR_RANGE && !strcmp(field, "flow_m"),
                   "flow, force, fixed_updates 5, flow_m 7000 (h 1.4 > 1): want CF_ERR_RANGE on "
                   "flow_m, got field '%s'", field);
+        /* the dt bound carries k (dt^2 k 8 < 2): k = 0.25 allows dt 0.7 (0.98), k = 1 not */
+        cf_scene_default(&s);
+        s.k = 0.25;
+        s.dt = 0.7;
+        CFT_CHECK(t, cf_scene_validate(&s, &field, 0) == CF_OK, "k 0.25, dt 0.7: not CF_OK "
+                  "(field '%s')", field);
+        s.k = 1.0;
+        CFT_CHECK(t, cf_scene_validate(&s, &field, 0) == CF_ERR_RANGE && !strcmp(field, "dt"),
+                  "k 1, dt 0.7: want CF_ERR_RANGE on dt, got field '%s'", field);
         /* r <= 1 is out of r's own range, (1, 100]: the message is that range, not the
          * b / ln r rule (which needs ln r > 0 to mean anything) */
         cf_scene_default(&s);
