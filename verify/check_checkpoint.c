@@ -899,7 +899,7 @@ static const char *other_key(cf_scene *s, int k)
 
 /* A checkpoint restores only into the scene it was saved from: the small film's checkpoint at
  * T = 3 against the same scene with each key changed in turn (each change a valid scene) is
- * CF_ERR_CKPT_SCENE, and against the scene itself CF_OK. */
+ * CF_ERR_CKPT_SCENE, and against the scene itself CF_OK; substrate_k on a sliding film. */
 static void test_rejects_other_scene_keys(cft *t)
 {
     cf_scene s, other;
@@ -921,6 +921,20 @@ static void test_rejects_other_scene_keys(cft *t)
         st = restore_into(&other, ua, n);
         CFT_CHECK(t, st == CF_ERR_CKPT_SCENE, "another %s: %s", key, cf_status_name(st));
     }
+    /* substrate_k, the last key, needs slip on the substrate to be anything but 0: a film
+     * with vth 1e-4 and substrate_k 1, saved at T = 1, against substrate_k 2 */
+    cft_small_film(&s);
+    s.vth = 1e-4;
+    s.substrate_k = 1.0;
+    CFT_REQUIRE(t, cft_sim_open(&w, &s) != NULL && cf_step(w.sim) == CF_OK, "slip film");
+    n = save(t, w.sim, ua);
+    cft_sim_close(&w);
+    other = s;
+    other.substrate_k = 2.0;
+    CFT_CHECK(t, n > 0 && restore_into(&s, ua, n) == CF_OK &&
+                     cf_scene_validate(&other, 0, 0) == CF_OK &&
+                     restore_into(&other, ua, n) == CF_ERR_CKPT_SCENE,
+              "another substrate_k: %s", cf_status_name(restore_into(&other, ua, n)));
 }
 
 /* A break event naming a spring that does not exist is corrupt, however well sealed: the run
