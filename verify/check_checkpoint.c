@@ -475,7 +475,8 @@ static size_t grow_list(size_t n, size_t count_at, uint32_t count, size_t at, si
  * springs, broken by T = 20) saved, then one list made one record longer than its bound, with
  * the records themselves added so that every field reads (zero events, zero widths), length
  * and trailer rewritten: corrupt. The same edit to exactly the bound is accepted (the edit is
- * refused, not the way it was made). */
+ * refused, not the way it was made). And a bad event (spring -1) is corrupt also when it is the
+ * last field read (no widths). */
 static void test_rejects_long_lists(cft *t)
 {
     cf_scene s;
@@ -513,6 +514,19 @@ static void test_rejects_long_lists(cft *t)
         CFT_CHECK(t, restore_into(&s, ub, m) == (c ? CF_OK : CF_ERR_CKPT_CORRUPT),
                   "n_breaks = %u of %d springs, with its events: %s", nb, springs,
                   cf_status_name(restore_into(&s, ub, m)));
+    }
+    /* the widths dropped (n_widths 0) and the last event's spring set to -1: the bad event is
+     * then the last field read, and still corrupt */
+    {
+        size_t i;
+        m = n - 8 * (size_t)widths;
+        memcpy(ub, ua, widths_at);
+        for (i = 0; i < 8; i++) ub[8 + i] = (unsigned char)((uint64_t)m >> (8 * i));
+        put_u32(ub, base + 120, 0);
+        put_u32(ub, widths_at - 24 + 4, 0xffffffffu);
+        reseal(ub, m);
+        CFT_CHECK(t, restore_into(&s, ub, m) == CF_ERR_CKPT_CORRUPT, "no widths, last event's "
+                  "spring -1: %s", cf_status_name(restore_into(&s, ub, m)));
     }
     for (c = 0; c < 2; c++) {
         const uint32_t nw = (uint32_t)L + (uint32_t)(1 - c);
