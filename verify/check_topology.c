@@ -170,6 +170,18 @@ static void test_half_cut(cft *t)
     cut(sim, 4, 4, 4);
     check_topo(t, "cut through row 4 of 4", sim, ex(1, 0, 0, 0, 1, 0, 0, 0), 0, 0);
     cft_sim_close(&w);
+    /* H = 2: two adjacent broken springs of the top row joined by the broken vertical spring
+     * below the node between them, (2, 1)-(2, 2): one cluster, in one row (half of 2 rows, not
+     * through), since a row counts once however many of its springs a cluster holds. Node
+     * (2, 2) is cut off alone: a piece off row 1 (hcracked), too small to count. */
+    sim = film(&w, 6, 2);
+    CFT_REQUIRE(t, sim, "cf_init failed");
+    cut(sim, 1, 2, 2);
+    cut(sim, 2, 2, 2);
+    cft_break_by_hand(sim, cft_v_index(6, 2, 2, 1));
+    check_topo(t, "H=2, two top springs and the vertical between", sim,
+               ex(2, 0, 0, 1, 1, 0, 1, 0), 0, 0);
+    cft_sim_close(&w);
     /* odd H = 3: ceil(3/2) = 2 rows make half */
     sim = film(&w, 10, 3);
     CFT_REQUIRE(t, sim, "cf_init failed");
