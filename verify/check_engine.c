@@ -877,6 +877,35 @@ static void test_quiet_timestep_skips_relaxation(cft *t)
     ws_close(&w);
 }
 
+/* t_crack, t_peel and t_hcrack are the first timesteps at which each condition holds (clayfilm.h
+ * cf_result; docs/model.md, Outcomes), looked at when a spring breaks. A 6 x 2 film with
+ * S1 = S2 = 1e-9 breaks one spring at T = 1: one broken spring neither splits the film, nor
+ * lifts it, nor cuts a piece off row 1, so all three stay 0. The same film with the six
+ * vertical springs between rows 1 and 2 broken by hand before T = 1: its break at T = 1 finds
+ * the top row cut off (a horizontal crack), so t_hcrack = 1 and the others 0. */
+static void test_completion_times_first_break(cft *t)
+{
+    int c, i;
+    for (c = 0; c < 2; c++) {
+        cf_scene s;
+        ws w;
+        cf_result r;
+        cft_film_scene(&s, 6, 2);
+        s.S1 = s.S2 = 1e-9;
+        CFT_REQUIRE(t, ws_open(&w, &s, 0, 0) == CF_OK, "cf_init");
+        if (c)
+            for (i = 0; i < 6; i++) cft_break_by_hand(w.sim, cft_v_index(6, 2, i, 1));
+        CFT_REQUIRE(t, cf_step(w.sim) == CF_OK, "cf_step");
+        cf_result_get(w.sim, &r);
+        CFT_REQUIRE(t, r.breaks == 1, "set-up: %d breaks at T = 1, want 1", r.breaks);
+        CFT_CHECK(t, r.t_crack == 0 && r.t_peel == 0 && r.t_hcrack == (c ? 1 : 0),
+                  "%s: t_crack %d, t_peel %d, t_hcrack %d, want 0, 0, %d",
+                  c ? "top row cut off by hand" : "intact film", r.t_crack, r.t_peel,
+                  r.t_hcrack, c ? 1 : 0);
+        ws_close(&w);
+    }
+}
+
 /* stop = both ends at the later of t_crack and t_peel, not at the first; stop = dried goes on. */
 static void test_stop_both_quick(cft *t)
 {
@@ -1044,6 +1073,8 @@ void suite_engine(cft *t)
     cft_run(t, "engine/break_relax_failure_sticks", CFT_QUICK, test_break_relax_fails);
     cft_run(t, "engine/quiet_timestep_skips_relaxation", CFT_QUICK,
             test_quiet_timestep_skips_relaxation);
+    cft_run(t, "engine/completion_times_first_break", CFT_QUICK,
+            test_completion_times_first_break);
     cft_run(t, "engine/stop_first_L12H3_then_done", CFT_FULL, test_done_and_stop_first_small);
     cft_run(t, "engine/run_L12H3_stagnation_twice", CFT_FULL, test_run_stagnation);
     cft_run(t, "engine/run_L12H3_force_dt0.2", CFT_FULL, test_run_force);
