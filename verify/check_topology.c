@@ -691,6 +691,32 @@ static void test_row_ends_apart(cft *t)
     cft_sim_close(&w);
 }
 
+/* The classification reads only what the core wrote: the same cut in a workspace first filled
+ * with 0x00 and with 0xa5 bytes classifies alike (clayfilm.h, DETERMINISM: every result is a
+ * function of the scene alone). A 6 x 2 film, whose (L + 1)(H + 1) = 21 dual vertices leave
+ * padding after the scratch arrays, cut straight through at columns 1 and 3: three pieces of
+ * 4 nodes (2H), two cracks through both rows, two top openings. */
+static void test_workspace_bytes_ignored(cft *t)
+{
+    cf_scene s;
+    size_t need = 0;
+    int fill;
+    cft_film_scene(&s, 6, 2);
+    CFT_REQUIRE(t, cf_workspace_bytes(&s, &need) == CF_OK, "workspace size");
+    for (fill = 0; fill < 2; fill++) {
+        unsigned char *mem = malloc(need);
+        cf_sim *sim = NULL;
+        CFT_REQUIRE(t, mem != NULL, "malloc");
+        memset(mem, fill ? 0xa5 : 0x00, need);
+        CFT_REQUIRE(t, cf_init(&s, mem, need, &sim) == CF_OK, "cf_init");
+        cut(sim, 1, 1, 2);
+        cut(sim, 3, 1, 2);
+        check_topo(t, fill ? "cuts at 1 and 3, workspace of 0xa5" : "cuts at 1 and 3, workspace "
+                   "of 0x00", sim, ex(3, 1, 0, 0, 2, 2, 2, 2), 0, 0);
+        free(mem);
+    }
+}
+
 void suite_topology(cft *t)
 {
     cft_run(t, "topology/intact", CFT_QUICK, test_intact);
@@ -703,6 +729,7 @@ void suite_topology(cft *t)
     cft_run(t, "topology/edge_joins_nothing", CFT_QUICK, test_edge_joins_nothing);
     cft_run(t, "topology/row_ends_apart", CFT_QUICK, test_row_ends_apart);
     cft_run(t, "topology/edge_column", CFT_QUICK, test_edge_column);
+    cft_run(t, "topology/workspace_bytes_ignored", CFT_QUICK, test_workspace_bytes_ignored);
     cft_run(t, "topology/peeled", CFT_QUICK, test_peeled);
     cft_run(t, "topology/horizontal_crack", CFT_QUICK, test_horizontal_crack);
     cft_run(t, "topology/small_pieces", CFT_QUICK, test_small_piece);
