@@ -580,7 +580,9 @@ static void test_peel_side(cft *t)
  * two pieces of 2 nodes by the spring (1, 1); first the right piece's two adhesion springs
  * broken, then (another film) the left piece's: each time that piece is held by nothing, so
  * peeled, while the other piece holds. Both pieces are on row 1 (a crack), the one opening is
- * in the top row (H = 1), one cluster spans the 1 row, and both pieces have 2H = 2 nodes. */
+ * in the top row (H = 1), one cluster spans the 1 row, and both pieces have 2H = 2 nodes. And
+ * a 6 x 2 film classified once before its left piece lifts: what the first classification
+ * left in the scratch arrays does not count. */
 static void test_peel_side_own_spring(cft *t)
 {
     cf_scene s;
@@ -599,6 +601,18 @@ static void test_peel_side_own_spring(cft *t)
                    sim, ex(2, 1, 1, 0, 1, 1, 1, 1), 0, 0);
         cft_sim_close(&w);
     }
+    /* the same after an earlier classification of the same sim: 6 x 2 cut at column 2 and
+     * classified, then the left piece's three adhesion springs broken: the left piece lifts */
+    cft_film_scene(&s, 6, 2);
+    s.peel_rule = CF_PEEL_SIDE;
+    sim = cft_sim_open(&w, &s);
+    CFT_REQUIRE(t, sim != 0, "no workspace");
+    cut(sim, 2, 1, 2);
+    check_topo(t, "6 x 2 cut at 2", sim, ex(2, 1, 0, 0, 1, 1, 1, 1), 0, 0);
+    for (side = 0; side < 3; side++) cft_break_by_hand(sim, cft_v_index(6, 2, side, 0));
+    check_topo(t, "6 x 2 cut at 2, left piece's adhesion broken", sim, ex(2, 1, 1, 0, 1, 1, 1, 1),
+               0, 0);
+    cft_sim_close(&w);
 }
 
 /* Two cracks that share no broken spring are two, also where each reaches the right edge: on a
