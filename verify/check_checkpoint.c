@@ -425,7 +425,8 @@ static void test_restores_every_field(cft *t)
 /* The frame of the bytes as src/core/checkpoint.c and docs/stability.md lay it out: "CFCK",
  * CF_CHECKPOINT_VERSION as a u32, the total length as a u64 (all little-endian), and last the
  * FNV-1a 64 of every byte before it (cf_fnv1a64, the public hash), little-endian. Read from a
- * save of a 6 x 2 film after 3 timesteps, byte by byte. A length field one off is corrupt. */
+ * save of a 6 x 2 film after 3 timesteps, byte by byte. A length field one off (or off in
+ * its top byte) is corrupt. */
 static void test_frame(cft *t)
 {
     cf_scene s;
@@ -452,10 +453,10 @@ static void test_frame(cft *t)
     CFT_CHECK(t, sum == cf_fnv1a64(CF_FNV1A64_INIT, ua, n - 8), "trailer %016llx is not the "
               "FNV-1a 64 of the %lu bytes before it", (unsigned long long)sum,
               (unsigned long)(n - 8));
-    /* the length field must say the length: one more or one less, resealed, is corrupt though
-     * every field still reads */
-    for (i = 0; i < 2; i++) {
-        const uint64_t wrong = (uint64_t)n + (i ? 1u : (uint64_t)-1);
+    /* the length field must say the length: one more, one less, or 2^56 more (all 8 bytes
+     * count), resealed, is corrupt though every field still reads */
+    for (i = 0; i < 3; i++) {
+        const uint64_t wrong = (uint64_t)n + (i == 2 ? (uint64_t)1 << 56 : i ? 1u : (uint64_t)-1);
         size_t b;
         memcpy(ub, ua, n);
         for (b = 0; b < 8; b++) ub[8 + b] = (unsigned char)(wrong >> (8 * b));

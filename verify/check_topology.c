@@ -601,6 +601,14 @@ static void test_peel_side_own_spring(cft *t)
                    sim, ex(2, 1, 1, 0, 1, 1, 1, 1), 0, 0);
         cft_sim_close(&w);
     }
+    /* peel_rule = all: the leftmost adhesion spring alone still holds the film */
+    cft_film_scene(&s, 4, 1);
+    sim = cft_sim_open(&w, &s);
+    CFT_REQUIRE(t, sim != 0, "no workspace");
+    for (side = 1; side < 4; side++) cft_break_by_hand(sim, cft_v_index(4, 1, side, 0));
+    check_topo(t, "all but the leftmost adhesion spring broken", sim, ex(1, 0, 0, 0, 0, 0, 0, 0),
+               0, 0);
+    cft_sim_close(&w);
     /* the same after an earlier classification of the same sim: 6 x 2 cut at column 2 and
      * classified, then the left piece's three adhesion springs broken: the left piece lifts */
     cft_film_scene(&s, 6, 2);
