@@ -342,6 +342,214 @@ static void test_rejects_resealed(cft *t)
     }
 }
 
+/* The run-state fields of two sims that differ, each named on stdout (doubles by their bits). */
+static int state_differences(const cf_sim *x, const cf_sim *y)
+{
+    int bad = 0;
+#define SAME(f) (memcmp(&x->f, &y->f, sizeof x->f) ? (printf("    %s differs\n", #f), bad++) : 0)
+#define SAME_ARRAY(p, count) \
+    (memcmp(x->p, y->p, (size_t)(count) * sizeof *x->p) ? (printf("    %s differs\n", #p), bad++) : 0)
+    SAME(T);
+    SAME(updates);
+    SAME(n_breaks);
+    SAME(t_crack);
+    SAME(t_peel);
+    SAME(t_hcrack);
+    SAME(done);
+    SAME(error);
+    SAME(dirty);
+    SAME(d_min);
+    SAME(layer_step_sat);
+    SAME(last_relax.updates);
+    SAME(last_relax.fmax_first);
+    SAME(last_relax.fmax_prev);
+    SAME(last_relax.fmax_last);
+    SAME(fmax);
+    SAME(pieces);
+    SAME(cracks_top);
+    SAME(cracks_through);
+    SAME(cracks_half);
+    SAME(cracks_pieces);
+    SAME(n_widths);
+    SAME_ARRAY(x, x->nodes);
+    SAME_ARRAY(y, x->nodes);
+    SAME_ARRAY(fx, x->nodes);
+    SAME_ARRAY(fy, x->nodes);
+    SAME_ARRAY(sfx, x->springs);
+    SAME_ARRAY(sfy, x->springs);
+    SAME_ARRAY(l0, x->springs);
+    SAME_ARRAY(k, x->springs);
+    SAME_ARRAY(broken, x->springs);
+    SAME_ARRAY(history, x->n_breaks);
+    SAME_ARRAY(widths, x->n_widths);
+#undef SAME
+#undef SAME_ARRAY
+    return bad;
+}
+
+/* A restore gives back every field of the run state, not only what decides its future (the
+ * file's header: "everything that affects the future of a run is saved"; docs/stability.md
+ * lists the run scalars; the relaxation record is what cf_step leaves for a caller to read).
+ * White box: a 6 x 2 film saved at T = 20 (after its first breaks) and at its end (done, peeled,
+ * cracked), each restored into a fresh sim; every run scalar and array compared with the saved
+ * sim's, doubles by their bits. */
+static void test_restores_every_field(cft *t)
+{
+    cf_scene s;
+    cft_sim a, b;
+    size_t n;
+    int T, at;
+    cft_film_scene(&s, 6, 2);
+    s.S2 = 0.01;
+    s.fixed_updates = 400;
+    CFT_REQUIRE(t, cft_sim_open(&a, &s) != NULL, "init");
+    for (at = 0; at < 2; at++) {
+        if (at == 0)
+            for (T = 0; T < 20; T++) CFT_REQUIRE(t, cf_step(a.sim) == CF_OK, "step %d", T + 1);
+        else
+            CFT_REQUIRE(t, run_to_end(a.sim) == 0, "run to the end");
+        n = save(t, a.sim, ua);
+        CFT_REQUIRE(t, n > 0 && a.sim->n_breaks > 0 && cft_sim_open(&b, &s) != NULL &&
+                           cf_checkpoint_restore(b.sim, ua, n) == CF_OK,
+                    "save at T = %d with breaks, restore", a.sim->T);
+        CFT_REQUIRE(t, at == 0 || (a.sim->done && a.sim->t_peel && a.sim->t_crack),
+                    "set-up: the run ended (%d) at T = %d with t_crack %d, t_peel %d",
+                    a.sim->done, a.sim->T, a.sim->t_crack, a.sim->t_peel);
+        CFT_CHECK(t, state_differences(a.sim, b.sim) == 0, "T = %d: fields of the run state "
+                  "differ after the restore", a.sim->T);
+        cft_sim_close(&b);
+    }
+    cft_sim_close(&a);
+}
+
+/* The frame of the bytes as src/core/checkpoint.c and docs/stability.md lay it out: "CFCK",
+ * CF_CHECKPOINT_VERSION as a u32, the total length as a u64 (all little-endian), and last the
+ * FNV-1a 64 of every byte before it (cf_fnv1a64, the public hash), little-endian. Read from a
+ * save of a 6 x 2 film after 3 timesteps, byte by byte. A length field one off (or off in
+ * its top byte) is corrupt. */
+static void test_frame(cft *t)
+{
+    cf_scene s;
+    cft_sim w;
+    size_t n, i;
+    uint64_t len = 0, sum = 0, version = 0;
+    int T;
+    cft_film_scene(&s, 6, 2);
+    s.fixed_updates = 50;
+    CFT_REQUIRE(t, cft_sim_open(&w, &s) != NULL, "init");
+    for (T = 0; T < 3; T++) CFT_REQUIRE(t, cf_step(w.sim) == CF_OK, "step %d", T + 1);
+    n = save(t, w.sim, ua);
+    cft_sim_close(&w);
+    CFT_REQUIRE(t, n > 24, "save");
+    for (i = 0; i < 4; i++) version |= (uint64_t)ua[4 + i] << (8 * i);
+    for (i = 0; i < 8; i++) len |= (uint64_t)ua[8 + i] << (8 * i);
+    for (i = 0; i < 8; i++) sum |= (uint64_t)ua[n - 8 + i] << (8 * i);
+    CFT_CHECK(t, !memcmp(ua, "CFCK", 4), "magic %02x %02x %02x %02x, want \"CFCK\"", ua[0], ua[1],
+              ua[2], ua[3]);
+    CFT_CHECK(t, version == CF_CHECKPOINT_VERSION, "version %llu, want %d",
+              (unsigned long long)version, CF_CHECKPOINT_VERSION);
+    CFT_CHECK(t, len == (uint64_t)n, "length field %llu, %lu bytes written",
+              (unsigned long long)len, (unsigned long)n);
+    CFT_CHECK(t, sum == cf_fnv1a64(CF_FNV1A64_INIT, ua, n - 8), "trailer %016llx is not the "
+              "FNV-1a 64 of the %lu bytes before it", (unsigned long long)sum,
+              (unsigned long)(n - 8));
+    /* the length field must say the length: one more, one less, or 2^56 more (all 8 bytes
+     * count), resealed, is corrupt though every field still reads */
+    for (i = 0; i < 3; i++) {
+        const uint64_t wrong = (uint64_t)n + (i == 2 ? (uint64_t)1 << 56 : i ? 1u : (uint64_t)-1);
+        size_t b;
+        memcpy(ub, ua, n);
+        for (b = 0; b < 8; b++) ub[8 + b] = (unsigned char)(wrong >> (8 * b));
+        reseal(ub, n);
+        CFT_CHECK(t, restore_into(&s, ub, n) == CF_ERR_CKPT_CORRUPT, "length field %llu for %lu "
+                  "bytes: %s", (unsigned long long)wrong, (unsigned long)n,
+                  cf_status_name(restore_into(&s, ub, n)));
+    }
+}
+
+/* ub = ua (n bytes) with `extra` bytes of zeros inserted at `at` (extra records of a list),
+ * the u32 at `count_at` set to `count`, the length field and the trailer rewritten; returns
+ * the new length. A zero break event is timestep 0, spring 0, strain 0, updates 0. */
+static size_t grow_list(size_t n, size_t count_at, uint32_t count, size_t at, size_t extra)
+{
+    size_t i, m = n + extra;
+    memcpy(ub, ua, at);
+    memset(ub + at, 0, extra);
+    memcpy(ub + at + extra, ua + at, n - 8 - at);
+    for (i = 0; i < 8; i++) ub[8 + i] = (unsigned char)((uint64_t)m >> (8 * i));
+    put_u32(ub, count_at, count);
+    reseal(ub, m);
+    return m;
+}
+
+/* The two lists of a checkpoint are bounded each on its own, however well the bytes hold
+ * together: n_breaks at most the number of springs (each breaks once), n_widths at most L (the
+ * top row's openings; clayfilm.h, cf_crack_widths). The run of rejects_resealed (6 x 2, 22
+ * springs, broken by T = 20) saved, then one list made one record longer than its bound, with
+ * the records themselves added so that every field reads (zero events, zero widths), length
+ * and trailer rewritten: corrupt. The same edit to exactly the bound is accepted (the edit is
+ * refused, not the way it was made). And a bad event (spring -1) is corrupt also when it is the
+ * last field read (no widths). */
+static void test_rejects_long_lists(cft *t)
+{
+    cf_scene s;
+    cft_sim w;
+    size_t n, m, base = 0, widths_at;
+    int springs, widths, breaks, L, c, T;
+    cft_film_scene(&s, 6, 2);
+    s.S2 = 0.01;
+    s.fixed_updates = 400;
+    CFT_REQUIRE(t, cft_sim_open(&w, &s) != NULL, "init");
+    for (T = 0; T < 20; T++) CFT_REQUIRE(t, cf_step(w.sim) == CF_OK, "step %d", T + 1);
+    springs = w.sim->springs;
+    widths = w.sim->n_widths;
+    breaks = w.sim->n_breaks;
+    L = w.sim->L;
+    n = save(t, w.sim, ua);
+    cft_sim_close(&w);
+    CFT_REQUIRE(t, n > 0 && breaks > 0 && breaks < springs && widths < L, "set-up: %d breaks, "
+                "%d widths", breaks, widths);
+    {
+        unsigned char key[12];
+        const uint32_t v[3] = {(uint32_t)s.L, (uint32_t)s.H, 20u};
+        size_t i;
+        for (i = 0; i < 12; i++) key[i] = (unsigned char)(v[i / 4] >> (8 * (i % 4)));
+        for (m = 16; m + 12 <= n && !base; m++)
+            if (!memcmp(ua + m, key, 12)) base = m;
+    }
+    CFT_REQUIRE(t, base > 0, "L, H, T not found in the checkpoint");
+    /* the scalars: L, H, T, updates (8 bytes), n_breaks at 20; n_widths at 120 (rejects_resealed);
+     * the events (24 bytes each) end where the widths (8 bytes each) begin, before the trailer */
+    widths_at = n - 8 - 8 * (size_t)widths;
+    for (c = 0; c < 2; c++) {
+        const uint32_t nb = (uint32_t)springs + (uint32_t)(1 - c);
+        m = grow_list(n, base + 20, nb, widths_at, 24 * (nb - (uint32_t)breaks));
+        CFT_CHECK(t, restore_into(&s, ub, m) == (c ? CF_OK : CF_ERR_CKPT_CORRUPT),
+                  "n_breaks = %u of %d springs, with its events: %s", nb, springs,
+                  cf_status_name(restore_into(&s, ub, m)));
+    }
+    /* the widths dropped (n_widths 0) and the last event's spring set to -1: the bad event is
+     * then the last field read, and still corrupt */
+    {
+        size_t i;
+        m = n - 8 * (size_t)widths;
+        memcpy(ub, ua, widths_at);
+        for (i = 0; i < 8; i++) ub[8 + i] = (unsigned char)((uint64_t)m >> (8 * i));
+        put_u32(ub, base + 120, 0);
+        put_u32(ub, widths_at - 24 + 4, 0xffffffffu);
+        reseal(ub, m);
+        CFT_CHECK(t, restore_into(&s, ub, m) == CF_ERR_CKPT_CORRUPT, "no widths, last event's "
+                  "spring -1: %s", cf_status_name(restore_into(&s, ub, m)));
+    }
+    for (c = 0; c < 2; c++) {
+        const uint32_t nw = (uint32_t)L + (uint32_t)(1 - c);
+        m = grow_list(n, base + 120, nw, n - 8, 8 * (nw - (uint32_t)widths));
+        CFT_CHECK(t, restore_into(&s, ub, m) == (c ? CF_OK : CF_ERR_CKPT_CORRUPT),
+                  "n_widths = %u with L = %d, with its widths: %s", nw, L,
+                  cf_status_name(restore_into(&s, ub, m)));
+    }
+}
+
 /* A field added to cf_scene or struct cf_sim must reach src/core/checkpoint.c: trip when the
  * sizes recorded with the current field lists change (LP64 x86-64/aarch64 only). */
 static void test_tripwire(cft *t)
@@ -718,7 +926,7 @@ static const char *other_key(cf_scene *s, int k)
 
 /* A checkpoint restores only into the scene it was saved from: the small film's checkpoint at
  * T = 3 against the same scene with each key changed in turn (each change a valid scene) is
- * CF_ERR_CKPT_SCENE, and against the scene itself CF_OK. */
+ * CF_ERR_CKPT_SCENE, and against the scene itself CF_OK; substrate_k on a sliding film. */
 static void test_rejects_other_scene_keys(cft *t)
 {
     cf_scene s, other;
@@ -740,11 +948,25 @@ static void test_rejects_other_scene_keys(cft *t)
         st = restore_into(&other, ua, n);
         CFT_CHECK(t, st == CF_ERR_CKPT_SCENE, "another %s: %s", key, cf_status_name(st));
     }
+    /* substrate_k, the last key, needs slip on the substrate to be anything but 0: a film
+     * with vth 1e-4 and substrate_k 1, saved at T = 1, against substrate_k 2 */
+    cft_small_film(&s);
+    s.vth = 1e-4;
+    s.substrate_k = 1.0;
+    CFT_REQUIRE(t, cft_sim_open(&w, &s) != NULL && cf_step(w.sim) == CF_OK, "slip film");
+    n = save(t, w.sim, ua);
+    cft_sim_close(&w);
+    other = s;
+    other.substrate_k = 2.0;
+    CFT_CHECK(t, n > 0 && restore_into(&s, ua, n) == CF_OK &&
+                     cf_scene_validate(&other, 0, 0) == CF_OK &&
+                     restore_into(&other, ua, n) == CF_ERR_CKPT_SCENE,
+              "another substrate_k: %s", cf_status_name(restore_into(&other, ua, n)));
 }
 
 /* A break event naming a spring that does not exist is corrupt, however well sealed: the run
  * of rejects_resealed (a 6 x 2 film broken by T = 20) saved, its first event's spring set to -1
- * and to the number of springs, resealed. The events are the 24 bytes each (timestep, spring,
+ * and to the number of springs, resealed; so is a broken flag of 2. The events are the 24 bytes each (timestep, spring,
  * strain, updates) before the crack widths (8 bytes each) and the trailer. */
 static void test_rejects_bad_break_spring(cft *t)
 {
@@ -772,6 +994,12 @@ static void test_rejects_bad_break_spring(cft *t)
         CFT_CHECK(t, restore_into(&s, ub, n) == CF_ERR_CKPT_CORRUPT,
                   "break event with spring %d of %d: not corrupt", c ? springs : -1, springs);
     }
+    /* a broken flag that is neither 0 nor 1 (spring 0's, the first of the springs bytes before
+     * the events) is corrupt too */
+    memcpy(ub, ua, n);
+    ub[n - 8 - 8 * (size_t)widths - 24 * (size_t)breaks - (size_t)springs] = 2;
+    reseal(ub, n);
+    CFT_CHECK(t, restore_into(&s, ub, n) == CF_ERR_CKPT_CORRUPT, "broken flag 2: not corrupt");
     /* the intact bytes resealed are accepted: the edit is refused, not the sealing */
     memcpy(ub, ua, n);
     reseal(ub, n);
@@ -869,6 +1097,9 @@ void suite_checkpoint(cft *t)
     cft_run(t, "checkpoint/rejects", CFT_QUICK, test_rejects);
     cft_run(t, "checkpoint/rejects_resealed", CFT_QUICK, test_rejects_resealed);
     cft_run(t, "checkpoint/rejects_bad_break_spring", CFT_QUICK, test_rejects_bad_break_spring);
+    cft_run(t, "checkpoint/rejects_long_lists", CFT_QUICK, test_rejects_long_lists);
+    cft_run(t, "checkpoint/frame", CFT_QUICK, test_frame);
+    cft_run(t, "checkpoint/restores_every_field", CFT_QUICK, test_restores_every_field);
     cft_run(t, "checkpoint/rejects_other_scene_keys", CFT_QUICK, test_rejects_other_scene_keys);
     cft_run(t, "checkpoint/tripwire", CFT_QUICK, test_tripwire);
     cft_run(t, "checkpoint/error_restored", CFT_QUICK, test_error_restored);

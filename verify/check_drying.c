@@ -222,6 +222,86 @@ static void test_exp_log_special(cft *t)
                   log(near_pow2[i]));
 }
 
+/* cf_exp's underflow edge: the double x0 = -745.13321910194110842 is the first argument at
+ * which cf_exp stops returning 0 (clayfilm.h: "0 below -745.1332"). It lies 9.9e-14 above
+ * -1075 ln 2 = -745.13321910194120762 (bc -l: x0 = -6554261109157969 / 2^43), so e^x0 is
+ * 2^-1075 (1 + 9.9e-14), just above half the smallest subnormal 2^-1074: rounded to nearest
+ * it is 2^-1074, not 0. One double lower (x0 - 1.1e-13) is below -1075 ln 2, where e^x is
+ * under half of 2^-1074 and the answer is 0. */
+static void test_exp_underflow_edge(cft *t)
+{
+    const double x0 = -745.13321910194110842, tiny = from_bits(1); /* 2^-1074 */
+    CFT_CHECK(t, cf_exp(x0) == tiny, "cf_exp(%.17g) = %a, want 2^-1074 (e^x0 is just above "
+              "2^-1075)", x0, cf_exp(x0));
+    CFT_CHECK(t, cf_exp(nextafter(x0, -HUGE_VAL)) == 0.0, "cf_exp(%.17g) = %a, want 0",
+              nextafter(x0, -HUGE_VAL), cf_exp(nextafter(x0, -HUGE_VAL)));
+}
+
+/* detmath.c is fdlibm's e_log.c, so cf_log gives fdlibm's bits, not only an answer within
+ * 1 ulp. Check them beside fdlibm's two special branches, where the paths round differently
+ * (each within 1 ulp), with x given by its top 20 mantissa bits hx:
+ *  - the short series, taken for hx = 0x00000, 0xfffff, 0xffffe (|f| < 2^-20 around 1):
+ *    x = 1 + 9 2^-25 and 1 + 2669 2^-32 (hx 0x00000, in it), x = 1 - 4413 2^-32 and
+ *    1 - 5030 2^-32 (hx 0xffffd, just outside: the full polynomial), x = 1 + 5343 2^-32
+ *    (hx 0x00001, outside), 1 - 1863 2^-31 (hx 0xffffe, in) and 1 - 15 2^-25 (hx 0xfffff, in);
+ *  - the half-square form, taken for hx in [0x6147a, 0x6b851] (mantissa 1.38..1.42, near
+ *    sqrt 2): x = 1.380859375 = 707/512 and 1.3974609375 = 5724/4096 (k = 0),
+ *    0.705078125 = 361/512 and 0.6907958984375 = 5659/8192 (mantissas 1.41 and 1.38 with
+ *    k = -1); and at the ends of the range, hx = 0x61479 (out), 0x6147a (in), 0x6b851 (in),
+ *    0x6b852 (out): x = 1 + 0x614796 2^-24, 1 + 0x6147a04 2^-28, 1 + 0x6b85102 2^-28,
+ *    1 + 0x6b8520b 2^-28;
+ *  - the choice between x and x / 2, made at hx = 0x6a09c (x > 1.41421 keeps x / 2):
+ *    x = 1 + 0x6a09b78 2^-28 (hx 0x6a09b, kept) and 1 + 0x6a09c02 2^-28 (hx 0x6a09c, halved).
+ * The expected bits are fdlibm's, computed by two ports of it that share no code with ours:
+ * Java's StrictMath.log (specified to be fdlibm) and V8's Math.log (node), which agree on all
+ * seventeen. */
+static void test_log_fdlibm_bits(cft *t)
+{
+    static const double x[17] = {0x1.0000048p+0, 0x1.00000a6dp+0, 0x1.ffffdd86p-1,
+                                 0x1.ffffd8b4p-1, 0x1.618p+0,     0x1.65cp+0,
+                                 0x1.69p-1,       0x1.61bp-1,     0x1.614796p+0,
+                                 0x1.6147a04p+0,  0x1.6b85102p+0, 0x1.6b8520bp+0,
+                                 0x1.000014dfp+0, 0x1.ffffe2e4p-1, 0x1.fffff1p-1,
+                                 0x1.6a09b78p+0,  0x1.6a09c02p+0};
+    static const double fdlibm[17] = {0x1.1ffffd780007ap-22, 0x1.4d9ff934d99f4p-21,
+                                      -0x1.13d0094944b2cp-20, -0x1.3a600c107dbe1p-20,
+                                      0x1.4a7373cecf998p-2,   0x1.56b0515a18324p-2,
+                                      -0x1.65d558d4ce00ap-2,  -0x1.7ac9ea46b071ep-2,
+                                      0x1.49cffbf1fbaaep-2,   0x1.49d019a7c951dp-2,
+                                      0x1.67126f31efc78p-2,   0x1.67129dd99a0ep-2,
+                                      0x1.4deff2632eb56p-20,  -0x1.d1c00d3d6cc07p-21,
+                                      -0x1.e000070800232p-22, 0x1.62e3ab43fcf6ep-2,
+                                      0x1.62e3c3a92a9c1p-2};
+    int i;
+    for (i = 0; i < 17; i++)
+        CFT_CHECK(t, cf_log(x[i]) == fdlibm[i], "cf_log(%a) = %a, fdlibm gives %a", x[i],
+                  cf_log(x[i]), fdlibm[i]);
+}
+
+/* cf_exp is fdlibm's e_exp.c, so it gives fdlibm's bits too. Points beside its branches:
+ *  - |x| < 3.7252902984e-9 (just under 2^-28) returns 1 + x, which is not always what the full
+ *    reduction gives there: x = -0x1.f2747681d9311p-29 and 0x1.cd07baf39545dp-29 (-3.6e-9 and
+ *    3.4e-9, where the two differ by 1 ulp);
+ *  - the overflow threshold 709.782712893383973096 itself, 2.4e-14 below ln(DBL_MAX) =
+ *    709.782712893383996732 (bc -l: l(2) * 1024 + l(1 - 2^-53)), so e^x is finite:
+ *    0x1.fffffffffff2ap+1023;
+ *  - the exponent add of the normal path at k = 14, 144, 1010 and -29 (x = 10, 100, 700, -20).
+ * The expected bits are Java's StrictMath.exp (specified to be fdlibm); V8's Math.exp agrees
+ * on all seven. */
+static void test_exp_fdlibm_bits(cft *t)
+{
+    static const double x[7] = {-0x1.f2747681d9311p-29, 0x1.cd07baf39545dp-29,
+                                709.782712893383973096, 10.0, 100.0, 700.0, -20.0};
+    static const double fdlibm[7] = {0x1.ffffffe0d8b89p-1,   0x1.0000000e683ddp+0,
+                                     0x1.fffffffffff2ap+1023, 0x1.5829dcf95056p+14,
+                                     0x1.3494a9b171bf5p+144, 0x1.d945df4f8ec8ep+1009,
+                                     0x1.1b48655f37267p-29};
+    int i;
+    for (i = 0; i < 7; i++)
+        CFT_CHECK(t, cf_exp(x[i]) == fdlibm[i], "cf_exp(%a) = %a, fdlibm gives %a", x[i],
+                  cf_exp(x[i]), fdlibm[i]);
+}
+
 /* The exact arguments of the drying law, n = 0..400, with the core's own evaluation order:
  * ln r, then exp(-n ln r), then exp((b (p - 1)) / ln r). */
 static void test_exp_log_drying_arguments(cft *t)
@@ -362,6 +442,19 @@ static void test_dry_saturation(cft *t)
     CFT_CHECK(t, cf_dry_saturation_step(B_PAPER, R_PAPER, 1e-7) == 157,
               "cf_dry_saturation_step(0.05, 1.1, 1e-7) = %d, docs/model.md says 157",
               cf_dry_saturation_step(B_PAPER, R_PAPER, 1e-7));
+    /* "the first n with d_n - d_min < tol" is strict: with tol exactly d_5 - d_min (as the
+     * scan computes it) step 5 does not qualify, and step 6 (d_6 < d_5) does */
+    {
+        const double tol5 = cf_dry_length(B_PAPER, R_PAPER, 5) - cf_dry_min(B_PAPER, R_PAPER);
+        CFT_CHECK(t, cf_dry_length(B_PAPER, R_PAPER, 6) < cf_dry_length(B_PAPER, R_PAPER, 5) &&
+                         cf_dry_saturation_step(B_PAPER, R_PAPER, tol5) == 6,
+                  "tol = d_5 - d_min: saturation step %d, want 6",
+                  cf_dry_saturation_step(B_PAPER, R_PAPER, tol5));
+    }
+    /* the scan starts at n = 0: d_0 - d_min = 1 - 0.5918 = 0.408 is below tol 0.5 already */
+    CFT_CHECK(t, cf_dry_saturation_step(B_PAPER, R_PAPER, 0.5) == 0,
+              "cf_dry_saturation_step(0.05, 1.1, 0.5) = %d, want 0 (d_0 - d_min = 0.408)",
+              cf_dry_saturation_step(B_PAPER, R_PAPER, 0.5));
     for (ir = 0; ir < sizeof rs / sizeof rs[0]; ir++)
         for (ib = 0; ib < sizeof bs / sizeof bs[0]; ib++)
             for (it = 0; it < sizeof tols / sizeof tols[0]; it++) {
@@ -575,6 +668,21 @@ static void test_saturation_step_cap(cft *t)
               "cap 10^7", n);
 }
 
+/* The cap of cf_dry_saturation_step (clayfilm.h: "at most 10^7"), quick: with r = 1 the law is
+ * 0 / 0 = NaN for every n >= 1 and d_min = e^(-b / 0) = e^-inf = 0, so d_0 - d_min = 1 is not
+ * below tol < 1 and no NaN compares below it: the scan runs to the cap and returns exactly
+ * 10^7. Each NaN evaluation is cheap (cf_exp returns NaN at once), 0.15 s in all. d_0 is 1
+ * there too. */
+static void test_saturation_cap_nan_law(cft *t)
+{
+    const int n = cf_dry_saturation_step(0.05, 1.0, 1e-7);
+    /* d_0 = 1 by definition (clayfilm.h), not by the formula: also where the law has no value */
+    CFT_CHECK(t, cf_dry_length(0.05, 1.0, 0) == 1.0, "d_0 with r = 1 is %g, want 1",
+              cf_dry_length(0.05, 1.0, 0));
+    CFT_CHECK(t, n == 10000000, "cf_dry_saturation_step(0.05, 1, 1e-7) = %d, want the cap 10^7",
+              n);
+}
+
 void suite_drying(cft *t)
 {
     cft_run(t, "drying/exp_drying_range_1ulp", CFT_QUICK, test_exp_drying_range);
@@ -589,6 +697,10 @@ void suite_drying(cft *t)
     cft_run(t, "drying/front_schedule", CFT_QUICK, test_front_schedule);
     cft_run(t, "drying/front_with_adhesion", CFT_QUICK, test_front_with_adhesion);
     cft_run(t, "drying/exp_log_special_values", CFT_QUICK, test_exp_log_special);
+    cft_run(t, "drying/exp_underflow_edge", CFT_QUICK, test_exp_underflow_edge);
+    cft_run(t, "drying/log_fdlibm_bits", CFT_QUICK, test_log_fdlibm_bits);
+    cft_run(t, "drying/exp_fdlibm_bits", CFT_QUICK, test_exp_fdlibm_bits);
+    cft_run(t, "drying/saturation_cap_nan_law", CFT_QUICK, test_saturation_cap_nan_law);
     cft_run(t, "drying/exp_full_domain_1ulp", CFT_FULL, test_exp_full_range);
     cft_run(t, "drying/log_full_domain_1ulp", CFT_FULL, test_log_full_range);
     cft_run(t, "drying/saturation_step_cap", CFT_FULL, test_saturation_step_cap);

@@ -11,6 +11,7 @@
  * the paper's dt = 0.005 needs ~7e6 updates per timestep on it (minutes per run), so the whole
  * force-criterion run uses dt = 0.2 (updates scale as 1/dt^2; 2.5e6 updates in all). "tiny"
  * is L = 8, H = 1, which cracks through at T = 7 (7e5 updates): the cheap run for the quick tier. */
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -273,14 +274,65 @@ static const pair_case pair_cases[] = {
     {"flow2, force, flow_m 10000", "flow_m", pair_flow2_force},
 };
 
+/* cf_scene_default gives the defaults include/clayfilm.h documents, field by field (the value
+ * in parentheses at the end of each field's comment), and the header's magic. scenes/default.scene
+ * is checked against cf_scene_default itself (check_scene.c); this ties both to the header. */
+static void test_scene_defaults_documented(cft *t)
+{
+    cf_scene s;
+    struct { const char *name; double got, want; } f[29];
+    int n = 0, i;
+    memset(&s, 0xa5, sizeof s);
+    cf_scene_default(&s);
+#define DOC(field, value) (f[n].name = #field, f[n].got = (double)s.field, f[n].want = (value), n++)
+    DOC(L, 20);
+    DOC(H, 8);
+    DOC(k, 1);
+    DOC(td, 1);
+    DOC(adhesion_dries, 0);
+    DOC(b, 0.05);
+    DOC(r, 1.1);
+    DOC(dry_tol, 1e-7);
+    DOC(dry_schedule, CF_DRY_LAG);
+    DOC(criterion, CF_CRIT_STAGNATION);
+    DOC(dt, 0.005);
+    DOC(ftol, 1e-7);
+    DOC(max_updates, 1e9);
+    DOC(fixed_updates, 0);
+    DOC(breaks, CF_BREAK_ONE);
+    DOC(tension_only, 1);
+    DOC(S1, 0.1);
+    DOC(S2, 0.05);
+    DOC(tie_tol, 1e-9);
+    DOC(slip_rule, CF_SLIP_GATE);
+    DOC(slip_site, CF_SLIP_SUBSTRATE);
+    DOC(vth, HUGE_VAL);
+    DOC(slip_ky, 1);
+    DOC(substrate_k, 0);
+    DOC(stop, CF_STOP_DRIED);
+    DOC(peel_rule, CF_PEEL_ALL);
+    DOC(max_steps, 100000);
+    DOC(solver, CF_SOLVER_PAPER);
+    DOC(flow_m, 100);
+#undef DOC
+    CFT_CHECK(t, s.magic == CF_SCENE_MAGIC, "magic %08x, want %08x", (unsigned)s.magic,
+              (unsigned)CF_SCENE_MAGIC);
+    for (i = 0; i < n; i++)
+        CFT_CHECK(t, f[i].got == f[i].want, "default %s = %.17g, clayfilm.h says %.17g",
+                  f[i].name, f[i].got, f[i].want);
+}
+
+/* Just above an upper bound of 1e6 (the next doubles above it are 1.2e-10 apart). */
+#define ABOVE_1E6 1000000.000001
+
 static void test_validate_ranges(cft *t)
 {
     const double nan = strtod("nan", 0), inf = HUGE_VAL;
     const range_case cases[] = {
         {"L", 4, 2, {1, 0, -5, 4097}, {2, 4096}},
         {"H", 3, 2, {0, -1, 4096}, {1, 4095}},
-        {"S1", 4, 2, {0, -0.1, nan, 2e6}, {1e6, 1e-300}},
-        {"S2", 4, 2, {0, -0.1, nan, 2e6}, {1e6, 1e-300}},
+        {"S1", 5, 2, {0, -0.1, nan, 2e6, ABOVE_1E6}, {1e6, 1e-300}},
+        {"S2", 5, 2, {0, -0.1, nan, 2e6, ABOVE_1E6}, {1e6, 1e-300}},
         {"td", 3, 2, {0, -1, 100001}, {1, 100000}},
         {"b", 4, 2, {0, -1, 10.000001, nan}, {0.6, 1e-9}}, /* b / ln 1.1 <= 7 */
         {"r", 4, 2, {1.0, 1.005, 100.5, nan}, {1.01, 100}}, /* b / ln 1.005 > 7 */
@@ -293,7 +345,7 @@ static void test_validate_ranges(cft *t)
         {"tension_only", 2, 2, {2, -1}, {0, 1}},
         {"tie_tol", 3, 2, {-1e-12, 0.0100001, nan}, {0, 0.01}},
         {"vth", 3, 3, {-1e-300, nan, -inf}, {0, inf, 1e-4}},
-        {"slip_ky", 4, 1, {0, -1, 2e6, nan}, {1e6}},
+        {"slip_ky", 5, 1, {0, -1, 2e6, nan, ABOVE_1E6}, {1e6}},
         {"slip_rule", 2, 2, {2, -1}, {0, 1}},
         {"stop", 2, 3, {3, -1}, {0, 1, 2}},
         {"max_steps", 3, 2, {0, -1, 100000001}, {1, 100000000}},
@@ -362,6 +414,75 @@ static void test_validate_ranges(cft *t)
         s.slip_ky = 7e4; /* 2.5e-5 * 70002 = 1.75 < 2 */
         CFT_CHECK(t, cf_scene_validate(&s, &field, 0) == CF_OK, "vth 1e-4, slip_ky 7e4, dt 0.005: "
                   "not CF_OK (field '%s')", field);
+        /* substrate_k's range [0, 1e6] (clayfilm.h) up to its end, where it needs slip on the
+         * substrate and a dt the bound 2 + slip_ky + 4 substrate_k = 4000003 allows:
+         * dt 5e-4 gives 2.5e-7 * 4000003 = 1.0 < 2; one double above 1e6 is refused on
+         * substrate_k (the dt bound still holds there) */
+        s.slip_ky = 1.0;
+        s.dt = 5e-4;
+        s.substrate_k = 1e6;
+        CFT_CHECK(t, cf_scene_validate(&s, &field, 0) == CF_OK, "substrate_k 1e6 (vth 1e-4, dt "
+                  "5e-4): not CF_OK (field '%s')", field);
+        /* vth = DBL_MAX is finite, so slip is on: refused with solver newton (which has none),
+         * and enough for substrate_k > 0 */
+        s.substrate_k = 0.0;
+        s.dt = 0.005;
+        s.vth = DBL_MAX;
+        s.solver = CF_SOLVER_NEWTON;
+        s.criterion = CF_CRIT_FORCE;
+        CFT_CHECK(t, cf_scene_validate(&s, &field, 0) == CF_ERR_RANGE && !strcmp(field, "vth"),
+                  "solver newton, vth DBL_MAX: want CF_ERR_RANGE on vth, got field '%s'", field);
+        s.solver = CF_SOLVER_PAPER;
+        s.criterion = CF_CRIT_STAGNATION;
+        s.substrate_k = 1.0;
+        CFT_CHECK(t, cf_scene_validate(&s, &field, 0) == CF_OK, "substrate_k 1, vth DBL_MAX: not "
+                  "CF_OK (field '%s')", field);
+        s.substrate_k = 0.0;
+        s.slip_ky = 1e6; /* the slip bound 2 + 1e6: dt 0.005 is too large, as with vth 1e-4 */
+        CFT_CHECK(t, cf_scene_validate(&s, &field, 0) == CF_ERR_RANGE && !strcmp(field, "dt"),
+                  "vth DBL_MAX, slip_ky 1e6, dt 0.005: want CF_ERR_RANGE on dt, got field '%s'",
+                  field);
+        s.slip_ky = 1.0;
+        s.vth = 1e-4;
+        s.dt = 5e-4;
+        s.substrate_k = nextafter(1e6, HUGE_VAL);
+        CFT_CHECK(t, cf_scene_validate(&s, &field, 0) == CF_ERR_RANGE &&
+                         !strcmp(field, "substrate_k"),
+                  "substrate_k 1e6 + 1 ulp: want CF_ERR_RANGE on substrate_k, got field '%s'",
+                  field);
+    }
+    {
+        /* solver flow's bound on h = flow_m dt^2 8 (no slip): < 2 for criterion force alone,
+         * <= 1 with fixed_updates > 0 (clayfilm.h, flow_m); flow_m 7000 gives h = 1.4 */
+        cf_scene s;
+        const char *field = 0, *why = 0;
+        cf_scene_default(&s);
+        s.solver = CF_SOLVER_FLOW;
+        s.criterion = CF_CRIT_FORCE;
+        s.flow_m = 7000;
+        CFT_CHECK(t, cf_scene_validate(&s, &field, 0) == CF_OK, "flow, force, flow_m 7000 (h 1.4): "
+                  "not CF_OK (field '%s')", field);
+        s.fixed_updates = 5;
+        CFT_CHECK(t, cf_scene_validate(&s, &field, 0) == CF_ERR_RANGE && !strcmp(field, "flow_m"),
+                  "flow, force, fixed_updates 5, flow_m 7000 (h 1.4 > 1): want CF_ERR_RANGE on "
+                  "flow_m, got field '%s'", field);
+        /* the dt bound carries k (dt^2 k 8 < 2): k = 0.25 allows dt 0.7 (0.98), k = 1 not */
+        cf_scene_default(&s);
+        s.k = 0.25;
+        s.dt = 0.7;
+        CFT_CHECK(t, cf_scene_validate(&s, &field, 0) == CF_OK, "k 0.25, dt 0.7: not CF_OK "
+                  "(field '%s')", field);
+        s.k = 1.0;
+        CFT_CHECK(t, cf_scene_validate(&s, &field, 0) == CF_ERR_RANGE && !strcmp(field, "dt"),
+                  "k 1, dt 0.7: want CF_ERR_RANGE on dt, got field '%s'", field);
+        /* r <= 1 is out of r's own range, (1, 100]: the message is that range, not the
+         * b / ln r rule (which needs ln r > 0 to mean anything) */
+        cf_scene_default(&s);
+        s.r = 1.0;
+        CFT_CHECK(t, cf_scene_validate(&s, &field, &why) == CF_ERR_RANGE && !strcmp(field, "r") &&
+                         !strcmp(why, "a number in (1, 100]"),
+                  "r = 1: field '%s', range '%s', want r and \"a number in (1, 100]\"", field,
+                  why ? why : "");
     }
     for (c = 0; c < (int)(sizeof pair_cases / sizeof pair_cases[0]); c++) {
         cf_scene s;
@@ -462,7 +583,8 @@ static void stop_first_then_done(cft *t, cf_scene *s)
     st = cf_run(w.sim);
     CFT_CHECK(t, st == CF_OK, "stop=first run: %s", cf_status_name(st));
     cf_result_get(w.sim, &r);
-    CFT_CHECK(t, cf_done(w.sim), "not done after cf_run");
+    CFT_CHECK(t, cf_done(w.sim) == 1, "cf_done %d after cf_run, want 1 (clayfilm.h)",
+              cf_done(w.sim));
     CFT_CHECK(t, r.t_crack > 0 || r.t_peel > 0, "stop=first ended with nothing completed");
     T = r.t_crack && r.t_peel ? (r.t_crack < r.t_peel ? r.t_crack : r.t_peel)
                               : (r.t_crack ? r.t_crack : r.t_peel);
@@ -717,6 +839,73 @@ static void test_dried_needs_quiet_step_quick(cft *t)
     dried_needs_quiet_step(t, s);
 }
 
+/* A timestep in which no natural length changes does not relax (docs/model.md, open choices
+ * 14 and 31: skipped even with fixed_updates). L = 4, H = 1, adhesion_dries, td = 600: layer 1
+ * (the top row and nothing else) is at drying step T, the adhesion layer at step T - 600, and
+ * nothing breaks (S1 = S2 = 1e6). Layer 1's d_n - d_min ~ 0.3 r^-n falls below an ulp of d_min
+ * near n = 370, well before 600: from about n = 350 on, d_n stands still on some steps (it rounds
+ * to the same double) and then for good, so until T = 600 many timesteps change nothing. With
+ * fixed_updates = 1 every relaxation is exactly one update, so each cf_step must add one update
+ * when the law (cf_dry_length at the two layers' steps) says a length changed and none when it
+ * says none did; the run ends, dried, at T = 600 + 157 (the saturation step of 1e-7). */
+static void test_quiet_timestep_skips_relaxation(cft *t)
+{
+    cf_scene s;
+    ws w;
+    int T, quiet = 0, wrong = 0;
+    cft_film_scene(&s, 4, 1);
+    s.adhesion_dries = 1;
+    s.td = 600;
+    s.S1 = s.S2 = 1e6;
+    s.fixed_updates = 1;
+    CFT_REQUIRE(t, ws_open(&w, &s, 0, 0) == CF_OK, "cf_init");
+    for (T = 1; !cf_done(w.sim); T++) {
+        const int64_t before = w.sim->updates;
+        const int changed =
+            cf_dry_length(s.b, s.r, T) != cf_dry_length(s.b, s.r, T - 1) ||
+            cf_dry_length(s.b, s.r, T - s.td) != cf_dry_length(s.b, s.r, T - s.td - 1);
+        CFT_REQUIRE(t, cf_step(w.sim) == CF_OK && w.sim->T == T, "cf_step at T = %d", T);
+        if (!changed) quiet++;
+        if (w.sim->updates - before != (changed ? 1 : 0) && wrong++ < 3)
+            CFT_CHECK(t, 0, "T = %d: %lld updates, want %d (a length changed: %d)", T,
+                      (long long)(w.sim->updates - before), changed ? 1 : 0, changed);
+    }
+    CFT_CHECK(t, wrong == 0, "%d timesteps with the wrong number of updates", wrong);
+    CFT_CHECK(t, w.sim->T == 600 + 157 && w.sim->n_breaks == 0, "ended at T = %d with %d breaks, "
+              "want T = 757 and none", w.sim->T, w.sim->n_breaks);
+    CFT_CHECK(t, quiet > 100, "set-up: only %d quiet timesteps", quiet);
+    ws_close(&w);
+}
+
+/* t_crack, t_peel and t_hcrack are the first timesteps at which each condition holds (clayfilm.h
+ * cf_result; docs/model.md, Outcomes), looked at when a spring breaks. A 6 x 2 film with
+ * S1 = S2 = 1e-9 breaks one spring at T = 1: one broken spring neither splits the film, nor
+ * lifts it, nor cuts a piece off row 1, so all three stay 0. The same film with the six
+ * vertical springs between rows 1 and 2 broken by hand before T = 1: its break at T = 1 finds
+ * the top row cut off (a horizontal crack), so t_hcrack = 1 and the others 0. */
+static void test_completion_times_first_break(cft *t)
+{
+    int c, i;
+    for (c = 0; c < 2; c++) {
+        cf_scene s;
+        ws w;
+        cf_result r;
+        cft_film_scene(&s, 6, 2);
+        s.S1 = s.S2 = 1e-9;
+        CFT_REQUIRE(t, ws_open(&w, &s, 0, 0) == CF_OK, "cf_init");
+        if (c)
+            for (i = 0; i < 6; i++) cft_break_by_hand(w.sim, cft_v_index(6, 2, i, 1));
+        CFT_REQUIRE(t, cf_step(w.sim) == CF_OK, "cf_step");
+        cf_result_get(w.sim, &r);
+        CFT_REQUIRE(t, r.breaks == 1, "set-up: %d breaks at T = 1, want 1", r.breaks);
+        CFT_CHECK(t, r.t_crack == 0 && r.t_peel == 0 && r.t_hcrack == (c ? 1 : 0),
+                  "%s: t_crack %d, t_peel %d, t_hcrack %d, want 0, 0, %d",
+                  c ? "top row cut off by hand" : "intact film", r.t_crack, r.t_peel,
+                  r.t_hcrack, c ? 1 : 0);
+        ws_close(&w);
+    }
+}
+
 /* stop = both ends at the later of t_crack and t_peel, not at the first; stop = dried goes on. */
 static void test_stop_both_quick(cft *t)
 {
@@ -728,6 +917,8 @@ static void test_stop_both_quick(cft *t)
     CFT_REQUIRE(t, ws_open(&w, &s, 0, 0) == CF_OK, "cf_init");
     CFT_REQUIRE(t, cf_run(w.sim) == CF_OK, "cf_run");
     cf_result_get(w.sim, &r);
+    /* clayfilm.h: cf_done is 1 when the run has ended by its stop rule */
+    CFT_CHECK(t, cf_done(w.sim) == 1, "stop=both: cf_done %d, want 1", cf_done(w.sim));
     ws_close(&w);
     CFT_REQUIRE(t, r.t_crack > 0 && r.t_peel > 0 && r.t_crack != r.t_peel,
                 "set-up: t_crack %d, t_peel %d (want both, apart)", r.t_crack, r.t_peel);
@@ -737,6 +928,7 @@ static void test_stop_both_quick(cft *t)
     CFT_REQUIRE(t, ws_open(&w, &s, 0, 0) == CF_OK, "cf_init");
     CFT_REQUIRE(t, cf_run(w.sim) == CF_OK, "cf_run");
     CFT_CHECK(t, w.sim->T > r.steps, "stop=dried ended at T=%d, as stop=both", w.sim->T);
+    CFT_CHECK(t, cf_done(w.sim) == 1, "stop=dried: cf_done %d, want 1", cf_done(w.sim));
     ws_close(&w);
 }
 
@@ -867,6 +1059,7 @@ void suite_engine(cft *t)
     cft_run(t, "engine/workspace_exact_size", CFT_QUICK, test_workspace_size);
     cft_run(t, "engine/workspace_largest_lattice", CFT_QUICK, test_workspace_large);
     cft_run(t, "engine/validate_every_field", CFT_QUICK, test_validate_ranges);
+    cft_run(t, "engine/scene_defaults_documented", CFT_QUICK, test_scene_defaults_documented);
     cft_run(t, "engine/no_magic_is_arg_error", CFT_QUICK, test_no_magic);
     cft_run(t, "engine/other_header_is_arg_error", CFT_QUICK, test_other_header);
     cft_run(t, "engine/stop_first_then_done", CFT_QUICK, test_done_and_stop_first);
@@ -878,6 +1071,10 @@ void suite_engine(cft *t)
     cft_run(t, "engine/dried_needs_a_quiet_timestep_L6H2", CFT_QUICK,
             test_dried_needs_quiet_step_quick);
     cft_run(t, "engine/break_relax_failure_sticks", CFT_QUICK, test_break_relax_fails);
+    cft_run(t, "engine/quiet_timestep_skips_relaxation", CFT_QUICK,
+            test_quiet_timestep_skips_relaxation);
+    cft_run(t, "engine/completion_times_first_break", CFT_QUICK,
+            test_completion_times_first_break);
     cft_run(t, "engine/stop_first_L12H3_then_done", CFT_FULL, test_done_and_stop_first_small);
     cft_run(t, "engine/run_L12H3_stagnation_twice", CFT_FULL, test_run_stagnation);
     cft_run(t, "engine/run_L12H3_force_dt0.2", CFT_FULL, test_run_force);

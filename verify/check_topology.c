@@ -170,6 +170,18 @@ static void test_half_cut(cft *t)
     cut(sim, 4, 4, 4);
     check_topo(t, "cut through row 4 of 4", sim, ex(1, 0, 0, 0, 1, 0, 0, 0), 0, 0);
     cft_sim_close(&w);
+    /* H = 2: two adjacent broken springs of the top row joined by the broken vertical spring
+     * below the node between them, (2, 1)-(2, 2): one cluster, in one row (half of 2 rows, not
+     * through), since a row counts once however many of its springs a cluster holds. Node
+     * (2, 2) is cut off alone: a piece off row 1 (hcracked), too small to count. */
+    sim = film(&w, 6, 2);
+    CFT_REQUIRE(t, sim, "cf_init failed");
+    cut(sim, 1, 2, 2);
+    cut(sim, 2, 2, 2);
+    cft_break_by_hand(sim, cft_v_index(6, 2, 2, 1));
+    check_topo(t, "H=2, two top springs and the vertical between", sim,
+               ex(2, 0, 0, 1, 1, 0, 1, 0), 0, 0);
+    cft_sim_close(&w);
     /* odd H = 3: ceil(3/2) = 2 rows make half */
     sim = film(&w, 10, 3);
     CFT_REQUIRE(t, sim, "cf_init failed");
@@ -317,6 +329,18 @@ static void test_single_row(cft *t)
     CFT_REQUIRE(t, sim, "cf_init failed");
     cut(sim, 2, 1, 1);
     check_topo(t, "H=1 cut", sim, ex(2, 1, 0, 0, 1, 1, 1, 1), 0, 0);
+    cft_sim_close(&w);
+    /* one node cut off: 1 < 2H = 2 nodes, so only the other piece (5 nodes) counts */
+    sim = film(&w, 6, 1);
+    CFT_REQUIRE(t, sim, "cf_init failed");
+    cut(sim, 0, 1, 1);
+    check_topo(t, "H=1, node 0 cut off", sim, ex(2, 1, 0, 0, 1, 1, 1, 0), 0, 0);
+    cft_sim_close(&w);
+    /* L = 2 cut in two: no piece of 2 nodes, cracks_pieces 0 (not -1) */
+    sim = film(&w, 2, 1);
+    CFT_REQUIRE(t, sim, "cf_init failed");
+    cut(sim, 0, 1, 1);
+    check_topo(t, "L=2 H=1 cut in two", sim, ex(2, 1, 0, 0, 1, 1, 1, 0), 0, 0);
     cft_sim_close(&w);
 }
 
@@ -552,6 +576,53 @@ static void test_peel_side(cft *t)
     cft_sim_close(&w);
 }
 
+/* Each row-1 node is held by its own adhesion spring (peel_rule = side): a 4 x 1 film cut in
+ * two pieces of 2 nodes by the spring (1, 1); first the right piece's two adhesion springs
+ * broken, then (another film) the left piece's: each time that piece is held by nothing, so
+ * peeled, while the other piece holds. Both pieces are on row 1 (a crack), the one opening is
+ * in the top row (H = 1), one cluster spans the 1 row, and both pieces have 2H = 2 nodes. And
+ * a 6 x 2 film classified once before its left piece lifts: what the first classification
+ * left in the scratch arrays does not count. */
+static void test_peel_side_own_spring(cft *t)
+{
+    cf_scene s;
+    cft_sim w;
+    cf_sim *sim;
+    int side;
+    for (side = 0; side < 2; side++) {
+        cft_film_scene(&s, 4, 1);
+        s.peel_rule = CF_PEEL_SIDE;
+        sim = cft_sim_open(&w, &s);
+        CFT_REQUIRE(t, sim != 0, "no workspace");
+        cut(sim, 1, 1, 1);
+        cft_break_by_hand(sim, cft_v_index(4, 1, side ? 0 : 2, 0));
+        cft_break_by_hand(sim, cft_v_index(4, 1, side ? 1 : 3, 0));
+        check_topo(t, side ? "left piece's adhesion broken" : "right piece's adhesion broken",
+                   sim, ex(2, 1, 1, 0, 1, 1, 1, 1), 0, 0);
+        cft_sim_close(&w);
+    }
+    /* peel_rule = all: the leftmost adhesion spring alone still holds the film */
+    cft_film_scene(&s, 4, 1);
+    sim = cft_sim_open(&w, &s);
+    CFT_REQUIRE(t, sim != 0, "no workspace");
+    for (side = 1; side < 4; side++) cft_break_by_hand(sim, cft_v_index(4, 1, side, 0));
+    check_topo(t, "all but the leftmost adhesion spring broken", sim, ex(1, 0, 0, 0, 0, 0, 0, 0),
+               0, 0);
+    cft_sim_close(&w);
+    /* the same after an earlier classification of the same sim: 6 x 2 cut at column 2 and
+     * classified, then the left piece's three adhesion springs broken: the left piece lifts */
+    cft_film_scene(&s, 6, 2);
+    s.peel_rule = CF_PEEL_SIDE;
+    sim = cft_sim_open(&w, &s);
+    CFT_REQUIRE(t, sim != 0, "no workspace");
+    cut(sim, 2, 1, 2);
+    check_topo(t, "6 x 2 cut at 2", sim, ex(2, 1, 0, 0, 1, 1, 1, 1), 0, 0);
+    for (side = 0; side < 3; side++) cft_break_by_hand(sim, cft_v_index(6, 2, side, 0));
+    check_topo(t, "6 x 2 cut at 2, left piece's adhesion broken", sim, ex(2, 1, 1, 0, 1, 1, 1, 1),
+               0, 0);
+    cft_sim_close(&w);
+}
+
 /* Two cracks that share no broken spring are two, also where each reaches the right edge: on a
  * 4 x 3 film the horizontal spring (1, 1) broken and the vertical springs (2, 1), (3, 1) above
  * it (a crack up row 1, then along it to the edge), the same in row 3 with (2, 2), (3, 2), and
@@ -580,6 +651,94 @@ static void test_edge_joins_nothing(cft *t)
     }
 }
 
+/* The last column of springs counts like any other (6 x 3 film). A straight cut through the
+ * last horizontal spring of every row (column 4 of 0..4), opened by 0.5: pieces of 15 and 3
+ * nodes, both on row 1, so a crack; one opening at the right end of the top row, 1.5 wide (its
+ * bounding nodes are columns 4 and 5); one cluster through all 3 rows; only the 15-node piece
+ * has 2H = 6 nodes. The same with the adhesion spring of column 0 broken too changes none of
+ * that (node (0, 1) is still held by its row). Then two cuts from the bottom through rows 1-2
+ * at columns 1 and 3 with the adhesion springs of columns 2 and 3 broken between them: two
+ * clusters of 2 rows each (half of H = 3, rounded up), not one: adhesion springs belong to no
+ * cluster (the file's header). */
+static void test_edge_column(cft *t)
+{
+    const double want[1] = {1.5};
+    cft_sim w;
+    cf_sim *sim;
+    int c;
+    for (c = 0; c < 2; c++) {
+        sim = film(&w, 6, 3);
+        CFT_REQUIRE(t, sim, "cf_init failed");
+        cut(sim, 4, 1, 3);
+        open_at(sim, 4, 0.5);
+        if (c) cft_break_by_hand(sim, cft_v_index(6, 3, 0, 0));
+        check_topo(t, c ? "cut at the last column, adhesion 0 broken" : "cut at the last column",
+                   sim, ex(2, 1, 0, 0, 1, 1, 1, 0), 1, want);
+        cft_sim_close(&w);
+    }
+    sim = film(&w, 6, 3);
+    CFT_REQUIRE(t, sim, "cf_init failed");
+    cut(sim, 1, 1, 2);
+    cut(sim, 3, 1, 2);
+    cft_break_by_hand(sim, cft_v_index(6, 3, 2, 0));
+    cft_break_by_hand(sim, cft_v_index(6, 3, 3, 0));
+    check_topo(t, "two cuts from the bottom joined by broken adhesion springs", sim,
+               ex(1, 0, 0, 0, 0, 0, 2, 0), 0, 0);
+    cft_sim_close(&w);
+}
+
+/* The dual vertex at the right edge of one row is not the one at the left edge of the next
+ * (dual vertices (a, c), a = 0..L: L + 1 of them to a row). On a 4 x 3 film, crack A is the
+ * horizontal spring (1, 1) and the vertical springs (2, 1), (3, 1) above it: up row 1, then
+ * along it to the right edge, ending at dual vertex (4, 1). Crack B is the vertical spring
+ * (0, 2) and the horizontal spring (0, 3): from the left edge at dual vertex (0, 2) up through
+ * row 3. They share no vertex, so each reaches one row: no crack spans 2 rows (half of H = 3,
+ * rounded up), cracks_half 0 and cracks_through 0. Joined, they would reach rows 1 and 3. */
+static void test_row_ends_apart(cft *t)
+{
+    static const int h[][2] = {{1, 1}, {0, 3}}, v[][2] = {{2, 1}, {3, 1}, {0, 2}};
+    cf_scene s;
+    cft_sim w;
+    cf_sim *sim;
+    int k, cracked, peeled, hcracked;
+    cft_film_scene(&s, 4, 3);
+    sim = cft_sim_open(&w, &s);
+    CFT_REQUIRE(t, sim != NULL, "init");
+    for (k = 0; k < 2; k++) cft_break_by_hand(sim, cft_h_index(4, h[k][0], h[k][1]));
+    for (k = 0; k < 3; k++) cft_break_by_hand(sim, cft_v_index(4, 3, v[k][0], v[k][1]));
+    cfi_topology_update(sim, &cracked, &peeled, &hcracked);
+    CFT_CHECK(t, sim->cracks_half == 0 && sim->cracks_through == 0,
+              "cracks_half %d, cracks_through %d, want 0 and 0 (two cracks of one row each)",
+              sim->cracks_half, sim->cracks_through);
+    cft_sim_close(&w);
+}
+
+/* The classification reads only what the core wrote: the same cut in a workspace first filled
+ * with 0x00 and with 0xa5 bytes classifies alike (clayfilm.h, DETERMINISM: every result is a
+ * function of the scene alone). A 6 x 2 film, whose (L + 1)(H + 1) = 21 dual vertices leave
+ * padding after the scratch arrays, cut straight through at columns 1 and 3: three pieces of
+ * 4 nodes (2H), two cracks through both rows, two top openings. */
+static void test_workspace_bytes_ignored(cft *t)
+{
+    cf_scene s;
+    size_t need = 0;
+    int fill;
+    cft_film_scene(&s, 6, 2);
+    CFT_REQUIRE(t, cf_workspace_bytes(&s, &need) == CF_OK, "workspace size");
+    for (fill = 0; fill < 2; fill++) {
+        unsigned char *mem = malloc(need);
+        cf_sim *sim = NULL;
+        CFT_REQUIRE(t, mem != NULL, "malloc");
+        memset(mem, fill ? 0xa5 : 0x00, need);
+        CFT_REQUIRE(t, cf_init(&s, mem, need, &sim) == CF_OK, "cf_init");
+        cut(sim, 1, 1, 2);
+        cut(sim, 3, 1, 2);
+        check_topo(t, fill ? "cuts at 1 and 3, workspace of 0xa5" : "cuts at 1 and 3, workspace "
+                   "of 0x00", sim, ex(3, 1, 0, 0, 2, 2, 2, 2), 0, 0);
+        free(mem);
+    }
+}
+
 void suite_topology(cft *t)
 {
     cft_run(t, "topology/intact", CFT_QUICK, test_intact);
@@ -590,12 +749,16 @@ void suite_topology(cft *t)
     cft_run(t, "topology/staircase_dual_clusters", CFT_QUICK, test_staircase);
     cft_run(t, "topology/dual_adjacency", CFT_QUICK, test_dual_adjacency);
     cft_run(t, "topology/edge_joins_nothing", CFT_QUICK, test_edge_joins_nothing);
+    cft_run(t, "topology/row_ends_apart", CFT_QUICK, test_row_ends_apart);
+    cft_run(t, "topology/edge_column", CFT_QUICK, test_edge_column);
+    cft_run(t, "topology/workspace_bytes_ignored", CFT_QUICK, test_workspace_bytes_ignored);
     cft_run(t, "topology/peeled", CFT_QUICK, test_peeled);
     cft_run(t, "topology/horizontal_crack", CFT_QUICK, test_horizontal_crack);
     cft_run(t, "topology/small_pieces", CFT_QUICK, test_small_piece);
     cft_run(t, "topology/single_row", CFT_QUICK, test_single_row);
     cft_run(t, "topology/outcome_logic", CFT_QUICK, test_outcome);
     cft_run(t, "topology/peel_side", CFT_QUICK, test_peel_side);
+    cft_run(t, "topology/peel_side_own_spring", CFT_QUICK, test_peel_side_own_spring);
     cft_run(t, "topology/widths_follow_nodes", CFT_QUICK, test_widths_after_step);
     cft_run(t, "topology/widths_of_final_state_run", CFT_FULL, test_widths_current);
     cft_run(t, "topology/t_crack_first_timestep", CFT_FULL, test_completion_crack);
