@@ -31,6 +31,8 @@ if [ ! -d "$out/hits" ]; then mkdir -p "$out/hits" && : >"$out/begun" || exit 2;
 rm -f "$out/lines"
 make -s B="$cov" CC=gcc OPT=-O0 CFLAGS='--coverage -Wno-error' LDFLAGS= AR=ar \
     "$cov/cftest" "$cov/clayfilm" >"$out/build.log" 2>&1 || { cat "$out/build.log"; exit 2; }
+# counters left by an older build of the objects: gcov would warn on each and merge nothing
+find "$cov" "$out"/slot* -name '*.gcda' -exec rm -f {} + 2>/dev/null
 
 # The stages, goldens first (the order does not matter: each runs alone).
 { for g in $(golden_names); do echo "golden:$g"; done
