@@ -235,10 +235,20 @@ static void put_u32(unsigned char *b, size_t at, uint32_t v)
     for (i = 0; i < 4; i++) b[at + i] = (unsigned char)(v >> (8 * i));
 }
 
+/* The first `keep` bytes of checkpoint a into b, its length field set for a trailer after
+ * them (reseal writes the trailer). */
+static void cut_after(unsigned char *b, const unsigned char *a, size_t keep)
+{
+    int i;
+    memcpy(b, a, keep);
+    for (i = 0; i < 8; i++) b[8 + i] = (unsigned char)((uint64_t)(keep + 8) >> (8 * i));
+}
+
 /* Checkpoints that pass the header, length and checksum checks yet are wrong inside: every
  * truncation with its length field and trailer rewritten to match (so the cut is found by the
  * walk over the fields, in the scene, the scalars, the arrays or the history), and run scalars
- * out of range (done, dirty, error, T, n_widths), bytes left over, a header alone. Each is
+ * out of range (done, dirty, error, T, n_widths; also with the bytes cut right after the
+ * scalars, and another L or H cut right after them), bytes left over, a header alone. Each is
  * CF_ERR_CKPT_CORRUPT (and the scalars leave a sim that refuses to step); the same edits to
  * values in range are accepted. Also: 5 bytes of text are another format, and a save into a
  * buffer one byte short is CF_ERR_WORKSPACE before it writes anything. A 6 x 2 film relaxed by
@@ -338,7 +348,27 @@ static void test_rejects_resealed(cft *t)
             CFT_CHECK(t, st == CF_OK || again == CF_ERR_CKPT_CORRUPT,
                       "%s: a sim the restore refused steps (%s)", e[i].what,
                       cf_status_name(again));
+            /* the same value with the bytes cut right after the scalars (n_widths, the last,
+             * ends at 124), length and trailer rewritten: found out of range before the cut */
+            if (e[i].want != CF_OK) {
+                cut_after(ub, ua, base + 124);
+                put_u32(ub, base + e[i].off, (uint32_t)e[i].v);
+                reseal(ub, base + 132);
+                st = restore_into(&s, ub, base + 132);
+                CFT_CHECK(t, st == CF_ERR_CKPT_CORRUPT, "%s, cut after the scalars: %s",
+                          e[i].what, cf_status_name(st));
+            }
         }
+    }
+    /* another L or H, the bytes cut right after them: the scene's size is checked first */
+    for (i = 0; i < 2; i++) {
+        cf_status st;
+        cut_after(ub, ua, base + 8);
+        put_u32(ub, base + 4 * i, (uint32_t)(i ? s.H + 1 : s.L + 1));
+        reseal(ub, base + 16);
+        st = restore_into(&s, ub, base + 16);
+        CFT_CHECK(t, st == CF_ERR_CKPT_CORRUPT, "%s + 1, cut after it: %s", i ? "H" : "L",
+                  cf_status_name(st));
     }
 }
 
