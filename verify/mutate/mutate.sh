@@ -14,7 +14,8 @@
 # The mutants run in a fixed order, a hash of SEED and the mutant id (mutgen order): -n COUNT
 # takes the first COUNT of it, so a sample is a uniform draw and a longer run extends it.
 # Results are kept per mutant in $MUTATE_DIR/results (default build/mutate): a rerun skips the
-# mutants done (--retry-survivors runs the survivors again, after a new test). MUTATE_MAP=1
+# mutants done (--retry-survivors runs the survivors again, after a new test, but not those
+# argued equivalent). MUTATE_MAP=1
 # always uses the coverage map, 0 never, auto (default) when more than 16 mutants are to run or
 # the map is made already. Statuses:
 #   killed       a golden differs, the CLI fails on it, or a quick test fails or crashes
@@ -239,7 +240,8 @@ worker() {
         [ $(( (n - 1) % jobs + 1 )) -eq "$1" ] || continue
         res=$(result_file "$id")
         if [ -f "$res" ]; then
-            [ $retry -eq 1 ] && [ "$(cut -f2 "$res")" = survived ] || continue
+            [ $retry -eq 1 ] && [ "$(cut -f2 "$res")" = survived ] &&
+                ! grep -qxF "$id" "$out/argued.txt" || continue
         fi
         run_mutant "$1" "$id"
     done
@@ -253,9 +255,14 @@ plan_results() {
         close(f) }' "$out/plan.txt"
 }
 
+# The mutants argued equivalent in docs/verification.md ("Equivalent mutants"), one id a line.
+argued_ids() {
+    sed -n '/^## .*Equivalent mutants/,/^## /p' docs/verification.md 2>/dev/null |
+        sed -n 's/^- `\([^`]*\)`.*/\1/p'
+}
+
 report() {
-    eq_ids=$(sed -n '/^## .*Equivalent mutants/,/^## /p' docs/verification.md 2>/dev/null |
-        sed -n 's/^- `\([^`]*\)`.*/\1/p')
+    eq_ids=$(argued_ids)
     total=$(wc -l <"$out/plan.txt")
     plan_results | awk -F'\t' -v eq="$(printf '%s\n' $eq_ids)" '
         BEGIN { n = split(eq, e, "\n"); for (i = 1; i <= n; i++) if (e[i] != "") argued[e[i]] = 1 }
@@ -325,6 +332,7 @@ main() {
     else cp "$out/order.txt" "$out/plan.txt"; fi
 
     if [ "$mode" = run ]; then
+        argued_ids >"$out/argued.txt" # a survivor argued equivalent is not run again
         k=1
         while [ $k -le "$jobs" ]; do setup_tree $k || { echo "mutate: worker $k tree does not build"; exit 2; }; k=$((k + 1)); done
         # the unmutated times are measured again when a source or a test changed since
