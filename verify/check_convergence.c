@@ -470,6 +470,22 @@ static void test_fixed_updates(cft *t)
     cft_sim_close(&w);
 }
 
+/* fmax before and after the first update of make_dried1's 12 x 3 film (dt 0.1) under crit:
+ * 1 when that relaxation of fixed_updates = 1 ran. */
+static int first_update(cf_criterion crit, double *f0, double *f1)
+{
+    cft_sim sb;
+    cf_sim *sim = make_dried1(&sb, 12, 3, 0.1, crit, 100000);
+    int ok;
+    if (!sim) return 0;
+    sim->sc.fixed_updates = 1;
+    ok = cfi_relax(sim) == CF_OK && sim->last_relax.updates == 1;
+    *f0 = sim->last_relax.fmax_first;
+    *f1 = sim->last_relax.fmax_last;
+    cft_sim_close(&sb);
+    return ok;
+}
+
 /* The stagnation tests are strict (docs/model.md, Relaxation; relax_paper.c): the first k >= 1
  * with |fmax(k) - fmax(k-1)| < ftol, or < ftol fmax(k-1) (stagnation_rel). A one-update run
  * gives fmax(0) and fmax(1); with ftol exactly |fmax(1) - fmax(0)| (for stagnation_rel: a
@@ -482,16 +498,11 @@ static void test_stagnation_is_strict(cft *t)
     size_t c;
     for (c = 0; c < 2; c++) {
         cft_sim sb;
-        cf_sim *sim = make_dried1(&sb, 12, 3, 0.1, crits[c], 100000);
+        cf_sim *sim;
         double f0, f1, d, tol;
         int up;
-        CFT_REQUIRE(t, sim, "cf_init");
-        sim->sc.fixed_updates = 1;
-        CFT_REQUIRE(t, cfi_relax(sim) == CF_OK && sim->last_relax.updates == 1, "one update");
-        f0 = sim->last_relax.fmax_first;
-        f1 = sim->last_relax.fmax_last;
+        CFT_REQUIRE(t, first_update(crits[c], &f0, &f1), "one update");
         d = fabs(f1 - f0);
-        cft_sim_close(&sb);
         tol = d;
         if (crits[c] == CF_CRIT_STAGNATION_REL) {
             tol = d / f0;
@@ -523,15 +534,10 @@ static void test_stagnation_is_strict(cft *t)
 static void test_force_criterion_is_strict(cft *t)
 {
     cft_sim sb;
-    cf_sim *sim = make_dried1(&sb, 12, 3, 0.1, CF_CRIT_FORCE, 100000);
+    cf_sim *sim;
     double f0, f1;
     cf_status st;
-    CFT_REQUIRE(t, sim, "cf_init");
-    sim->sc.fixed_updates = 1;
-    CFT_REQUIRE(t, cfi_relax(sim) == CF_OK && sim->last_relax.updates == 1, "one update");
-    f0 = sim->last_relax.fmax_first;
-    f1 = sim->last_relax.fmax_last;
-    cft_sim_close(&sb);
+    CFT_REQUIRE(t, first_update(CF_CRIT_FORCE, &f0, &f1), "one update");
     CFT_REQUIRE(t, f0 > 0.0 && f1 < f0, "fmax %.17g then %.17g: not the state meant", f0, f1);
     sim = make_dried1(&sb, 12, 3, 0.1, CF_CRIT_FORCE, 100000);
     CFT_REQUIRE(t, sim, "cf_init");
