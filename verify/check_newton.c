@@ -1345,7 +1345,7 @@ static void test_newton_workspace_end(cft *t)
     munmap(map, span + (size_t)page);
     free(before);
 #else
-    CFT_CHECK(t, 1, "no anonymous mmap here: not checked");
+    CFT_CHECK(t, 0, "no anonymous mmap on this host: the workspace end cannot be checked");
 #endif
 }
 
