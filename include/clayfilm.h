@@ -266,7 +266,7 @@ void cf_scene_default_for(cf_scene *s, uint32_t magic);
 #define cf_scene_default(s) cf_scene_default_for((s), CF_SCENE_MAGIC)
 
 /* CF_OK, or CF_ERR_ARG / CF_ERR_RANGE with *field set to the offending field's name and *why to
- * its allowed range (both static strings; field and why optional). */
+ * its allowed range (both static strings; field and why optional). On CF_OK both are set to "". */
 cf_status cf_scene_validate(const cf_scene *s, const char **field, const char **why);
 
 /* Bytes of workspace cf_init() needs for this scene, alignment slack included. */

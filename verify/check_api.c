@@ -38,6 +38,12 @@ static void scene_validate(cft *t, const api_env *e)
               "validate(NULL): not CF_ERR_ARG with a reason");
     CFT_CHECK(t, cf_scene_validate(e->scene, NULL, NULL) == CF_OK,
               "validate(scene, NULL, NULL): field and why are optional");
+    field = "x";
+    why = "x";
+    CFT_CHECK(t, cf_scene_validate(e->scene, &field, &why) == CF_OK && field && !*field && why &&
+                     !*why,
+              "validate(scene) accepted it but left field '%s', why '%s' (want both \"\")",
+              field ? field : "(null)", why ? why : "(null)");
 }
 
 static void workspace_bytes(cft *t, const api_env *e)
@@ -414,10 +420,39 @@ static void test_spring_index(cft *t)
     cft_sim_close(&w);
 }
 
+/* cf_spring_info of one spring of each kind in a row above the first: its canonical index
+ * (clayfilm.h) gives its end nodes, and row is the row of end a. */
+static void test_spring_row(cft *t)
+{
+    cf_scene s;
+    cft_sim w;
+    cf_spring_state out;
+    int L, H, k;
+    cf_scene_default(&s);
+    CFT_REQUIRE(t, cft_sim_open(&w, &s) != NULL, "init of the default scene");
+    L = s.L;
+    H = s.H;
+    CFT_REQUIRE(t, H >= 3, "the default scene has H = %d, want 3 or more", H);
+    /* horizontal, row 3: (2, 3) -> (3, 3) */
+    k = (3 - 1) * (L - 1) + 2;
+    CFT_CHECK(t, cf_spring_info(w.sim, k, &out) == CF_OK && out.a == 3 * L + 2 &&
+                     out.b == 3 * L + 3 && out.row == 3,
+              "horizontal spring %d: a %d, b %d, row %d (want %d, %d, 3)", k, out.a, out.b,
+              out.row, 3 * L + 2, 3 * L + 3);
+    /* vertical, from row 2 to row 3 in column 5 */
+    k = H * (L - 1) + 2 * L + 5;
+    CFT_CHECK(t, cf_spring_info(w.sim, k, &out) == CF_OK && out.a == 2 * L + 5 &&
+                     out.b == 3 * L + 5 && out.row == 2,
+              "vertical spring %d: a %d, b %d, row %d (want %d, %d, 2)", k, out.a, out.b, out.row,
+              2 * L + 5, 3 * L + 5);
+    cft_sim_close(&w);
+}
+
 void suite_api(cft *t)
 {
     cft_run(t, "api/null_rule", CFT_QUICK, test_null_rule);
     cft_run(t, "api/table_covers_header", CFT_QUICK, test_table_covers_header);
     cft_run(t, "api/status_and_outcome_names", CFT_QUICK, test_names);
     cft_run(t, "api/spring_index_range", CFT_QUICK, test_spring_index);
+    cft_run(t, "api/spring_row", CFT_QUICK, test_spring_row);
 }
