@@ -263,6 +263,68 @@ static void test_capture(cft *t)
     cft_sim_close(&w);
 }
 
+/* Positions at point (T, u) of a fresh run of scene s (cf_capture), into x, y; 1 if taken
+ * exactly there. */
+static int positions_at(const cf_scene *s, int T, int64_t u, double *x, double *y, size_t nodes)
+{
+    static double nat[1024];
+    static unsigned char broken[1024];
+    cft_sim w;
+    cf_capture c;
+    int k, ok;
+    memset(&c, 0, sizeof c);
+    c.timestep = T;
+    c.update = u;
+    c.x = x;
+    c.y = y;
+    c.natural = nat;
+    c.broken = broken;
+    if (!cft_sim_open(&w, s)) return 0;
+    ok = (size_t)cf_node_count(w.sim) == nodes && cf_spring_count(w.sim) <= 1024 &&
+         cf_capture_set(w.sim, &c) == CF_OK;
+    for (k = 1; ok && k <= T; k++) ok = cf_step(w.sim) == CF_OK;
+    cft_sim_close(&w);
+    return ok && c.taken && c.at_update == u;
+}
+
+/* flow2 takes a long step back when the paper's stop lies inside it (relax_flow.c): it restores
+ * the step's start and evaluates the forces there, which is a point of the count like any
+ * other. Records every update: a step of m > 1 (two evaluations, s -> s + 2) followed by that
+ * return (s + 3) leaves records s, s + 2, s + 3, and the state at s + 3 is the state at s,
+ * taken there exactly. The returns of the first 20 timesteps (there is none in the first 10) must
+ * be found so. */
+static void test_flow2_return_recorded(cft *t)
+{
+    enum { NODES = 4 * 12 };
+    static double xs[NODES], ys[NODES], xr[NODES], yr[NODES];
+    const int steps = 20;
+    cf_scene s;
+    cft_sim w;
+    int T, returns = 0, tried = 0;
+    coarse(&s);
+    s.solver = CF_SOLVER_FLOW2;
+    CFT_REQUIRE(t, cft_sim_open(&w, &s) != NULL, "cf_init");
+    CFT_REQUIRE(t, cf_trace_set(w.sim, records, MAX_RECORDS, 1) == CF_OK, "cf_trace_set");
+    for (T = 1; T <= steps; T++) {
+        size_t n = 0, i;
+        const cf_trace_record *rec;
+        CFT_REQUIRE(t, cf_step(w.sim) == CF_OK, "cf_step %d", T);
+        rec = cf_trace_take(w.sim, &n, NULL);
+        for (i = 2; i < n; i++) {
+            const int64_t u = rec[i].update;
+            if (rec[i - 1].update != u - 1 || rec[i - 2].update != u - 3) continue;
+            tried++;
+            CFT_REQUIRE(t, positions_at(&s, T, u - 3, xs, ys, NODES) &&
+                               positions_at(&s, T, u, xr, yr, NODES),
+                        "timestep %d: no capture at update %ld or %ld", T, (long)(u - 3), (long)u);
+            if (!memcmp(xs, xr, sizeof xs) && !memcmp(ys, yr, sizeof ys)) returns++;
+        }
+    }
+    cft_sim_close(&w);
+    CFT_CHECK(t, returns > 0, "no return of flow2 found in the records of %d timesteps (%d "
+              "candidates)", steps, tried);
+}
+
 /* ---- the CLI ---------------------------------------------------------------------------- */
 
 /* clayfilm ARGS (printf format), its output in WORK/stdout.txt and WORK/stderr.txt: its exit
@@ -677,6 +739,7 @@ void suite_trace(cft *t)
     cft_run(t, "trace/full_buffer", CFT_QUICK, test_full_buffer);
     cft_run(t, "trace/capture", CFT_QUICK, test_capture);
     cft_run(t, "trace/capture_first_update", CFT_QUICK, test_capture_first_update);
+    cft_run(t, "trace/flow2_return_recorded", CFT_QUICK, test_flow2_return_recorded);
     cft_run(t, "trace/off_after_init", CFT_QUICK, test_off_after_init);
     cft_run(t, "trace/set_arguments", CFT_QUICK, test_set_arguments);
     cft_run(t, "trace/resume", CFT_QUICK, test_resume);
