@@ -623,6 +623,26 @@ static void test_peel_side_own_spring(cft *t)
     cft_sim_close(&w);
 }
 
+/* A second classification must clear what the first left in the scratch: 4 x 2 with the top
+ * row's last spring broken (one piece; the crack's cluster is dual vertex (3, 1), whose row
+ * mark 2 sits where the next classification keeps node (3, 2)'s row-1 mark), then the vertical
+ * spring below node (3, 2) too: that node alone is a piece without a node in row 1, a
+ * horizontal crack. */
+static void test_reclassify_lone_top_node(cft *t)
+{
+    cf_scene s;
+    cft_sim w;
+    cf_sim *sim;
+    cft_film_scene(&s, 4, 2);
+    sim = cft_sim_open(&w, &s);
+    CFT_REQUIRE(t, sim != 0, "no workspace");
+    cut(sim, 2, 2, 2);
+    check_topo(t, "4 x 2, top row's last spring broken", sim, ex(1, 0, 0, 0, 1, 0, 1, 0), 0, 0);
+    cft_break_by_hand(sim, cft_v_index(4, 2, 3, 1));
+    check_topo(t, "4 x 2, node (3, 2) alone", sim, ex(2, 0, 0, 1, 1, 0, 1, 0), 0, 0);
+    cft_sim_close(&w);
+}
+
 /* Two cracks that share no broken spring are two, also where each reaches the right edge: on a
  * 4 x 3 film the horizontal spring (1, 1) broken and the vertical springs (2, 1), (3, 1) above
  * it (a crack up row 1, then along it to the edge), the same in row 3 with (2, 2), (3, 2), and
@@ -759,6 +779,7 @@ void suite_topology(cft *t)
     cft_run(t, "topology/outcome_logic", CFT_QUICK, test_outcome);
     cft_run(t, "topology/peel_side", CFT_QUICK, test_peel_side);
     cft_run(t, "topology/peel_side_own_spring", CFT_QUICK, test_peel_side_own_spring);
+    cft_run(t, "topology/reclassify_lone_top_node", CFT_QUICK, test_reclassify_lone_top_node);
     cft_run(t, "topology/widths_follow_nodes", CFT_QUICK, test_widths_after_step);
     cft_run(t, "topology/widths_of_final_state_run", CFT_FULL, test_widths_current);
     cft_run(t, "topology/t_crack_first_timestep", CFT_FULL, test_completion_crack);
