@@ -22,11 +22,13 @@
 /* A sim after drying step 1, set by hand: top-row horizontal springs at d_1. */
 static double g_top = 0.0; /* natural length of the top row; 0 means d_1 */
 
-static cf_sim *make_dried1(cft_sim *sb, int L, int H, double dt, cf_criterion crit,
-                           int64_t max_updates)
+static cf_sim *make_dried1_solver(cft_sim *sb, int L, int H, double dt, cf_criterion crit,
+                                  int64_t max_updates, cf_solver solver, int flow_m)
 {
     cf_scene s;
     cft_film_scene(&s, L, H);
+    s.solver = solver;
+    s.flow_m = flow_m;
     s.ftol = FTOL;
     s.criterion = crit;
     s.max_updates = max_updates;
@@ -36,6 +38,12 @@ static cf_sim *make_dried1(cft_sim *sb, int L, int H, double dt, cf_criterion cr
     sb->sim->sc.dt = dt;
     cft_dry_top_row(sb->sim, g_top > 0.0 ? g_top : cf_dry_length(s.b, s.r, 1));
     return sb->sim;
+}
+
+static cf_sim *make_dried1(cft_sim *sb, int L, int H, double dt, cf_criterion crit,
+                           int64_t max_updates)
+{
+    return make_dried1_solver(sb, L, H, dt, crit, max_updates, CF_SOLVER_PAPER, 1);
 }
 
 /* Replay of a relaxation from the initial state of `sim` (which must not have moved yet):
@@ -563,6 +571,46 @@ static void test_force_criterion_is_strict(cft *t)
     cft_sim_close(&sb);
 }
 
+/* The force test of flow and flow2 is strict too, as the paper's they follow (relax_flow.c:
+ * flow stops where the paper's scheme would; docs/model.md, Relaxation: the first k with
+ * fmax(k) < ftol). With ftol exactly fmax(0), fmax(0) is not below it, so a relaxation must take
+ * its first step, which is one paper update bit for bit (relax_flow.c: the first step of every
+ * relaxation is one), and stop after it at fmax(1) < fmax(0), the paper's; one ulp above, it
+ * stops before any update. flow_m 10: 10 dt^2 8 = 0.8 < 2, a step flow may take. */
+static void test_force_criterion_is_strict_flow(cft *t)
+{
+    static const cf_solver solvers[] = {CF_SOLVER_FLOW, CF_SOLVER_FLOW2};
+    double f0, f1;
+    size_t i;
+    CFT_REQUIRE(t, first_update(CF_CRIT_FORCE, &f0, &f1), "one update");
+    CFT_REQUIRE(t, f0 > 0.0 && f1 < f0, "fmax %.17g then %.17g: not the state meant", f0, f1);
+    for (i = 0; i < 2; i++) {
+        const char *name = i ? "flow2" : "flow";
+        cft_sim sb;
+        cf_sim *sim = make_dried1_solver(&sb, 12, 3, 0.1, CF_CRIT_FORCE, 100000, solvers[i], 10);
+        cf_status st;
+        CFT_REQUIRE(t, sim, "cf_init");
+        sim->sc.ftol = f0;
+        st = cfi_relax(sim);
+        CFT_CHECK(t, st == CF_OK && sim->last_relax.updates == 1 &&
+                     cft_same_bits(sim->last_relax.fmax_last, f1),
+                  "%s, ftol = fmax(0): %s after %lld updates at fmax %.17g, want 1 update to "
+                  "the paper's %.17g", name, cf_status_name(st),
+                  (long long)sim->last_relax.updates, sim->last_relax.fmax_last, f1);
+        cft_sim_close(&sb);
+        sim = make_dried1_solver(&sb, 12, 3, 0.1, CF_CRIT_FORCE, 100000, solvers[i], 10);
+        CFT_REQUIRE(t, sim, "cf_init");
+        sim->sc.ftol = nextafter(f0, HUGE_VAL);
+        st = cfi_relax(sim);
+        CFT_CHECK(t, st == CF_OK && sim->last_relax.updates == 0 &&
+                     cft_same_bits(sim->last_relax.fmax_last, f0),
+                  "%s, ftol one ulp above fmax(0): %s after %lld updates, fmax %.17g", name,
+                  cf_status_name(st), (long long)sim->last_relax.updates,
+                  sim->last_relax.fmax_last);
+        cft_sim_close(&sb);
+    }
+}
+
 /* A fresh film has had no relaxation: its record (sim.h, cf_relax_record: updates applied by
  * the last relaxation, its first, last-but-one and last max force) says 0 updates, and the forces
  * are those of the undeformed lattice, 0; the run has 0 updates and max force 0 too, and the
@@ -633,6 +681,8 @@ void suite_convergence(cft *t)
     cft_run(t, "convergence/fresh_record", CFT_QUICK, test_fresh_record);
     cft_run(t, "convergence/stagnation_is_strict", CFT_QUICK, test_stagnation_is_strict);
     cft_run(t, "convergence/force_criterion_is_strict", CFT_QUICK, test_force_criterion_is_strict);
+    cft_run(t, "convergence/force_criterion_is_strict_flow", CFT_QUICK,
+            test_force_criterion_is_strict_flow);
     cft_run(t, "convergence/force_criterion_paper_dt", CFT_FULL, test_force_criterion_paper_dt);
     cft_run(t, "convergence/stagnation_L8H4", CFT_FULL, test_stagnation_criterion_wider);
 }
