@@ -797,6 +797,61 @@ static void test_flow_nan(cft *t)
     }
 }
 
+/* Every evaluation is checked (forces.h, cfi_evaluate: no solver goes on from a diverged
+ * state), flow2's predictor too: a 2 x 1 film, force criterion, both sample nodes raised by
+ * D = 2^-20 (force D down on each, from its adhesion spring; the horizontal spring stays at
+ * length 1, the two nodes move alike), and a step the scene would refuse, dt = 1024 (white box:
+ * h = dt^2 = 2^20). The first step, one paper update, takes each node to 1 + D - D h = 2^-20,
+ * just above its substrate node: the spring, 2^-20 long, pushes it up by about 1 (< 10^6). The
+ * second step has m = 2 (force: m doubles), and its predictor x + 2 h F moves the node up by
+ * about 2^21: the spring's force, about 2^21, is beyond CF_FORCE_LIMIT = 10^6, so the run ends
+ * there, CF_ERR_DIVERGED after 2 evaluations at the predictor's positions, y1 + F1 (2 h) (its
+ * formula in relax_flow.c, move2), from y1 and F1 of a one-update paper relaxation of the same
+ * state. flow, whose second step is an Euler step of 2 h from the same point, ends at the same
+ * positions after the same count. */
+static void test_flow2_predictor_checked(cft *t)
+{
+    static const cf_solver solvers[] = {CF_SOLVER_PAPER, CF_SOLVER_FLOW, CF_SOLVER_FLOW2};
+    const int a = cft_node(2, 0, 1), b = cft_node(2, 1, 1);
+    const double dt = 1024.0, D = 1.0 / 1048576.0;
+    double y1 = 0.0, f1 = 0.0;
+    size_t i;
+    for (i = 0; i < 3; i++) {
+        cf_scene s;
+        cft_sim w;
+        cf_sim *sim;
+        cf_status st;
+        cft_film_scene(&s, 2, 1);
+        s.solver = solvers[i];
+        s.criterion = CF_CRIT_FORCE;
+        s.fixed_updates = i == 0;
+        sim = cft_sim_open(&w, &s);
+        CFT_REQUIRE(t, sim != NULL && sim->nodes == 4, "init");
+        sim->sc.dt = dt;
+        sim->y[a] = sim->y[b] = 1.0 + D;
+        st = cfi_relax(sim);
+        if (i == 0) {
+            y1 = sim->y[a];
+            f1 = sim->fy[a];
+            CFT_REQUIRE(t, st == CF_OK && sim->last_relax.updates == 1 && y1 > 0.0 &&
+                               y1 < 2.0 * D && f1 > 0.5 && f1 < 1.0 &&
+                               sim->y[b] == y1 && sim->fy[b] == f1 &&
+                               sim->x[a] == 0.0 && sim->x[b] == 1.0,
+                        "one update: %s, y %.17g, Fy %.17g: not the state meant",
+                        cf_status_name(st), y1, f1);
+        } else {
+            const double want = y1 + f1 * (2.0 * (dt * dt));
+            CFT_CHECK(t, st == CF_ERR_DIVERGED && sim->last_relax.updates == 2 &&
+                             sim->y[a] == want && sim->y[b] == want,
+                      "%s: %s after %lld evaluations at y %.17g, %.17g; want %s after 2 at the "
+                      "predictor's %.17g", i == 1 ? "flow" : "flow2", cf_status_name(st),
+                      (long long)sim->last_relax.updates, sim->y[a], sim->y[b],
+                      cf_status_name(CF_ERR_DIVERGED), want);
+        }
+        cft_sim_close(&w);
+    }
+}
+
 /* A 3 x 1 film with slip on the bottom row (gate, vth 0.05) and its middle node moved by hand
  * to (1.06, 1.3): it slides at first (|Fx| = 0.12 > vth, with the max force, Fy = -0.3 from its
  * adhesion spring), and its Fx falls below vth at about evaluation 297 of flow2:100, when it is
@@ -1259,4 +1314,5 @@ void suite_flow(cft *t)
     cft_run(t, "flow/nan_is_an_error", CFT_QUICK, test_flow_nan);
     cft_run(t, "flow/flow2_going_back_substrate", CFT_QUICK, test_flow2_going_back_substrate);
     cft_run(t, "flow/flow2_switch_off_the_rule", CFT_QUICK, test_flow2_switch_off_the_rule);
+    cft_run(t, "flow/flow2_predictor_checked", CFT_QUICK, test_flow2_predictor_checked);
 }
