@@ -1205,6 +1205,69 @@ static void test_flow2_going_back_substrate(cft *t)
               GOING_BACK_CAPS);
 }
 
+/* A gate switch sends flow2 back from the shortest long step too, m = 2 (relax_flow.c: any step
+ * of m > 1 updates may hide the paper's stop; a step of m = 1 is the paper's update). The film
+ * of flow2_going_back_substrate (2 x 1, substrate slip, gate, vth 0.02, substrate node (0, 0)
+ * at (0.05, 0.3) with the max force, sliding, its Fx falling to vth) under flow_m = 2, dt 0.02
+ * (its Fx reaches vth within a hundred evaluations; measured: in the step from evaluation 43):
+ * every step after the first is of 2 updates. A long step from evaluation c (nothing fits under a cap
+ * of c + 1, both evaluations under c + 2) in which (0, 0) switches between pinned and sliding
+ * (its Fx exactly 0 at one end only: forces.c zeroes a pinned node's) while it holds the max
+ * force at the step's end (gate_switch's test, the same sum of squares) must be taken back: the
+ * relaxation capped at c + 3 ends where the one capped at c does, every node (a cap stops a
+ * relaxation before an evaluation that would pass it). Caps 1..SHORT_STEP_CAPS. */
+#define SHORT_STEP_CAPS 100
+static void test_flow2_switch_in_short_step(cft *t)
+{
+    static double px[SHORT_STEP_CAPS + 1][4], py[SHORT_STEP_CAPS + 1][4],
+        pfx[SHORT_STEP_CAPS + 1][4], pf2[SHORT_STEP_CAPS + 1][4];
+    static int64_t evals[SHORT_STEP_CAPS + 1];
+    int c, n, found = 0;
+    for (c = 1; c <= SHORT_STEP_CAPS; c++) {
+        cf_scene s;
+        cft_sim w;
+        cf_sim *sim;
+        cft_film_scene(&s, 2, 1);
+        s.vth = 0.02;
+        s.slip_site = CF_SLIP_SUBSTRATE;
+        s.slip_rule = CF_SLIP_GATE;
+        s.solver = CF_SOLVER_FLOW2;
+        s.flow_m = 2;
+        s.dt = 0.02;
+        s.ftol = 1e-7;
+        s.max_updates = c;
+        sim = cft_sim_open(&w, &s);
+        CFT_REQUIRE(t, sim != NULL && sim->nodes == 4 && sim->slip, "init");
+        sim->x[cft_node(2, 0, 0)] = 0.05;
+        sim->y[cft_node(2, 0, 0)] = 0.3;
+        CFT_REQUIRE(t, cfi_relax(sim) == CF_ERR_UPDATE_LIMIT, "cap %d: the relaxation ended", c);
+        for (n = 0; n < 4; n++) {
+            px[c][n] = sim->x[n];
+            py[c][n] = sim->y[n];
+            pfx[c][n] = sim->fx[n];
+            pf2[c][n] = sim->fx[n] * sim->fx[n] + sim->fy[n] * sim->fy[n];
+        }
+        evals[c] = sim->last_relax.updates;
+        cft_sim_close(&w);
+    }
+    for (c = 1; c + 3 <= SHORT_STEP_CAPS; c++) {
+        int back = 1, k, holds = 1;
+        if (!(evals[c] == c && evals[c + 1] == c && evals[c + 2] == c + 2)) continue;
+        if ((pfx[c][0] == 0.0) == (pfx[c + 2][0] == 0.0)) continue;
+        for (k = 1; k < 4; k++) holds = holds && pf2[c + 2][k] <= pf2[c + 2][0];
+        if (!holds) continue;
+        found++;
+        for (n = 0; n < 4; n++)
+            if (px[c + 3][n] != px[c][n] || py[c + 3][n] != py[c][n]) back = 0;
+        CFT_CHECK(t, back, "the step of 2 updates from evaluation %d, in which (0, 0) switches "
+                           "(Fx %g -> %g) with the max force at its end, was not taken back",
+                  c, pfx[c][0], pfx[c + 2][0]);
+        if (t->verbose) printf("    (0, 0) switches in the step from evaluation %d\n", c);
+    }
+    CFT_CHECK(t, found > 0, "no step of 2 updates in the first %d evaluations in which (0, 0) "
+                            "switches with the max force (the film changed?)", SHORT_STEP_CAPS);
+}
+
 /* A switch of a node that the sliding rule does not govern does not send flow2 back
  * (relax_flow.c, gate_switch: the nodes under the rule, here the substrate row, only). A 2 x 1
  * film with slip on the substrate (gate, vth 0.01) and substrate springs (substrate_k 1): node
@@ -1315,4 +1378,5 @@ void suite_flow(cft *t)
     cft_run(t, "flow/flow2_going_back_substrate", CFT_QUICK, test_flow2_going_back_substrate);
     cft_run(t, "flow/flow2_switch_off_the_rule", CFT_QUICK, test_flow2_switch_off_the_rule);
     cft_run(t, "flow/flow2_predictor_checked", CFT_QUICK, test_flow2_predictor_checked);
+    cft_run(t, "flow/flow2_switch_in_short_step", CFT_QUICK, test_flow2_switch_in_short_step);
 }
