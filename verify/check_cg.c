@@ -505,6 +505,68 @@ static void test_inside_workspace(cft *t)
     cft_check_inside_workspace(t, "cg", &s, 1.01, 3);
 }
 
+/* A direction whose slope is exactly 0 is not downhill (relax_cg.c: restart along F where
+ * F.d <= 0). One node on one spring, as in cg/restart_uphill (a 2 x 1 film, its horizontal
+ * spring broken, node (0, 1) on its adhesion spring alone), but that spring given a natural
+ * length of 2^-30 (white box), so that positions near its rest point have a resolution of
+ * 2^-82, and the node raised 0.1 above it, with k = 1.4921875: F0 = -0.149, the first trial is
+ * the step cap t = 0.1 / |F0| = 1 / k, the rest point but for rounding: F1 = 2.07e-17 = -c F0,
+ * c = 1.39e-16, an overshoot within ETA, accepted. PR+ gives beta = c + c^2 and d = F1 + beta F0
+ * = c^2 F0, below half an ulp of F1, and at this k (the first of k = 1.25 + i / 1024 with it)
+ * relax_cg.c's arithmetic, beta = (F.F - F.g) / g.g and d = F + beta d, done here in the same
+ * order from F0 and F1 (read from a run capped at 1), cancels d to exactly 0: F.d = 0. The
+ * restart then takes d = F1, and the second search's first trial, at the last step 0.1 / |F0|
+ * (its cap 0.1 / |F1| is far above), lands at y1 + F1 0.1 / |F0|, at rest (fmax 0: the end);
+ * a d of 0 taken for a search would leave the node at y1. ftol 1e-30, below F1. */
+static void test_restart_flat(cft *t)
+{
+    const int nd = cft_node(2, 0, 1), spring = cft_v_index(2, 1, 0, 0);
+    const double rest = 1.0 / 1073741824.0, y0 = rest + 0.1;
+    double f0 = 0.0, f1 = 0.0, y1 = 0.0, beta, d;
+    cf_status st[3] = {CF_OK, CF_OK, CF_OK};
+    int cap;
+    cf_scene s;
+    cft_film_scene(&s, 2, 1);
+    s.solver = CF_SOLVER_CG;
+    s.criterion = CF_CRIT_FORCE;
+    s.k = 1.4921875;
+    s.ftol = 1e-30;
+    for (cap = 1; cap <= 2; cap++) {
+        cft_sim w;
+        cf_sim *sim;
+        s.max_updates = cap;
+        sim = cft_sim_open(&w, &s);
+        CFT_REQUIRE(t, sim != NULL, "init");
+        cft_break_by_hand(sim, cft_h_index(2, 0, 1));
+        sim->l0[spring] = rest;
+        sim->y[nd] = y0;
+        if (cap == 1) {
+            cfi_forces(sim);
+            f0 = sim->fy[nd];
+        }
+        st[cap] = cfi_relax_cg(sim);
+        if (cap == 1) {
+            y1 = sim->y[nd];
+            f1 = sim->fy[nd];
+        } else {
+            const double want = y1 + (0.1 / fabs(f0)) * f1;
+            CFT_CHECK(t, st[2] == CF_OK && sim->y[nd] == want && sim->last_relax.updates == 2,
+                      "slope 0: %s after %lld evaluations at y %.17g, want the restart's trial "
+                      "y1 + F1 0.1 / |F0| = %.17g (y1 %.17g)", cf_status_name(st[2]),
+                      (long long)sim->last_relax.updates, sim->y[nd], want, y1);
+        }
+        cft_sim_close(&w);
+        if (cap == 1) {
+            beta = (f1 * f1 - f1 * f0) / (f0 * f0);
+            d = f1 + beta * f0;
+            CFT_REQUIRE(t, st[1] == CF_ERR_UPDATE_LIMIT && f0 < -0.1 && f1 > 0.0 &&
+                               f1 < 1e-16 && beta > 0.0 && d == 0.0,
+                        "not the state meant: %s, F0 %.17g, F1 %.17g, beta %.17g, d %.17g",
+                        cf_status_name(st[1]), f0, f1, beta, d);
+        }
+    }
+}
+
 void suite_cg(cft *t)
 {
     cft_run(t, "cg/rejects", CFT_QUICK, test_rejects);
@@ -522,4 +584,5 @@ void suite_cg(cft *t)
     cft_run(t, "cg/readings", CFT_QUICK, test_readings);
     cft_run(t, "cg/ftol_is_strict", CFT_QUICK, test_ftol_is_strict);
     cft_run(t, "cg/inside_workspace", CFT_QUICK, test_inside_workspace);
+    cft_run(t, "cg/restart_flat", CFT_QUICK, test_restart_flat);
 }
