@@ -571,32 +571,43 @@ static void test_force_criterion_is_strict(cft *t)
     cft_sim_close(&sb);
 }
 
-/* The force test of flow and flow2 is strict too, as the paper's they follow (relax_flow.c:
- * flow stops where the paper's scheme would; docs/model.md, Relaxation: the first k with
- * fmax(k) < ftol). With ftol exactly fmax(0), fmax(0) is not below it, so a relaxation must take
- * its first step, which is one paper update bit for bit (relax_flow.c: the first step of every
- * relaxation is one), and stop after it at fmax(1) < fmax(0), the paper's; one ulp above, it
- * stops before any update. flow_m 10: 10 dt^2 8 = 0.8 < 2, a step flow may take. */
-static void test_force_criterion_is_strict_flow(cft *t)
+/* The force test of every other solver is strict too, as the paper's (docs/model.md,
+ * Relaxation: the first k with fmax(k) < ftol; relax_flow.c, relax_fire.c, relax_newton.c: stop at
+ * the first evaluation with fmax < ftol). With ftol exactly fmax(0), fmax(0) is not below it, so
+ * a relaxation must go on from the start; one ulp above, it stops before any update, CF_OK with
+ * fmax(0). flow and flow2 take one paper update as their first step, bit for bit (relax_flow.c:
+ * the first step of every relaxation is one), so they stop right after it at the paper's
+ * fmax(1) < fmax(0); fire and newton must end CF_OK below fmax(0) after at least one update.
+ * flow_m 10: 10 dt^2 8 = 0.8 < 2, a step flow may take. */
+static void test_force_criterion_is_strict_solvers(cft *t)
 {
-    static const cf_solver solvers[] = {CF_SOLVER_FLOW, CF_SOLVER_FLOW2};
+    static const cf_solver solvers[] = {CF_SOLVER_FLOW, CF_SOLVER_FLOW2, CF_SOLVER_FIRE,
+                                        CF_SOLVER_NEWTON};
+    static const char *const names[] = {"flow", "flow2", "fire", "newton"};
     double f0, f1;
     size_t i;
     CFT_REQUIRE(t, first_update(CF_CRIT_FORCE, &f0, &f1), "one update");
     CFT_REQUIRE(t, f0 > 0.0 && f1 < f0, "fmax %.17g then %.17g: not the state meant", f0, f1);
-    for (i = 0; i < 2; i++) {
-        const char *name = i ? "flow2" : "flow";
+    for (i = 0; i < sizeof solvers / sizeof solvers[0]; i++) {
+        const int paper_first = solvers[i] == CF_SOLVER_FLOW || solvers[i] == CF_SOLVER_FLOW2;
         cft_sim sb;
         cf_sim *sim = make_dried1_solver(&sb, 12, 3, 0.1, CF_CRIT_FORCE, 100000, solvers[i], 10);
         cf_status st;
         CFT_REQUIRE(t, sim, "cf_init");
         sim->sc.ftol = f0;
         st = cfi_relax(sim);
-        CFT_CHECK(t, st == CF_OK && sim->last_relax.updates == 1 &&
-                     cft_same_bits(sim->last_relax.fmax_last, f1),
-                  "%s, ftol = fmax(0): %s after %lld updates at fmax %.17g, want 1 update to "
-                  "the paper's %.17g", name, cf_status_name(st),
-                  (long long)sim->last_relax.updates, sim->last_relax.fmax_last, f1);
+        if (paper_first)
+            CFT_CHECK(t, st == CF_OK && sim->last_relax.updates == 1 &&
+                         cft_same_bits(sim->last_relax.fmax_last, f1),
+                      "%s, ftol = fmax(0): %s after %lld updates at fmax %.17g, want 1 update to "
+                      "the paper's %.17g", names[i], cf_status_name(st),
+                      (long long)sim->last_relax.updates, sim->last_relax.fmax_last, f1);
+        else
+            CFT_CHECK(t, st == CF_OK && sim->last_relax.updates >= 1 &&
+                         sim->last_relax.fmax_last < f0,
+                      "%s, ftol = fmax(0): %s after %lld updates at fmax %.17g, want at least one "
+                      "update to below %.17g", names[i], cf_status_name(st),
+                      (long long)sim->last_relax.updates, sim->last_relax.fmax_last, f0);
         cft_sim_close(&sb);
         sim = make_dried1_solver(&sb, 12, 3, 0.1, CF_CRIT_FORCE, 100000, solvers[i], 10);
         CFT_REQUIRE(t, sim, "cf_init");
@@ -604,7 +615,7 @@ static void test_force_criterion_is_strict_flow(cft *t)
         st = cfi_relax(sim);
         CFT_CHECK(t, st == CF_OK && sim->last_relax.updates == 0 &&
                      cft_same_bits(sim->last_relax.fmax_last, f0),
-                  "%s, ftol one ulp above fmax(0): %s after %lld updates, fmax %.17g", name,
+                  "%s, ftol one ulp above fmax(0): %s after %lld updates, fmax %.17g", names[i],
                   cf_status_name(st), (long long)sim->last_relax.updates,
                   sim->last_relax.fmax_last);
         cft_sim_close(&sb);
@@ -681,8 +692,8 @@ void suite_convergence(cft *t)
     cft_run(t, "convergence/fresh_record", CFT_QUICK, test_fresh_record);
     cft_run(t, "convergence/stagnation_is_strict", CFT_QUICK, test_stagnation_is_strict);
     cft_run(t, "convergence/force_criterion_is_strict", CFT_QUICK, test_force_criterion_is_strict);
-    cft_run(t, "convergence/force_criterion_is_strict_flow", CFT_QUICK,
-            test_force_criterion_is_strict_flow);
+    cft_run(t, "convergence/force_criterion_is_strict_solvers", CFT_QUICK,
+            test_force_criterion_is_strict_solvers);
     cft_run(t, "convergence/force_criterion_paper_dt", CFT_FULL, test_force_criterion_paper_dt);
     cft_run(t, "convergence/stagnation_L8H4", CFT_FULL, test_stagnation_criterion_wider);
 }
