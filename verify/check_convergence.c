@@ -622,6 +622,64 @@ static void test_force_criterion_is_strict_solvers(cft *t)
     }
 }
 
+/* Every solver keeps to its own scratch: the break history, which cf_step appends to and nothing
+ * else writes (include/clayfilm.h, cf_breaks: the events oldest first), must hold after the run
+ * every event as it was when it was appended. Films of 4 x 2, 6 x 2 and 8 x 2 under cg, fire,
+ * flow2 (flow_m 5000: 5000 dt^2 8 = 1 < 2) and newton, force criterion, with
+ * S1 = S2 = 1e-9 (any strain breaks; one spring per timestep), run to their dried end, break most
+ * of their springs, one per timestep, each followed by more relaxations: after every timestep
+ * the events appended are copied here, and at the end every event must be its copy, bit for
+ * bit. */
+static void test_solvers_keep_history(cft *t)
+{
+    static const int sides[][2] = {{4, 2}, {6, 2}, {8, 2}};
+    static const cf_solver solvers[] = {CF_SOLVER_CG, CF_SOLVER_FIRE, CF_SOLVER_FLOW2,
+                                        CF_SOLVER_NEWTON};
+    static const char *const names[] = {"cg", "fire", "flow2", "newton"};
+    static cf_break_event copy[64];
+    size_t f;
+    for (f = 0; f < 3 * sizeof solvers / sizeof solvers[0]; f++) {
+        cf_scene s;
+        cft_sim w;
+        cf_sim *sim;
+        cf_status st = CF_OK;
+        int n = 0, count = 0, i, steps = 0, changed = 0;
+        const cf_break_event *ev;
+        cft_film_scene(&s, sides[f % 3][0], sides[f % 3][1]);
+        s.solver = solvers[f / 3];
+        s.flow_m = 5000;
+        s.criterion = CF_CRIT_FORCE;
+        s.S1 = s.S2 = 1e-9;
+        s.breaks = CF_BREAK_ONE;
+        s.stop = CF_STOP_DRIED;
+        sim = cft_sim_open(&w, &s);
+        CFT_REQUIRE(t, sim != NULL && sim->springs <= 64, "init");
+        while (st == CF_OK && !cf_done(sim) && steps < 5000) {
+            st = cf_step(sim);
+            steps++;
+            ev = cf_breaks(sim, &count);
+            CFT_REQUIRE(t, count >= n && count <= sim->springs, "T %d: %d events after %d",
+                        sim->T, count, n);
+            for (; n < count; n++) copy[n] = ev[n];
+        }
+        CFT_REQUIRE(t, st == CF_OK && cf_done(sim) && n >= sim->springs / 2, "%s %d x %d: %s "
+                    "after %d timesteps, %d breaks: not the run meant", names[f / 3], sim->L, sim->H,
+                    cf_status_name(st), steps, n);
+        ev = cf_breaks(sim, &count);
+        for (i = 0; i < n; i++)
+            if (memcmp(&ev[i], &copy[i], sizeof copy[i]) != 0 && changed++ < 3)
+                cft_fail(t, __FILE__, __LINE__, "%s %d x %d: event %d changed since it "
+                         "was appended: T %d spring %d strain %.17g updates %lld, was T %d spring "
+                         "%d strain %.17g updates %lld", names[f / 3], sim->L, sim->H, i, ev[i].timestep,
+                         ev[i].spring, ev[i].strain, (long long)ev[i].updates,
+                         copy[i].timestep, copy[i].spring, copy[i].strain,
+                         (long long)copy[i].updates);
+        if (t->verbose) printf("    %s %d x %d: %d of %d springs broken in %d timesteps\n",
+                               names[f / 3], sim->L, sim->H, n, sim->springs, steps);
+        cft_sim_close(&w);
+    }
+}
+
 /* A fresh film has had no relaxation: its record (sim.h, cf_relax_record: updates applied by
  * the last relaxation, its first, last-but-one and last max force) says 0 updates, and the forces
  * are those of the undeformed lattice, 0; the run has 0 updates and max force 0 too, and the
@@ -694,6 +752,7 @@ void suite_convergence(cft *t)
     cft_run(t, "convergence/force_criterion_is_strict", CFT_QUICK, test_force_criterion_is_strict);
     cft_run(t, "convergence/force_criterion_is_strict_solvers", CFT_QUICK,
             test_force_criterion_is_strict_solvers);
+    cft_run(t, "convergence/solvers_keep_history", CFT_QUICK, test_solvers_keep_history);
     cft_run(t, "convergence/force_criterion_paper_dt", CFT_FULL, test_force_criterion_paper_dt);
     cft_run(t, "convergence/stagnation_L8H4", CFT_FULL, test_stagnation_criterion_wider);
 }
