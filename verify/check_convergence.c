@@ -502,10 +502,14 @@ static int first_update(cf_criterion crit, double *f0, double *f1)
  * gives fmax(0) and fmax(1); with ftol exactly |fmax(1) - fmax(0)| (for stagnation_rel: a
  * tolerance whose product with fmax(0) is exactly that change) the change at k = 1 is not
  * below ftol, so the relaxation goes on past it; one ulp more and it stops at k = 1. fmax(1) is
- * more than twice that ftol (the force is far from relaxed), so the force test stops neither. */
+ * more than twice that ftol (the force is far from relaxed), so the force test stops neither.
+ * flow and flow2 (flow_m 10: 10 dt^2 8 = 0.8 <= 1) too: their first step is the paper's update
+ * bit for bit and their test after a step of m = 1 the paper's (relax_flow.c). */
 static void test_stagnation_is_strict(cft *t)
 {
     static const cf_criterion crits[] = {CF_CRIT_STAGNATION, CF_CRIT_STAGNATION_REL};
+    static const cf_solver solvers[] = {CF_SOLVER_PAPER, CF_SOLVER_FLOW, CF_SOLVER_FLOW2};
+    static const char *const names[] = {"paper", "flow", "flow2"};
     size_t c;
     for (c = 0; c < 2; c++) {
         cft_sim sb;
@@ -522,16 +526,17 @@ static void test_stagnation_is_strict(cft *t)
         }
         CFT_REQUIRE(t, d > 0.0 && f1 > 2.0 * tol && (crits[c] == CF_CRIT_STAGNATION || tol * f0 == d),
                     "criterion %d: fmax %.17g then %.17g: not the state meant", (int)crits[c], f0, f1);
-        for (up = 0; up < 2; up++) {
+        for (up = 0; up < 2 * 3; up++) {
             cf_status st;
-            sim = make_dried1(&sb, 12, 3, 0.1, crits[c], 100000);
+            sim = make_dried1_solver(&sb, 12, 3, 0.1, crits[c], 100000, solvers[up / 2], 10);
             CFT_REQUIRE(t, sim, "cf_init");
-            sim->sc.ftol = up ? nextafter(tol, HUGE_VAL) : tol;
+            sim->sc.ftol = up % 2 ? nextafter(tol, HUGE_VAL) : tol;
             st = cfi_relax(sim);
             CFT_CHECK(t, st == CF_OK && cft_same_bits(sim->last_relax.fmax_first, f0) &&
-                         (up ? sim->last_relax.updates == 1 : sim->last_relax.updates > 1),
-                      "criterion %d, ftol %s the change at k = 1: %s after %lld updates", (int)crits[c],
-                      up ? "one ulp above" : "equal to", cf_status_name(st),
+                         (up % 2 ? sim->last_relax.updates == 1 : sim->last_relax.updates > 1),
+                      "%s, criterion %d, ftol %s the change at k = 1: %s after %lld updates",
+                      names[up / 2], (int)crits[c], up % 2 ? "one ulp above" : "equal to",
+                      cf_status_name(st),
                       (long long)sim->last_relax.updates);
             cft_sim_close(&sb);
         }
