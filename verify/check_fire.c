@@ -3,9 +3,12 @@
  * equilibrium of timestep 1 near flow's at its largest stable step in few evaluations, the
  * whole run of golden/small_force with a pinned hash and the paper's break timesteps, and the
  * scenes it refuses. The checks it shares with cg are in util.c. */
+#include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "forces.h" /* white-box: sim.h */
 #include "runner.h"
 #include "scene_file.h"
 #include "util.h"
@@ -68,6 +71,59 @@ static void test_inside_workspace(cft *t)
     cft_check_inside_workspace(t, "fire", &s, 1.05, 0);
 }
 
+/* fire's step has a floor, DT_MIN = 0.001 / sqrt(k) (relax_fire.c: each uphill step halves dt,
+ * down to dt_min), shown on a spring stiffer than the scene's (white box): node (0, 1) of a
+ * 2 x 1 film alone on its adhesion spring (its horizontal spring broken), natural length 2^-100
+ * (so that positions near rest resolve 2^-152), raised 2^-133 above rest, ftol 1e-300. The node
+ * moves along y only, F = -K (y - rest). From rest a step of dt lands at y + F dt^2, past the rest
+ * point when K dt^2 > 1: from dt_start = 0.05 every step goes uphill, and dt halves six times to
+ * the floor. With K = 2e6, K dt_min^2 = 2, every step at the floor is uphill too (half a step back,
+ * a kick by the force of the point left, x_{k+1} = x_{k-1} - x_k: growth by the golden ratio,
+ * alternating in sign), so the relaxation must end CF_ERR_DIVERGED once the force passes
+ * CF_FORCE_LIMIT (within the cap of 400: 1.6^n from 2e6 2^-133 passes 1e6 near n = 190 at worst).
+ * A step allowed below the floor would shrink to K dt^2 = 0.5 and settle. With K = 5e5,
+ * K dt_min^2 = 0.5: the floor itself settles, and fire must not diverge there (it ends CF_OK or at
+ * the cap). */
+static void test_step_floor(cft *t)
+{
+    static const double stiff[2] = {2e6, 5e5};
+    const int nd = cft_node(2, 0, 1), spring = cft_v_index(2, 1, 0, 0);
+    const double rest = ldexp(1.0, -100);
+    int c;
+    for (c = 0; c < 2; c++) {
+        cf_scene s;
+        cft_sim w;
+        cf_sim *sim;
+        cf_status st;
+        cft_film_scene(&s, 2, 1);
+        s.solver = CF_SOLVER_FIRE;
+        s.criterion = CF_CRIT_FORCE;
+        s.ftol = 1e-300;
+        s.max_updates = 400;
+        sim = cft_sim_open(&w, &s);
+        CFT_REQUIRE(t, sim != NULL, "init");
+        cft_break_by_hand(sim, cft_h_index(2, 0, 1));
+        sim->l0[spring] = rest;
+        sim->k[spring] = stiff[c];
+        sim->y[nd] = rest + ldexp(1.0, -133);
+        st = cfi_relax(sim);
+        if (c == 0)
+            CFT_CHECK(t, st == CF_ERR_DIVERGED && sim->last_relax.updates < 400,
+                      "K %g: %s after %lld evaluations (fmax %g), want %s: the floor step "
+                      "overshoots", stiff[c], cf_status_name(st),
+                      (long long)sim->last_relax.updates, sim->fmax,
+                      cf_status_name(CF_ERR_DIVERGED));
+        else
+            CFT_CHECK(t, st == CF_OK || st == CF_ERR_UPDATE_LIMIT,
+                      "K %g: %s after %lld evaluations (fmax %g): the floor step settles",
+                      stiff[c], cf_status_name(st), (long long)sim->last_relax.updates, sim->fmax);
+        if (t->verbose)
+            printf("    K %g: %s after %lld evaluations\n", stiff[c], cf_status_name(st),
+                   (long long)sim->last_relax.updates);
+        cft_sim_close(&w);
+    }
+}
+
 void suite_fire(cft *t)
 {
     cft_run(t, "fire/rejects", CFT_QUICK, test_rejects);
@@ -75,4 +131,5 @@ void suite_fire(cft *t)
     cft_run(t, "fire/small_force", CFT_QUICK, test_small_force);
     cft_run(t, "fire/readings", CFT_QUICK, test_readings);
     cft_run(t, "fire/inside_workspace", CFT_QUICK, test_inside_workspace);
+    cft_run(t, "fire/step_floor", CFT_QUICK, test_step_floor);
 }
