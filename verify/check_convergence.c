@@ -627,6 +627,54 @@ static void test_force_criterion_is_strict_solvers(cft *t)
     }
 }
 
+/* flow's schedule of steps is documented (relax_flow.c): the first step is one paper update,
+ * bit for bit; fixed_updates = N makes the steps add up to exactly N paper updates, so N = 1 is
+ * the paper's one update (first_update's fmax(1), and its positions); under force, m doubles up to
+ * flow_m, so flow_m 2 and flow_m 3 both take the steps 1 and 2 first, and the runs capped at 2
+ * evaluations end at the same positions, bit for bit (flow_m dt^2 8 = 0.24 < 2 at dt 0.1). */
+static void test_flow_schedule_start(cft *t)
+{
+    static const cf_solver solvers[] = {CF_SOLVER_FLOW, CF_SOLVER_FLOW2};
+    cft_sim pa, sb, sc;
+    cf_sim *p, *a, *b;
+    double f0, f1;
+    size_t i;
+    int n, same;
+    CFT_REQUIRE(t, first_update(CF_CRIT_FORCE, &f0, &f1), "one update");
+    p = make_dried1(&pa, 12, 3, 0.1, CF_CRIT_FORCE, 100000);
+    CFT_REQUIRE(t, p, "cf_init");
+    p->sc.fixed_updates = 1;
+    CFT_REQUIRE(t, cfi_relax(p) == CF_OK && p->last_relax.updates == 1, "the paper's update");
+    for (i = 0; i < 2; i++) {
+        const char *name = i ? "flow2" : "flow";
+        cf_status st;
+        a = make_dried1_solver(&sb, 12, 3, 0.1, CF_CRIT_FORCE, 100000, solvers[i], 10);
+        CFT_REQUIRE(t, a, "cf_init");
+        a->sc.fixed_updates = 1;
+        st = cfi_relax(a);
+        for (n = 0, same = 1; n < a->nodes; n++)
+            same = same && a->x[n] == p->x[n] && a->y[n] == p->y[n];
+        CFT_CHECK(t, st == CF_OK && a->last_relax.updates == 1 &&
+                     cft_same_bits(a->last_relax.fmax_last, f1) && same,
+                  "%s, fixed_updates 1: %s after %lld updates, fmax %.17g (the paper's %.17g), "
+                  "positions %s", name, cf_status_name(st), (long long)a->last_relax.updates,
+                  a->last_relax.fmax_last, f1, same ? "the paper's" : "not the paper's");
+        cft_sim_close(&sb);
+    }
+    cft_sim_close(&pa);
+    a = make_dried1_solver(&sb, 12, 3, 0.1, CF_CRIT_FORCE, 2, CF_SOLVER_FLOW, 2);
+    b = make_dried1_solver(&sc, 12, 3, 0.1, CF_CRIT_FORCE, 2, CF_SOLVER_FLOW, 3);
+    CFT_REQUIRE(t, a && b, "cf_init");
+    CFT_REQUIRE(t, cfi_relax(a) == CF_ERR_UPDATE_LIMIT && cfi_relax(b) == CF_ERR_UPDATE_LIMIT,
+                "capped at 2: not at the cap");
+    for (n = 0, same = 1; n < a->nodes; n++)
+        same = same && a->x[n] == b->x[n] && a->y[n] == b->y[n];
+    CFT_CHECK(t, same && cft_same_bits(a->fmax, b->fmax), "flow_m 2 and 3 part within their first "
+              "two steps (fmax %.17g, %.17g)", a->fmax, b->fmax);
+    cft_sim_close(&sb);
+    cft_sim_close(&sc);
+}
+
 /* Every solver keeps to its own scratch: the break history, which cf_step appends to and nothing
  * else writes (include/clayfilm.h, cf_breaks: the events oldest first), must hold after the run
  * every event as it was when it was appended. Films of 4 x 2, 6 x 2 and 8 x 2 under cg, fire,
@@ -668,14 +716,16 @@ static void test_solvers_keep_history(cft *t)
             for (; n < count; n++) copy[n] = ev[n];
         }
         CFT_REQUIRE(t, st == CF_OK && cf_done(sim) && n >= sim->springs / 2, "%s %d x %d: %s "
-                    "after %d timesteps, %d breaks: not the run meant", names[f / 3], sim->L, sim->H,
+                    "after %d timesteps, %d breaks: not the run meant", names[f / 3], sim->L,
+                    sim->H,
                     cf_status_name(st), steps, n);
         ev = cf_breaks(sim, &count);
         for (i = 0; i < n; i++)
             if (memcmp(&ev[i], &copy[i], sizeof copy[i]) != 0 && changed++ < 3)
                 cft_fail(t, __FILE__, __LINE__, "%s %d x %d: event %d changed since it "
                          "was appended: T %d spring %d strain %.17g updates %lld, was T %d spring "
-                         "%d strain %.17g updates %lld", names[f / 3], sim->L, sim->H, i, ev[i].timestep,
+                         "%d strain %.17g updates %lld", names[f / 3], sim->L, sim->H, i,
+                         ev[i].timestep,
                          ev[i].spring, ev[i].strain, (long long)ev[i].updates,
                          copy[i].timestep, copy[i].spring, copy[i].strain,
                          (long long)copy[i].updates);
@@ -758,6 +808,7 @@ void suite_convergence(cft *t)
     cft_run(t, "convergence/force_criterion_is_strict_solvers", CFT_QUICK,
             test_force_criterion_is_strict_solvers);
     cft_run(t, "convergence/solvers_keep_history", CFT_QUICK, test_solvers_keep_history);
+    cft_run(t, "convergence/flow_schedule_start", CFT_QUICK, test_flow_schedule_start);
     cft_run(t, "convergence/force_criterion_paper_dt", CFT_FULL, test_force_criterion_paper_dt);
     cft_run(t, "convergence/stagnation_L8H4", CFT_FULL, test_stagnation_criterion_wider);
 }

@@ -1210,11 +1210,11 @@ static void test_flow2_going_back_substrate(cft *t)
  * of flow2_going_back_substrate (2 x 1, substrate slip, gate, vth 0.02, substrate node (0, 0)
  * at (0.05, 0.3) with the max force, sliding, its Fx falling to vth) under flow_m = 2, dt 0.02
  * (its Fx reaches vth within a hundred evaluations; measured: in the step from evaluation 43):
- * every step after the first is of 2 updates. A long step from evaluation c (nothing fits under a cap
- * of c + 1, both evaluations under c + 2) in which (0, 0) switches between pinned and sliding
- * (its Fx exactly 0 at one end only: forces.c zeroes a pinned node's) while it holds the max
- * force at the step's end (gate_switch's test, the same sum of squares) must be taken back: the
- * relaxation capped at c + 3 ends where the one capped at c does, every node (a cap stops a
+ * every step after the first is of 2 updates. A long step from evaluation c (nothing fits under
+ * a cap of c + 1, both evaluations under c + 2) in which (0, 0) switches between pinned and
+ * sliding (its Fx exactly 0 at one end only: forces.c zeroes a pinned node's) while it holds the
+ * max force at the step's end (gate_switch's test, the same sum of squares) must be taken back:
+ * the relaxation capped at c + 3 ends where the one capped at c does, every node (a cap stops a
  * relaxation before an evaluation that would pass it). Caps 1..SHORT_STEP_CAPS. */
 #define SHORT_STEP_CAPS 100
 static void test_flow2_switch_in_short_step(cft *t)
