@@ -1053,6 +1053,46 @@ static void test_energy_descent(cft *t)
     }
 }
 
+/* cf_init takes a workspace of any alignment (clayfilm.h) and puts every array on a 16-byte
+ * boundary inside it (docs/porting.md: 16 bytes of slack align any base). So at each of the 16
+ * byte offsets from a 16-byte boundary, with exactly cf_workspace_bytes bytes, the struct and
+ * every array start on a boundary, the struct within the slack (at most 15 bytes in), and the
+ * last array ends inside the workspace. Offsets other than 0 and 8 tell the shift to the next
+ * boundary (16 - r) from the remainder itself (r): off 4 would land 4 bytes in, 8 past one. */
+static void test_workspace_any_alignment(cft *t)
+{
+    cf_scene s;
+    size_t need = 0;
+    unsigned char *raw, *mem;
+    int off;
+    cft_film_scene(&s, 9, 4);
+    s.solver = CF_SOLVER_CG; /* solver scratch last in the layout: its end is the workspace's */
+    s.criterion = CF_CRIT_FORCE;
+    CFT_REQUIRE(t, cf_workspace_bytes(&s, &need) == CF_OK, "cf_workspace_bytes");
+    raw = malloc(need + 32);
+    CFT_REQUIRE(t, raw != NULL, "malloc");
+    mem = raw + (16 - (uintptr_t)raw % 16) % 16;
+    for (off = 0; off < 16; off++) {
+        unsigned char *const base = mem + off;
+        cf_sim *sim = NULL;
+        const unsigned char *at, *end;
+        memset(base, 0xa5, need);
+        CFT_REQUIRE(t, cf_init(&s, base, need, &sim) == CF_OK && sim, "offset %d: cf_init", off);
+        at = (const unsigned char *)sim;
+        CFT_CHECK(t, (uintptr_t)at % 16 == 0 && at >= base && at - base < 16, "offset %d: the "
+                  "struct %ld bytes in, address %% 16 = %d", off, (long)(at - base),
+                  (int)((uintptr_t)at % 16));
+        CFT_CHECK(t, (uintptr_t)sim->x % 16 == 0 && (uintptr_t)sim->sfx % 16 == 0 &&
+                  (uintptr_t)sim->broken % 16 == 0 && (uintptr_t)sim->solver_scratch % 16 == 0,
+                  "offset %d: an array off a 16-byte boundary", off);
+        end = (const unsigned char *)(sim->solver_scratch +
+                                      (size_t)cfi_solver_scratch_arrays(&s) * sim->solver_stride);
+        CFT_CHECK(t, end <= base + need, "offset %d: the last array ends %ld bytes past the "
+                  "workspace", off, (long)(end - (base + need)));
+    }
+    free(raw);
+}
+
 void suite_verlet(cft *t)
 {
     cft_run(t, "verlet/forces_L2H1_by_hand", CFT_QUICK, test_forces_L2H1);
@@ -1070,6 +1110,7 @@ void suite_verlet(cft *t)
     cft_run(t, "verlet/nan_in_any_spring", CFT_QUICK, test_nan_in_any_spring);
     cft_run(t, "verlet/fresh_lattice", CFT_QUICK, test_fresh_lattice);
     cft_run(t, "verlet/workspace_layout", CFT_QUICK, test_workspace_layout);
+    cft_run(t, "verlet/workspace_any_alignment", CFT_QUICK, test_workspace_any_alignment);
     cft_run(t, "verlet/force_is_minus_gradient", CFT_QUICK, test_force_is_minus_gradient);
     cft_run(t, "verlet/energy_descent_below_limit", CFT_QUICK, test_energy_descent);
 }
