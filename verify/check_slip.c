@@ -365,6 +365,36 @@ static void test_substrate_springs(cft *t)
     }
 }
 
+/* With substrate_k = 0 there are no substrate springs (docs/model.md, Slip): a substrate node
+ * feels its adhesion spring and the vertical hold only, whatever its neighbours do, even one
+ * sitting on it (a zero-length substrate spring would give 0 / 0). So with node 5 moved onto
+ * node 4 every substrate node's force is its adhesion spring's, sfx, and sfy - slip_ky k y
+ * (vth = 0: the gate passes every nonzero Fx unchanged, as Coulomb's Fx - 0 does), and finite. */
+static void test_no_substrate_springs_at_zero_k(cft *t)
+{
+    cf_scene s;
+    cft_sim w;
+    cf_sim *sim;
+    int i;
+    cft_small_film(&s);
+    s.vth = 0.0;
+    s.substrate_k = 0.0;
+    sim = cft_sim_open(&w, &s);
+    CFT_REQUIRE(t, sim != NULL, "no workspace");
+    sim->x[5] = sim->x[4];
+    sim->y[5] = sim->y[4];
+    CFT_CHECK(t, isfinite(cfi_forces(sim)), "max f^2 not finite");
+    for (i = 0; i < sim->L; i++) {
+        const int a = sim->n_horizontal + i; /* node i's adhesion spring */
+        const double want_x = sim->sfx[a] == 0.0 ? 0.0 : sim->sfx[a];
+        const double want_y = sim->sfy[a] - (s.slip_ky * s.k) * sim->y[i];
+        CFT_CHECK(t, sim->fx[i] == want_x && sim->fy[i] == want_y, "substrate node %d: force "
+                  "(%.17g, %.17g), want (%.17g, %.17g)", i, sim->fx[i], sim->fy[i], want_x,
+                  want_y);
+    }
+    cft_sim_close(&w);
+}
+
 void suite_slip(cft *t)
 {
     cft_run(t, "slip/gate_moves_substrate", CFT_QUICK, test_slip_gate);
@@ -375,5 +405,7 @@ void suite_slip(cft *t)
     cft_run(t, "slip/substrate_springs", CFT_QUICK, test_substrate_springs);
     cft_run(t, "slip/largest_finite_threshold", CFT_QUICK, test_largest_finite_threshold);
     cft_run(t, "slip/substrate_springs_off_line", CFT_QUICK, test_substrate_springs_off_line);
+    cft_run(t, "slip/no_substrate_springs_at_zero_k", CFT_QUICK,
+            test_no_substrate_springs_at_zero_k);
     cft_run(t, "slip/whole_run", CFT_FULL, test_slip_whole_run);
 }
