@@ -577,6 +577,9 @@ static cf_sim *displaced(cft_sim *sb, int L, int H, double vth, int i, int j, do
  *    and its two neighbours D each: the sum, 11 D^2 = 1.716e308, is finite and the answer the
  *    max, 9 D^2 (one more D^2 in the sum would overflow it); the same with slip on the bottom
  *    row, whose sum is bottom_slip's;
+ *  - with slip on the bottom row, nodes (3, 2) moved by D in y and (6, 3) in x, D^2 = 7e306 as
+ *    above: the sum overflows, the answer +inf (bottom_slip's sum of f2 >= 0; no fx of row 1
+ *    moves off 0, so the gate pins nothing the hand forces have);
  *  - a node at x = NaN: the answer is NaN (fmax2, NaN-blind, would be finite). */
 static void test_max_force_scalar_rule(cft *t)
 {
@@ -613,6 +616,14 @@ static void test_max_force_scalar_rule(cft *t)
         sim->x[cft_node(12, 0, 1)] += sqrt(1.56e307);
         check_max_rule(t, sim, "corner, bottom slip", &acc, &fmax2);
         CFT_CHECK(t, fmax2 > 1.4e308 && acc < DBL_MAX && acc + fmax2 / 9.0 == HUGE_VAL, "corner, "
+                  "bottom slip: not the state meant (sum %.17g, max %.17g)", acc, fmax2);
+        cft_sim_close(&sb);
+        sim = cft_sim_open(&sb, &s);
+        CFT_REQUIRE(t, sim && sim->slip_bottom, "cf_init");
+        sim->y[cft_node(12, 3, 2)] += d;
+        sim->x[cft_node(12, 6, 3)] += d;
+        check_max_rule(t, sim, "sum overflows, bottom slip", &acc, &fmax2);
+        CFT_CHECK(t, fmax2 > 1e308 && fmax2 <= DBL_MAX && acc == HUGE_VAL, "sum overflows, "
                   "bottom slip: not the state meant (sum %.17g, max %.17g)", acc, fmax2);
         cft_sim_close(&sb);
     }
