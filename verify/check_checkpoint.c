@@ -1036,6 +1036,30 @@ static void test_rejects_bad_break_spring(cft *t)
     CFT_CHECK(t, restore_into(&s, ub, n) == CF_OK, "the resealed intact checkpoint is rejected");
 }
 
+/* Four bytes are enough to tell: a buffer of 4 (or 5) bytes that are not the magic is no
+ * checkpoint, CF_ERR_CKPT_FORMAT (clayfilm.h: not a clayfilm checkpoint), whereas the first 4
+ * (or 5) bytes of a real save, the magic then nothing, are a cut checkpoint,
+ * CF_ERR_CKPT_CORRUPT. The junk is the save's own first bytes with the first one flipped. */
+static void test_short_buffers(cft *t)
+{
+    cf_scene s;
+    cft_sim w;
+    size_t n, len;
+    cft_film_scene(&s, 6, 2);
+    CFT_REQUIRE(t, cft_sim_open(&w, &s) != NULL, "init");
+    n = save(t, w.sim, ua);
+    cft_sim_close(&w);
+    CFT_REQUIRE(t, n > 5, "no save");
+    memcpy(ub, ua, n);
+    ub[0] ^= 0xff;
+    for (len = 4; len <= 5; len++) {
+        CFT_CHECK(t, restore_into(&s, ub, len) == CF_ERR_CKPT_FORMAT, "%lu bytes, not the "
+                  "magic: %s", (unsigned long)len, cf_status_name(restore_into(&s, ub, len)));
+        CFT_CHECK(t, restore_into(&s, ua, len) == CF_ERR_CKPT_CORRUPT, "the first %lu bytes of "
+                  "a save: %s", (unsigned long)len, cf_status_name(restore_into(&s, ua, len)));
+    }
+}
+
 /* Save the state of scene s after `steps` timesteps from a workspace first filled with byte
  * `fill`, into a new buffer (*len bytes; NULL when a call fails). */
 static unsigned char *save_after(const cf_scene *s, int steps, int fill, size_t *len)
@@ -1127,6 +1151,7 @@ void suite_checkpoint(cft *t)
     cft_run(t, "checkpoint/rejects", CFT_QUICK, test_rejects);
     cft_run(t, "checkpoint/rejects_resealed", CFT_QUICK, test_rejects_resealed);
     cft_run(t, "checkpoint/rejects_bad_break_spring", CFT_QUICK, test_rejects_bad_break_spring);
+    cft_run(t, "checkpoint/short_buffers", CFT_QUICK, test_short_buffers);
     cft_run(t, "checkpoint/rejects_long_lists", CFT_QUICK, test_rejects_long_lists);
     cft_run(t, "checkpoint/frame", CFT_QUICK, test_frame);
     cft_run(t, "checkpoint/restores_every_field", CFT_QUICK, test_restores_every_field);
