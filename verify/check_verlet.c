@@ -1104,6 +1104,28 @@ static void test_workspace_any_alignment(cft *t)
     free(raw);
 }
 
+/* The top row's end nodes are summed alone, never in a chunk (the chunk past column L - 2 would
+ * read the first adhesion spring as the end node's right spring). On L = 17 and L = 25
+ * (L - 1 a multiple of W = 8, where the chunks end exactly at column L - 2), H = 1, substrate
+ * nodes 0 and L - 1 moved by +2 and -2 in x: only the two end nodes feel a force, c (-+2, -1)
+ * with c = (sqrt 5 - 1) / sqrt 5, f2 = 5 c^2; a chunk that took column L - 1 would give it
+ * the first adhesion spring's pull minus its own, c (-4, 0), f2 = 16 c^2, more than any node
+ * has. cfi_forces' max equals the scalar rule's on forces by hand. */
+static void test_top_row_end_nodes_alone(cft *t)
+{
+    static const int widths[] = {17, 25};
+    size_t w;
+    for (w = 0; w < sizeof widths / sizeof widths[0]; w++) {
+        const int L = widths[w];
+        cft_sim sb;
+        double acc, fmax2;
+        cf_sim *sim = displaced(&sb, L, 1, HUGE_VAL, 0, 0, 2.0, 0.0, L - 1, 0, -2.0, 0.0);
+        CFT_REQUIRE(t, sim, "cf_init");
+        check_max_rule(t, sim, L == 17 ? "L 17" : "L 25", &acc, &fmax2);
+        cft_sim_close(&sb);
+    }
+}
+
 void suite_verlet(cft *t)
 {
     cft_run(t, "verlet/forces_L2H1_by_hand", CFT_QUICK, test_forces_L2H1);
@@ -1118,6 +1140,7 @@ void suite_verlet(cft *t)
     cft_run(t, "verlet/max_force_scalar_rule", CFT_QUICK, test_max_force_scalar_rule);
     cft_run(t, "verlet/max_force_scalar_rule_slip", CFT_QUICK, test_max_force_scalar_rule_slip);
     cft_run(t, "verlet/max_force_near_overflow", CFT_QUICK, test_max_force_near_overflow);
+    cft_run(t, "verlet/top_row_end_nodes_alone", CFT_QUICK, test_top_row_end_nodes_alone);
     cft_run(t, "verlet/nan_in_any_spring", CFT_QUICK, test_nan_in_any_spring);
     cft_run(t, "verlet/fresh_lattice", CFT_QUICK, test_fresh_lattice);
     cft_run(t, "verlet/workspace_layout", CFT_QUICK, test_workspace_layout);
