@@ -921,7 +921,8 @@ static void test_sigkill(cft *t)
 }
 
 /* Scene s with key k (0..24, the scene's keys in the order a checkpoint holds them after L, H
- * and S1) changed to another value; returns the key's name, NULL past the last. */
+ * and S1) changed to another value, that key alone (k halved: a smaller k keeps dt within
+ * its bound); returns the key's name, NULL past the last. */
 static const char *other_key(cf_scene *s, int k)
 {
     switch (k) {
@@ -949,7 +950,7 @@ static const char *other_key(cf_scene *s, int k)
     case 21: s->slip_site = CF_SLIP_BOTTOM; return "slip_site";
     case 22: s->peel_rule = CF_PEEL_SIDE; return "peel_rule";
     case 23: s->flow_m += 1; return "flow_m";
-    case 24: s->k = 4.0, s->dt = 0.1; return "k";
+    case 24: s->k *= 0.5; return "k";
     default: return NULL;
     }
 }
