@@ -1126,12 +1126,39 @@ static void test_top_row_end_nodes_alone(cft *t)
     }
 }
 
+/* The top row has no spring up, and its sums add u = +0.0 in its place (forces.c, row_chunk and
+ * node_one): ((r - l) + 0.0) - d. That +0.0 turns a -0 of r - l into +0. A top-row spring
+ * broken by hand (k = 0) and compressed (natural length 2 at length 1: c = (0 (1 - 2)) / 1 =
+ * -0) gives r = -0 on node (5, H); its left spring and the one below are at rest (+0), so
+ * fx = ((-0 - +0) + 0.0) - +0 = +0 exactly, on the chunked top row of L = 12 as on the plain
+ * path of L = 9 (node by node). */
+static void test_top_row_signed_zero(cft *t)
+{
+    static const int widths[] = {12, 9};
+    size_t w;
+    for (w = 0; w < sizeof widths / sizeof widths[0]; w++) {
+        const int L = widths[w], H = 2, s = cft_h_index(L, 5, H), n = cft_node(L, 5, H);
+        cft_sim sb;
+        cf_sim *sim = make_sim(&sb, L, H, 0.005);
+        CFT_REQUIRE(t, sim, "cf_init");
+        cft_break_by_hand(sim, s);
+        sim->l0[s] = 2.0;
+        cfi_forces(sim);
+        CFT_CHECK(t, cft_same_bits(sim->sfx[s], -0.0), "L %d: the broken compressed spring's "
+                  "force %g is not -0", L, sim->sfx[s]);
+        CFT_CHECK(t, cft_same_bits(sim->fx[n], 0.0), "L %d: node (5, %d) fx %g (sign bit %d), "
+                  "want +0", L, H, sim->fx[n], signbit(sim->fx[n]) != 0);
+        cft_sim_close(&sb);
+    }
+}
+
 void suite_verlet(cft *t)
 {
     cft_run(t, "verlet/forces_L2H1_by_hand", CFT_QUICK, test_forces_L2H1);
     cft_run(t, "verlet/forces_four_spring_node", CFT_QUICK, test_forces_four_springs);
     cft_run(t, "verlet/forces_random_lattices_bits", CFT_QUICK, test_forces_random);
     cft_run(t, "verlet/broken_spring_no_force", CFT_QUICK, test_broken_spring_no_force);
+    cft_run(t, "verlet/top_row_signed_zero", CFT_QUICK, test_top_row_signed_zero);
     cft_run(t, "verlet/one_update_bits", CFT_QUICK, test_one_update);
     cft_run(t, "verlet/200_updates_bits", CFT_QUICK, test_many_updates);
     cft_run(t, "verlet/slip_substrate_forces_bits", CFT_QUICK, test_slip_forces);
