@@ -997,7 +997,7 @@ static void test_rejects_other_scene_keys(cft *t)
 
 /* A break event naming a spring that does not exist is corrupt, however well sealed: the run
  * of rejects_resealed (a 6 x 2 film broken by T = 20) saved, its first event's spring set to -1
- * and to the number of springs, resealed; so is a broken flag of 2. The events are the 24 bytes each (timestep, spring,
+ * and to the number of springs, resealed; so is a broken flag of 2 (spring 0's, and the last spring's, one byte each). The events are the 24 bytes each (timestep, spring,
  * strain, updates) before the crack widths (8 bytes each) and the trailer. */
 static void test_rejects_bad_break_spring(cft *t)
 {
@@ -1031,6 +1031,12 @@ static void test_rejects_bad_break_spring(cft *t)
     ub[n - 8 - 8 * (size_t)widths - 24 * (size_t)breaks - (size_t)springs] = 2;
     reseal(ub, n);
     CFT_CHECK(t, restore_into(&s, ub, n) == CF_ERR_CKPT_CORRUPT, "broken flag 2: not corrupt");
+    /* and the last spring's flag, the byte just before the events */
+    memcpy(ub, ua, n);
+    ub[n - 8 - 8 * (size_t)widths - 24 * (size_t)breaks - 1] = 2;
+    reseal(ub, n);
+    CFT_CHECK(t, restore_into(&s, ub, n) == CF_ERR_CKPT_CORRUPT, "the last spring's broken flag "
+              "2: not corrupt");
     /* the intact bytes resealed are accepted: the edit is refused, not the sealing */
     memcpy(ub, ua, n);
     reseal(ub, n);
