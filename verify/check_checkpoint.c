@@ -322,6 +322,8 @@ static void test_rejects_resealed(cft *t)
     CFT_REQUIRE(t, base > 0, "L, H, T not found in the checkpoint");
     {
         static const struct { const char *what; size_t off; int32_t v; cf_status want; } e[] = {
+            {"L = 0 (the state's own L)", 0, 0, CF_ERR_CKPT_CORRUPT},
+            {"H = 0 (the state's own H)", 4, 0, CF_ERR_CKPT_CORRUPT},
             {"T = -1", 8, -1, CF_ERR_CKPT_CORRUPT},
             {"T = max_steps + 1", 8, 100001, CF_ERR_CKPT_CORRUPT},
             {"done = 2", 36, 2, CF_ERR_CKPT_CORRUPT},
