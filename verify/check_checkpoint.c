@@ -322,6 +322,8 @@ static void test_rejects_resealed(cft *t)
     CFT_REQUIRE(t, base > 0, "L, H, T not found in the checkpoint");
     {
         static const struct { const char *what; size_t off; int32_t v; cf_status want; } e[] = {
+            {"L = 0 (the state's own L)", 0, 0, CF_ERR_CKPT_CORRUPT},
+            {"H = 0 (the state's own H)", 4, 0, CF_ERR_CKPT_CORRUPT},
             {"T = -1", 8, -1, CF_ERR_CKPT_CORRUPT},
             {"T = max_steps + 1", 8, 100001, CF_ERR_CKPT_CORRUPT},
             {"done = 2", 36, 2, CF_ERR_CKPT_CORRUPT},
@@ -921,7 +923,8 @@ static void test_sigkill(cft *t)
 }
 
 /* Scene s with key k (0..24, the scene's keys in the order a checkpoint holds them after L, H
- * and S1) changed to another value; returns the key's name, NULL past the last. */
+ * and S1) changed to another value, that key alone (k halved: a smaller k keeps dt within
+ * its bound); returns the key's name, NULL past the last. */
 static const char *other_key(cf_scene *s, int k)
 {
     switch (k) {
@@ -949,7 +952,7 @@ static const char *other_key(cf_scene *s, int k)
     case 21: s->slip_site = CF_SLIP_BOTTOM; return "slip_site";
     case 22: s->peel_rule = CF_PEEL_SIDE; return "peel_rule";
     case 23: s->flow_m += 1; return "flow_m";
-    case 24: s->k = 4.0, s->dt = 0.1; return "k";
+    case 24: s->k *= 0.5; return "k";
     default: return NULL;
     }
 }
@@ -996,7 +999,7 @@ static void test_rejects_other_scene_keys(cft *t)
 
 /* A break event naming a spring that does not exist is corrupt, however well sealed: the run
  * of rejects_resealed (a 6 x 2 film broken by T = 20) saved, its first event's spring set to -1
- * and to the number of springs, resealed; so is a broken flag of 2. The events are the 24 bytes each (timestep, spring,
+ * and to the number of springs, resealed; so is a broken flag of 2 (spring 0's, and the last spring's, one byte each). The events are the 24 bytes each (timestep, spring,
  * strain, updates) before the crack widths (8 bytes each) and the trailer. */
 static void test_rejects_bad_break_spring(cft *t)
 {
@@ -1030,10 +1033,40 @@ static void test_rejects_bad_break_spring(cft *t)
     ub[n - 8 - 8 * (size_t)widths - 24 * (size_t)breaks - (size_t)springs] = 2;
     reseal(ub, n);
     CFT_CHECK(t, restore_into(&s, ub, n) == CF_ERR_CKPT_CORRUPT, "broken flag 2: not corrupt");
+    /* and the last spring's flag, the byte just before the events */
+    memcpy(ub, ua, n);
+    ub[n - 8 - 8 * (size_t)widths - 24 * (size_t)breaks - 1] = 2;
+    reseal(ub, n);
+    CFT_CHECK(t, restore_into(&s, ub, n) == CF_ERR_CKPT_CORRUPT, "the last spring's broken flag "
+              "2: not corrupt");
     /* the intact bytes resealed are accepted: the edit is refused, not the sealing */
     memcpy(ub, ua, n);
     reseal(ub, n);
     CFT_CHECK(t, restore_into(&s, ub, n) == CF_OK, "the resealed intact checkpoint is rejected");
+}
+
+/* Four bytes are enough to tell: a buffer of 4 (or 5) bytes that are not the magic is no
+ * checkpoint, CF_ERR_CKPT_FORMAT (clayfilm.h: not a clayfilm checkpoint), whereas the first 4
+ * (or 5) bytes of a real save, the magic then nothing, are a cut checkpoint,
+ * CF_ERR_CKPT_CORRUPT. The junk is the save's own first bytes with the first one flipped. */
+static void test_short_buffers(cft *t)
+{
+    cf_scene s;
+    cft_sim w;
+    size_t n, len;
+    cft_film_scene(&s, 6, 2);
+    CFT_REQUIRE(t, cft_sim_open(&w, &s) != NULL, "init");
+    n = save(t, w.sim, ua);
+    cft_sim_close(&w);
+    CFT_REQUIRE(t, n > 5, "no save");
+    memcpy(ub, ua, n);
+    ub[0] ^= 0xff;
+    for (len = 4; len <= 5; len++) {
+        CFT_CHECK(t, restore_into(&s, ub, len) == CF_ERR_CKPT_FORMAT, "%lu bytes, not the "
+                  "magic: %s", (unsigned long)len, cf_status_name(restore_into(&s, ub, len)));
+        CFT_CHECK(t, restore_into(&s, ua, len) == CF_ERR_CKPT_CORRUPT, "the first %lu bytes of "
+                  "a save: %s", (unsigned long)len, cf_status_name(restore_into(&s, ua, len)));
+    }
 }
 
 /* Save the state of scene s after `steps` timesteps from a workspace first filled with byte
@@ -1127,6 +1160,7 @@ void suite_checkpoint(cft *t)
     cft_run(t, "checkpoint/rejects", CFT_QUICK, test_rejects);
     cft_run(t, "checkpoint/rejects_resealed", CFT_QUICK, test_rejects_resealed);
     cft_run(t, "checkpoint/rejects_bad_break_spring", CFT_QUICK, test_rejects_bad_break_spring);
+    cft_run(t, "checkpoint/short_buffers", CFT_QUICK, test_short_buffers);
     cft_run(t, "checkpoint/rejects_long_lists", CFT_QUICK, test_rejects_long_lists);
     cft_run(t, "checkpoint/frame", CFT_QUICK, test_frame);
     cft_run(t, "checkpoint/restores_every_field", CFT_QUICK, test_restores_every_field);

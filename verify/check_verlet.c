@@ -577,6 +577,9 @@ static cf_sim *displaced(cft_sim *sb, int L, int H, double vth, int i, int j, do
  *    and its two neighbours D each: the sum, 11 D^2 = 1.716e308, is finite and the answer the
  *    max, 9 D^2 (one more D^2 in the sum would overflow it); the same with slip on the bottom
  *    row, whose sum is bottom_slip's;
+ *  - with slip on the bottom row, nodes (3, 2) moved by D in y and (6, 3) in x, D^2 = 7e306 as
+ *    above: the sum overflows, the answer +inf (bottom_slip's sum of f2 >= 0; no fx of row 1
+ *    moves off 0, so the gate pins nothing the hand forces have);
  *  - a node at x = NaN: the answer is NaN (fmax2, NaN-blind, would be finite). */
 static void test_max_force_scalar_rule(cft *t)
 {
@@ -613,6 +616,14 @@ static void test_max_force_scalar_rule(cft *t)
         sim->x[cft_node(12, 0, 1)] += sqrt(1.56e307);
         check_max_rule(t, sim, "corner, bottom slip", &acc, &fmax2);
         CFT_CHECK(t, fmax2 > 1.4e308 && acc < DBL_MAX && acc + fmax2 / 9.0 == HUGE_VAL, "corner, "
+                  "bottom slip: not the state meant (sum %.17g, max %.17g)", acc, fmax2);
+        cft_sim_close(&sb);
+        sim = cft_sim_open(&sb, &s);
+        CFT_REQUIRE(t, sim && sim->slip_bottom, "cf_init");
+        sim->y[cft_node(12, 3, 2)] += d;
+        sim->x[cft_node(12, 6, 3)] += d;
+        check_max_rule(t, sim, "sum overflows, bottom slip", &acc, &fmax2);
+        CFT_CHECK(t, fmax2 > 1e308 && fmax2 <= DBL_MAX && acc == HUGE_VAL, "sum overflows, "
                   "bottom slip: not the state meant (sum %.17g, max %.17g)", acc, fmax2);
         cft_sim_close(&sb);
     }
@@ -1053,12 +1064,101 @@ static void test_energy_descent(cft *t)
     }
 }
 
+/* cf_init takes a workspace of any alignment (clayfilm.h) and puts every array on a 16-byte
+ * boundary inside it (docs/porting.md: 16 bytes of slack align any base). So at each of the 16
+ * byte offsets from a 16-byte boundary, with exactly cf_workspace_bytes bytes, the struct and
+ * every array start on a boundary, the struct within the slack (at most 15 bytes in), and the
+ * last array ends inside the workspace. Offsets other than 0 and 8 tell the shift to the next
+ * boundary (16 - r) from the remainder itself (r): off 4 would land 4 bytes in, 8 past one. */
+static void test_workspace_any_alignment(cft *t)
+{
+    cf_scene s;
+    size_t need = 0;
+    unsigned char *raw, *mem;
+    int off;
+    cft_film_scene(&s, 9, 4);
+    s.solver = CF_SOLVER_CG; /* solver scratch last in the layout: its end is the workspace's */
+    s.criterion = CF_CRIT_FORCE;
+    CFT_REQUIRE(t, cf_workspace_bytes(&s, &need) == CF_OK, "cf_workspace_bytes");
+    raw = malloc(need + 32);
+    CFT_REQUIRE(t, raw != NULL, "malloc");
+    mem = raw + (16 - (uintptr_t)raw % 16) % 16;
+    for (off = 0; off < 16; off++) {
+        unsigned char *const base = mem + off;
+        cf_sim *sim = NULL;
+        const unsigned char *at, *end;
+        memset(base, 0xa5, need);
+        CFT_REQUIRE(t, cf_init(&s, base, need, &sim) == CF_OK && sim, "offset %d: cf_init", off);
+        at = (const unsigned char *)sim;
+        CFT_CHECK(t, (uintptr_t)at % 16 == 0 && at >= base && at - base < 16, "offset %d: the "
+                  "struct %ld bytes in, address %% 16 = %d", off, (long)(at - base),
+                  (int)((uintptr_t)at % 16));
+        CFT_CHECK(t, (uintptr_t)sim->x % 16 == 0 && (uintptr_t)sim->sfx % 16 == 0 &&
+                  (uintptr_t)sim->broken % 16 == 0 && (uintptr_t)sim->solver_scratch % 16 == 0,
+                  "offset %d: an array off a 16-byte boundary", off);
+        end = (const unsigned char *)(sim->solver_scratch +
+                                      (size_t)cfi_solver_scratch_arrays(&s) * sim->solver_stride);
+        CFT_CHECK(t, end <= base + need, "offset %d: the last array ends %ld bytes past the "
+                  "workspace", off, (long)(end - (base + need)));
+    }
+    free(raw);
+}
+
+/* The top row's end nodes are summed alone, never in a chunk (the chunk past column L - 2 would
+ * read the first adhesion spring as the end node's right spring). On L = 17 and L = 25
+ * (L - 1 a multiple of W = 8, where the chunks end exactly at column L - 2), H = 1, substrate
+ * nodes 0 and L - 1 moved by +2 and -2 in x: only the two end nodes feel a force, c (-+2, -1)
+ * with c = (sqrt 5 - 1) / sqrt 5, f2 = 5 c^2; a chunk that took column L - 1 would give it
+ * the first adhesion spring's pull minus its own, c (-4, 0), f2 = 16 c^2, more than any node
+ * has. cfi_forces' max equals the scalar rule's on forces by hand. */
+static void test_top_row_end_nodes_alone(cft *t)
+{
+    static const int widths[] = {17, 25};
+    size_t w;
+    for (w = 0; w < sizeof widths / sizeof widths[0]; w++) {
+        const int L = widths[w];
+        cft_sim sb;
+        double acc, fmax2;
+        cf_sim *sim = displaced(&sb, L, 1, HUGE_VAL, 0, 0, 2.0, 0.0, L - 1, 0, -2.0, 0.0);
+        CFT_REQUIRE(t, sim, "cf_init");
+        check_max_rule(t, sim, L == 17 ? "L 17" : "L 25", &acc, &fmax2);
+        cft_sim_close(&sb);
+    }
+}
+
+/* The top row has no spring up, and its sums add u = +0.0 in its place (forces.c, row_chunk and
+ * node_one): ((r - l) + 0.0) - d. That +0.0 turns a -0 of r - l into +0. A top-row spring
+ * broken by hand (k = 0) and compressed (natural length 2 at length 1: c = (0 (1 - 2)) / 1 =
+ * -0) gives r = -0 on node (5, H); its left spring and the one below are at rest (+0), so
+ * fx = ((-0 - +0) + 0.0) - +0 = +0 exactly, on the chunked top row of L = 12 as on the plain
+ * path of L = 9 (node by node). */
+static void test_top_row_signed_zero(cft *t)
+{
+    static const int widths[] = {12, 9};
+    size_t w;
+    for (w = 0; w < sizeof widths / sizeof widths[0]; w++) {
+        const int L = widths[w], H = 2, s = cft_h_index(L, 5, H), n = cft_node(L, 5, H);
+        cft_sim sb;
+        cf_sim *sim = make_sim(&sb, L, H, 0.005);
+        CFT_REQUIRE(t, sim, "cf_init");
+        cft_break_by_hand(sim, s);
+        sim->l0[s] = 2.0;
+        cfi_forces(sim);
+        CFT_CHECK(t, cft_same_bits(sim->sfx[s], -0.0), "L %d: the broken compressed spring's "
+                  "force %g is not -0", L, sim->sfx[s]);
+        CFT_CHECK(t, cft_same_bits(sim->fx[n], 0.0), "L %d: node (5, %d) fx %g (sign bit %d), "
+                  "want +0", L, H, sim->fx[n], signbit(sim->fx[n]) != 0);
+        cft_sim_close(&sb);
+    }
+}
+
 void suite_verlet(cft *t)
 {
     cft_run(t, "verlet/forces_L2H1_by_hand", CFT_QUICK, test_forces_L2H1);
     cft_run(t, "verlet/forces_four_spring_node", CFT_QUICK, test_forces_four_springs);
     cft_run(t, "verlet/forces_random_lattices_bits", CFT_QUICK, test_forces_random);
     cft_run(t, "verlet/broken_spring_no_force", CFT_QUICK, test_broken_spring_no_force);
+    cft_run(t, "verlet/top_row_signed_zero", CFT_QUICK, test_top_row_signed_zero);
     cft_run(t, "verlet/one_update_bits", CFT_QUICK, test_one_update);
     cft_run(t, "verlet/200_updates_bits", CFT_QUICK, test_many_updates);
     cft_run(t, "verlet/slip_substrate_forces_bits", CFT_QUICK, test_slip_forces);
@@ -1067,9 +1167,11 @@ void suite_verlet(cft *t)
     cft_run(t, "verlet/max_force_scalar_rule", CFT_QUICK, test_max_force_scalar_rule);
     cft_run(t, "verlet/max_force_scalar_rule_slip", CFT_QUICK, test_max_force_scalar_rule_slip);
     cft_run(t, "verlet/max_force_near_overflow", CFT_QUICK, test_max_force_near_overflow);
+    cft_run(t, "verlet/top_row_end_nodes_alone", CFT_QUICK, test_top_row_end_nodes_alone);
     cft_run(t, "verlet/nan_in_any_spring", CFT_QUICK, test_nan_in_any_spring);
     cft_run(t, "verlet/fresh_lattice", CFT_QUICK, test_fresh_lattice);
     cft_run(t, "verlet/workspace_layout", CFT_QUICK, test_workspace_layout);
+    cft_run(t, "verlet/workspace_any_alignment", CFT_QUICK, test_workspace_any_alignment);
     cft_run(t, "verlet/force_is_minus_gradient", CFT_QUICK, test_force_is_minus_gradient);
     cft_run(t, "verlet/energy_descent_below_limit", CFT_QUICK, test_energy_descent);
 }
