@@ -877,6 +877,25 @@ static void test_quiet_timestep_skips_relaxation(cft *t)
     ws_close(&w);
 }
 
+/* Under breaks = until_stable a timestep ends relaxed: each break is followed by a relaxation,
+ * so after the last one nothing has changed since a relaxation (dirty 0, white box) and the next
+ * timestep relaxes only if drying changes a length. A 6 x 2 film with S1 = S2 = 1e-9 breaks
+ * more than one spring in its first timestep. */
+static void test_until_stable_ends_relaxed(cft *t)
+{
+    cf_scene s;
+    ws w;
+    cft_film_scene(&s, 6, 2);
+    s.S1 = s.S2 = 1e-9;
+    s.breaks = CF_BREAK_UNTIL_STABLE;
+    CFT_REQUIRE(t, ws_open(&w, &s, 0, 0) == CF_OK, "cf_init");
+    CFT_REQUIRE(t, cf_step(w.sim) == CF_OK, "cf_step");
+    CFT_REQUIRE(t, w.sim->n_breaks > 1, "set-up: %d breaks in timestep 1", w.sim->n_breaks);
+    CFT_CHECK(t, w.sim->dirty == 0, "timestep 1 broke %d springs and relaxed after each, but "
+              "left the state marked as changed since", w.sim->n_breaks);
+    ws_close(&w);
+}
+
 /* t_crack, t_peel and t_hcrack are the first timesteps at which each condition holds (clayfilm.h
  * cf_result; docs/model.md, Outcomes), looked at when a spring breaks. A 6 x 2 film with
  * S1 = S2 = 1e-9 breaks one spring at T = 1: one broken spring neither splits the film, nor
@@ -1073,6 +1092,7 @@ void suite_engine(cft *t)
     cft_run(t, "engine/break_relax_failure_sticks", CFT_QUICK, test_break_relax_fails);
     cft_run(t, "engine/quiet_timestep_skips_relaxation", CFT_QUICK,
             test_quiet_timestep_skips_relaxation);
+    cft_run(t, "engine/until_stable_ends_relaxed", CFT_QUICK, test_until_stable_ends_relaxed);
     cft_run(t, "engine/completion_times_first_break", CFT_QUICK,
             test_completion_times_first_break);
     cft_run(t, "engine/stop_first_L12H3_then_done", CFT_FULL, test_done_and_stop_first_small);
