@@ -455,8 +455,9 @@ static void test_restores_every_field(cft *t)
 }
 
 /* The frame of the bytes as src/core/checkpoint.c and docs/stability.md lay it out: "CFCK",
- * CF_CHECKPOINT_VERSION as a u32, the total length as a u64 (all little-endian), and last the
- * FNV-1a 64 of every byte before it (cf_fnv1a64, the public hash), little-endian. Read from a
+ * CF_CHECKPOINT_VERSION as a u32, the total length as a u64 (all little-endian), the scene from
+ * its keys L and H (u32 each), and last the FNV-1a 64 of every byte before it (cf_fnv1a64, the
+ * public hash), little-endian. Read from a
  * save of a 6 x 2 film after 3 timesteps, byte by byte. A length field one off (or off in
  * its top byte) is corrupt. */
 static void test_frame(cft *t)
@@ -485,6 +486,14 @@ static void test_frame(cft *t)
     CFT_CHECK(t, sum == cf_fnv1a64(CF_FNV1A64_INIT, ua, n - 8), "trailer %016llx is not the "
               "FNV-1a 64 of the %lu bytes before it", (unsigned long long)sum,
               (unsigned long)(n - 8));
+    /* the scene follows the header, from its first two keys, L and H, each a u32 */
+    {
+        uint64_t L = 0, H = 0;
+        for (i = 0; i < 4; i++) L |= (uint64_t)ua[16 + i] << (8 * i);
+        for (i = 0; i < 4; i++) H |= (uint64_t)ua[20 + i] << (8 * i);
+        CFT_CHECK(t, L == 6 && H == 2, "the scene's first keys read L %llu, H %llu, want 6, 2",
+                  (unsigned long long)L, (unsigned long long)H);
+    }
     /* the length field must say the length: one more, one less, or 2^56 more (all 8 bytes
      * count), resealed, is corrupt though every field still reads */
     for (i = 0; i < 3; i++) {
