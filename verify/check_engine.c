@@ -231,6 +231,7 @@ typedef struct pair_case {
 } pair_case;
 
 static void pair_r_b(cf_scene *s) { s->b = 10.0; } /* b / ln 1.1 = 105 > 7 */
+static void pair_r_b_edge(cf_scene *s) { s->b = 0.7; } /* b / ln 1.1 = 7.34 > 7 */
 static void pair_fire(cf_scene *s) { s->solver = CF_SOLVER_FIRE; }
 static void pair_cg_fixed(cf_scene *s)
 {
@@ -265,6 +266,7 @@ static void pair_flow2_force(cf_scene *s) /* h = 2, not < 2 */
 
 static const pair_case pair_cases[] = {
     {"b = 10 at r = 1.1", "r", pair_r_b},
+    {"b = 0.7 at r = 1.1", "r", pair_r_b_edge},
     {"solver fire, criterion stagnation", "criterion", pair_fire},
     {"solver cg, fixed_updates 5", "fixed_updates", pair_cg_fixed},
     {"solver newton, vth 1", "vth", pair_newton_vth},
