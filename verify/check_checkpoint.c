@@ -454,6 +454,36 @@ static void test_restores_every_field(cft *t)
     cft_sim_close(&a);
 }
 
+/* A restore reads what it restores and nothing beside it: a 6 x 2 film's save after 3
+ * timesteps restores into a workspace filled with 0xa5 before cf_init (its padding, and the
+ * bytes after the 22 broken flags among it, left as they were), to the saved state's hash. */
+static void test_restore_over_filled_workspace(cft *t)
+{
+    cf_scene s;
+    cft_sim w;
+    size_t n, need = 0;
+    uint64_t hash;
+    void *mem;
+    cf_sim *sim = NULL;
+    cf_status st;
+    int T;
+    cft_film_scene(&s, 6, 2);
+    s.fixed_updates = 50;
+    CFT_REQUIRE(t, cft_sim_open(&w, &s) != NULL, "init");
+    for (T = 0; T < 3; T++) CFT_REQUIRE(t, cf_step(w.sim) == CF_OK, "step %d", T + 1);
+    n = save(t, w.sim, ua);
+    hash = cf_state_hash(w.sim);
+    cft_sim_close(&w);
+    CFT_REQUIRE(t, n > 0 && cf_workspace_bytes(&s, &need) == CF_OK && (mem = malloc(need)) != NULL,
+                "save, workspace");
+    memset(mem, 0xa5, need);
+    CFT_REQUIRE(t, cf_init(&s, mem, need, &sim) == CF_OK, "cf_init");
+    st = cf_checkpoint_restore(sim, ua, n);
+    CFT_CHECK(t, st == CF_OK && cf_state_hash(sim) == hash, "restore over a 0xa5 workspace: %s",
+              cf_status_name(st));
+    free(mem);
+}
+
 /* The frame of the bytes as src/core/checkpoint.c and docs/stability.md lay it out: "CFCK",
  * CF_CHECKPOINT_VERSION as a u32, the total length as a u64 (all little-endian), the scene from
  * its keys L and H (u32 each), and last the FNV-1a 64 of every byte before it (cf_fnv1a64, the
@@ -1164,6 +1194,8 @@ static void test_error_restored(cft *t)
 void suite_checkpoint(cft *t)
 {
     cft_run(t, "checkpoint/roundtrip", CFT_QUICK, test_roundtrip);
+    cft_run(t, "checkpoint/restore_over_filled_workspace", CFT_QUICK,
+            test_restore_over_filled_workspace);
     cft_run(t, "checkpoint/roundtrip_dirty", CFT_FULL, test_roundtrip_dirty);
     cft_run(t, "checkpoint/roundtrip_more", CFT_FULL, test_roundtrip_more);
     cft_run(t, "checkpoint/rejects", CFT_QUICK, test_rejects);
