@@ -254,14 +254,15 @@ static void test_update_cap_is_error(cft *t)
 /* The bound with slip at its edge (scene.c, stiffness_bound): on a sliding substrate node the
  * vertical hold adds 2 + slip_ky, the substrate springs 4 substrate_k more; dt^2 bound < 2 is
  * stable. At slip_ky 10 the bound is 12 (either slip site), with substrate_k 1 it is 16 (both
- * over the plain 8); at slip_ky 3 the hold's 5 is under the plain 8, which stays the bound:
+ * over the plain 8); at slip_ky 6.5 it is 8.5, just over; at slip_ky 3 the hold's 5 is under
+ * the plain 8, which stays the bound:
  * dt 1% under sqrt(2 / bound) is accepted, 1% over is refused on dt. */
 static void test_slip_bound_edge(cft *t)
 {
     static const struct { cf_slip_site site; double slip_ky, substrate_k, bound; } cases[] = {
         {CF_SLIP_BOTTOM, 10.0, 0.0, 12.0}, {CF_SLIP_SUBSTRATE, 10.0, 0.0, 12.0},
         {CF_SLIP_SUBSTRATE, 10.0, 1.0, 16.0}, {CF_SLIP_BOTTOM, 3.0, 0.0, 8.0},
-        {CF_SLIP_SUBSTRATE, 3.0, 0.0, 8.0}};
+        {CF_SLIP_SUBSTRATE, 3.0, 0.0, 8.0}, {CF_SLIP_BOTTOM, 6.5, 0.0, 8.5}};
     size_t i;
     for (i = 0; i < sizeof cases / sizeof cases[0]; i++) {
         const double edge = sqrt(2.0 / cases[i].bound);
