@@ -485,6 +485,12 @@ static void test_validate_ranges(cft *t)
                          !strcmp(why, "a number in (1, 100]"),
                   "r = 1: field '%s', range '%s', want r and \"a number in (1, 100]\"", field,
                   why ? why : "");
+        /* the rule is b <= 7 ln r: b exactly 7 cf_log(1.1), the bound itself, is accepted */
+        cf_scene_default(&s);
+        s.r = 1.1;
+        s.b = 7.0 * cf_log(1.1);
+        CFT_CHECK(t, cf_scene_validate(&s, &field, 0) == CF_OK, "b = 7 ln r exactly: refused on "
+                  "'%s'", field);
     }
     for (c = 0; c < (int)(sizeof pair_cases / sizeof pair_cases[0]); c++) {
         cf_scene s;
