@@ -454,26 +454,42 @@ static void test_restores_every_field(cft *t)
     cft_sim_close(&a);
 }
 
+/* The save of a 6 x 2 film (fixed_updates 50) after 3 timesteps into ua: its length, and the
+ * state's hash into *hash; 0 on failure (reported). */
+static size_t save_6x2(cft *t, uint64_t *hash)
+{
+    cf_scene s;
+    cft_sim w;
+    size_t n;
+    int T;
+    cft_film_scene(&s, 6, 2);
+    s.fixed_updates = 50;
+    if (!cft_sim_open(&w, &s)) return 0;
+    for (T = 0; T < 3; T++)
+        if (cf_step(w.sim) != CF_OK) {
+            cft_sim_close(&w);
+            return 0;
+        }
+    n = save(t, w.sim, ua);
+    *hash = cf_state_hash(w.sim);
+    cft_sim_close(&w);
+    return n;
+}
+
 /* A restore reads what it restores and nothing beside it: a 6 x 2 film's save after 3
  * timesteps restores into a workspace filled with 0xa5 before cf_init (its padding, and the
  * bytes after the 22 broken flags among it, left as they were), to the saved state's hash. */
 static void test_restore_over_filled_workspace(cft *t)
 {
     cf_scene s;
-    cft_sim w;
     size_t n, need = 0;
-    uint64_t hash;
+    uint64_t hash = 0;
     void *mem;
     cf_sim *sim = NULL;
     cf_status st;
-    int T;
+    n = save_6x2(t, &hash);
     cft_film_scene(&s, 6, 2);
     s.fixed_updates = 50;
-    CFT_REQUIRE(t, cft_sim_open(&w, &s) != NULL, "init");
-    for (T = 0; T < 3; T++) CFT_REQUIRE(t, cf_step(w.sim) == CF_OK, "step %d", T + 1);
-    n = save(t, w.sim, ua);
-    hash = cf_state_hash(w.sim);
-    cft_sim_close(&w);
     CFT_REQUIRE(t, n > 0 && cf_workspace_bytes(&s, &need) == CF_OK && (mem = malloc(need)) != NULL,
                 "save, workspace");
     memset(mem, 0xa5, need);
@@ -487,22 +503,16 @@ static void test_restore_over_filled_workspace(cft *t)
 /* The frame of the bytes as src/core/checkpoint.c and docs/stability.md lay it out: "CFCK",
  * CF_CHECKPOINT_VERSION as a u32, the total length as a u64 (all little-endian), the scene from
  * its keys L and H (u32 each), and last the FNV-1a 64 of every byte before it (cf_fnv1a64, the
- * public hash), little-endian. Read from a
- * save of a 6 x 2 film after 3 timesteps, byte by byte. A length field one off (or off in
- * its top byte) is corrupt. */
+ * public hash), little-endian. Read from a save of a 6 x 2 film after 3 timesteps, byte by
+ * byte. A length field one off (or off in its top byte) is corrupt. */
 static void test_frame(cft *t)
 {
     cf_scene s;
-    cft_sim w;
     size_t n, i;
-    uint64_t len = 0, sum = 0, version = 0;
-    int T;
+    uint64_t len = 0, sum = 0, version = 0, hash = 0;
+    n = save_6x2(t, &hash);
     cft_film_scene(&s, 6, 2);
     s.fixed_updates = 50;
-    CFT_REQUIRE(t, cft_sim_open(&w, &s) != NULL, "init");
-    for (T = 0; T < 3; T++) CFT_REQUIRE(t, cf_step(w.sim) == CF_OK, "step %d", T + 1);
-    n = save(t, w.sim, ua);
-    cft_sim_close(&w);
     CFT_REQUIRE(t, n > 24, "save");
     for (i = 0; i < 4; i++) version |= (uint64_t)ua[4 + i] << (8 * i);
     for (i = 0; i < 8; i++) len |= (uint64_t)ua[8 + i] << (8 * i);
