@@ -1115,6 +1115,33 @@ static void test_flow2_switch_at_start(cft *t)
     check_perturbed_against_paper(t, &at_start);
 }
 
+/* The going-back film: 2 x 1 on a sliding substrate (vth 0.02, gate rule), flow2 at flow_m
+ * steps of dt, ftol 1e-7, capped at `cap` evaluations, substrate node 0 moved to (0.05, 0.3). */
+static cf_sim *open_going_back_film(cft_sim *w, int64_t flow_m, double dt, int64_t cap)
+{
+    cf_scene s;
+    cf_sim *sim;
+    cft_film_scene(&s, 2, 1);
+    s.vth = 0.02;
+    s.slip_site = CF_SLIP_SUBSTRATE;
+    s.slip_rule = CF_SLIP_GATE;
+    s.solver = CF_SOLVER_FLOW2;
+    s.flow_m = flow_m;
+    s.dt = dt;
+    s.ftol = 1e-7;
+    s.max_updates = cap;
+    sim = cft_sim_open(w, &s);
+    if (sim && (sim->nodes != 4 || !sim->slip)) {
+        cft_sim_close(w);
+        return NULL;
+    }
+    if (sim) {
+        sim->x[cft_node(2, 0, 0)] = 0.05;
+        sim->y[cft_node(2, 0, 0)] = 0.3;
+    }
+    return sim;
+}
+
 /* Going back restores every node that moves, the substrate's too when it slides (relax_flow.c,
  * restore: rows 0..H with slip on the substrate). A 2 x 1 film with slip on the substrate (gate,
  * vth 0.02) and substrate node (0, 0) moved by hand to (0.05, 0.3): its adhesion spring, 0.70
@@ -1137,21 +1164,10 @@ static void test_flow2_going_back_substrate(cft *t)
     int ended[GOING_BACK_CAPS + 1];
     int c, n, found = 0, long_steps = 0, still = 0;
     for (c = 1; c <= GOING_BACK_CAPS; c++) {
-        cf_scene s;
         cft_sim w;
         cf_sim *sim;
-        cft_film_scene(&s, 2, 1);
-        s.vth = 0.02;
-        s.slip_site = CF_SLIP_SUBSTRATE;
-        s.slip_rule = CF_SLIP_GATE;
-        s.solver = CF_SOLVER_FLOW2;
-        s.flow_m = 100;
-        s.ftol = 1e-7;
-        s.max_updates = c;
-        sim = cft_sim_open(&w, &s);
-        CFT_REQUIRE(t, sim != NULL && sim->nodes == 4 && sim->slip, "init");
-        sim->x[cft_node(2, 0, 0)] = 0.05;
-        sim->y[cft_node(2, 0, 0)] = 0.3;
+        sim = open_going_back_film(&w, 100, 0.005, c); /* the default dt */
+        CFT_REQUIRE(t, sim != NULL, "init");
         ended[c] = cfi_relax(sim) != CF_ERR_UPDATE_LIMIT;
         for (n = 0; n < 4; n++) {
             px[c][n] = sim->x[n];
@@ -1224,22 +1240,10 @@ static void test_flow2_switch_in_short_step(cft *t)
     static int64_t evals[SHORT_STEP_CAPS + 1];
     int c, n, found = 0;
     for (c = 1; c <= SHORT_STEP_CAPS; c++) {
-        cf_scene s;
         cft_sim w;
         cf_sim *sim;
-        cft_film_scene(&s, 2, 1);
-        s.vth = 0.02;
-        s.slip_site = CF_SLIP_SUBSTRATE;
-        s.slip_rule = CF_SLIP_GATE;
-        s.solver = CF_SOLVER_FLOW2;
-        s.flow_m = 2;
-        s.dt = 0.02;
-        s.ftol = 1e-7;
-        s.max_updates = c;
-        sim = cft_sim_open(&w, &s);
-        CFT_REQUIRE(t, sim != NULL && sim->nodes == 4 && sim->slip, "init");
-        sim->x[cft_node(2, 0, 0)] = 0.05;
-        sim->y[cft_node(2, 0, 0)] = 0.3;
+        sim = open_going_back_film(&w, 2, 0.02, c);
+        CFT_REQUIRE(t, sim != NULL, "init");
         CFT_REQUIRE(t, cfi_relax(sim) == CF_ERR_UPDATE_LIMIT, "cap %d: the relaxation ended", c);
         for (n = 0; n < 4; n++) {
             px[c][n] = sim->x[n];
