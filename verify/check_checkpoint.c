@@ -244,6 +244,31 @@ static void cut_after(unsigned char *b, const unsigned char *a, size_t keep)
     for (i = 0; i < 8; i++) b[8 + i] = (unsigned char)((uint64_t)(keep + 8) >> (8 * i));
 }
 
+/* The run the rejection tests edit: a 6 x 2 film (S2 0.01, fixed_updates 400) into *s, after 20
+ * timesteps, saved into ua. The save's length (0 if the run failed), and its numbers of springs,
+ * break events and crack widths. */
+static size_t save_broken_6x2(cft *t, cf_scene *s, int *springs, int *breaks, int *widths)
+{
+    cft_sim w;
+    size_t n;
+    int T;
+    cft_film_scene(s, 6, 2);
+    s->S2 = 0.01;
+    s->fixed_updates = 400;
+    if (!cft_sim_open(&w, s)) return 0;
+    for (T = 0; T < 20; T++)
+        if (cf_step(w.sim) != CF_OK) {
+            cft_sim_close(&w);
+            return 0;
+        }
+    *springs = w.sim->springs;
+    *breaks = w.sim->n_breaks;
+    *widths = w.sim->n_widths;
+    n = save(t, w.sim, ua);
+    cft_sim_close(&w);
+    return n;
+}
+
 /* Checkpoints that pass the header, length and checksum checks yet are wrong inside: every
  * truncation with its length field and trailer rewritten to match (so the cut is found by the
  * walk over the fields, in the scene, the scalars, the arrays or the history), and run scalars
@@ -259,15 +284,9 @@ static void test_rejects_resealed(cft *t)
     cf_scene s;
     cft_sim w;
     size_t n, m, base = 0, i;
-    int cuts_bad = 0, T;
-    cft_film_scene(&s, 6, 2);
-    s.S2 = 0.01;
-    s.fixed_updates = 400;
-    CFT_REQUIRE(t, cft_sim_open(&w, &s) != NULL, "init");
-    for (T = 0; T < 20; T++) CFT_REQUIRE(t, cf_step(w.sim) == CF_OK, "step %d", T + 1);
-    CFT_REQUIRE(t, w.sim->n_breaks > 0, "no breaks by T = 20");
-    n = save(t, w.sim, ua);
-    cft_sim_close(&w);
+    int cuts_bad = 0, springs = 0, breaks = 0, widths = 0;
+    n = save_broken_6x2(t, &s, &springs, &breaks, &widths);
+    CFT_REQUIRE(t, breaks > 0, "no breaks by T = 20");
     CFT_REQUIRE(t, n > 0 && restore_into(&s, ua, n) == CF_OK, "the intact checkpoint is rejected");
     for (m = 24; m < n; m++) {
         cf_status st;
@@ -574,20 +593,10 @@ static size_t grow_list(size_t n, size_t count_at, uint32_t count, size_t at, si
 static void test_rejects_long_lists(cft *t)
 {
     cf_scene s;
-    cft_sim w;
     size_t n, m, base = 0, widths_at;
-    int springs, widths, breaks, L, c, T;
-    cft_film_scene(&s, 6, 2);
-    s.S2 = 0.01;
-    s.fixed_updates = 400;
-    CFT_REQUIRE(t, cft_sim_open(&w, &s) != NULL, "init");
-    for (T = 0; T < 20; T++) CFT_REQUIRE(t, cf_step(w.sim) == CF_OK, "step %d", T + 1);
-    springs = w.sim->springs;
-    widths = w.sim->n_widths;
-    breaks = w.sim->n_breaks;
-    L = w.sim->L;
-    n = save(t, w.sim, ua);
-    cft_sim_close(&w);
+    int springs = 0, widths = 0, breaks = 0, L, c;
+    n = save_broken_6x2(t, &s, &springs, &breaks, &widths);
+    L = s.L;
     CFT_REQUIRE(t, n > 0 && breaks > 0 && breaks < springs && widths < L, "set-up: %d breaks, "
                 "%d widths", breaks, widths);
     {
@@ -1053,19 +1062,9 @@ static void test_rejects_other_scene_keys(cft *t)
 static void test_rejects_bad_break_spring(cft *t)
 {
     cf_scene s;
-    cft_sim w;
     size_t n, at, i;
-    int springs, widths, breaks, c;
-    cft_film_scene(&s, 6, 2);
-    s.S2 = 0.01;
-    s.fixed_updates = 400;
-    CFT_REQUIRE(t, cft_sim_open(&w, &s) != NULL, "init");
-    for (c = 0; c < 20; c++) CFT_REQUIRE(t, cf_step(w.sim) == CF_OK, "step %d", c + 1);
-    springs = w.sim->springs;
-    widths = w.sim->n_widths;
-    breaks = w.sim->n_breaks;
-    n = save(t, w.sim, ua);
-    cft_sim_close(&w);
+    int springs = 0, widths = 0, breaks = 0, c;
+    n = save_broken_6x2(t, &s, &springs, &breaks, &widths);
     CFT_REQUIRE(t, breaks > 0 && n > 0, "no breaks by T = 20, or no save");
     at = n - 8 - 8 * (size_t)widths - 24 * (size_t)breaks + 4; /* event 0's spring */
     for (c = 0; c < 2; c++) {
