@@ -149,6 +149,7 @@ typedef enum cf_spring_kind {
 
 #define CF_MAX_SIDE 4096           /* largest L and largest H + 1 */
 #define CF_FORCE_LIMIT 1.0e6       /* a max node force above this is divergence */
+#define CF_MAX_UPDATES 10000000000 /* largest max_updates: a whole run's count fits int64_t */
 
 /* A scene: everything that determines a run. Make one with cf_scene_default(), change fields,
  * check with cf_scene_validate(). Lengths are in lattice spacings; unit mass; time in the
@@ -186,7 +187,7 @@ typedef struct cf_scene {
                                 with bound = max(8, 2 + slip_ky + 4 substrate_k) with slip on
                                 the substrate, else 8: the stability bound (0.005) */
     double ftol;             /* force tolerance of every criterion, (0, 1) (1e-7) */
-    int64_t max_updates;     /* update cap per relaxation; CF_ERR_UPDATE_LIMIT, >= 1 (1e9) */
+    int64_t max_updates;     /* update cap per relaxation; CF_ERR_UPDATE_LIMIT, [1, 1e10] (1e9) */
     int64_t fixed_updates;   /* 0: relax until the criterion holds; N >= 1: every relaxation
                                 applies exactly N updates, criterion ignored, [0, 1e9]
                                 (docs/model.md, open choice 31) (0) */
@@ -353,9 +354,10 @@ int64_t cf_dry_saturated_timestep(const cf_scene *s);
  * same scene:  cf_init(&s, mem, n, &sim);  st = cf_checkpoint_restore(sim, buf, len);
  * CF_ERR_CKPT_FORMAT (magic or version), CF_ERR_CKPT_CORRUPT (truncated or checksum) and
  * CF_ERR_CKPT_SCENE (scene differs) are detected before anything is loaded. A value out of range
- * inside intact bytes (a count, a spring index, a flag; only a faulty writer makes one) is found
- * while loading: the restore returns CF_ERR_CKPT_CORRUPT and leaves the sim half loaded and
- * unusable (its error is set, so cf_step returns CF_ERR_CKPT_CORRUPT); cf_init it again. */
+ * inside intact bytes (a count, a spring index, a flag, an update count above (T + breaks) x
+ * max_updates, which no run makes; only a faulty writer makes one) is found while loading: the
+ * restore returns CF_ERR_CKPT_CORRUPT and leaves the sim half loaded and unusable (its error is
+ * set, so cf_step returns CF_ERR_CKPT_CORRUPT); cf_init it again. */
 #define CF_CHECKPOINT_VERSION 2
 cf_status cf_checkpoint_bytes(const cf_sim *sim, size_t *bytes); /* exact size of a save */
 /* Write the state into buf (at least cf_checkpoint_bytes); *written = bytes used (optional). */

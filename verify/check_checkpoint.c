@@ -235,6 +235,20 @@ static void put_u32(unsigned char *b, size_t at, uint32_t v)
     for (i = 0; i < 4; i++) b[at + i] = (unsigned char)(v >> (8 * i));
 }
 
+/* Where the run's scalars begin in a save of scene s at timestep T (L, H and T, 4 bytes each,
+ * then updates, 8 bytes, and n_breaks at 20): the first place after the header where L, H
+ * and T appear in a row, or 0. */
+static size_t scalars_at(const unsigned char *a, size_t n, const cf_scene *s, int T)
+{
+    unsigned char key[12];
+    const uint32_t v[3] = {(uint32_t)s->L, (uint32_t)s->H, (uint32_t)T};
+    size_t i, m;
+    for (i = 0; i < 12; i++) key[i] = (unsigned char)(v[i / 4] >> (8 * (i % 4)));
+    for (m = 16; m + 12 <= n; m++)
+        if (!memcmp(a + m, key, 12)) return m;
+    return 0;
+}
+
 /* The first `keep` bytes of checkpoint a into b, its length field set for a trailer after
  * them (reseal writes the trailer). */
 static void cut_after(unsigned char *b, const unsigned char *a, size_t keep)
@@ -593,20 +607,13 @@ static size_t grow_list(size_t n, size_t count_at, uint32_t count, size_t at, si
 static void test_rejects_long_lists(cft *t)
 {
     cf_scene s;
-    size_t n, m, base = 0, widths_at;
+    size_t n, m, base, widths_at;
     int springs = 0, widths = 0, breaks = 0, L, c;
     n = save_broken_6x2(t, &s, &springs, &breaks, &widths);
     L = s.L;
     CFT_REQUIRE(t, n > 0 && breaks > 0 && breaks < springs && widths < L, "set-up: %d breaks, "
                 "%d widths", breaks, widths);
-    {
-        unsigned char key[12];
-        const uint32_t v[3] = {(uint32_t)s.L, (uint32_t)s.H, 20u};
-        size_t i;
-        for (i = 0; i < 12; i++) key[i] = (unsigned char)(v[i / 4] >> (8 * (i % 4)));
-        for (m = 16; m + 12 <= n && !base; m++)
-            if (!memcmp(ua + m, key, 12)) base = m;
-    }
+    base = scalars_at(ua, n, &s, 20);
     CFT_REQUIRE(t, base > 0, "L, H, T not found in the checkpoint");
     /* the scalars: L, H, T, updates (8 bytes), n_breaks at 20; n_widths at 120 (rejects_resealed);
      * the events (24 bytes each) end where the widths (8 bytes each) begin, before the trailer */
@@ -638,6 +645,47 @@ static void test_rejects_long_lists(cft *t)
                   "n_widths = %u with L = %d, with its widths: %s", nw, L,
                   cf_status_name(restore_into(&s, ub, m)));
     }
+}
+
+/* The run's update count is no more than its relaxations can make: one per timestep and one
+ * per break, max_updates updates each (checkpoint.c). The broken 6 x 2 film's save with the
+ * count resealed as -1, one past (T + n_breaks) x max_updates, or INT64_MAX - 1 (where the next
+ * timestep's sum would overflow) is corrupt. The bound itself is accepted, and the next
+ * timestep adds to it what it adds to the intact count. */
+static void test_rejects_impossible_updates(cft *t)
+{
+    cf_scene s;
+    cft_sim w;
+    size_t n, base, i;
+    int springs = 0, breaks = 0, widths = 0, c;
+    int64_t bound, intact = 0, added[2] = {-1, -2};
+    n = save_broken_6x2(t, &s, &springs, &breaks, &widths);
+    CFT_REQUIRE(t, n > 0 && breaks > 0, "no breaks by T = 20, or no save");
+    base = scalars_at(ua, n, &s, 20);
+    CFT_REQUIRE(t, base > 0, "L, H, T not found in the checkpoint");
+    for (i = 8; i-- > 0;) intact = (int64_t)((uint64_t)intact << 8 | ua[base + 12 + i]);
+    bound = (20 + (int64_t)breaks) * s.max_updates;
+    for (c = 0; c < 5; c++) {
+        const int64_t v[5] = {-1, bound + 1, INT64_MAX - 1, bound, intact};
+        cf_status st;
+        memcpy(ub, ua, n);
+        for (i = 0; i < 8; i++) ub[base + 12 + i] = (unsigned char)((uint64_t)v[c] >> (8 * i));
+        reseal(ub, n);
+        CFT_REQUIRE(t, cft_sim_open(&w, &s) != NULL, "init");
+        st = cf_checkpoint_restore(w.sim, ub, n);
+        CFT_CHECK(t, st == (c >= 3 ? CF_OK : CF_ERR_CKPT_CORRUPT), "updates %lld (bound %lld): "
+                  "%s", (long long)v[c], (long long)bound, cf_status_name(st));
+        if (c >= 3 && st == CF_OK) {
+            cf_result r;
+            st = cf_step(w.sim);
+            cf_result_get(w.sim, &r);
+            CFT_CHECK(t, st == CF_OK, "the step after the restore: %s", cf_status_name(st));
+            added[c - 3] = r.updates - v[c];
+        }
+        cft_sim_close(&w);
+    }
+    CFT_CHECK(t, added[0] == added[1] && added[1] > 0, "the step added %lld to the bound, %lld "
+              "to the intact count", (long long)added[0], (long long)added[1]);
 }
 
 /* A field added to cf_scene or struct cf_sim must reach src/core/checkpoint.c: trip when the
@@ -1212,6 +1260,8 @@ void suite_checkpoint(cft *t)
     cft_run(t, "checkpoint/rejects_bad_break_spring", CFT_QUICK, test_rejects_bad_break_spring);
     cft_run(t, "checkpoint/short_buffers", CFT_QUICK, test_short_buffers);
     cft_run(t, "checkpoint/rejects_long_lists", CFT_QUICK, test_rejects_long_lists);
+    cft_run(t, "checkpoint/rejects_impossible_updates", CFT_QUICK,
+            test_rejects_impossible_updates);
     cft_run(t, "checkpoint/frame", CFT_QUICK, test_frame);
     cft_run(t, "checkpoint/restores_every_field", CFT_QUICK, test_restores_every_field);
     cft_run(t, "checkpoint/rejects_other_scene_keys", CFT_QUICK, test_rejects_other_scene_keys);

@@ -351,7 +351,7 @@ static void test_validate_ranges(cft *t)
         {"slip_rule", 2, 2, {2, -1}, {0, 1}},
         {"stop", 2, 3, {3, -1}, {0, 1, 2}},
         {"max_steps", 3, 2, {0, -1, 100000001}, {1, 100000000}},
-        {"max_updates", 2, 1, {0, -1}, {1}},
+        {"max_updates", 3, 2, {0, -1, 10000000001.0}, {1, 1e10}},
         {"solver", 2, 2, {6, -1}, {0, 1}}, /* 2-5: fire, cg, flow2, newton (criterion force / flow_m rules) */
         {"k", 4, 2, {0, -1, 1000.5, nan}, {1000, 1e-3}},
         {"fixed_updates", 2, 2, {-1, 1000000001}, {0, 1000000000}},

@@ -183,7 +183,7 @@ static void test_roundtrip(cft *t)
     FILE *f = tmpfile();
     CFT_REQUIRE(t, f != NULL, "tmpfile failed");
     CFT_REQUIRE(t, parse("S2 = 0.1234567890123456789\nvth = 1e-4\nb = 0.3\ndt = 1e-3\n"
-                         "criterion = force\nstop = both\nmax_updates = 123456789012\n",
+                         "criterion = force\nstop = both\nmax_updates = 9876543210\n",
                          &a, err) == 0, "setup rejected: %s", err);
     scene_write(f, &a);
     rewind(f);

@@ -732,6 +732,44 @@ static void test_set_arguments(cft *t)
     cft_sim_close(&w);
 }
 
+/* Points beyond any count (clayfilm.h: a point T never reaches is never taken): records every
+ * INT64_MAX updates and a capture at update INT64_MAX of timestep 3, on the coarse film from
+ * timestep 1 to 3 (each timestep's count starts past 0 from timestep 2 on, where the point's
+ * sum would pass the int64_t limit). No record, none lost, no capture; the run as without. */
+static void test_points_beyond_reach(cft *t)
+{
+    enum { NODES = 4 * 12, SPRINGS = 3 * 11 + 3 * 12 };
+    static double x[NODES], y[NODES], nat[SPRINGS];
+    static unsigned char broken[SPRINGS];
+    cf_scene s;
+    cft_sim w;
+    cf_capture c;
+    size_t n, made = 0;
+    uint64_t lost, lost_all = 0;
+    int T;
+    coarse(&s);
+    memset(&c, 0, sizeof c);
+    c.timestep = 3;
+    c.update = INT64_MAX;
+    c.x = x;
+    c.y = y;
+    c.natural = nat;
+    c.broken = broken;
+    CFT_REQUIRE(t, cft_sim_open(&w, &s) != NULL, "cf_init");
+    CFT_REQUIRE(t, cf_trace_set(w.sim, records, MAX_RECORDS, INT64_MAX) == CF_OK &&
+                       cf_capture_set(w.sim, &c) == CF_OK, "cf_trace_set, cf_capture_set");
+    for (T = 1; T <= 3; T++) {
+        CFT_REQUIRE(t, cf_step(w.sim) == CF_OK, "cf_step %d", T);
+        (void)cf_trace_take(w.sim, &n, &lost);
+        made += n;
+        lost_all += lost;
+    }
+    CFT_CHECK(t, made == 0 && lost_all == 0 && !c.taken, "points at INT64_MAX: %lu records, %lu "
+              "lost, capture taken %d", (unsigned long)made, (unsigned long)lost_all, c.taken);
+    CFT_CHECK(t, cf_state_hash(w.sim) == final_hash(&s, 3), "the far points changed the run");
+    cft_sim_close(&w);
+}
+
 void suite_trace(cft *t)
 {
     cft_run(t, "trace/records_every_update", CFT_QUICK, test_records_every_update);
@@ -742,6 +780,7 @@ void suite_trace(cft *t)
     cft_run(t, "trace/flow2_return_recorded", CFT_QUICK, test_flow2_return_recorded);
     cft_run(t, "trace/off_after_init", CFT_QUICK, test_off_after_init);
     cft_run(t, "trace/set_arguments", CFT_QUICK, test_set_arguments);
+    cft_run(t, "trace/points_beyond_reach", CFT_QUICK, test_points_beyond_reach);
     cft_run(t, "trace/resume", CFT_QUICK, test_resume);
     cft_run(t, "trace/diff_traces", CFT_QUICK, test_diff_traces);
     cft_run(t, "trace/diff_dumps", CFT_QUICK, test_diff_dumps);

@@ -124,6 +124,16 @@ static void doubles(ck_cursor *c, double *a, int n)
 /* A count read from the bytes must fit the workspace before anything is indexed by it. */
 static int count_ok(int n, int max) { return n >= 0 && n <= max; }
 
+/* The run's update count: a run relaxes at most once per timestep and once per break, each
+ * relaxation at most max_updates updates. More than that no run of the scene makes, and a count
+ * near the int64_t limit would overflow when the next timestep adds to it. T and n_breaks are
+ * checked first: the bound is below (max_steps + springs) x CF_MAX_UPDATES, which fits. */
+static int updates_ok(const cf_sim *sim)
+{
+    return sim->updates >= 0 &&
+           sim->updates <= ((int64_t)sim->T + sim->n_breaks) * sim->sc.max_updates;
+}
+
 /* The state after the scene. Returns 0, or -1 when a loaded value is out of range. */
 static int run_fields(ck_cursor *c, cf_sim *sim)
 {
@@ -157,7 +167,8 @@ static int run_fields(ck_cursor *c, cf_sim *sim)
         if (c->short_read) return 0;
         if (!count_ok(sim->n_breaks, sim->springs) || !count_ok(sim->n_widths, L) ||
             !count_ok(sim->T, sim->sc.max_steps) || err < CF_OK || err > CF_ERR_DONE ||
-            (sim->done != 0 && sim->done != 1) || (sim->dirty != 0 && sim->dirty != 1))
+            (sim->done != 0 && sim->done != 1) || (sim->dirty != 0 && sim->dirty != 1) ||
+            !updates_ok(sim))
             return -1;
         sim->error = (cf_status)err;
     }

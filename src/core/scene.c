@@ -113,7 +113,9 @@ cf_status cf_scene_validate(const cf_scene *s, const char **field, const char **
         REJECT("stop", "dried, first or both");
     if (s->max_steps < 1 || s->max_steps > 100000000)
         REJECT("max_steps", "an integer in [1, 100000000]");
-    if (s->max_updates < 1) REJECT("max_updates", "an integer >= 1");
+    /* a whole run's count, at most (max_steps + springs) x max_updates, must fit an int64_t */
+    if (s->max_updates < 1 || s->max_updates > CF_MAX_UPDATES)
+        REJECT("max_updates", "an integer in [1, 1e10]");
     if (s->solver != CF_SOLVER_PAPER && s->solver != CF_SOLVER_FLOW &&
         s->solver != CF_SOLVER_FIRE && s->solver != CF_SOLVER_CG &&
         s->solver != CF_SOLVER_FLOW2 && s->solver != CF_SOLVER_NEWTON)

@@ -4,6 +4,13 @@
  * everything else happens here, and only at a point that was asked for. */
 #include "sim.h"
 
+/* The count `d` past `base` (both >= 0), or CFI_NEVER when that is beyond int64_t: a point so
+ * far (a caller's `every` or capture update near the limit) is never reached. */
+static int64_t point_after(int64_t base, int64_t d)
+{
+    return d < CFI_NEVER - base ? base + d : CFI_NEVER;
+}
+
 /* The nearer of the two points still asked for in this timestep. */
 static void update_next(cfi_trace_state *t)
 {
@@ -27,9 +34,9 @@ void cfi_trace_step_begin(cf_sim *sim)
     cfi_trace_state *t = &sim->trace;
     const cf_capture *c = t->capture;
     t->step_base = sim->updates;
-    t->next_record = t->every > 0 ? t->step_base + t->every : CFI_NEVER;
+    t->next_record = t->every > 0 ? point_after(t->step_base, t->every) : CFI_NEVER;
     t->capture_at = c && !c->taken && c->timestep == sim->T && c->update > 0
-                        ? t->step_base + c->update : CFI_NEVER;
+                        ? point_after(t->step_base, c->update) : CFI_NEVER;
     update_next(t);
 }
 
@@ -73,7 +80,7 @@ void cfi_trace_note(cf_sim *sim, int64_t at)
         } else
             t->lost++;
         /* the next multiple of `every` past `at` (a solver may step over one) */
-        t->next_record = t->step_base + ((at - t->step_base) / t->every + 1) * t->every;
+        t->next_record = point_after(at, t->every - (at - t->step_base) % t->every);
     }
     if (at >= t->capture_at) {
         take(sim, t->capture, at);
