@@ -676,6 +676,48 @@ static void test_flow_schedule_start(cft *t)
     cft_sim_close(&sc);
 }
 
+/* flow's steps under fixed_updates = N (relax_flow.c): each step doubles the last, up to flow_m,
+ * but takes at most half of the paper updates left (rounded down), and a single one once fewer
+ * than two are left. Worked by hand, flow_m 10: N = 13 takes steps 1, 2, 4, 3, 1, 1, 1 and
+ * N = 30 takes 1, 2, 4, 8, 7, 4, 2, 1, 1 (the 7 where flow_m's 10 is more than half of 15).
+ * The 12 x 3 film after drying step 1, relaxed by flow, against those Euler steps x += F m dt^2
+ * applied here one by one to the same film (cfi_forces, cfi_update_positions): the same
+ * positions bit for bit, one evaluation a step. */
+static void test_flow_fixed_schedule(cft *t)
+{
+    static const int64_t steps13[] = {1, 2, 4, 3, 1, 1, 1, 0}, steps30[] = {1, 2, 4, 8, 7, 4, 2,
+                                                                            1, 1, 0};
+    const int64_t *const steps[2] = {steps13, steps30};
+    const int64_t fixed[2] = {13, 30};
+    int c;
+    for (c = 0; c < 2; c++) {
+        cft_sim sa, sp;
+        cf_sim *a = make_dried1_solver(&sa, 12, 3, 0.1, CF_CRIT_FORCE, 100000, CF_SOLVER_FLOW,
+                                       10);
+        cf_sim *p = make_dried1(&sp, 12, 3, 0.1, CF_CRIT_FORCE, 100000);
+        const double dt2 = 0.1 * 0.1;
+        int64_t k, total = 0;
+        int n, same;
+        cf_status st;
+        CFT_REQUIRE(t, a && p, "cf_init");
+        a->sc.fixed_updates = fixed[c];
+        st = cfi_relax(a);
+        for (k = 0; steps[c][k]; k++) {
+            (void)cfi_forces(p);
+            cfi_update_positions(p, (double)steps[c][k] * dt2);
+            total += steps[c][k];
+        }
+        for (n = 0, same = 1; n < a->nodes; n++)
+            same = same && cft_same_bits(a->x[n], p->x[n]) && cft_same_bits(a->y[n], p->y[n]);
+        CFT_CHECK(t, total == fixed[c] && st == CF_OK && a->last_relax.updates == k && same,
+                  "flow, fixed_updates %lld: %s after %lld evaluations (want %lld), positions "
+                  "%s the steps worked by hand", (long long)fixed[c], cf_status_name(st),
+                  (long long)a->last_relax.updates, (long long)k, same ? "of" : "not of");
+        cft_sim_close(&sa);
+        cft_sim_close(&sp);
+    }
+}
+
 /* Every solver keeps to its own scratch: the break history, which cf_step appends to and nothing
  * else writes (include/clayfilm.h, cf_breaks: the events oldest first), must hold after the run
  * every event as it was when it was appended. Films of 4 x 2, 6 x 2 and 8 x 2 under cg, fire,
@@ -810,6 +852,7 @@ void suite_convergence(cft *t)
             test_force_criterion_is_strict_solvers);
     cft_run(t, "convergence/solvers_keep_history", CFT_QUICK, test_solvers_keep_history);
     cft_run(t, "convergence/flow_schedule_start", CFT_QUICK, test_flow_schedule_start);
+    cft_run(t, "convergence/flow_fixed_schedule", CFT_QUICK, test_flow_fixed_schedule);
     cft_run(t, "convergence/force_criterion_paper_dt", CFT_FULL, test_force_criterion_paper_dt);
     cft_run(t, "convergence/stagnation_L8H4", CFT_FULL, test_stagnation_criterion_wider);
 }
