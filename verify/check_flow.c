@@ -1000,6 +1000,7 @@ static void test_flow2_counts_evaluations(cft *t)
  * 0): flow2 must end within bound of the paper's end. */
 typedef struct perturbed_case {
     const char *what;
+    cf_solver solver; /* flow or flow2, against the paper's scheme */
     int L, H, m;
     double vth;
     uint64_t seed;
@@ -1017,7 +1018,7 @@ static void check_perturbed_against_paper(cft *t, const perturbed_case *pc)
         cf_sim *sim;
         uint64_t seed = pc->seed;
         cft_film_scene(&s, pc->L, pc->H);
-        s.solver = k ? CF_SOLVER_PAPER : CF_SOLVER_FLOW2;
+        s.solver = k ? CF_SOLVER_PAPER : pc->solver;
         s.flow_m = pc->m;
         s.ftol = 1e-7;
         s.max_updates = 5000000;
@@ -1038,12 +1039,13 @@ static void check_perturbed_against_paper(cft *t, const perturbed_case *pc)
     {
         const double dx = cft_max_dx(w[0].sim, w[1].sim);
         CFT_CHECK(t, st[0] == CF_OK && st[1] == CF_OK && dx < pc->bound,
-                  "%s: flow2 %s after %lld evaluations, %g from the paper's end (%s, %lld "
-                  "updates), want < %g", pc->what, cf_status_name(st[0]), (long long)n[0], dx,
+                  "%s: %s %s after %lld evaluations, %g from the paper's end (%s, %lld "
+                  "updates), want < %g", pc->what, pc->solver == CF_SOLVER_FLOW ? "flow" : "flow2",
+                  cf_status_name(st[0]), (long long)n[0], dx,
                   cf_status_name(st[1]), (long long)n[1], pc->bound);
         if (t->verbose)
-            printf("    %s: flow2 %lld evaluations, paper %lld updates, dx %.3g\n", pc->what,
-                   (long long)n[0], (long long)n[1], dx);
+            printf("    %s: %s %lld evaluations, paper %lld updates, dx %.3g\n", pc->what,
+                   pc->solver == CF_SOLVER_FLOW ? "flow" : "flow2", (long long)n[0], (long long)n[1], dx);
     }
     cft_sim_close(&w[0]);
     cft_sim_close(&w[1]);
@@ -1064,9 +1066,26 @@ static void test_flow2_stops_inside_a_step(cft *t)
 {
     /* bounds against the measured 2.3e-6, 2.1e-4, 1.1e-5 */
     static const perturbed_case cases[] = {
-        {"fmax changes direction", 4, 2, 200, 0.0, 2901, 1e-5},
-        {"switch with the max force at the end only", 6, 2, 2000, 0.01, 442, 1e-3},
-        {"switch seen at the end only", 6, 2, 2000, 0.01, 691, 1e-4},
+        {"fmax changes direction", CF_SOLVER_FLOW2, 4, 2, 200, 0.0, 2901, 1e-5},
+        {"switch with the max force at the end only", CF_SOLVER_FLOW2, 6, 2, 2000, 0.01, 442,
+         1e-3},
+        {"switch seen at the end only", CF_SOLVER_FLOW2, 6, 2, 2000, 0.01, 691, 1e-4},
+    };
+    size_t c;
+    for (c = 0; c < sizeof cases / sizeof cases[0]; c++) check_perturbed_against_paper(t, &cases[c]);
+}
+
+/* flow, unlike flow2, does not look for gate switches (relax_flow.c: `gate` needs flow2): it
+ * goes on through them in its long steps and stops by the stagnation rule alone. Perturbed
+ * 6 x 2 films with the gate on the bottom row (vth 0.01; seeds of flow2_stops_inside_a_step)
+ * at flow_m 2000 and 200 end within 2e-2 and 1e-3 of the paper's end (measured 7.3e-3 and
+ * 3.7e-4, after 157 and 1371 evaluations). A flow that stopped at a switch would end after its
+ * second evaluation, 0.52 and 0.49 away. */
+static void test_flow_through_gate_switches(cft *t)
+{
+    static const perturbed_case cases[] = {
+        {"flow through switches, flow_m 2000", CF_SOLVER_FLOW, 6, 2, 2000, 0.01, 442, 2e-2},
+        {"flow through switches, flow_m 200", CF_SOLVER_FLOW, 6, 2, 200, 0.01, 691, 1e-3},
     };
     size_t c;
     for (c = 0; c < sizeof cases / sizeof cases[0]; c++) check_perturbed_against_paper(t, &cases[c]);
@@ -1110,8 +1129,8 @@ static void test_flow_readings_at_rest(cft *t)
  * the start check of gate_switch sees that switch (a flow2 that misses it ends 4.1e-4 away). */
 static void test_flow2_switch_at_start(cft *t)
 {
-    static const perturbed_case at_start = {"switch seen at the start only", 6, 2, 2000, 0.01,
-                                            2618, 2e-4};
+    static const perturbed_case at_start = {"switch seen at the start only", CF_SOLVER_FLOW2,
+                                            6, 2, 2000, 0.01, 2618, 2e-4};
     check_perturbed_against_paper(t, &at_start);
 }
 
@@ -1378,6 +1397,7 @@ void suite_flow(cft *t)
     cft_run(t, "flow/flow2_cap_at_going_back", CFT_QUICK, test_flow2_cap_at_going_back);
     cft_run(t, "flow/flow2_counts_evaluations", CFT_QUICK, test_flow2_counts_evaluations);
     cft_run(t, "flow/flow2_stops_inside_a_step", CFT_QUICK, test_flow2_stops_inside_a_step);
+    cft_run(t, "flow/flow_through_gate_switches", CFT_QUICK, test_flow_through_gate_switches);
     cft_run(t, "flow/nan_is_an_error", CFT_QUICK, test_flow_nan);
     cft_run(t, "flow/flow2_going_back_substrate", CFT_QUICK, test_flow2_going_back_substrate);
     cft_run(t, "flow/flow2_switch_off_the_rule", CFT_QUICK, test_flow2_switch_off_the_rule);
