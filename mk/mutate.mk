@@ -7,11 +7,13 @@
 #   make mutate           every mutant, in the seeded order (hours on 2 cores: run it niced)
 #   make mutate-sample    the first MUTATE_SAMPLE (40) of that order: the CI stage
 #   make mutate-report    the report of what has run, without running anything
+#   make mutate-sanitize  the survivors again, built as `make sanitize` builds (ASan + UBSan):
+#                         which of them the sanitizers stop (results in $(MUTATE_DIR)/san)
 #   make mutate-list      every mutant id and its change
 # MUTATE_JOBS=N runs N workers; MUTATE_SEED picks the order; MUTATE_TIMEOUT_FACTOR (3) sets the
 # limit of a stage relative to its unmutated time; MUTATE_MAP (auto) 1 or 0 uses the coverage map
 # always or never (auto: when more than 16 mutants are to run, or the map is made).
-.PHONY: mutate mutate-sample mutate-report mutate-list
+.PHONY: mutate mutate-sample mutate-report mutate-sanitize mutate-list
 MUTATE_JOBS   ?= 1
 MUTATE_SEED   ?= clayfilm
 MUTATE_SAMPLE ?= 40
@@ -26,6 +28,9 @@ mutate-sample:
 
 mutate-report:
 	MUTATE_DIR=$(MUTATE_DIR) sh verify/mutate/mutate.sh --report -s $(MUTATE_SEED)
+
+mutate-sanitize:
+	MUTATE_DIR=$(MUTATE_DIR) sh verify/mutate/mutate.sh --sanitize-survivors -j $(MUTATE_JOBS) -s $(MUTATE_SEED)
 
 mutate-list:
 	@MUTATE_DIR=$(MUTATE_DIR) sh verify/mutate/mutate.sh --list

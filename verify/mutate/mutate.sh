@@ -10,6 +10,7 @@
 # Usage (from anywhere; works in the repository root):
 #   verify/mutate/mutate.sh [-j N] [-n COUNT] [-s SEED] [--retry-survivors]   run, then report
 #   verify/mutate/mutate.sh --report [-n COUNT] [-s SEED]                     report only
+#   verify/mutate/mutate.sh --sanitize-survivors [-j N] [-s SEED]   the survivors under ASan+UBSan
 #   verify/mutate/mutate.sh --list                                            every mutant
 # The mutants run in a fixed order, a hash of SEED and the mutant id (mutgen order): -n COUNT
 # takes the first COUNT of it, so a sample is a uniform draw and a longer run extends it.
@@ -30,7 +31,25 @@
 # The report ends with "killed: N%" = (killed + timeout) / (killed + timeout + survived), with
 # its 95% Wilson interval while only a sample of the mutants has run, and the rate were every
 # timeout a survivor.
+# --sanitize-survivors runs each survivor of that campaign (not argued equivalent) again, built
+# as `make sanitize` builds (gcc -O1, ASan + UBSan, no recovery), against the same stages: many
+# survivors read or write past an array or shift past a type's width, undefined behaviour that
+# the plain build happens to compute alike and the sanitizers stop on. Its own workers, baseline
+# and results are in $MUTATE_DIR/san (the coverage map is the campaign's); its report counts
+# those stopped as killed, of the survivors.
 set -u
+
+# build_in TREE: the test runner and the CLI in TREE/build, plain or (sanitize = 1) as `make
+# sanitize` builds them.
+build_in() {
+    if [ "$sanitize" -eq 1 ]; then
+        (cd "$1" && make -s B=build CC=gcc OPT=-O1 LDFLAGS= AR=ar CFLAGS="-Wno-error \
+            -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g" \
+            build/cftest build/clayfilm)
+    else
+        (cd "$1" && make -s B=build CFLAGS=-Wno-error build/cftest build/clayfilm)
+    fi
+}
 
 result_file() { printf '%s/results/%s\n' "$out" "$(printf '%s' "$1" | tr '/' '_')"; }
 now() { date +%s.%N 2>/dev/null || date +%s; }
@@ -56,7 +75,7 @@ setup_tree() {
     mkdir -p "$t/src/core"
     for f in "$t"/src/core/*; do [ -f "$root/src/core/$(basename "$f")" ] || rm -f "$f"; done
     for f in src/core/*; do cmp -s "$f" "$t/$f" || cp -p "$f" "$t/$f"; done
-    (cd "$t" && make -s B=build CFLAGS=-Wno-error build/cftest build/clayfilm) >"$w/setup.log" 2>&1 ||
+    build_in "$t" >"$w/setup.log" 2>&1 ||
         { cat "$w/setup.log"; return 1; }
     rm -rf "$w/pristine"
     mkdir -p "$w/pristine"
@@ -144,7 +163,7 @@ limit_of() {
 # not know (no code of its own), every golden and every quick test.
 stages_of() {
     if [ $use_map -eq 1 ] && awk -F'\t' -v k="$1:$2" '$1 == k { print $2; f = 1; exit } END { exit !f }' \
-        "$out/map/lines" >"$w/selected"; then
+        "$mapdir/lines" >"$w/selected"; then
         tr ' ' '\n' <"$w/selected" | awk 'NR == FNR { if ($0 != "") want[$0] = 1; next }
             ($1 ":" $2) in want' - "$out/baseline" >"$w/stages"
     else
@@ -179,6 +198,9 @@ stage_verdict() {
     else detail=$(grep -m1 '^FAIL' "$w/stage.log" | awk '{print "test " $2}')
          [ -n "$detail" ] || detail="cftest crashed in test $2"
     fi
+    san=$(grep -m1 -o 'runtime error: .*\|AddressSanitizer: [a-z-]*' "$w/stage.log" "$w/stage.log.raw" 2>/dev/null |
+          head -1 | cut -d: -f2- | cut -c1-80)
+    [ -z "$san" ] || detail="$detail ($san)"
 }
 
 # run_mutant WORKER ID: build and test one mutant, write its result line.
@@ -200,7 +222,7 @@ run_mutant() {
         sleep 0.01 # a strictly newer mtime than the objects, on coarse clocks too
         mv "$t/$file.mut" "$t/$file"
         : >"$w/stamp"
-        if ! (cd "$t" && make -s B=build CFLAGS=-Wno-error build/cftest build/clayfilm) >"$w/build.log" 2>&1; then
+        if ! build_in "$t" >"$w/build.log" 2>&1; then
             status=stillborn detail=$(grep -m1 'error' "$w/build.log" | cut -c1-120)
         fi
     fi
@@ -208,7 +230,11 @@ run_mutant() {
     if [ -z "$status" ]; then
         same=1
         for o in $changed; do cmp -s "$t/build/$o" "$w/pristine/$o" || { same=0; break; }; done
-        [ $same -eq 1 ] && status=equivalent detail="identical object code"
+        # (the sanitizers' build may compile a mutant that changes the plain code to the same)
+        if [ $same -eq 1 ]; then
+            if [ "$sanitize" -eq 1 ]; then status=survived detail="identical object code under the sanitizers"
+            else status=equivalent detail="identical object code"; fi
+        fi
     fi
     if [ -z "$status" ]; then
         stages_of "$file" "$line"
@@ -304,6 +330,7 @@ main() {
     map=${MUTATE_MAP:-auto}
     mode=run
     retry=0
+    sanitize=0
     while [ $# -gt 0 ]; do
         case $1 in
             -j) jobs=$2; shift ;;
@@ -312,12 +339,14 @@ main() {
             --report) mode=report ;;
             --list) mode=list ;;
             --retry-survivors) retry=1 ;;
+            --sanitize-survivors) sanitize=1 ;;
             -h|--help) sed -n '2,30p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
             *) echo "mutate: unknown argument '$1' (see --help)" >&2; exit 2 ;;
         esac
         shift
     done
     case $out in /*) ;; *) out=$root/$out ;; esac
+    mapdir=$out/map
     mkdir -p "$out/results" || exit 2
 
     # The generator, and the full list in the seeded order.
@@ -330,6 +359,16 @@ main() {
     "$out/mutgen" order "$seed" <"$out/all.txt" >"$out/order.txt" || exit 2
     if [ "$count" -gt 0 ]; then head -n "$count" "$out/order.txt" >"$out/plan.txt"
     else cp "$out/order.txt" "$out/plan.txt"; fi
+    if [ "$sanitize" -eq 1 ]; then
+        # the plan: the campaign's survivors, in its order; run in a directory of their own
+        report >/dev/null
+        mkdir -p "$out/san/results" || exit 2
+        awk -F'\t' '$2 == "survived" { print $1 }' "$out/report.txt" >"$out/san/plan.txt"
+        cp "$out/all.txt" "$out/mutgen" "$out/san/"
+        out=$out/san
+        export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:check_initialization_order=1:strict_string_checks=1
+        export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+    fi
 
     if [ "$mode" = run ]; then
         argued_ids >"$out/argued.txt" # a survivor argued equivalent is not run again
@@ -347,13 +386,13 @@ main() {
         use_map=0
         case $map in
             1) use_map=1 ;;
-            auto) { [ -f "$out/map/lines" ] || [ "$todo" -gt 16 ]; } && use_map=1 ;;
+            auto) { [ -f "$mapdir/lines" ] || [ "$todo" -gt 16 ]; } && use_map=1 ;;
         esac
         [ $retry -eq 1 ] && [ "$map" = auto ] && use_map=1
         if [ $use_map -eq 1 ]; then
-            sh verify/mutate/covmap.sh "$out/map" "$jobs" || { echo "mutate: the coverage map cannot be made (MUTATE_MAP=0 runs without it)"; exit 2; }
-            echo "mutate: coverage map of $(awk -F'\t' '$2 != ""' "$out/map/lines" | wc -l) executed lines" \
-                "(of $(wc -l <"$out/map/lines") executable) by $(cut -f2 "$out/map/lines" | tr ' ' '\n' | sort -u | grep -c .) stages"
+            sh verify/mutate/covmap.sh "$mapdir" "$jobs" || { echo "mutate: the coverage map cannot be made (MUTATE_MAP=0 runs without it)"; exit 2; }
+            echo "mutate: coverage map of $(awk -F'\t' '$2 != ""' "$mapdir/lines" | wc -l) executed lines" \
+                "(of $(wc -l <"$mapdir/lines") executable) by $(cut -f2 "$mapdir/lines" | tr ' ' '\n' | sort -u | grep -c .) stages"
         else
             echo "mutate: no coverage map: each mutant runs every stage until one fails"
         fi
