@@ -364,6 +364,7 @@ main() {
         report >/dev/null
         mkdir -p "$out/san/results" || exit 2
         awk -F'\t' '$2 == "survived" { print $1 }' "$out/report.txt" >"$out/san/plan.txt"
+        [ -s "$out/san/plan.txt" ] || { echo "mutate: no survivor to run under the sanitizers"; exit 0; }
         cp "$out/all.txt" "$out/mutgen" "$out/san/"
         out=$out/san
         export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:check_initialization_order=1:strict_string_checks=1
