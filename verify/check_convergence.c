@@ -718,6 +718,53 @@ static void test_flow_fixed_schedule(cft *t)
     }
 }
 
+/* The divergence limit is strict (include/clayfilm.h: a max node force "above" CF_FORCE_LIMIT is
+ * divergence): a force of exactly 1e6 is a state to go on from. A 2 x 1 film, its horizontal
+ * spring broken, node (0, 1) raised to y = 2^20 over its substrate node (0, 0) and its adhesion
+ * spring's natural length set to 2^20 - 1e6 = 48576: the spring is vertical, len = 2^20 exactly,
+ * c = (2^20 - 48576) / 2^20 = 1e6 / 2^20 (a division by a power of two, exact) and Fy = -c 2^20
+ * = -1e6 exactly, Fx = c 0 = 0; node (1, 1) is at rest. So the max force squared is 1e12 =
+ * CF_FORCE_LIMIT^2 exactly, and one paper update (fixed_updates 1) must be taken, CF_OK; with
+ * the natural length 48575 (a force of 1000001) the same relaxation is CF_ERR_DIVERGED at once. */
+static void test_force_limit_is_strict(cft *t)
+{
+    static const double l0[2] = {48576.0, 48575.0};
+    const int a = cft_node(2, 0, 1);
+    int c;
+    for (c = 0; c < 2; c++) {
+        cf_scene s;
+        cft_sim w;
+        cf_sim *sim;
+        cf_status st;
+        double f2;
+        cft_film_scene(&s, 2, 1);
+        s.fixed_updates = 1;
+        sim = cft_sim_open(&w, &s);
+        CFT_REQUIRE(t, sim != NULL && sim->nodes == 4, "init");
+        cft_break_by_hand(sim, cft_h_index(2, 0, 1));
+        sim->y[a] = 1048576.0;
+        sim->l0[cft_v_index(2, 1, 0, 0)] = l0[c];
+        f2 = cfi_forces(sim);
+        CFT_REQUIRE(t, f2 == (1e6 + (double)c) * (1e6 + (double)c) && sim->fx[a] == 0.0 &&
+                           sim->fy[a] == -(1e6 + (double)c),
+                    "not the state meant: max force squared %.17g, node (0, 1) F (%g, %.17g)", f2,
+                    sim->fx[a], sim->fy[a]);
+        st = cfi_relax(sim);
+        if (c == 0)
+            CFT_CHECK(t, st == CF_OK && sim->last_relax.updates == 1 &&
+                             sim->last_relax.fmax_first == CF_FORCE_LIMIT,
+                      "a max force of exactly CF_FORCE_LIMIT: %s after %lld updates (fmax first "
+                      "%.17g), want CF_OK after 1", cf_status_name(st),
+                      (long long)sim->last_relax.updates, sim->last_relax.fmax_first);
+        else
+            CFT_CHECK(t, st == CF_ERR_DIVERGED && sim->last_relax.updates == 0,
+                      "a max force of 1000001: %s after %lld updates, want %s at once",
+                      cf_status_name(st), (long long)sim->last_relax.updates,
+                      cf_status_name(CF_ERR_DIVERGED));
+        cft_sim_close(&w);
+    }
+}
+
 /* Every solver keeps to its own scratch: the break history, which cf_step appends to and nothing
  * else writes (include/clayfilm.h, cf_breaks: the events oldest first), must hold after the run
  * every event as it was when it was appended. Films of 4 x 2, 6 x 2 and 8 x 2 under cg, fire,
@@ -853,6 +900,7 @@ void suite_convergence(cft *t)
     cft_run(t, "convergence/solvers_keep_history", CFT_QUICK, test_solvers_keep_history);
     cft_run(t, "convergence/flow_schedule_start", CFT_QUICK, test_flow_schedule_start);
     cft_run(t, "convergence/flow_fixed_schedule", CFT_QUICK, test_flow_fixed_schedule);
+    cft_run(t, "convergence/force_limit_is_strict", CFT_QUICK, test_force_limit_is_strict);
     cft_run(t, "convergence/force_criterion_paper_dt", CFT_FULL, test_force_criterion_paper_dt);
     cft_run(t, "convergence/stagnation_L8H4", CFT_FULL, test_stagnation_criterion_wider);
 }
