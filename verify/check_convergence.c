@@ -718,6 +718,125 @@ static void test_flow_fixed_schedule(cft *t)
     }
 }
 
+/* flow's steps under stagnation, worked here from their description (relax_flow.c): the first
+ * step is one paper update, each later one doubles the last up to flow_m unless the trend of
+ * the per-update change d = (fmax(k) - fmax(k-1)) / m predicts the stop close: with the change r
+ * of d per update between the midpoints of the last two steps ((m_last + m_prev) / 2 updates
+ * apart), where |d| shrinks (d r < 0) the stop |d| = ftol lies (|d| - ftol) / |r| updates past
+ * the last midpoint, u = that less m_last / 2 from now; the next step is 1 if u < 2, else at
+ * most u / 2 (rounded down). The relaxation stops at the first step with |fmax(k) - fmax(k-1)|
+ * < ftol m, or fmax < ftol. Replayed on a copy of the film with cfi_forces and
+ * cfi_update_positions (x += F m dt^2); returns the evaluations, *steps the number of steps of
+ * m > 1 that the prediction shortened (u / 2 < 2 m_last), *last the last step's m. */
+static int64_t flow_stagnation_by_hand(cf_sim *p, double tol, int64_t mmax, int64_t cap,
+                                       int64_t *shortened, int64_t *last)
+{
+    const double dt2 = p->sc.dt * p->sc.dt;
+    double f = sqrt(cfi_forces(p)), prev = f, d = 0.0, d_prev = 0.0;
+    int64_t n = 0, m = 1, m_prev = 1;
+    *shortened = 0;
+    for (;;) {
+        if (f < tol || (n > 0 && fabs(f - prev) < tol * (double)m)) break;
+        if (n > 0) {
+            const int64_t grow = 2 * m < mmax ? 2 * m : mmax;
+            int64_t next = grow;
+            if (n > 1) {
+                const double r = (d - d_prev) / ((double)(m + m_prev) / 2.0);
+                if (d * r < 0.0) {
+                    const double u = (fabs(d) - tol) / fabs(r) - (double)m / 2.0;
+                    next = u < 2.0 ? 1 : u / 2.0 >= (double)grow ? grow : (int64_t)(u / 2.0);
+                    *shortened += next < grow && next > 1;
+                }
+            }
+            d_prev = d;
+            m_prev = m;
+            m = next;
+        }
+        if (n >= cap) break;
+        cfi_update_positions(p, (double)m * dt2);
+        n++;
+        prev = f;
+        f = sqrt(cfi_forces(p));
+        d = (f - prev) / (double)m;
+    }
+    *last = m;
+    return n;
+}
+
+/* flow under stagnation follows that schedule: the 12 x 3 film after drying step 1 (ftol 1e-7),
+ * relaxed by flow at flow_m 12, dt 0.1 and flow_m 300, dt 0.02, against the schedule worked by hand on the
+ * same film: the same evaluations and positions, bit for bit, with steps that the prediction
+ * shortened among them (flow_m dt^2 8 = 0.96 and 0.96, within the bound 1 of stagnation). And
+ * the stop in a step of m > 1 is |fmax(k) - fmax(k-1)| < ftol m: at dt 0.1 and ftol the change
+ * of fmax over the first update, |f1 - f0|, that update does not stop flow (not < ftol), and
+ * the second step, of 2 updates (doubling; no trend yet after one step), changes fmax by about
+ * twice as much, less than 2 ftol (checked here, and at least ftol / 2): flow must stop there,
+ * after 2 evaluations. */
+static void test_flow_stagnation_schedule(cft *t)
+{
+    static const int64_t ms[2] = {12, 300};
+    static const double dts[2] = {0.1, 0.02};
+    int c;
+    for (c = 0; c < 2; c++) {
+        cft_sim sa, sp;
+        cf_sim *a = make_dried1_solver(&sa, 12, 3, dts[c], CF_CRIT_STAGNATION, 100000,
+                                       CF_SOLVER_FLOW, (int)ms[c]);
+        cf_sim *p = make_dried1(&sp, 12, 3, dts[c], CF_CRIT_STAGNATION, 100000);
+        int64_t k, shortened, last;
+        int n, same;
+        cf_status st;
+        CFT_REQUIRE(t, a && p, "cf_init");
+        st = cfi_relax(a);
+        k = flow_stagnation_by_hand(p, FTOL, ms[c], 100000, &shortened, &last);
+        for (n = 0, same = 1; n < a->nodes; n++)
+            same = same && cft_same_bits(a->x[n], p->x[n]) && cft_same_bits(a->y[n], p->y[n]);
+        CFT_CHECK(t, st == CF_OK && a->last_relax.updates == k && same && shortened > 0,
+                  "flow:%lld, stagnation: %s after %lld evaluations (by hand %lld, %lld steps "
+                  "shortened), positions %s the steps worked by hand", (long long)ms[c],
+                  cf_status_name(st), (long long)a->last_relax.updates, (long long)k,
+                  (long long)shortened, same ? "of" : "not of");
+        if (t->verbose)
+            printf("    flow:%lld: %lld evaluations, %lld steps shortened\n", (long long)ms[c],
+                   (long long)k, (long long)shortened);
+        cft_sim_close(&sa);
+        cft_sim_close(&sp);
+    }
+    {
+        cft_sim sa, sp;
+        cf_sim *a = make_dried1_solver(&sa, 12, 3, 0.1, CF_CRIT_STAGNATION, 100000,
+                                       CF_SOLVER_FLOW, 10);
+        cf_sim *p = make_dried1(&sp, 12, 3, 0.1, CF_CRIT_STAGNATION, 100000);
+        const double dt2 = 0.1 * 0.1;
+        double f0, f1, f2, tol;
+        int64_t shortened, last;
+        cf_status st;
+        CFT_REQUIRE(t, a && p, "cf_init");
+        f0 = sqrt(cfi_forces(p));
+        cfi_update_positions(p, dt2);
+        f1 = sqrt(cfi_forces(p));
+        cfi_update_positions(p, 2.0 * dt2);
+        f2 = sqrt(cfi_forces(p));
+        tol = fabs(f1 - f0);
+        CFT_REQUIRE(t, fabs(f2 - f1) < 2.0 * tol && fabs(f2 - f1) >= 0.5 * tol && f2 >= tol,
+                    "not the film meant: fmax %.17g, %.17g, %.17g", f0, f1, f2);
+        cft_sim_close(&sp);
+        p = make_dried1(&sp, 12, 3, 0.1, CF_CRIT_STAGNATION, 100000);
+        CFT_REQUIRE(t, p, "cf_init");
+        CFT_REQUIRE(t, flow_stagnation_by_hand(p, tol, 10, 100000, &shortened, &last) == 2 &&
+                           last == 2, "the schedule by hand does not stop in its step of 2");
+        a->sc.ftol = tol;
+        st = cfi_relax(a);
+        CFT_CHECK(t, st == CF_OK && a->last_relax.updates == 2 &&
+                         cft_same_bits(a->last_relax.fmax_last, f2),
+                  "flow, ftol = |fmax(1) - fmax(0)| = %.17g: %s after %lld evaluations at fmax "
+                  "%.17g, want 2 (a stop in the step of 2 updates) at %.17g", tol,
+                  cf_status_name(st), (long long)a->last_relax.updates,
+                  a->last_relax.fmax_last, f2);
+        cft_sim_close(&sa);
+        cft_sim_close(&sp);
+    }
+}
+
 /* The divergence limit is strict (include/clayfilm.h: a max node force "above" CF_FORCE_LIMIT is
  * divergence): a force of exactly 1e6 is a state to go on from. A 2 x 1 film, its horizontal
  * spring broken, node (0, 1) raised to y = 2^20 over its substrate node (0, 0) and its adhesion
@@ -901,6 +1020,7 @@ void suite_convergence(cft *t)
     cft_run(t, "convergence/flow_schedule_start", CFT_QUICK, test_flow_schedule_start);
     cft_run(t, "convergence/flow_fixed_schedule", CFT_QUICK, test_flow_fixed_schedule);
     cft_run(t, "convergence/force_limit_is_strict", CFT_QUICK, test_force_limit_is_strict);
+    cft_run(t, "convergence/flow_stagnation_schedule", CFT_QUICK, test_flow_stagnation_schedule);
     cft_run(t, "convergence/force_criterion_paper_dt", CFT_FULL, test_force_criterion_paper_dt);
     cft_run(t, "convergence/stagnation_L8H4", CFT_FULL, test_stagnation_criterion_wider);
 }
