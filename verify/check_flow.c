@@ -1373,6 +1373,68 @@ static void test_flow2_switch_off_the_rule(cft *t)
                              "slide (the film changed?)", NOT_RULE_CAPS);
 }
 
+/* A node under the sliding rule that starts to slide from rest in a long step does not send
+ * flow2 back unless it holds the max force at one end of the step (relax_flow.c, gate_switch:
+ * the start's max force squared is compared with the node's at the start). A 6 x 1 film with
+ * slip on the substrate (gate, vth 0: a node slides as soon as its Fx is not 0), dt 0.1,
+ * flow_m 12 (flow_m dt^2 8 = 0.96 <= 1), and node (0, 1) raised by 0.3: at evaluation 0 only
+ * the springs of (0, 1) are strained, and a force moves one spring further at each evaluation
+ * (x <- x + F h), so substrate node (2, 0), three springs from (0, 1), still has no force at
+ * all at evaluation 1, the start of the first long step (steps of 1, then 2 updates), and a
+ * force from its adhesion spring, slanted by then, at the step's end, evaluation 3: it starts
+ * to slide, while (0, 1), not under the rule, holds the max force at both ends. Checked here on
+ * the runs capped at 1 and 3 evaluations. Such a step is not taken back, so the relaxation
+ * capped at 4 ends where the one capped at 3 does (the next long step would need 2 evaluations
+ * more; going back would spend one and end at evaluation 1's positions; a cap stops a
+ * relaxation before an evaluation that would pass it). */
+static void test_flow2_slide_from_rest(cft *t)
+{
+    static const int64_t caps[3] = {1, 3, 4};
+    const int s2 = cft_node(6, 2, 0), top = cft_node(6, 0, 1);
+    double px[3][14], py[3][14], fx[3], fy[3], f2top[3], fmax2[3];
+    int c, n, same4 = 1, same1 = 1;
+    for (c = 0; c < 3; c++) {
+        cf_scene s;
+        cft_sim w;
+        cf_sim *sim;
+        cft_film_scene(&s, 6, 1);
+        s.vth = 0.0;
+        s.slip_site = CF_SLIP_SUBSTRATE;
+        s.slip_rule = CF_SLIP_GATE;
+        s.solver = CF_SOLVER_FLOW2;
+        s.dt = 0.1;
+        s.flow_m = 12;
+        s.max_updates = caps[c];
+        sim = cft_sim_open(&w, &s);
+        CFT_REQUIRE(t, sim != NULL && sim->nodes == 12 && sim->slip, "init");
+        sim->y[top] += 0.3;
+        CFT_REQUIRE(t, cfi_relax(sim) == CF_ERR_UPDATE_LIMIT && sim->last_relax.updates <= caps[c],
+                    "cap %lld: not at the cap", (long long)caps[c]);
+        for (n = 0; n < 12; n++) {
+            px[c][n] = sim->x[n];
+            py[c][n] = sim->y[n];
+        }
+        fx[c] = sim->fx[s2];
+        fy[c] = sim->fy[s2];
+        f2top[c] = sim->fx[top] * sim->fx[top] + sim->fy[top] * sim->fy[top];
+        fmax2[c] = sim->fmax * sim->fmax;
+        cft_sim_close(&w);
+    }
+    CFT_REQUIRE(t, fx[0] == 0.0 && fy[0] == 0.0 && fx[1] != 0.0,
+                "not the state meant: (2, 0) F (%g, %g) at evaluation 1, Fx %g at 3", fx[0], fy[0],
+                fx[1]);
+    CFT_REQUIRE(t, fx[1] * fx[1] + fy[1] * fy[1] < 0.5 * fmax2[1] && f2top[0] > 0.99 * fmax2[0] &&
+                       f2top[1] > 0.99 * fmax2[1],
+                "not the state meant: (0, 1) does not hold the max force at both ends");
+    for (n = 0; n < 12; n++) {
+        same4 = same4 && px[2][n] == px[1][n] && py[2][n] == py[1][n];
+        same1 = same1 && px[2][n] == px[0][n] && py[2][n] == py[0][n];
+    }
+    CFT_CHECK(t, same4 && !same1, "flow2 went back after the step in which (2, 0) starts to slide "
+                                  "from rest without the max force (cap 4 ends %s)",
+              same1 ? "at evaluation 1's positions" : "elsewhere");
+}
+
 void suite_flow(cft *t)
 {
     cft_run(t, "flow/m1_is_paper_bit_for_bit", CFT_QUICK, test_m1_is_paper);
@@ -1403,4 +1465,5 @@ void suite_flow(cft *t)
     cft_run(t, "flow/flow2_switch_off_the_rule", CFT_QUICK, test_flow2_switch_off_the_rule);
     cft_run(t, "flow/flow2_predictor_checked", CFT_QUICK, test_flow2_predictor_checked);
     cft_run(t, "flow/flow2_switch_in_short_step", CFT_QUICK, test_flow2_switch_in_short_step);
+    cft_run(t, "flow/flow2_slide_from_rest", CFT_QUICK, test_flow2_slide_from_rest);
 }
