@@ -567,6 +567,72 @@ static void test_restart_flat(cft *t)
     }
 }
 
+/* The line search's acceptance |s(t)| <= ETA s0 holds at equality (relax_cg.c: "accepted when
+ * |s(t)| <= ETA s0"). Node (0, 1) of a 2 x 1 film on its adhesion spring alone (horizontal
+ * spring broken), k = 0.9, at y0 a little above 1.05: F0 = -0.9 (y0 - 1) (Fx = 0: the spring
+ * is vertical), the first trial t = 1 (the step cap 0.1 / |F0| is beyond it) lands at y1 = y0
+ * + F0, where F1 = -0.9 (y1 - 1) = 0.1 F0, so s(1) = F1 F0 = 0.1 s0 in exact arithmetic. The
+ * y0 used is the first double from 1.05 up at which the tie is exact in floating point too,
+ * s = F1 F0 == 0.1 (F0 F0), the very sums cg forms (node (1, 1) at rest adds 0), F0 and F1
+ * from cfi_forces. Accepted there, the next evaluation starts a new search from y1: PR+ beta =
+ * (F1 F1 - F1 F0) / (F0 F0) = 0.01 - 0.1 < 0 is 0, so d = F1, and its first trial is t = 1 again
+ * (the last step; 0.1 / |F1| is beyond it): y2 = y1 + F1. Not accepted, cg would extrapolate
+ * along F0 from t = 1 instead. */
+static void test_accept_at_eta(cft *t)
+{
+    const int nd = cft_node(2, 0, 1);
+    double y0 = 1.05, f0 = 0.0, f1 = 0.0, y1, want;
+    cf_scene s;
+    cft_sim w;
+    cf_sim *sim;
+    cf_status st;
+    int j, found = 0;
+    cft_film_scene(&s, 2, 1);
+    s.k = 0.9;
+    s.solver = CF_SOLVER_CG;
+    s.criterion = CF_CRIT_FORCE;
+    s.ftol = 1e-12;
+    sim = cft_sim_open(&w, &s);
+    CFT_REQUIRE(t, sim != NULL && sim->nodes == 4, "init");
+    cft_break_by_hand(sim, cft_h_index(2, 0, 1));
+    for (j = 0; j < 1000 && !found; j++, y0 = nextafter(y0, 2.0)) {
+        sim->y[nd] = y0;
+        (void)cfi_forces(sim);
+        f0 = sim->fy[nd];
+        CFT_REQUIRE(t, sim->fx[nd] == 0.0 && sim->fx[3] == 0.0 && sim->fy[3] == 0.0 &&
+                           fabs(f0) < 0.1, "not the state meant at y0 %.17g", y0);
+        sim->y[nd] = y0 + 1.0 * f0;
+        (void)cfi_forces(sim);
+        f1 = sim->fy[nd];
+        found = fabs(f1 * f0) == 0.1 * (f0 * f0);
+        if (found) break;
+    }
+    cft_sim_close(&w);
+    CFT_REQUIRE(t, found, "no y0 within 1000 ulps of 1.05 with |s(1)| == ETA s0");
+    s.max_updates = 1;
+    sim = cft_sim_open(&w, &s);
+    CFT_REQUIRE(t, sim != NULL, "init");
+    cft_break_by_hand(sim, cft_h_index(2, 0, 1));
+    sim->y[nd] = y0;
+    st = cfi_relax(sim);
+    y1 = sim->y[nd];
+    CFT_REQUIRE(t, st == CF_ERR_UPDATE_LIMIT && y1 == y0 + f0 && sim->fy[nd] == f1,
+                "cap 1: %s at y %.17g, want the trial t = 1 at %.17g", cf_status_name(st), y1,
+                y0 + f0);
+    cft_sim_close(&w);
+    want = y1 + f1;
+    s.max_updates = 2;
+    sim = cft_sim_open(&w, &s);
+    CFT_REQUIRE(t, sim != NULL, "init");
+    cft_break_by_hand(sim, cft_h_index(2, 0, 1));
+    sim->y[nd] = y0;
+    st = cfi_relax(sim);
+    CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT && sim->y[nd] == want,
+              "y0 %.17g, |s(1)| = ETA s0: after 2 evaluations %s at y %.17g, want the new "
+              "search's first trial y1 + F1 = %.17g", y0, cf_status_name(st), sim->y[nd], want);
+    cft_sim_close(&w);
+}
+
 void suite_cg(cft *t)
 {
     cft_run(t, "cg/rejects", CFT_QUICK, test_rejects);
@@ -585,4 +651,5 @@ void suite_cg(cft *t)
     cft_run(t, "cg/ftol_is_strict", CFT_QUICK, test_ftol_is_strict);
     cft_run(t, "cg/inside_workspace", CFT_QUICK, test_inside_workspace);
     cft_run(t, "cg/restart_flat", CFT_QUICK, test_restart_flat);
+    cft_run(t, "cg/accept_at_eta", CFT_QUICK, test_accept_at_eta);
 }
