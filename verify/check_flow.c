@@ -1435,6 +1435,62 @@ static void test_flow2_slide_from_rest(cft *t)
               same1 ? "at evaluation 1's positions" : "elsewhere");
 }
 
+/* flow2 goes back on a change of direction of fmax, d d_prev < 0 (relax_flow.c: "d changing
+ * sign between two steps"), and a step over which fmax does not change at all (d = 0) is no
+ * change of sign, before or after. A 4 x 1 film with its row's natural lengths 0.9, flow2:12
+ * (dt 0.1: flow_m dt^2 8 = 0.96), stagnation_rel with ftol 1e-320: ftol fmax underflows to 0
+ * once fmax is below about 1e-4, so the relative stagnation test |fmax(k) - fmax(k-1)| < ftol
+ * fmax(k-1) m cannot hold and flow2 relaxes down to the rounding floor (fmax near 1e-14), where
+ * the moves F h are at the last bits of the positions and a long step can leave fmax exactly as
+ * it was. Found from the runs capped at 1..1200 evaluations: a long step from evaluation a
+ * (nothing fits under a cap of a + 1, both evaluations under a + 2) that leaves fmax as it was,
+ * followed by one from a + 2 to a + 4 over which fmax falls. Neither may be taken back: the runs
+ * capped at a + 3 and a + 5 end after a + 2 and a + 4 evaluations (going back would be the
+ * evaluation after the step; a cap stops a relaxation before an evaluation that would pass it,
+ * and the next long step needs two). */
+#define FLOOR_CAPS 1200
+static void test_flow2_unchanged_fmax(cft *t)
+{
+    static int64_t evals[FLOOR_CAPS + 1];
+    static double fmax[FLOOR_CAPS + 1];
+    int c, a = 0;
+    for (c = 1; c <= FLOOR_CAPS; c++) {
+        cf_scene s;
+        cft_sim w;
+        cf_sim *sim;
+        cft_film_scene(&s, 4, 1);
+        s.solver = CF_SOLVER_FLOW2;
+        s.criterion = CF_CRIT_STAGNATION_REL;
+        s.ftol = 1e-320;
+        s.flow_m = 12;
+        s.dt = 0.1;
+        s.max_updates = c;
+        sim = cft_sim_open(&w, &s);
+        CFT_REQUIRE(t, sim != NULL, "init");
+        cft_dry_top_row(sim, 0.9);
+        CFT_REQUIRE(t, cfi_relax(sim) == CF_ERR_UPDATE_LIMIT, "cap %d: the relaxation ended", c);
+        evals[c] = sim->last_relax.updates;
+        fmax[c] = sim->fmax;
+        cft_sim_close(&w);
+    }
+    for (c = 1; c + 5 <= FLOOR_CAPS && !a; c++)
+        if (evals[c] == c && evals[c + 1] == c && evals[c + 2] == c + 2 &&
+            fmax[c + 2] == fmax[c] && fmax[c] < 1e-13)
+            a = c;
+    CFT_REQUIRE(t, a > 0, "no long step at the rounding floor that leaves fmax as it was in %d "
+                          "evaluations (the film changed?)", FLOOR_CAPS);
+    CFT_REQUIRE(t, evals[a + 3] == a + 2, "the step from %d, fmax unchanged (%.17g), was taken "
+                "back (cap %d: %lld evaluations)", a, fmax[a], a + 3, (long long)evals[a + 3]);
+    CFT_REQUIRE(t, evals[a + 4] == a + 4 && fmax[a + 4] < fmax[a + 2],
+                "after the step from %d: not a long step that lowers fmax (the film changed?)", a);
+    if (t->verbose)
+        printf("    fmax %.17g over the step from %d, %.17g at %d\n", fmax[a], a, fmax[a + 4],
+               a + 4);
+    CFT_CHECK(t, evals[a + 5] == a + 4, "the step from %d, fmax falling after a step that left it "
+              "unchanged, was taken back (cap %d: %lld evaluations)", a + 2, a + 5,
+              (long long)evals[a + 5]);
+}
+
 void suite_flow(cft *t)
 {
     cft_run(t, "flow/m1_is_paper_bit_for_bit", CFT_QUICK, test_m1_is_paper);
@@ -1466,4 +1522,5 @@ void suite_flow(cft *t)
     cft_run(t, "flow/flow2_predictor_checked", CFT_QUICK, test_flow2_predictor_checked);
     cft_run(t, "flow/flow2_switch_in_short_step", CFT_QUICK, test_flow2_switch_in_short_step);
     cft_run(t, "flow/flow2_slide_from_rest", CFT_QUICK, test_flow2_slide_from_rest);
+    cft_run(t, "flow/flow2_unchanged_fmax", CFT_QUICK, test_flow2_unchanged_fmax);
 }
