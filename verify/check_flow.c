@@ -1444,10 +1444,12 @@ static void test_flow2_slide_from_rest(cft *t)
  * the moves F h are at the last bits of the positions and a long step can leave fmax exactly as
  * it was. Found from the runs capped at 1..1200 evaluations: a long step from evaluation a
  * (nothing fits under a cap of a + 1, both evaluations under a + 2) that leaves fmax as it was,
- * followed by one from a + 2 to a + 4 over which fmax falls. Neither may be taken back: the runs
- * capped at a + 3 and a + 5 end after a + 2 and a + 4 evaluations (going back would be the
- * evaluation after the step; a cap stops a relaxation before an evaluation that would pass it,
- * and the next long step needs two). */
+ * followed by one from a + 2 to a + 4 over which fmax falls. Neither may be taken back, and the
+ * second is a long step too: d = 0 gives d r = 0, no shrinking trend, so next_m does not
+ * shorten it (relax_flow.c: the prediction needs d r < 0). So the runs capped at a + 3 and a + 5
+ * end after a + 2 and a + 4 evaluations (going back, or a single update, would be evaluation
+ * a + 3 or a + 5; a cap stops a relaxation before an evaluation that would pass it, and a long
+ * step needs two). */
 #define FLOOR_CAPS 1200
 static void test_flow2_unchanged_fmax(cft *t)
 {
@@ -1480,7 +1482,8 @@ static void test_flow2_unchanged_fmax(cft *t)
     CFT_REQUIRE(t, a > 0, "no long step at the rounding floor that leaves fmax as it was in %d "
                           "evaluations (the film changed?)", FLOOR_CAPS);
     CFT_REQUIRE(t, evals[a + 3] == a + 2, "the step from %d, fmax unchanged (%.17g), was taken "
-                "back (cap %d: %lld evaluations)", a, fmax[a], a + 3, (long long)evals[a + 3]);
+                "back or followed by a single update (cap %d: %lld evaluations)", a, fmax[a],
+                a + 3, (long long)evals[a + 3]);
     CFT_REQUIRE(t, evals[a + 4] == a + 4 && fmax[a + 4] < fmax[a + 2],
                 "after the step from %d: not a long step that lowers fmax (the film changed?)", a);
     if (t->verbose)
