@@ -1453,6 +1453,56 @@ static void test_newton_pivot_below_half_mu(cft *t)
     cft_sim_close(&r);
 }
 
+/* The unknowns' numbering (relax_newton.c, "Band": column by column when H <= L, node (i, j) at
+ * i H + j - 1, x then y; row by row otherwise), seen in the step newton leaves in scratch
+ * arrays 0-1 (the right-hand side, solved in place): in a square film the numbering is by
+ * columns. The 3 x 3 film with its top row's natural lengths 0.9, node (1, 1) raised by 0.02
+ * and node (0, 2) moved right by 0.01, relaxed by newton capped at 1 evaluation: the first step (mu 1) moves no node by more than DMAX (t = 1), is accepted (it
+ * lowers E), and so every node of rows 1..3 is at x0 + v[q], y0 + v[q + 1] exactly (t v = v),
+ * q = 2 (i 3 + j - 1); checked against the 4 x 3 film too, whose numbering is by columns as
+ * well, and the 3 x 4 film, by rows (q = 2 ((j - 1) 3 + i)). */
+static void test_newton_numbering(cft *t)
+{
+    static const int sides[3][2] = {{3, 3}, {4, 3}, {3, 4}};
+    int c;
+    for (c = 0; c < 3; c++) {
+        const int L = sides[c][0], H = sides[c][1];
+        double x0[32], y0[32];
+        cf_scene s;
+        cft_sim w;
+        cf_sim *sim;
+        cf_status st;
+        const double *v;
+        int n, bad = 0, moved = 0;
+        cft_film_scene(&s, L, H);
+        s.solver = CF_SOLVER_NEWTON;
+        s.criterion = CF_CRIT_FORCE;
+        s.max_updates = 1;
+        sim = cft_sim_open(&w, &s);
+        CFT_REQUIRE(t, sim != NULL && sim->nodes <= 32, "init");
+        cft_dry_top_row(sim, 0.9);
+        sim->y[cft_node(L, 1, 1)] += 0.02;
+        sim->x[cft_node(L, 0, 2)] += 0.01;
+        for (n = 0; n < sim->nodes; n++) {
+            x0[n] = sim->x[n];
+            y0[n] = sim->y[n];
+        }
+        st = cfi_relax(sim);
+        v = cfi_solver_scratch(sim, 0);
+        for (n = L; n < sim->nodes; n++) {
+            const int i = n % L, j = n / L;
+            const int q = H <= L ? 2 * (i * H + j - 1) : 2 * ((j - 1) * L + i);
+            moved += sim->x[n] != x0[n] || sim->y[n] != y0[n];
+            bad += !(sim->x[n] == x0[n] + v[q] && sim->y[n] == y0[n] + v[q + 1]);
+        }
+        CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT && moved >= H * L / 2 && bad == 0,
+                  "%d x %d film: %s, %d nodes moved, %d not by the step of their unknowns "
+                  "numbered by %s", L, H, cf_status_name(st), moved, bad,
+                  H <= L ? "columns" : "rows");
+        cft_sim_close(&w);
+    }
+}
+
 void suite_newton(cft *t)
 {
     cft_run(t, "newton/equilibrium", CFT_QUICK, test_newton_equilibrium);
@@ -1462,6 +1512,7 @@ void suite_newton(cft *t)
     cft_run(t, "newton/rejected_step", CFT_QUICK, test_newton_rejected_step);
     cft_run(t, "newton/stall", CFT_QUICK, test_newton_stall);
     cft_run(t, "newton/noise_floor", CFT_QUICK, test_newton_noise_floor);
+    cft_run(t, "newton/numbering", CFT_QUICK, test_newton_numbering);
     cft_run(t, "newton/noise_floor_high_energy", CFT_QUICK, test_newton_noise_floor_high_energy);
     cft_run(t, "newton/lm_steps_by_hand", CFT_QUICK, test_newton_lm_steps_by_hand);
     cft_run(t, "newton/stops_strictly_below_ftol", CFT_QUICK,
