@@ -1503,6 +1503,118 @@ static void test_newton_numbering(cft *t)
     }
 }
 
+/* Sum of squared node forces over rows 1..H, in canonical order (as relax_newton.c sums them). */
+static double forces_squared(const cf_sim *sim)
+{
+    double s = 0.0;
+    int n;
+    for (n = sim->L; n < sim->nodes; n++) s += sim->fx[n] * sim->fx[n] + sim->fy[n] * sim->fy[n];
+    return s;
+}
+
+/* The 16 x 2 film with every natural length 0.8, relaxed to ftol 1e-12, its last two nodes
+ * moved by D and -0.7 D, to be relaxed to ftol 1e-14 within `cap` evaluations. */
+static cf_sim *moved_prestressed(cft *t, cft_sim *r, double D, int64_t cap)
+{
+    cf_sim *sim = prestressed_film(t, r, 16, 2, 0.8, 1e-12);
+    if (!sim) return NULL;
+    sim->sc.ftol = 1e-14;
+    sim->sc.max_updates = cap;
+    sim->x[sim->nodes - 1] += D;
+    sim->y[sim->nodes - 2] -= 0.7 * D;
+    return sim;
+}
+
+/* Each step newton takes or rejects follows one of its two rules (relax_newton.c: accepted when
+ * act = E(x) - E(x + t s) > 0; where pred <= NOISE E, when it lowers the sum of squared node
+ * forces instead): a step accepted though it raised both, or rejected though it lowered both,
+ * follows neither. The 16 x 2 film with every natural length 0.8 (prestressed, E about 5),
+ * relaxed to ftol 1e-12, its last two nodes moved by D and -0.7 D (D = 1e-9 .. 1e-5) and relaxed
+ * to 1e-14: near the noise floor, where most steps are judged on the forces. The steps are
+ * followed with caps (a cap stops a relaxation before an evaluation that would pass it): the
+ * run capped at k + 1 from a step's start at k ends with the trial's forces, at the trial's
+ * positions when the step is accepted and at the start's when it is rejected (the restoring
+ * evaluation is k + 2). The trial's positions are the start's plus the step newton leaves in
+ * its scratch, t = 1 (numbered by columns, newton/numbering; the steps here are far below DMAX:
+ * checked on every accepted one). E is cft_energy (relax_newton.c's sum, in its order), the
+ * squared forces summed in canonical order as there. Some accepted steps must leave E as it was
+ * or higher (judged on the forces: the noise floor is reached). */
+#define DECISION_CAPS 40
+static void test_newton_step_rules(cft *t)
+{
+    static const double moves[] = {1e-9, 1e-8, 1e-7, 1e-6, 1e-5};
+    size_t m;
+    int steps = 0, rejected = 0, off_step = 0, on_forces = 0;
+    for (m = 0; m < sizeof moves / sizeof moves[0]; m++) {
+        static double sx[64], sy[64];
+        double e_start, f_start;
+        int64_t start = 0, k;
+        int n, nodes;
+        cft_sim r;
+        cf_sim *sim = moved_prestressed(t, &r, moves[m], 1000);
+        CFT_REQUIRE(t, sim != NULL && sim->nodes <= 64 && sim->H <= sim->L, "16 x 2 film");
+        nodes = sim->nodes;
+        (void)cfi_forces(sim);
+        e_start = cft_energy(sim);
+        f_start = forces_squared(sim);
+        for (n = 0; n < nodes; n++) {
+            sx[n] = sim->x[n];
+            sy[n] = sim->y[n];
+        }
+        cft_sim_close(&r);
+        for (k = 1; k <= DECISION_CAPS; k++) {
+            const double *v;
+            cf_status st;
+            int same = 1, trial = 1;
+            double e, f;
+            if (k != start + 1) continue; /* a restoring evaluation */
+            sim = moved_prestressed(t, &r, moves[m], k);
+            CFT_REQUIRE(t, sim != NULL, "16 x 2 film");
+            st = cfi_relax(sim);
+            v = cfi_solver_scratch(sim, 0);
+            f = forces_squared(sim); /* the trial's forces, accepted or not */
+            for (n = 0; n < nodes; n++) same = same && sim->x[n] == sx[n] && sim->y[n] == sy[n];
+            for (n = sim->L; n < nodes; n++) {
+                const int q = 2 * ((n % sim->L) * sim->H + n / sim->L - 1);
+                const double tx = sx[n] + v[q], ty = sy[n] + v[q + 1];
+                if (!same) trial = trial && sim->x[n] == tx && sim->y[n] == ty;
+                sim->x[n] = tx;
+                sim->y[n] = ty;
+            }
+            e = cft_energy(sim);
+            steps++;
+            if (!same && !trial) off_step++;
+            if (same) {
+                rejected++;
+                CFT_CHECK(t, !(e < e_start && f < f_start), "D %g, the step from evaluation %lld: "
+                          "rejected, but E %.17g -> %.17g and the squared forces %.17g -> %.17g",
+                          moves[m], (long long)(k - 1), e_start, e, f_start, f);
+                start = k + 1;
+            } else {
+                CFT_CHECK(t, e < e_start || f < f_start, "D %g, the step from evaluation %lld: "
+                          "accepted, but E %.17g -> %.17g and the squared forces %.17g -> %.17g",
+                          moves[m], (long long)(k - 1), e_start, e, f_start, f);
+                on_forces += !(e < e_start);
+                start = k;
+                e_start = e;
+                f_start = f;
+                for (n = 0; n < nodes; n++) {
+                    sx[n] = sim->x[n];
+                    sy[n] = sim->y[n];
+                }
+            }
+            cft_sim_close(&r);
+            if (st == CF_OK) break;
+        }
+    }
+    if (t->verbose)
+        printf("    %d steps, %d rejected, %d accepted without a lower E\n", steps, rejected,
+               on_forces);
+    CFT_CHECK(t, off_step == 0 && on_forces > 0, "%d accepted steps not at start + v (t < 1?), %d "
+              "of %d accepted without a lower E: not the noise floor (the film changed?)",
+              off_step, on_forces, steps);
+}
+
 void suite_newton(cft *t)
 {
     cft_run(t, "newton/equilibrium", CFT_QUICK, test_newton_equilibrium);
@@ -1513,6 +1625,7 @@ void suite_newton(cft *t)
     cft_run(t, "newton/stall", CFT_QUICK, test_newton_stall);
     cft_run(t, "newton/noise_floor", CFT_QUICK, test_newton_noise_floor);
     cft_run(t, "newton/numbering", CFT_QUICK, test_newton_numbering);
+    cft_run(t, "newton/step_rules", CFT_QUICK, test_newton_step_rules);
     cft_run(t, "newton/noise_floor_high_energy", CFT_QUICK, test_newton_noise_floor_high_energy);
     cft_run(t, "newton/lm_steps_by_hand", CFT_QUICK, test_newton_lm_steps_by_hand);
     cft_run(t, "newton/stops_strictly_below_ftol", CFT_QUICK,
