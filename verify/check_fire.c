@@ -124,6 +124,95 @@ static void test_step_floor(cft *t)
     }
 }
 
+/* A 2 x 2 film of two separate oscillators: every horizontal spring and the vertical spring
+ * (1, 1)-(1, 2) broken by hand, so that column 0 is a chain of two nodes on the substrate and
+ * node (1, 1) hangs on its adhesion spring alone ((1, 2) has no spring); (0, 1) raised by da,
+ * (1, 1) by db; fire capped at `cap` evaluations. */
+static cf_sim *two_oscillators(cft_sim *w, double da, double db, int64_t cap)
+{
+    cf_scene s;
+    cf_sim *sim;
+    int i;
+    cft_film_scene(&s, 2, 2);
+    s.solver = CF_SOLVER_FIRE;
+    s.criterion = CF_CRIT_FORCE;
+    s.ftol = 1e-12;
+    s.max_updates = cap;
+    sim = cft_sim_open(w, &s);
+    if (!sim) return NULL;
+    for (i = 0; i < sim->n_horizontal; i++) cft_break_by_hand(sim, i);
+    cft_break_by_hand(sim, cft_v_index(2, 2, 1, 1));
+    sim->y[cft_node(2, 0, 1)] += da;
+    sim->y[cft_node(2, 1, 1)] += db;
+    return sim;
+}
+
+/* The power P = F.v at the start of an update, over the moving nodes in canonical order (as
+ * relax_fire.c sums it): the forces and velocities a run capped there left. */
+static double fire_power(cf_sim *sim)
+{
+    const double *vx = cfi_solver_scratch(sim, 0), *vy = cfi_solver_scratch(sim, 1);
+    double p = 0.0;
+    int n;
+    for (n = sim->L; n < sim->nodes; n++) p += sim->fx[n] * vx[n] + sim->fy[n] * vy[n];
+    return p;
+}
+
+/* FIRE's uphill test is P <= 0 (relax_fire.c: the velocity is "reset to zero whenever it points
+ * uphill (power P = F.v <= 0)"), so a power of exactly 0 resets it. The two oscillators of
+ * two_oscillators, at different frequencies (the chain's modes and the single spring's), with
+ * da and db such that the power at the start of update 16 is exactly 0 in floating point, one
+ * oscillator going uphill as much as the other goes down: the two are found by a search over
+ * da near 0.1 and db near 0.136 (by bisection on db for a sign change of P at 16, then the
+ * doubles around it), and the tie is checked here on the run capped at 16. The reset takes half
+ * a step back and sets v = 0, then the kick and the mixing make v = (1 - alpha) F dt + alpha |v|
+ * F / |F|: after evaluation 17, v is the force at 16 times one positive factor, at every node
+ * (within rounding). Going on downhill instead, v would keep its part along the old velocity. */
+static void test_uphill_at_zero_power(cft *t)
+{
+    const double da = 0x1.a31a4bdba0a12p-4, db = 0x1.1c9490c5e360cp-3;
+    double fx[6], fy[6], p, ratio = 0.0, worst = 0.0;
+    cft_sim w;
+    cf_sim *sim;
+    int n, count = 0;
+    sim = two_oscillators(&w, da, db, 16);
+    CFT_REQUIRE(t, sim != NULL && sim->nodes == 6, "init");
+    CFT_REQUIRE(t, cfi_relax(sim) == CF_ERR_UPDATE_LIMIT && sim->last_relax.updates == 16,
+                "cap 16: not at the cap");
+    p = fire_power(sim);
+    for (n = 0; n < 6; n++) {
+        fx[n] = sim->fx[n];
+        fy[n] = sim->fy[n];
+    }
+    cft_sim_close(&w);
+    CFT_REQUIRE(t, p == 0.0, "not the state meant: P at update 16 is %g", p);
+    sim = two_oscillators(&w, da, db, 17);
+    CFT_REQUIRE(t, sim != NULL, "init");
+    CFT_REQUIRE(t, cfi_relax(sim) == CF_ERR_UPDATE_LIMIT && sim->last_relax.updates == 17,
+                "cap 17: not at the cap");
+    {
+        const double *vx = cfi_solver_scratch(sim, 0), *vy = cfi_solver_scratch(sim, 1);
+        for (n = 2; n < 6; n++) {
+            const double f[2] = {fx[n], fy[n]}, v[2] = {vx[n], vy[n]};
+            int c;
+            for (c = 0; c < 2; c++) {
+                if (f[c] == 0.0) {
+                    if (v[c] != 0.0) worst = 1.0;
+                    continue;
+                }
+                if (count++ == 0)
+                    ratio = v[c] / f[c];
+                else
+                    worst = fmax(worst, fabs(v[c] / f[c] - ratio) / fabs(ratio));
+            }
+        }
+    }
+    CFT_CHECK(t, count >= 2 && ratio > 0.0 && worst < 1e-12, "P = 0 at update 16: the velocity "
+              "after it is not the force there times one positive factor (v / F %g, off by %g "
+              "relative): not reset", ratio, worst);
+    cft_sim_close(&w);
+}
+
 void suite_fire(cft *t)
 {
     cft_run(t, "fire/rejects", CFT_QUICK, test_rejects);
@@ -132,4 +221,5 @@ void suite_fire(cft *t)
     cft_run(t, "fire/readings", CFT_QUICK, test_readings);
     cft_run(t, "fire/inside_workspace", CFT_QUICK, test_inside_workspace);
     cft_run(t, "fire/step_floor", CFT_QUICK, test_step_floor);
+    cft_run(t, "fire/uphill_at_zero_power", CFT_QUICK, test_uphill_at_zero_power);
 }
