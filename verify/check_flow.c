@@ -1373,6 +1373,127 @@ static void test_flow2_switch_off_the_rule(cft *t)
                              "slide (the film changed?)", NOT_RULE_CAPS);
 }
 
+/* A node under the sliding rule that starts to slide from rest in a long step does not send
+ * flow2 back unless it holds the max force at one end of the step (relax_flow.c, gate_switch:
+ * the start's max force squared is compared with the node's at the start). A 6 x 1 film with
+ * slip on the substrate (gate, vth 0: a node slides as soon as its Fx is not 0), dt 0.1,
+ * flow_m 12 (flow_m dt^2 8 = 0.96 <= 1), and node (0, 1) raised by 0.3: at evaluation 0 only
+ * the springs of (0, 1) are strained, and a force moves one spring further at each evaluation
+ * (x <- x + F h), so substrate node (2, 0), three springs from (0, 1), still has no force at
+ * all at evaluation 1, the start of the first long step (steps of 1, then 2 updates), and a
+ * force from its adhesion spring, slanted by then, at the step's end, evaluation 3: it starts
+ * to slide, while (0, 1), not under the rule, holds the max force at both ends. Checked here on
+ * the runs capped at 1 and 3 evaluations. Such a step is not taken back, so the relaxation
+ * capped at 4 ends where the one capped at 3 does (the next long step would need 2 evaluations
+ * more; going back would spend one and end at evaluation 1's positions; a cap stops a
+ * relaxation before an evaluation that would pass it). */
+static void test_flow2_slide_from_rest(cft *t)
+{
+    static const int64_t caps[3] = {1, 3, 4};
+    const int s2 = cft_node(6, 2, 0), top = cft_node(6, 0, 1);
+    double px[3][14], py[3][14], fx[3], fy[3], f2top[3], fmax2[3];
+    int c, n, same4 = 1, same1 = 1;
+    for (c = 0; c < 3; c++) {
+        cf_scene s;
+        cft_sim w;
+        cf_sim *sim;
+        cft_film_scene(&s, 6, 1);
+        s.vth = 0.0;
+        s.slip_site = CF_SLIP_SUBSTRATE;
+        s.slip_rule = CF_SLIP_GATE;
+        s.solver = CF_SOLVER_FLOW2;
+        s.dt = 0.1;
+        s.flow_m = 12;
+        s.max_updates = caps[c];
+        sim = cft_sim_open(&w, &s);
+        CFT_REQUIRE(t, sim != NULL && sim->nodes == 12 && sim->slip, "init");
+        sim->y[top] += 0.3;
+        CFT_REQUIRE(t, cfi_relax(sim) == CF_ERR_UPDATE_LIMIT && sim->last_relax.updates <= caps[c],
+                    "cap %lld: not at the cap", (long long)caps[c]);
+        for (n = 0; n < 12; n++) {
+            px[c][n] = sim->x[n];
+            py[c][n] = sim->y[n];
+        }
+        fx[c] = sim->fx[s2];
+        fy[c] = sim->fy[s2];
+        f2top[c] = sim->fx[top] * sim->fx[top] + sim->fy[top] * sim->fy[top];
+        fmax2[c] = sim->fmax * sim->fmax;
+        cft_sim_close(&w);
+    }
+    CFT_REQUIRE(t, fx[0] == 0.0 && fy[0] == 0.0 && fx[1] != 0.0,
+                "not the state meant: (2, 0) F (%g, %g) at evaluation 1, Fx %g at 3", fx[0], fy[0],
+                fx[1]);
+    CFT_REQUIRE(t, fx[1] * fx[1] + fy[1] * fy[1] < 0.5 * fmax2[1] && f2top[0] > 0.99 * fmax2[0] &&
+                       f2top[1] > 0.99 * fmax2[1],
+                "not the state meant: (0, 1) does not hold the max force at both ends");
+    for (n = 0; n < 12; n++) {
+        same4 = same4 && px[2][n] == px[1][n] && py[2][n] == py[1][n];
+        same1 = same1 && px[2][n] == px[0][n] && py[2][n] == py[0][n];
+    }
+    CFT_CHECK(t, same4 && !same1, "flow2 went back after the step in which (2, 0) starts to slide "
+                                  "from rest without the max force (cap 4 ends %s)",
+              same1 ? "at evaluation 1's positions" : "elsewhere");
+}
+
+/* flow2 goes back on a change of direction of fmax, d d_prev < 0 (relax_flow.c: "d changing
+ * sign between two steps"), and a step over which fmax does not change at all (d = 0) is no
+ * change of sign, before or after. A 4 x 1 film with its row's natural lengths 0.9, flow2:12
+ * (dt 0.1: flow_m dt^2 8 = 0.96), stagnation_rel with ftol 1e-320: ftol fmax underflows to 0
+ * once fmax is below about 1e-4, so the relative stagnation test |fmax(k) - fmax(k-1)| < ftol
+ * fmax(k-1) m cannot hold and flow2 relaxes down to the rounding floor (fmax near 1e-14), where
+ * the moves F h are at the last bits of the positions and a long step can leave fmax exactly as
+ * it was. Found from the runs capped at 1..1200 evaluations: a long step from evaluation a
+ * (nothing fits under a cap of a + 1, both evaluations under a + 2) that leaves fmax as it was,
+ * followed by one from a + 2 to a + 4 over which fmax falls. Neither may be taken back, and the
+ * second is a long step too: d = 0 gives d r = 0, no shrinking trend, so next_m does not
+ * shorten it (relax_flow.c: the prediction needs d r < 0). So the runs capped at a + 3 and a + 5
+ * end after a + 2 and a + 4 evaluations (going back, or a single update, would be evaluation
+ * a + 3 or a + 5; a cap stops a relaxation before an evaluation that would pass it, and a long
+ * step needs two). */
+#define FLOOR_CAPS 1200
+static void test_flow2_unchanged_fmax(cft *t)
+{
+    static int64_t evals[FLOOR_CAPS + 1];
+    static double fmax[FLOOR_CAPS + 1];
+    int c, a = 0;
+    for (c = 1; c <= FLOOR_CAPS; c++) {
+        cf_scene s;
+        cft_sim w;
+        cf_sim *sim;
+        cft_film_scene(&s, 4, 1);
+        s.solver = CF_SOLVER_FLOW2;
+        s.criterion = CF_CRIT_STAGNATION_REL;
+        s.ftol = 1e-320;
+        s.flow_m = 12;
+        s.dt = 0.1;
+        s.max_updates = c;
+        sim = cft_sim_open(&w, &s);
+        CFT_REQUIRE(t, sim != NULL, "init");
+        cft_dry_top_row(sim, 0.9);
+        CFT_REQUIRE(t, cfi_relax(sim) == CF_ERR_UPDATE_LIMIT, "cap %d: the relaxation ended", c);
+        evals[c] = sim->last_relax.updates;
+        fmax[c] = sim->fmax;
+        cft_sim_close(&w);
+    }
+    for (c = 1; c + 5 <= FLOOR_CAPS && !a; c++)
+        if (evals[c] == c && evals[c + 1] == c && evals[c + 2] == c + 2 &&
+            fmax[c + 2] == fmax[c] && fmax[c] < 1e-13)
+            a = c;
+    CFT_REQUIRE(t, a > 0, "no long step at the rounding floor that leaves fmax as it was in %d "
+                          "evaluations (the film changed?)", FLOOR_CAPS);
+    CFT_REQUIRE(t, evals[a + 3] == a + 2, "the step from %d, fmax unchanged (%.17g), was taken "
+                "back or followed by a single update (cap %d: %lld evaluations)", a, fmax[a],
+                a + 3, (long long)evals[a + 3]);
+    CFT_REQUIRE(t, evals[a + 4] == a + 4 && fmax[a + 4] < fmax[a + 2],
+                "after the step from %d: not a long step that lowers fmax (the film changed?)", a);
+    if (t->verbose)
+        printf("    fmax %.17g over the step from %d, %.17g at %d\n", fmax[a], a, fmax[a + 4],
+               a + 4);
+    CFT_CHECK(t, evals[a + 5] == a + 4, "the step from %d, fmax falling after a step that left it "
+              "unchanged, was taken back (cap %d: %lld evaluations)", a + 2, a + 5,
+              (long long)evals[a + 5]);
+}
+
 void suite_flow(cft *t)
 {
     cft_run(t, "flow/m1_is_paper_bit_for_bit", CFT_QUICK, test_m1_is_paper);
@@ -1403,4 +1524,6 @@ void suite_flow(cft *t)
     cft_run(t, "flow/flow2_switch_off_the_rule", CFT_QUICK, test_flow2_switch_off_the_rule);
     cft_run(t, "flow/flow2_predictor_checked", CFT_QUICK, test_flow2_predictor_checked);
     cft_run(t, "flow/flow2_switch_in_short_step", CFT_QUICK, test_flow2_switch_in_short_step);
+    cft_run(t, "flow/flow2_slide_from_rest", CFT_QUICK, test_flow2_slide_from_rest);
+    cft_run(t, "flow/flow2_unchanged_fmax", CFT_QUICK, test_flow2_unchanged_fmax);
 }
