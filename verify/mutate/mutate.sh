@@ -295,7 +295,7 @@ report() {
         $2 == "survived" && ($1 in argued) { print $1 "\tequivalent\targued in docs/verification.md"; next }
         { print }' >"$out/report.txt"
     echo "mutate: $total mutants planned (of $(wc -l <"$out/all.txt") in src/core), seed '$seed'"
-    awk -F'\t' -v all="$out/all.txt" '
+    awk -F'\t' -v all="$out/all.txt" -v san="$sanitize" '
         BEGIN { while ((getline l < all) > 0) { split(l, f, "\t"); change[f[1]] = f[2]; nall++ } }
         { n[$2]++
           if ($2 == "survived") { surv[++ns] = $1 "  " change[$1] (index($3, "not covered") == 1 ? "  (not covered)" : "")
@@ -307,6 +307,7 @@ report() {
             k = n["killed"] + n["timeout"]; d = k + n["survived"]
             if (d == 0) { print "killed: n/a (no mutant run)"; exit }
             ran = NR - n["notrun"]
+            if (san) { printf "killed under the sanitizers: %d of the %d survivors run (%.1f%%)\n", k, d, 100 * k / d; exit }
             strict = sprintf("%.1f%% with the %d timeouts as survivors", 100 * n["killed"] / d, n["timeout"])
             if (ran == nall) { printf "killed: %.1f%% (every mutant; %s)\n", 100 * k / d, strict; exit }
             # a uniform sample of the mutants: the rate with its 95% Wilson score interval
