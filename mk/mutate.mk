@@ -29,8 +29,11 @@ mutate-sample:
 mutate-report:
 	MUTATE_DIR=$(MUTATE_DIR) sh verify/mutate/mutate.sh --report -s $(MUTATE_SEED)
 
+# the sanitizers' build and options are make sanitize's (mk/quality.mk)
 mutate-sanitize:
-	MUTATE_DIR=$(MUTATE_DIR) sh verify/mutate/mutate.sh --sanitize-survivors -j $(MUTATE_JOBS) -s $(MUTATE_SEED)
+	MUTATE_DIR=$(MUTATE_DIR) MUTATE_SAN_OPT="$(ASAN_OPT)" MUTATE_SAN_CFLAGS="$(ASAN_FLAGS)" \
+		ASAN_OPTIONS=$(ASAN_OPTS) UBSAN_OPTIONS=$(UBSAN_OPTS) \
+		sh verify/mutate/mutate.sh --sanitize-survivors -j $(MUTATE_JOBS) -s $(MUTATE_SEED)
 
 mutate-list:
 	@MUTATE_DIR=$(MUTATE_DIR) sh verify/mutate/mutate.sh --list

@@ -18,6 +18,7 @@ COV_BRANCH_MIN ?= 85
 COV_TIER     ?= full
 SAN_TIER     ?= full
 ASAN_B       = build/asan
+ASAN_OPT     = -O1
 ASAN_FLAGS   = -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g
 ASAN_OPTS    = detect_leaks=1:abort_on_error=0:check_initialization_order=1:strict_string_checks=1
 UBSAN_OPTS   = print_stacktrace=1:halt_on_error=1
@@ -30,7 +31,7 @@ coverage:
 		sh verify/coverage.sh $(COV_B) $(COV_OUT)
 
 sanitize:
-	+$(MAKE) --no-print-directory B=$(ASAN_B) CC=gcc OPT=-O1 CFLAGS="$(ASAN_FLAGS)" LDFLAGS= AR=ar \
+	+$(MAKE) --no-print-directory B=$(ASAN_B) CC=gcc OPT=$(ASAN_OPT) CFLAGS="$(ASAN_FLAGS)" LDFLAGS= AR=ar \
 		$(ASAN_B)/cftest $(ASAN_B)/clayfilm
 	@rc=0; \
 	echo "$(ASAN_B)/cftest --tier $(SAN_TIER)"; \

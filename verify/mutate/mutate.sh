@@ -36,16 +36,15 @@
 # survivors read or write past an array or shift past a type's width, undefined behaviour that
 # the plain build happens to compute alike and the sanitizers stop on. Its own workers, baseline
 # and results are in $MUTATE_DIR/san (the coverage map is the campaign's); its report counts
-# those stopped as killed, of the survivors.
+# those stopped as killed, of the survivors. `make mutate-sanitize` passes make sanitize's flags.
 set -u
 
 # build_in TREE: the test runner and the CLI in TREE/build, plain or (sanitize = 1) as `make
-# sanitize` builds them.
+# sanitize` builds them (its optimisation and flags, from MUTATE_SAN_OPT and MUTATE_SAN_CFLAGS).
 build_in() {
     if [ "$sanitize" -eq 1 ]; then
-        (cd "$1" && make -s B=build CC=gcc OPT=-O1 LDFLAGS= AR=ar CFLAGS="-Wno-error \
-            -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g" \
-            build/cftest build/clayfilm)
+        (cd "$1" && make -s B=build CC=gcc OPT="$MUTATE_SAN_OPT" LDFLAGS= AR=ar \
+            CFLAGS="-Wno-error $MUTATE_SAN_CFLAGS" build/cftest build/clayfilm)
     else
         (cd "$1" && make -s B=build CFLAGS=-Wno-error build/cftest build/clayfilm)
     fi
@@ -368,8 +367,11 @@ main() {
         [ -s "$out/san/plan.txt" ] || { echo "mutate: no survivor to run under the sanitizers"; exit 0; }
         cp "$out/all.txt" "$out/mutgen" "$out/san/"
         out=$out/san
-        export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:check_initialization_order=1:strict_string_checks=1
-        export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+        if [ "$mode" = run ] && [ -z "${MUTATE_SAN_CFLAGS:-}" ]; then
+            echo "mutate: --sanitize-survivors takes make sanitize's flags from MUTATE_SAN_OPT," \
+                "MUTATE_SAN_CFLAGS, ASAN_OPTIONS and UBSAN_OPTIONS: run it as make mutate-sanitize" >&2
+            exit 2
+        fi
     fi
 
     if [ "$mode" = run ]; then
