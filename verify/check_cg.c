@@ -633,6 +633,108 @@ static void test_accept_at_eta(cft *t)
     cft_sim_close(&w);
 }
 
+/* cg writes only its own arrays: the positions and forces of the free nodes, the spring forces
+ * (the kernel), and its 6 scratch arrays over the free nodes (relax.c; relax_cg.c: direction,
+ * line-search origin, old force, each indexed from node L). The workspace layout (lattice.c)
+ * puts, in this order, the break history, the widths, the topology's parent and scratch ints,
+ * broken, and then the solver's arrays, each a stride of (H + 1) L doubles rounded up to 16
+ * bytes. So these bytes are no part of a relaxation and must come out as they went in:
+ * - from the history's first unused event (n_breaks) to broken: the unused history, the
+ *   widths, parent and scratch (the topology's, written before they are read) and padding;
+ * - from the end of broken to the first scratch array (padding);
+ * - in each scratch array, row 0 (the substrate: no unknowns) and the stride padding;
+ * and l0, k, broken and the substrate's positions must be unchanged. Filled with a canary
+ * pattern, then one relaxation: cg/restart_uphill's node (k = 2, 0.095 above rest, the
+ * springs to its neighbours broken, every other node at rest), whose second search restarts
+ * along F. On a 2 x 1 film (4 nodes: no stride padding, a write one past an array lands in the
+ * next one's row 0) and a 3 x 2 film (9 nodes: 8 bytes of padding after each array). */
+#define CANARY 0xa5
+
+typedef struct byte_span {
+    unsigned char *at;
+    size_t len;
+} byte_span;
+
+/* The spans above of sim's workspace, into span[]: their count. */
+static int no_ones_bytes(const cf_sim *sim, byte_span span[16])
+{
+    unsigned char *history_free = (unsigned char *)(sim->history + sim->n_breaks);
+    unsigned char *broken_end = sim->broken + sim->springs;
+    unsigned char *aux = (unsigned char *)sim->solver_scratch;
+    const size_t stride = (size_t)sim->solver_stride * sizeof(double);
+    const size_t row0 = (size_t)sim->L * sizeof(double);
+    const size_t used = (size_t)sim->nodes * sizeof(double);
+    int a, count = 0;
+    span[count].at = history_free;
+    span[count++].len = (size_t)(sim->broken - history_free);
+    span[count].at = broken_end;
+    span[count++].len = (size_t)(aux - broken_end);
+    for (a = 0; a < 6; a++) {
+        span[count].at = aux + a * stride;
+        span[count++].len = row0;
+        span[count].at = aux + a * stride + used;
+        span[count++].len = stride - used;
+    }
+    return count;
+}
+
+static void test_writes_own_arrays(cft *t)
+{
+    static const int films[2][2] = {{2, 1}, {3, 2}};
+    int film;
+    for (film = 0; film < 2; film++) {
+        const int L = films[film][0], H = films[film][1], nd = cft_node(L, 0, 1);
+        byte_span span[16];
+        unsigned char *kept;
+        size_t kept_len, off, changed = 0, at_k, at_broken, at_x0;
+        int count, i, second_search;
+        cf_scene s;
+        cft_sim w;
+        cf_sim *sim;
+        cf_status st;
+        cft_film_scene(&s, L, H);
+        s.k = 2.0;
+        s.solver = CF_SOLVER_CG;
+        s.criterion = CF_CRIT_FORCE;
+        s.ftol = 1e-12;
+        sim = cft_sim_open(&w, &s);
+        CFT_REQUIRE(t, sim != NULL && sim->nodes % 2 == film, "%d x %d: init", L, H);
+        cft_break_by_hand(sim, cft_h_index(L, 0, 1));
+        if (H > 1) cft_break_by_hand(sim, cft_v_index(L, H, 0, 1));
+        sim->y[nd] = 1.095;
+        count = no_ones_bytes(sim, span);
+        for (i = 0; i < count; i++) memset(span[i].at, CANARY, span[i].len);
+        /* l0, k, broken and the substrate's x and y, byte for byte */
+        at_k = (size_t)sim->springs * sizeof(double);
+        at_broken = 2 * at_k;
+        at_x0 = at_broken + (size_t)sim->springs;
+        kept_len = at_x0 + 2 * (size_t)L * sizeof(double);
+        kept = (unsigned char *)malloc(kept_len);
+        CFT_REQUIRE(t, kept != NULL, "malloc");
+        memcpy(kept, sim->l0, at_k);
+        memcpy(kept + at_k, sim->k, at_k);
+        memcpy(kept + at_broken, sim->broken, (size_t)sim->springs);
+        memcpy(kept + at_x0, sim->x, (size_t)L * sizeof(double));
+        memcpy(kept + at_x0 + (size_t)L * sizeof(double), sim->y, (size_t)L * sizeof(double));
+        st = cfi_relax_cg(sim);
+        second_search = sim->last_relax.updates >= 2;
+        for (i = 0; i < count; i++)
+            for (off = 0; off < span[i].len; off++) changed += span[i].at[off] != CANARY;
+        CFT_CHECK(t, st == CF_OK && second_search && changed == 0,
+                  "%d x %d film: cg %s after %lld evaluations, %lu bytes of canary (no array "
+                  "of cg's) changed", L, H, cf_status_name(st),
+                  (long long)sim->last_relax.updates, (unsigned long)changed);
+        CFT_CHECK(t, memcmp(kept, sim->l0, at_k) == 0 && memcmp(kept + at_k, sim->k, at_k) == 0 &&
+                         memcmp(kept + at_broken, sim->broken, (size_t)sim->springs) == 0 &&
+                         memcmp(kept + at_x0, sim->x, (size_t)L * sizeof(double)) == 0 &&
+                         memcmp(kept + at_x0 + (size_t)L * sizeof(double), sim->y,
+                                (size_t)L * sizeof(double)) == 0,
+                  "%d x %d film: cg changed l0, k, broken or the substrate's positions", L, H);
+        free(kept);
+        cft_sim_close(&w);
+    }
+}
+
 void suite_cg(cft *t)
 {
     cft_run(t, "cg/rejects", CFT_QUICK, test_rejects);
@@ -652,4 +754,5 @@ void suite_cg(cft *t)
     cft_run(t, "cg/inside_workspace", CFT_QUICK, test_inside_workspace);
     cft_run(t, "cg/restart_flat", CFT_QUICK, test_restart_flat);
     cft_run(t, "cg/accept_at_eta", CFT_QUICK, test_accept_at_eta);
+    cft_run(t, "cg/writes_own_arrays", CFT_QUICK, test_writes_own_arrays);
 }
