@@ -1615,6 +1615,92 @@ static void test_newton_step_rules(cft *t)
               off_step, on_forces, steps);
 }
 
+/* newton writes only its own arrays: the positions and forces of the free nodes, the spring
+ * forces (the kernel), and of its scratch (relax_newton.c, "Scratch") the n = 2 H L unknowns of
+ * the right-hand side from the start of array 0, the positions before a trial step in arrays 2
+ * and 3 (from node L), and the band of n (bw + 1) doubles, bw = 2 min(L, H) + 1, from the start
+ * of array 4. The workspace layout (lattice.c) puts the break history, the widths, the
+ * topology's parent and scratch ints and broken before the scratch, whose arrays are (H + 1) L
+ * doubles rounded up to 16 bytes apart. So these bytes are no part of a relaxation and must come
+ * out as they went in: the unused history (from n_breaks) to broken, with the widths, parent and
+ * scratch (the topology's, written before they are read); the padding after broken; arrays 0-1
+ * past the n unknowns; row 0 and the stride padding of arrays 2 and 3; the scratch past the
+ * band. Filled with a canary pattern, then one relaxation of node (0, 1) raised by 0.05 (every
+ * other node at rest) on a 2 x 1 film (bw 3: the double 3 below the band is row 0 of array 3)
+ * and a 3 x 2 film (9 nodes: 8 bytes of padding after each array); l0, k, broken and the
+ * substrate's positions must be unchanged too. */
+static void test_newton_writes_own_arrays(cft *t)
+{
+    static const int films[2][2] = {{2, 1}, {3, 2}};
+    const unsigned char canary = 0xa5;
+    int film;
+    for (film = 0; film < 2; film++) {
+        const int L = films[film][0], H = films[film][1];
+        const size_t d = sizeof(double), n = 2 * (size_t)H * (size_t)L;
+        const size_t bw = 2 * (size_t)(L < H ? L : H) + 1;
+        unsigned char *from[8], *to[8], *aux, *kept;
+        size_t stride, arrays, kept_len, changed = 0;
+        int spans = 0, i, a;
+        cf_scene s;
+        cft_sim w;
+        cf_sim *sim;
+        cf_status st;
+        unsigned char *p;
+        cft_film_scene(&s, L, H);
+        s.solver = CF_SOLVER_NEWTON;
+        s.criterion = CF_CRIT_FORCE;
+        s.ftol = 1e-10;
+        sim = cft_sim_open(&w, &s);
+        CFT_REQUIRE(t, sim != NULL && sim->nodes % 2 == film, "%d x %d: init", L, H);
+        aux = (unsigned char *)sim->solver_scratch;
+        stride = (size_t)sim->solver_stride * d;
+        arrays = (size_t)cfi_solver_scratch_arrays(&sim->sc);
+        from[spans] = (unsigned char *)(sim->history + sim->n_breaks);
+        to[spans++] = sim->broken;
+        from[spans] = sim->broken + sim->springs;
+        to[spans++] = aux;
+        from[spans] = aux + n * d;
+        to[spans++] = aux + 2 * stride;
+        for (a = 2; a <= 3; a++) {
+            from[spans] = aux + a * stride;
+            to[spans++] = aux + a * stride + (size_t)L * d;
+            from[spans] = aux + a * stride + (size_t)sim->nodes * d;
+            to[spans++] = aux + (a + 1) * stride;
+        }
+        from[spans] = aux + 4 * stride + n * (bw + 1) * d;
+        to[spans++] = aux + arrays * stride;
+        for (i = 0; i < spans; i++) memset(from[i], canary, (size_t)(to[i] - from[i]));
+        sim->y[cft_node(L, 0, 1)] += 0.05;
+        /* l0 and k, broken, and the substrate's x and y, byte for byte */
+        kept_len = 2 * (size_t)sim->springs * d + (size_t)sim->springs + 2 * (size_t)L * d;
+        kept = (unsigned char *)malloc(kept_len);
+        CFT_REQUIRE(t, kept != NULL, "malloc");
+        p = kept;
+        memcpy(p, sim->l0, (size_t)sim->springs * d), p += (size_t)sim->springs * d;
+        memcpy(p, sim->k, (size_t)sim->springs * d), p += (size_t)sim->springs * d;
+        memcpy(p, sim->broken, (size_t)sim->springs), p += sim->springs;
+        memcpy(p, sim->x, (size_t)L * d), p += (size_t)L * d;
+        memcpy(p, sim->y, (size_t)L * d);
+        st = cfi_relax_newton(sim);
+        for (i = 0; i < spans; i++)
+            for (p = from[i]; p < to[i]; p++) changed += *p != canary;
+        CFT_CHECK(t, st == CF_OK && sim->last_relax.updates > 0 && changed == 0,
+                  "%d x %d film: newton %s after %lld evaluations, %lu bytes of canary (no array "
+                  "of newton's) changed", L, H, cf_status_name(st),
+                  (long long)sim->last_relax.updates, (unsigned long)changed);
+        p = kept;
+        CFT_CHECK(t, !memcmp(p, sim->l0, (size_t)sim->springs * d) &&
+                         !memcmp(p + sim->springs * d, sim->k, (size_t)sim->springs * d) &&
+                         !memcmp(p + 2 * sim->springs * d, sim->broken, (size_t)sim->springs) &&
+                         !memcmp(p + kept_len - 2 * L * d, sim->x, (size_t)L * d) &&
+                         !memcmp(p + kept_len - L * d, sim->y, (size_t)L * d),
+                  "%d x %d film: newton changed l0, k, broken or the substrate's positions", L,
+                  H);
+        free(kept);
+        cft_sim_close(&w);
+    }
+}
+
 void suite_newton(cft *t)
 {
     cft_run(t, "newton/equilibrium", CFT_QUICK, test_newton_equilibrium);
@@ -1641,5 +1727,6 @@ void suite_newton(cft *t)
     cft_run(t, "newton/stops_on_a_rejected_trial", CFT_QUICK,
             test_newton_stops_on_a_rejected_trial);
     cft_run(t, "newton/shift_at_mu_max", CFT_QUICK, test_newton_shift_at_mu_max);
+    cft_run(t, "newton/writes_own_arrays", CFT_QUICK, test_newton_writes_own_arrays);
     cft_run(t, "newton/l20h8_force_history", CFT_FULL, test_newton_l20h8_force);
 }
