@@ -14,6 +14,7 @@
  * never change after; the outcome follows from (t_crack, t_peel); the widths describe the
  * current state. */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -759,6 +760,35 @@ static void test_workspace_bytes_ignored(cft *t)
     }
 }
 
+/* The topology's union-find arrays are scratch (sim.h: parent, and scratch twice its length):
+ * each classification writes every entry it reads, so what a call left there, or any other
+ * bytes, cannot change the next one. After cf_init (whose classification leaves its own values
+ * there), parent and scratch (their whole (L + 1)(H + 1) and 2 (L + 1)(H + 1) ints) are filled
+ * with a canary, 0x5a or 0xa5 bytes (a large positive and a large negative int), and a 10 x 4
+ * film is classified with the cases of topology/small_pieces whose first piece, rooted at node
+ * (0, 1), is just below or at 2H = 8 nodes: column 0 cut off (4 nodes: no "big" piece but the
+ * rest), then columns 0-1 (8 nodes: two big pieces). */
+static void test_scratch_bytes_ignored(cft *t)
+{
+    static const unsigned char canary[2] = {0x5a, 0xa5};
+    static const int big[2] = {0, 1}; /* cracks_pieces with columns 0..c cut off */
+    const size_t nuf = (size_t)(10 + 1) * (4 + 1);
+    int fill, c;
+    for (fill = 0; fill < 2; fill++)
+        for (c = 0; c < 2; c++) {
+            cft_sim w;
+            cf_sim *sim = film(&w, 10, 4);
+            char what[96];
+            CFT_REQUIRE(t, sim, "cf_init failed");
+            memset(sim->parent, canary[fill], nuf * sizeof(int));
+            memset(sim->scratch, canary[fill], 2 * nuf * sizeof(int));
+            cut(sim, c, 1, 4);
+            sprintf(what, "columns 0..%d cut off, scratch of 0x%02x", c, canary[fill]);
+            check_topo(t, what, sim, ex(2, 1, 0, 0, 1, 1, 1, big[c]), 0, 0);
+            cft_sim_close(&w);
+        }
+}
+
 void suite_topology(cft *t)
 {
     cft_run(t, "topology/intact", CFT_QUICK, test_intact);
@@ -772,6 +802,7 @@ void suite_topology(cft *t)
     cft_run(t, "topology/row_ends_apart", CFT_QUICK, test_row_ends_apart);
     cft_run(t, "topology/edge_column", CFT_QUICK, test_edge_column);
     cft_run(t, "topology/workspace_bytes_ignored", CFT_QUICK, test_workspace_bytes_ignored);
+    cft_run(t, "topology/scratch_bytes_ignored", CFT_QUICK, test_scratch_bytes_ignored);
     cft_run(t, "topology/peeled", CFT_QUICK, test_peeled);
     cft_run(t, "topology/horizontal_crack", CFT_QUICK, test_horizontal_crack);
     cft_run(t, "topology/small_pieces", CFT_QUICK, test_small_piece);
