@@ -686,7 +686,7 @@ static void test_writes_own_arrays(cft *t)
         const int L = films[film][0], H = films[film][1], nd = cft_node(L, 0, 1);
         byte_span span[16];
         unsigned char *kept;
-        size_t kept_len, off, changed = 0, at_k, at_broken, at_x0;
+        size_t off, changed = 0;
         int count, i, second_search;
         cf_scene s;
         cft_sim w;
@@ -704,18 +704,8 @@ static void test_writes_own_arrays(cft *t)
         sim->y[nd] = 1.095;
         count = no_ones_bytes(sim, span);
         for (i = 0; i < count; i++) memset(span[i].at, CANARY, span[i].len);
-        /* l0, k, broken and the substrate's x and y, byte for byte */
-        at_k = (size_t)sim->springs * sizeof(double);
-        at_broken = 2 * at_k;
-        at_x0 = at_broken + (size_t)sim->springs;
-        kept_len = at_x0 + 2 * (size_t)L * sizeof(double);
-        kept = (unsigned char *)malloc(kept_len);
+        kept = cft_fixed_arrays_copy(sim);
         CFT_REQUIRE(t, kept != NULL, "malloc");
-        memcpy(kept, sim->l0, at_k);
-        memcpy(kept + at_k, sim->k, at_k);
-        memcpy(kept + at_broken, sim->broken, (size_t)sim->springs);
-        memcpy(kept + at_x0, sim->x, (size_t)L * sizeof(double));
-        memcpy(kept + at_x0 + (size_t)L * sizeof(double), sim->y, (size_t)L * sizeof(double));
         st = cfi_relax_cg(sim);
         second_search = sim->last_relax.updates >= 2;
         for (i = 0; i < count; i++)
@@ -724,11 +714,7 @@ static void test_writes_own_arrays(cft *t)
                   "%d x %d film: cg %s after %lld evaluations, %lu bytes of canary (no array "
                   "of cg's) changed", L, H, cf_status_name(st),
                   (long long)sim->last_relax.updates, (unsigned long)changed);
-        CFT_CHECK(t, memcmp(kept, sim->l0, at_k) == 0 && memcmp(kept + at_k, sim->k, at_k) == 0 &&
-                         memcmp(kept + at_broken, sim->broken, (size_t)sim->springs) == 0 &&
-                         memcmp(kept + at_x0, sim->x, (size_t)L * sizeof(double)) == 0 &&
-                         memcmp(kept + at_x0 + (size_t)L * sizeof(double), sim->y,
-                                (size_t)L * sizeof(double)) == 0,
+        CFT_CHECK(t, cft_fixed_arrays_same(sim, kept),
                   "%d x %d film: cg changed l0, k, broken or the substrate's positions", L, H);
         free(kept);
         cft_sim_close(&w);

@@ -1639,7 +1639,7 @@ static void test_newton_writes_own_arrays(cft *t)
         const size_t d = sizeof(double), n = 2 * (size_t)H * (size_t)L;
         const size_t bw = 2 * (size_t)(L < H ? L : H) + 1;
         unsigned char *from[8], *to[8], *aux, *kept;
-        size_t stride, arrays, kept_len, changed = 0;
+        size_t stride, arrays, changed = 0;
         int spans = 0, i, a;
         cf_scene s;
         cft_sim w;
@@ -1671,16 +1671,8 @@ static void test_newton_writes_own_arrays(cft *t)
         to[spans++] = aux + arrays * stride;
         for (i = 0; i < spans; i++) memset(from[i], canary, (size_t)(to[i] - from[i]));
         sim->y[cft_node(L, 0, 1)] += 0.05;
-        /* l0 and k, broken, and the substrate's x and y, byte for byte */
-        kept_len = 2 * (size_t)sim->springs * d + (size_t)sim->springs + 2 * (size_t)L * d;
-        kept = (unsigned char *)malloc(kept_len);
+        kept = cft_fixed_arrays_copy(sim);
         CFT_REQUIRE(t, kept != NULL, "malloc");
-        p = kept;
-        memcpy(p, sim->l0, (size_t)sim->springs * d), p += (size_t)sim->springs * d;
-        memcpy(p, sim->k, (size_t)sim->springs * d), p += (size_t)sim->springs * d;
-        memcpy(p, sim->broken, (size_t)sim->springs), p += sim->springs;
-        memcpy(p, sim->x, (size_t)L * d), p += (size_t)L * d;
-        memcpy(p, sim->y, (size_t)L * d);
         st = cfi_relax_newton(sim);
         for (i = 0; i < spans; i++)
             for (p = from[i]; p < to[i]; p++) changed += *p != canary;
@@ -1688,12 +1680,7 @@ static void test_newton_writes_own_arrays(cft *t)
                   "%d x %d film: newton %s after %lld evaluations, %lu bytes of canary (no array "
                   "of newton's) changed", L, H, cf_status_name(st),
                   (long long)sim->last_relax.updates, (unsigned long)changed);
-        p = kept;
-        CFT_CHECK(t, !memcmp(p, sim->l0, (size_t)sim->springs * d) &&
-                         !memcmp(p + sim->springs * d, sim->k, (size_t)sim->springs * d) &&
-                         !memcmp(p + 2 * sim->springs * d, sim->broken, (size_t)sim->springs) &&
-                         !memcmp(p + kept_len - 2 * L * d, sim->x, (size_t)L * d) &&
-                         !memcmp(p + kept_len - L * d, sim->y, (size_t)L * d),
+        CFT_CHECK(t, cft_fixed_arrays_same(sim, kept),
                   "%d x %d film: newton changed l0, k, broken or the substrate's positions", L,
                   H);
         free(kept);

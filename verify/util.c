@@ -131,6 +131,41 @@ double cft_max_dx(const cf_sim *a, const cf_sim *b)
     return cft_max_distance(a->x, a->y, b->x, b->y, 0, a->nodes);
 }
 
+/* The spans of cft_fixed_arrays_copy, in its order: l0, k, broken, the substrate's x and y. */
+static int fixed_spans(const cf_sim *sim, const unsigned char *at[5], size_t len[5])
+{
+    const size_t springs = (size_t)sim->springs, row = (size_t)sim->L * sizeof(double);
+    at[0] = (const unsigned char *)sim->l0, len[0] = springs * sizeof(double);
+    at[1] = (const unsigned char *)sim->k, len[1] = springs * sizeof(double);
+    at[2] = sim->broken, len[2] = springs;
+    at[3] = (const unsigned char *)sim->x, len[3] = row;
+    at[4] = (const unsigned char *)sim->y, len[4] = row;
+    return 5;
+}
+
+unsigned char *cft_fixed_arrays_copy(const cf_sim *sim)
+{
+    const unsigned char *at[5];
+    size_t len[5], total = 0, off = 0;
+    int i, n = fixed_spans(sim, at, len);
+    unsigned char *copy;
+    for (i = 0; i < n; i++) total += len[i];
+    copy = (unsigned char *)malloc(total);
+    if (!copy) return NULL;
+    for (i = 0; i < n; off += len[i], i++) memcpy(copy + off, at[i], len[i]);
+    return copy;
+}
+
+int cft_fixed_arrays_same(const cf_sim *sim, const unsigned char *copy)
+{
+    const unsigned char *at[5];
+    size_t len[5], off = 0;
+    int i, n = fixed_spans(sim, at, len);
+    for (i = 0; i < n; off += len[i], i++)
+        if (memcmp(copy + off, at[i], len[i])) return 0;
+    return 1;
+}
+
 int cft_step_to(cf_sim *sim, int T)
 {
     while (sim->T < T && !cf_done(sim)) {

@@ -93,6 +93,11 @@ double cft_max_distance(const double *ax, const double *ay, const double *bx, co
                         int from, int to);
 /* The same over every node of two sims of one lattice. */
 double cft_max_dx(const cf_sim *a, const cf_sim *b);
+/* The arrays no relaxation may change (l0, k, broken, the substrate's x and y), copied into a
+ * malloc'ed buffer (NULL when out of memory; the caller frees it), and whether sim's arrays are
+ * still those bytes. */
+unsigned char *cft_fixed_arrays_copy(const cf_sim *sim);
+int cft_fixed_arrays_same(const cf_sim *sim, const unsigned char *copy);
 
 /* Step until timestep T or the end of the run: 0, or the failing step's status. */
 int cft_step_to(cf_sim *sim, int T);
