@@ -592,9 +592,8 @@ static void test_accept_at_eta(cft *t)
     s.solver = CF_SOLVER_CG;
     s.criterion = CF_CRIT_FORCE;
     s.ftol = 1e-12;
-    sim = cft_sim_open(&w, &s);
+    sim = cft_one_node_open(&w, &s, y0);
     CFT_REQUIRE(t, sim != NULL && sim->nodes == 4, "init");
-    cft_break_by_hand(sim, cft_h_index(2, 0, 1));
     for (j = 0; j < 1000 && !found; j++, y0 = nextafter(y0, 2.0)) {
         sim->y[nd] = y0;
         (void)cfi_forces(sim);
@@ -610,10 +609,8 @@ static void test_accept_at_eta(cft *t)
     cft_sim_close(&w);
     CFT_REQUIRE(t, found, "no y0 within 1000 ulps of 1.05 with |s(1)| == ETA s0");
     s.max_updates = 1;
-    sim = cft_sim_open(&w, &s);
+    sim = cft_one_node_open(&w, &s, y0);
     CFT_REQUIRE(t, sim != NULL, "init");
-    cft_break_by_hand(sim, cft_h_index(2, 0, 1));
-    sim->y[nd] = y0;
     st = cfi_relax(sim);
     y1 = sim->y[nd];
     CFT_REQUIRE(t, st == CF_ERR_UPDATE_LIMIT && y1 == y0 + f0 && sim->fy[nd] == f1,
@@ -622,10 +619,8 @@ static void test_accept_at_eta(cft *t)
     cft_sim_close(&w);
     want = y1 + f1;
     s.max_updates = 2;
-    sim = cft_sim_open(&w, &s);
+    sim = cft_one_node_open(&w, &s, y0);
     CFT_REQUIRE(t, sim != NULL, "init");
-    cft_break_by_hand(sim, cft_h_index(2, 0, 1));
-    sim->y[nd] = y0;
     st = cfi_relax(sim);
     CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT && sim->y[nd] == want,
               "y0 %.17g, |s(1)| = ETA s0: after 2 evaluations %s at y %.17g, want the new "

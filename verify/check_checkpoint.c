@@ -258,6 +258,20 @@ static void cut_after(unsigned char *b, const unsigned char *a, size_t keep)
     for (i = 0; i < 8; i++) b[8 + i] = (unsigned char)((uint64_t)(keep + 8) >> (8 * i));
 }
 
+/* Scene s from cf_init through `steps` timesteps, in w: its sim, or NULL (w closed) when cf_init
+ * or a timestep fails. */
+static cf_sim *open_after(cft_sim *w, const cf_scene *s, int steps)
+{
+    int T;
+    if (!cft_sim_open(w, s)) return NULL;
+    for (T = 0; T < steps; T++)
+        if (cf_step(w->sim) != CF_OK) {
+            cft_sim_close(w);
+            return NULL;
+        }
+    return w->sim;
+}
+
 /* The run the rejection tests edit: a 6 x 2 film (S2 0.01, fixed_updates 400) into *s, after 20
  * timesteps, saved into ua. The save's length (0 if the run failed), and its numbers of springs,
  * break events and crack widths. */
@@ -265,16 +279,10 @@ static size_t save_broken_6x2(cft *t, cf_scene *s, int *springs, int *breaks, in
 {
     cft_sim w;
     size_t n;
-    int T;
     cft_film_scene(s, 6, 2);
     s->S2 = 0.01;
     s->fixed_updates = 400;
-    if (!cft_sim_open(&w, s)) return 0;
-    for (T = 0; T < 20; T++)
-        if (cf_step(w.sim) != CF_OK) {
-            cft_sim_close(&w);
-            return 0;
-        }
+    if (!open_after(&w, s, 20)) return 0;
     *springs = w.sim->springs;
     *breaks = w.sim->n_breaks;
     *widths = w.sim->n_widths;
@@ -494,15 +502,9 @@ static size_t save_6x2(cft *t, uint64_t *hash)
     cf_scene s;
     cft_sim w;
     size_t n;
-    int T;
     cft_film_scene(&s, 6, 2);
     s.fixed_updates = 50;
-    if (!cft_sim_open(&w, &s)) return 0;
-    for (T = 0; T < 3; T++)
-        if (cf_step(w.sim) != CF_OK) {
-            cft_sim_close(&w);
-            return 0;
-        }
+    if (!open_after(&w, &s, 3)) return 0;
     n = save(t, w.sim, ua);
     *hash = cf_state_hash(w.sim);
     cft_sim_close(&w);

@@ -858,10 +858,8 @@ static void test_force_limit_is_strict(cft *t)
         double f2;
         cft_film_scene(&s, 2, 1);
         s.fixed_updates = 1;
-        sim = cft_sim_open(&w, &s);
+        sim = cft_one_node_open(&w, &s, 1048576.0);
         CFT_REQUIRE(t, sim != NULL && sim->nodes == 4, "init");
-        cft_break_by_hand(sim, cft_h_index(2, 0, 1));
-        sim->y[a] = 1048576.0;
         sim->l0[cft_v_index(2, 1, 0, 0)] = l0[c];
         f2 = cfi_forces(sim);
         CFT_REQUIRE(t, f2 == (1e6 + (double)c) * (1e6 + (double)c) && sim->fx[a] == 0.0 &&

@@ -38,6 +38,21 @@ static uint64_t final_hash(const cf_scene *s, int steps)
     return h;
 }
 
+/* A capture of timestep T at update u (0: T's end) into the caller's arrays, not yet taken. */
+static cf_capture capture_of(int T, int64_t u, double *x, double *y, double *natural,
+                             unsigned char *broken)
+{
+    cf_capture c;
+    memset(&c, 0, sizeof c);
+    c.timestep = T;
+    c.update = u;
+    c.x = x;
+    c.y = y;
+    c.natural = natural;
+    c.broken = broken;
+    return c;
+}
+
 /* Paper scheme, a record at every update: timestep T's records are exactly its updates 1..K,
  * where K is what cf_result says T took; in a timestep that broke nothing, the last record is
  * the state cf_step leaves (same hash); and the trace changes no bit of the run. */
@@ -175,16 +190,9 @@ static void test_capture(cft *t)
     size_t n = 0, i;
     int T, k;
     coarse(&s);
-    memset(&end, 0, sizeof end);
     CFT_REQUIRE(t, cft_sim_open(&w, &s) != NULL && cf_node_count(w.sim) == NODES &&
                        cf_spring_count(w.sim) == SPRINGS, "cf_init");
-    /* the end of timestep T_mid */
-    end.timestep = T_mid;
-    end.update = 0;
-    end.x = x;
-    end.y = y;
-    end.natural = nat;
-    end.broken = broken;
+    end = capture_of(T_mid, 0, x, y, nat, broken); /* the end of timestep T_mid */
     CFT_REQUIRE(t, cf_capture_set(w.sim, &end) == CF_OK && !end.taken, "cf_capture_set");
     for (T = 1; T <= T_mid; T++) {
         CFT_REQUIRE(t, cf_step(w.sim) == CF_OK, "cf_step");
@@ -272,13 +280,7 @@ static int positions_at(const cf_scene *s, int T, int64_t u, double *x, double *
     cft_sim w;
     cf_capture c;
     int k, ok;
-    memset(&c, 0, sizeof c);
-    c.timestep = T;
-    c.update = u;
-    c.x = x;
-    c.y = y;
-    c.natural = nat;
-    c.broken = broken;
+    c = capture_of(T, u, x, y, nat, broken);
     if (!cft_sim_open(&w, s)) return 0;
     ok = (size_t)cf_node_count(w.sim) == nodes && cf_spring_count(w.sim) <= 1024 &&
          cf_capture_set(w.sim, &c) == CF_OK;
@@ -619,13 +621,7 @@ static void test_capture_first_update(cft *t)
     coarse(&s);
     for (k = 0; k <= NODES; k++) x[k] = y[k] = sentinel;
     for (k = 0; k <= SPRINGS; k++) nat[k] = sentinel, broken[k] = 0xee;
-    memset(&c, 0, sizeof c);
-    c.timestep = 1;
-    c.update = 1;
-    c.x = x;
-    c.y = y;
-    c.natural = nat;
-    c.broken = broken;
+    c = capture_of(1, 1, x, y, nat, broken);
     c.breaks = c.t_crack = c.t_peel = c.t_hcrack = -1; /* the core's to write */
     CFT_REQUIRE(t, cft_sim_open(&w, &s) != NULL && cf_node_count(w.sim) == NODES &&
                        cf_spring_count(w.sim) == SPRINGS, "cf_init");
@@ -748,13 +744,7 @@ static void test_points_beyond_reach(cft *t)
     uint64_t lost, lost_all = 0;
     int T;
     coarse(&s);
-    memset(&c, 0, sizeof c);
-    c.timestep = 3;
-    c.update = INT64_MAX;
-    c.x = x;
-    c.y = y;
-    c.natural = nat;
-    c.broken = broken;
+    c = capture_of(3, INT64_MAX, x, y, nat, broken);
     CFT_REQUIRE(t, cft_sim_open(&w, &s) != NULL, "cf_init");
     CFT_REQUIRE(t, cf_trace_set(w.sim, records, MAX_RECORDS, INT64_MAX) == CF_OK &&
                        cf_capture_set(w.sim, &c) == CF_OK, "cf_trace_set, cf_capture_set");
