@@ -1494,10 +1494,64 @@ static void test_flow2_unchanged_fmax(cft *t)
               (long long)evals[a + 5]);
 }
 
+/* Flow's decisions are differences, ratios and sign tests of fmax, so they do not depend on the
+ * force scale: the small film's first relaxation with k and ftol scaled by 2^-2q and dt by 2^q
+ * (dt^2 k, and so every step dt^2 F, unchanged; power-of-two factors, exact while the squared
+ * forces stay normal) must move every node to the same bits in the same evaluations, with fmax
+ * scaled by 2^-2q, for flow and flow2 under stagnation. At q = 249 the squares are still normal
+ * but next_m's trend test d r falls below the smallest subnormal: tested as a product, it reads
+ * as 0 and changes the schedule. */
+#define SCALE_Q 249
+static void test_force_scale_free(cft *t)
+{
+    static const cf_solver solvers[2] = {CF_SOLVER_FLOW, CF_SOLVER_FLOW2};
+    static const char *const names[2] = {"flow", "flow2"};
+    int v;
+    for (v = 0; v < 2; v++) {
+        cf_scene s, u;
+        cft_sim a, b;
+        cf_sim *sa, *sb;
+        cf_status sta, stb;
+        cft_small_film(&s);
+        s.solver = solvers[v];
+        s.criterion = CF_CRIT_STAGNATION;
+        s.ftol = 1e-9;
+        s.flow_m = 64;
+        u = s;
+        u.k = ldexp(s.k, -2 * SCALE_Q);
+        u.dt = ldexp(s.dt, SCALE_Q);
+        u.ftol = ldexp(s.ftol, -2 * SCALE_Q);
+        sa = cft_relax_t1(&a, &s, &sta);
+        sb = cft_relax_t1(&b, &u, &stb);
+        CFT_REQUIRE(t, sa && sb, "init");
+        CFT_CHECK(t, sta == CF_OK && stb == CF_OK, "%s: status %d and %d at scale 2^-%d",
+                  names[v], (int)sta, (int)stb, 2 * SCALE_Q);
+        if (t->verbose)
+            printf("    %s: %lld and %lld evaluations, dx %.3e, fmax %.17g and %.17g\n",
+                   names[v], (long long)sa->last_relax.updates,
+                   (long long)sb->last_relax.updates, cft_max_dx(sa, sb), sa->fmax,
+                   ldexp(sb->fmax, 2 * SCALE_Q));
+        CFT_CHECK(t, sa->last_relax.updates == sb->last_relax.updates,
+                  "%s: %lld evaluations at k = 1, %lld at k = 2^-%d", names[v],
+                  (long long)sa->last_relax.updates, (long long)sb->last_relax.updates,
+                  2 * SCALE_Q);
+        CFT_CHECK(t, memcmp(sa->x, sb->x, (size_t)sa->nodes * sizeof(double)) == 0 &&
+                         memcmp(sa->y, sb->y, (size_t)sa->nodes * sizeof(double)) == 0,
+                  "%s: positions differ by up to %.3e at scale 2^-%d", names[v],
+                  cft_max_dx(sa, sb), 2 * SCALE_Q);
+        CFT_CHECK(t, cft_same_bits(ldexp(sb->fmax, 2 * SCALE_Q), sa->fmax),
+                  "%s: fmax %.17g, scaled back %.17g", names[v], sa->fmax,
+                  ldexp(sb->fmax, 2 * SCALE_Q));
+        cft_sim_close(&a);
+        cft_sim_close(&b);
+    }
+}
+
 void suite_flow(cft *t)
 {
     cft_run(t, "flow/m1_is_paper_bit_for_bit", CFT_QUICK, test_m1_is_paper);
     cft_run(t, "flow/step_scaling", CFT_QUICK, test_step_scaling);
+    cft_run(t, "flow/force_scale_free", CFT_QUICK, test_force_scale_free);
     cft_run(t, "flow/single_update_exact", CFT_FULL, test_single_update_exact);
     cft_run(t, "flow/rejects", CFT_QUICK, test_rejects);
     cft_run(t, "flow/golden_small_history", CFT_FULL, test_golden_small);

@@ -102,6 +102,10 @@ static int gate_switch(cf_sim *sim, double f2_start, double f2_end)
     return 0;
 }
 
+/* a b < 0 without the product, which underflows to -0 where both are below about 1e-154 (a
+ * film of tiny k): flow's decisions then do not depend on the force scale. */
+static int opposite_signs(double a, double b) { return a < 0.0 ? b > 0.0 : a > 0.0 && b < 0.0; }
+
 /* The next step, in paper updates. d, d_prev: per-update change of fmax over the last two
  * steps (m_last, m_prev updates long; d_prev valid when have_prev). thr: the stagnation
  * threshold on |d| now (ftol, or ftol fmax for the relative reading). */
@@ -114,7 +118,7 @@ static int64_t next_m(int stagnation, int64_t mmax, double thr, double d, int64_
     /* d is the average over the last step, i.e. at its midpoint: the midpoints are
      * (m_last + m_prev) / 2 updates apart, and now is m_last / 2 past the last one. */
     r = (d - d_prev) / (0.5 * (double)(m_last + m_prev));
-    if (!(d * r < 0.0)) return grow; /* |d| not shrinking: no stop ahead on this trend */
+    if (!opposite_signs(d, r)) return grow; /* |d| not shrinking: no stop ahead on this trend */
     u = (FABS(d) - thr) / FABS(r) - 0.5 * (double)m_last;
     if (u < 2.0) return 1;
     u *= 0.5;
@@ -148,7 +152,7 @@ cf_status cfi_relax_flow(cf_sim *sim)
          * exactly, as (x * 1.0 == x) */
         const int stop_in = stagnation && n > 0 &&
                             (FABS(f - prev) < (relative ? tol * prev : tol) * (double)m ||
-                             (second && m > 1 && have_prev && d * d_prev < 0.0));
+                             (second && m > 1 && have_prev && opposite_signs(d, d_prev)));
         const int switched = gate && stagnation && m > 1 &&
                              (switched_mid || gate_switch(sim, f2_prev, f2));
         if (stop_in || switched) {
