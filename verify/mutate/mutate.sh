@@ -27,7 +27,9 @@
 #                differ), or the mutant is argued equivalent in docs/verification.md
 #                ("Equivalent mutants": a line starting with - `ID`)
 #   survived     everything passed, or no stage executes the line ("not covered")
-#   stillborn    does not compile (not counted)
+#   stillborn    does not compile, or is not C99: a constraint violation, which the standard
+#                requires a diagnostic for (-pedantic-errors), such as an int assigned to a
+#                pointer (not counted)
 # The report ends with "killed: N%" = (killed + timeout) / (killed + timeout + survived), with
 # its 95% Wilson interval while only a sample of the mutants has run, and the rate were every
 # timeout a survivor.
@@ -39,14 +41,18 @@
 # those stopped as killed, of the survivors. `make mutate-sanitize` passes make sanitize's flags.
 set -u
 
+# A mutant's warnings are not errors (a dropped statement may leave a variable unused), but its
+# constraint violations are: such a mutant is not a C program.
+MUTANT_CFLAGS="-Wno-error -pedantic-errors"
+
 # build_in TREE: the test runner and the CLI in TREE/build, plain or (sanitize = 1) as `make
 # sanitize` builds them (its optimisation and flags, from MUTATE_SAN_OPT and MUTATE_SAN_CFLAGS).
 build_in() {
     if [ "$sanitize" -eq 1 ]; then
         (cd "$1" && make -s B=build CC=gcc OPT="$MUTATE_SAN_OPT" LDFLAGS= AR=ar \
-            CFLAGS="-Wno-error $MUTATE_SAN_CFLAGS" build/cftest build/clayfilm)
+            CFLAGS="$MUTANT_CFLAGS $MUTATE_SAN_CFLAGS" build/cftest build/clayfilm)
     else
-        (cd "$1" && make -s B=build CFLAGS=-Wno-error build/cftest build/clayfilm)
+        (cd "$1" && make -s B=build CFLAGS="$MUTANT_CFLAGS" build/cftest build/clayfilm)
     fi
 }
 
