@@ -736,9 +736,11 @@ static void test_row_ends_apart(cft *t)
 
 /* The classification reads only what the core wrote: the same cut in a workspace first filled
  * with 0x00 and with 0xa5 bytes classifies alike (clayfilm.h, DETERMINISM: every result is a
- * function of the scene alone). A 6 x 2 film, whose (L + 1)(H + 1) = 21 dual vertices leave
- * padding after the scratch arrays, cut straight through at columns 1 and 3: three pieces of
- * 4 nodes (2H), two cracks through both rows, two top openings. */
+ * function of the scene alone), and so it does with the entries of widths past n_widths (which
+ * nothing reads; a checkpoint carries only n_widths of them) filled after cf_init too. A 6 x 2
+ * film, whose (L + 1)(H + 1) = 21 dual vertices leave padding after the scratch arrays, cut
+ * straight through at columns 1 and 3: three pieces of 4 nodes (2H), two cracks through both
+ * rows, two top openings. */
 static void test_workspace_bytes_ignored(cft *t)
 {
     cf_scene s;
@@ -752,6 +754,9 @@ static void test_workspace_bytes_ignored(cft *t)
         CFT_REQUIRE(t, mem != NULL, "malloc");
         memset(mem, fill ? 0xa5 : 0x00, need);
         CFT_REQUIRE(t, cf_init(&s, mem, need, &sim) == CF_OK, "cf_init");
+        if (fill)
+            memset(sim->widths + sim->n_widths, 0xa5,
+                   (size_t)(s.L - sim->n_widths) * sizeof(double));
         cut(sim, 1, 1, 2);
         cut(sim, 3, 1, 2);
         check_topo(t, fill ? "cuts at 1 and 3, workspace of 0xa5" : "cuts at 1 and 3, workspace "
