@@ -1460,7 +1460,9 @@ static void test_newton_pivot_below_half_mu(cft *t)
  * and node (0, 2) moved right by 0.01, relaxed by newton capped at 1 evaluation: the first step (mu 1) moves no node by more than DMAX (t = 1), is accepted (it
  * lowers E), and so every node of rows 1..3 is at x0 + v[q], y0 + v[q + 1] exactly (t v = v),
  * q = 2 (i 3 + j - 1); checked against the 4 x 3 film too, whose numbering is by columns as
- * well, and the 3 x 4 film, by rows (q = 2 ((j - 1) 3 + i)). */
+ * well, and the 3 x 4 film, by rows (q = 2 ((j - 1) 3 + i)). The step's start is where the
+ * layout puts it too (relax_newton.c, "Scratch": arrays 2-3 the positions before a trial step,
+ * node n at entry n), not in the band's arrays. */
 static void test_newton_numbering(cft *t)
 {
     static const int sides[3][2] = {{3, 3}, {4, 3}, {3, 4}};
@@ -1472,8 +1474,8 @@ static void test_newton_numbering(cft *t)
         cft_sim w;
         cf_sim *sim;
         cf_status st;
-        const double *v;
-        int n, bad = 0, moved = 0;
+        const double *v, *kx, *ky;
+        int n, bad = 0, moved = 0, kept = 0;
         cft_film_scene(&s, L, H);
         s.solver = CF_SOLVER_NEWTON;
         s.criterion = CF_CRIT_FORCE;
@@ -1489,12 +1491,17 @@ static void test_newton_numbering(cft *t)
         }
         st = cfi_relax(sim);
         v = cfi_solver_scratch(sim, 0);
+        kx = cfi_solver_scratch(sim, 2);
+        ky = cfi_solver_scratch(sim, 3);
         for (n = L; n < sim->nodes; n++) {
             const int i = n % L, j = n / L;
             const int q = H <= L ? 2 * (i * H + j - 1) : 2 * ((j - 1) * L + i);
             moved += sim->x[n] != x0[n] || sim->y[n] != y0[n];
             bad += !(sim->x[n] == x0[n] + v[q] && sim->y[n] == y0[n] + v[q + 1]);
+            kept += cft_same_bits(kx[n], x0[n]) && cft_same_bits(ky[n], y0[n]);
         }
+        CFT_CHECK(t, kept == H * L, "%d x %d film: %d of %d nodes' start kept in scratch arrays "
+                  "2-3", L, H, kept, H * L);
         CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT && moved >= H * L / 2 && bad == 0,
                   "%d x %d film: %s, %d nodes moved, %d not by the step of their unknowns "
                   "numbered by %s", L, H, cf_status_name(st), moved, bad,
