@@ -1695,6 +1695,226 @@ static void test_newton_writes_own_arrays(cft *t)
     }
 }
 
+/* A step that moves no node leaves E as it was, bit for bit, and act = E(x) - E(x + t s) = 0 is
+ * no decrease: rejected (relax_newton.c: accepted when act > 0). mirror_film(1, 0.76, 1) moved
+ * right by 2^52 (white-box: every node at x0 + i, x0 = 2^52, where the doubles are the integers):
+ * the adhesion springs stand vertical at their natural length 1, A-B is 1 long and pulls A by
+ * 0.24 in x (F_A = (0.24, 0), F_B = (-0.24, 0)). The x rows of (K+ + mu I) s = F are
+ * [[mu + 1, -1], [-1, mu + 1]] (A-B along x, k 1; the adhesion springs at rest add nothing in
+ * x), s_A = 0.24 / (mu + 2), below 0.12 for every mu >= 1; y has no force: s_y = 0. A
+ * displacement below half an ulp (1/2 here) leaves x0 + s_A = x0, so every trial is the start
+ * itself: E unchanged, though pred = 0.0256 at mu = 1 (lm_steps_by_hand's first state: far
+ * above NOISE E = 2.9e-15, the energy rule), and the same forces (the forces rule rejects it too).
+ * So every step is rejected and mu grows by nu = 2, 4, 8, ...: after k rejections it is
+ * 2^(k (k + 1) / 2), 2^36 = 6.9e10 after 8, 2^45 = 3.5e13 > MU_MAX after 9: CF_ERR_DIVERGED
+ * after 9 trials and the 8 evaluations that restore the forces between them, 17, at the start's
+ * positions with its max force 0.24. Fails on `act >= 0.0` (every step accepted with rho = 0,
+ * mu doubling, until pred falls below NOISE E at mu 2^46: diverged after 47). */
+static void test_newton_unmoved_step(cft *t)
+{
+    const double x0 = 0x1p52;
+    cft_sim r;
+    cf_sim *sim;
+    cf_status st;
+    int n, moved = 0;
+    CFT_REQUIRE(t, (sim = mirror_film(&r, 1.0, 0.76, 1.0)) != NULL, "2 x 1 film");
+    for (n = 0; n < sim->nodes; n++) sim->x[n] += x0;
+    CFT_REQUIRE(t, sim->x[3] - sim->x[2] == 1.0 && sim->x[1] - sim->x[0] == 1.0, "x0 + i exact");
+    sim->sc.max_updates = 1000;
+    st = cfi_relax(sim);
+    for (n = 0; n < sim->nodes; n++)
+        moved += sim->x[n] != x0 + (double)(n % 2) || sim->y[n] != (n < 2 ? 0.0 : 1.0);
+    if (t->verbose)
+        printf("    x0 2^52: %s after %lld evaluations, fmax %.17g, %d nodes moved\n",
+               cf_status_name(st), (long long)sim->last_relax.updates, sim->last_relax.fmax_last,
+               moved);
+    CFT_CHECK(t, st == CF_ERR_DIVERGED && sim->last_relax.updates == 17 && moved == 0 &&
+                     fabs(sim->last_relax.fmax_last - 0.24) < 1e-15,
+              "steps that move nothing: %s after %lld evaluations, fmax %.17g, %d nodes moved: "
+              "want CF_ERR_DIVERGED after 17 (9 rejections), fmax 0.24, none moved",
+              cf_status_name(st), (long long)sim->last_relax.updates, sim->last_relax.fmax_last,
+              moved);
+    cft_sim_close(&r);
+}
+
+/* newton/stops_on_a_rejected_trial's 2 x 1 state as nodes A, B of a 3 x 1 film with a weight on
+ * its third node C (white-box): C at (2, 1), cut from B (B-C broken), hangs from the substrate
+ * node R = (2, -2^101) by its adhesion spring of natural length 0 and stiffness kc, 2^101 long
+ * (1 + 2^101 rounds to 2^101). It adds kc 2^202 / 2 to E, exactly (a power of two), and nothing
+ * else: its force kc 2^101 (below 1e-18 for every kc used) moves C by less than half an ulp of
+ * its y, and its terms in F.s, s.s and the squared forces are below their rounding. So kc sets
+ * E, and with it NOISE E, while the step and pred stay those of A and B. */
+static cf_sim *weighted_film(cft_sim *r, const dense_film *f, double kc)
+{
+    cf_scene s;
+    cf_sim *sim;
+    int i;
+    cft_film_scene(&s, 3, 1);
+    s.solver = CF_SOLVER_NEWTON;
+    s.criterion = CF_CRIT_FORCE;
+    s.ftol = 1e-10;
+    if (!(sim = cft_sim_open(r, &s))) return NULL;
+    for (i = 0; i < 2; i++) {
+        sim->x[3 + i] = f->p[2 * i];
+        sim->y[3 + i] = f->p[2 * i + 1];
+        sim->l0[cft_v_index(3, 1, i, 0)] = f->l0[1 + i];
+        sim->k[cft_v_index(3, 1, i, 0)] = f->k[1 + i];
+    }
+    sim->l0[cft_h_index(3, 0, 1)] = f->l0[0];
+    sim->k[cft_h_index(3, 0, 1)] = f->k[0];
+    cft_break_by_hand(sim, cft_h_index(3, 1, 1));
+    sim->y[2] = -0x1p101;
+    sim->l0[cft_v_index(3, 1, 2, 0)] = 0.0;
+    sim->k[cft_v_index(3, 1, 2, 0)] = kc;
+    return sim;
+}
+
+/* pred of newton's step v (unknowns by columns, as a film with H <= L numbers them) from the
+ * forces of `start` at shift mu, computed as relax_newton.c computes it (the same sums in the
+ * same order, t from the largest node displacement and DMAX = 0.1); *t_out its t. */
+static double rebuilt_pred(const cf_sim *start, const double *v, double mu, double *t_out)
+{
+    double fs = 0.0, ss = 0.0, dmax2 = 0.0, t = 1.0;
+    int n;
+    for (n = start->L; n < start->nodes; n++) {
+        const int q = 2 * ((n % start->L) * start->H + n / start->L - 1);
+        const double d2 = v[q] * v[q] + v[q + 1] * v[q + 1];
+        fs += start->fx[n] * v[q] + start->fy[n] * v[q + 1];
+        ss += d2;
+        dmax2 = d2 > dmax2 ? d2 : dmax2;
+    }
+    if (dmax2 > 0.1 * 0.1) t = 0.1 / sqrt(dmax2);
+    *t_out = t;
+    return t * fs - 0.5 * t * t * (fs - mu * ss);
+}
+
+/* Where the predicted decrease is not above the energy sum's rounding (pred <= NOISE E, NOISE
+ * = 1e-13) a step is judged on the sum of squared forces, and with rho = 1 (relax_newton.c);
+ * above it, on the energy. The state of newton/stops_on_a_rejected_trial, whose first step
+ * (mu 1, t = DMAX / 0.49) raises E (act = -0.0060, pred 0.036: rho -0.17) and lowers the
+ * squared forces (0.144 to 0.079), carried by weighted_film with kc such that pred / E is
+ * 1.5e-13, 0.7e-13, and exactly NOISE: 1e-13 E == pred to the bit (E ~ 3.6e11; checked first,
+ * with pred rebuilt from the step newton leaves in scratch). After a cap of 1 the first is
+ * rejected (back at the start) and the other two accepted (at start + t v): a pred equal to
+ * NOISE E is not above it. The accepted step at the tie takes rho = 1, c = 1, Nielsen's factor
+ * 1 - c^3 = 0 clipped to 1/3: mu <- 1/3, raised tenfold while a pivot is below mu / 2
+ * (newton_step; here once, to 10/3), and the second step (cap 2) must solve (K+ + mu I) s = F
+ * at the first's end point with that mu: computed densely (dense_model, dense_pivots_ok,
+ * dense_solve), within 1e-12. Fails on `pred >= NOISE * e` in accept (the tie judged on the
+ * energy: rejected), on NOISE 5e-14 (the tie and 0.7e-13 judged on the energy: rejected) and
+ * on `pred >= NOISE * e` in rho (rho -0.17, 1 - c^3 = 3.37: mu 3.37, the second step 0.7%
+ * off). */
+static void test_newton_noise_rule_boundary(cft *t)
+{
+    static const dense_film start = {{0.0, 0.03, 0.71, 0.14}, {1.01, 0.82, 0.32},
+                                     {0.5, -0.375, 1.0}};
+    static const double ratios[3] = {1.5e-13, 0.0, 0.7e-13}; /* 0: the tie */
+    double sx[6], sy[6], v1[6], pred = 0.0, t1 = 1.0, small, kc;
+    int c, n;
+    cft_sim r;
+    cf_sim *sim;
+    /* the step at the start (kc 0: no weight) and the energy of A and B */
+    CFT_REQUIRE(t, (sim = weighted_film(&r, &start, 0.0)) != NULL, "3 x 1 film");
+    small = cft_energy(sim);
+    for (n = 0; n < 6; n++) {
+        sx[n] = sim->x[n];
+        sy[n] = sim->y[n];
+    }
+    sim->sc.max_updates = 1;
+    (void)cfi_relax(sim);
+    memcpy(v1, cfi_solver_scratch(sim, 0), sizeof v1);
+    cft_sim_close(&r);
+    CFT_REQUIRE(t, (sim = weighted_film(&r, &start, 0.0)) != NULL, "3 x 1 film");
+    (void)cfi_forces(sim);
+    pred = rebuilt_pred(sim, v1, 1.0, &t1);
+    cft_sim_close(&r);
+    for (c = 0; c < 3; c++) {
+        double e, p, tc;
+        const double *v;
+        cf_status st;
+        int at_start = 1, at_trial = 1;
+        if (ratios[c] > 0.0) {
+            kc = ldexp(2.0 * (pred / ratios[c] - small), -202);
+        } else {
+            /* E with 1e-13 E == pred: the weight's share 2 E - 2 small, then E recomputed */
+            double want = pred / 1e-13;
+            int k;
+            for (k = 0; k < 8 && !(1e-13 * want == pred); k++)
+                want = k % 2 ? nextafter(want, 0.0) : nextafter(want, HUGE_VAL);
+            kc = ldexp(2.0 * want - 2.0 * small, -202);
+        }
+        CFT_REQUIRE(t, (sim = weighted_film(&r, &start, kc)) != NULL, "3 x 1 film");
+        (void)cfi_forces(sim);
+        e = cft_energy(sim);
+        sim->sc.max_updates = 1;
+        st = cfi_relax(sim);
+        v = cfi_solver_scratch(sim, 0);
+        {
+            cft_sim r2;
+            cf_sim *s2 = weighted_film(&r2, &start, kc);
+            CFT_REQUIRE(t, s2 != NULL, "3 x 1 film");
+            (void)cfi_forces(s2);
+            p = rebuilt_pred(s2, v, 1.0, &tc);
+            cft_sim_close(&r2);
+        }
+        for (n = 3; n < 6; n++) {
+            const int q = 2 * (n - 3);
+            at_start = at_start && sim->x[n] == sx[n] && sim->y[n] == sy[n];
+            at_trial = at_trial && sim->x[n] == sx[n] + tc * v[q] && sim->y[n] == sy[n] + tc * v[q + 1];
+        }
+        if (t->verbose)
+            printf("    kc %a: E %.17g, pred %.17g (t %.6f), pred / E %.6g, tie %d; %s after %lld, "
+                   "at the start %d, at the trial %d, C (%g, %.17g)\n", kc, e, p, tc, p / e,
+                   1e-13 * e == p, cf_status_name(st), (long long)sim->last_relax.updates,
+                   at_start, at_trial, sim->x[5], sim->y[5]);
+        CFT_CHECK(t, p == pred && tc == t1 && (ratios[c] > 0.0 || 1e-13 * e == pred) &&
+                  (ratios[c] == 0.0 || fabs(p / e / ratios[c] - 1.0) < 1e-6),
+                  "weight kc %a: pred %.17g (without it %.17g), E %.17g, pred / E %.17g, want %g",
+                  kc, p, pred, e, p / e, ratios[c] > 0.0 ? ratios[c] : 1e-13);
+        CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT && sim->last_relax.updates == 1 &&
+                         (ratios[c] > 1e-13 ? at_start : at_trial) && sim->x[5] == 2.0 &&
+                         sim->y[5] == 1.0,
+                  "pred / E %.6g: %s after %lld, at the start %d, at start + t v %d, C (%.17g, "
+                  "%.17g): want %s", p / e, cf_status_name(st), (long long)sim->last_relax.updates,
+                  at_start, at_trial, sim->x[5], sim->y[5],
+                  ratios[c] > 1e-13 ? "rejected (the energy rises)" : "accepted (the forces fall)");
+        if (ratios[c] == 0.0) {
+            /* the second step, from the first's end point q, at the mu the first left */
+            dense_film f = start;
+            double F[4], K[4][4], A[4][4], s2[4], mu = 1.0 / 3.0, ex = 0.0, size = 0.0;
+            int i, j;
+            for (i = 0; i < 2; i++) {
+                f.p[2 * i] = sim->x[3 + i];
+                f.p[2 * i + 1] = sim->y[3 + i];
+            }
+            cft_sim_close(&r);
+            dense_model(&f, f.p, F, K);
+            while (!dense_pivots_ok(K, mu)) mu *= 10.0;
+            for (i = 0; i < 4; i++) {
+                for (j = 0; j < 4; j++) A[i][j] = K[i][j] + (i == j ? mu : 0.0);
+                s2[i] = F[i];
+            }
+            dense_solve(A, s2);
+            CFT_REQUIRE(t, (sim = weighted_film(&r, &start, kc)) != NULL, "3 x 1 film");
+            sim->sc.max_updates = 2;
+            st = cfi_relax(sim);
+            v = cfi_solver_scratch(sim, 0);
+            for (i = 0; i < 4; i++) {
+                ex = fmax(ex, fabs(v[i] - s2[i]));
+                size = fmax(size, fabs(s2[i]));
+            }
+            if (t->verbose)
+                printf("    the tie, step 2: mu %.17g, s (%.6f, %.6f, %.6f, %.6f), newton's off by "
+                       "%.3g\n", mu, s2[0], s2[1], s2[2], s2[3], ex);
+            CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT && ex < 1e-12 * size,
+                      "the tie, cap 2: %s, step (%.17g, %.17g, %.17g, %.17g), want the step at mu "
+                      "%.17g (1/3 after rho = 1): (%.17g, %.17g, %.17g, %.17g)", cf_status_name(st),
+                      v[0], v[1], v[2], v[3], mu, s2[0], s2[1], s2[2], s2[3]);
+        }
+        cft_sim_close(&r);
+    }
+}
+
 void suite_newton(cft *t)
 {
     cft_run(t, "newton/equilibrium", CFT_QUICK, test_newton_equilibrium);
@@ -1722,5 +1942,7 @@ void suite_newton(cft *t)
             test_newton_stops_on_a_rejected_trial);
     cft_run(t, "newton/shift_at_mu_max", CFT_QUICK, test_newton_shift_at_mu_max);
     cft_run(t, "newton/writes_own_arrays", CFT_QUICK, test_newton_writes_own_arrays);
+    cft_run(t, "newton/unmoved_step", CFT_QUICK, test_newton_unmoved_step);
+    cft_run(t, "newton/noise_rule_boundary", CFT_QUICK, test_newton_noise_rule_boundary);
     cft_run(t, "newton/l20h8_force_history", CFT_FULL, test_newton_l20h8_force);
 }
