@@ -1836,11 +1836,17 @@ static void test_newton_noise_rule_boundary(cft *t)
         if (ratios[c] > 0.0) {
             kc = ldexp(2.0 * (pred / ratios[c] - small), -202);
         } else {
-            /* E with 1e-13 E == pred: the weight's share 2 E - 2 small, then E recomputed */
+            /* an E within 3 ulps of pred / 1e-13 with 1e-13 E == pred; the weight's share of
+             * the sum is 2 E - 2 small (the tie is checked below on E as newton sums it) */
+            static const int ulps[7] = {0, 1, -1, 2, -2, 3, -3};
             double want = pred / 1e-13;
-            int k;
-            for (k = 0; k < 8 && !(1e-13 * want == pred); k++)
-                want = k % 2 ? nextafter(want, 0.0) : nextafter(want, HUGE_VAL);
+            int k, u;
+            for (k = 0; k < 7; k++) {
+                want = pred / 1e-13;
+                for (u = 0; u < abs(ulps[k]); u++)
+                    want = nextafter(want, ulps[k] > 0 ? HUGE_VAL : 0.0);
+                if (1e-13 * want == pred) break;
+            }
             kc = ldexp(2.0 * want - 2.0 * small, -202);
         }
         CFT_REQUIRE(t, (sim = weighted_film(&r, &start, kc)) != NULL, "3 x 1 film");
@@ -1860,7 +1866,8 @@ static void test_newton_noise_rule_boundary(cft *t)
         for (n = 3; n < 6; n++) {
             const int q = 2 * (n - 3);
             at_start = at_start && sim->x[n] == sx[n] && sim->y[n] == sy[n];
-            at_trial = at_trial && sim->x[n] == sx[n] + tc * v[q] && sim->y[n] == sy[n] + tc * v[q + 1];
+            at_trial = at_trial && sim->x[n] == sx[n] + tc * v[q] &&
+                       sim->y[n] == sy[n] + tc * v[q + 1];
         }
         if (t->verbose)
             printf("    kc %a: E %.17g, pred %.17g (t %.6f), pred / E %.6g, tie %d; %s after %lld, "
@@ -1915,6 +1922,105 @@ static void test_newton_noise_rule_boundary(cft *t)
     }
 }
 
+/* A 2 x 1 film on a coarse grid (white-box): A hangs from P = (0, 2^48) by a spring of
+ * stiffness ka and natural length la near 0.968, 1 long (the doubles in [2^48, 2^49) are the
+ * multiples of 1/16, so A's y moves only by multiples of 1/16). B, cut from A (A-B broken),
+ * stands at its natural length 1 on a spring of stiffness -2: no force, so it never moves, but
+ * its y pivot mu - 2 is below mu / 2 at mu = 1 and not at mu = 10. */
+static cf_sim *coarse_film(cft_sim *r, double ka, double la)
+{
+    cf_scene s;
+    cf_sim *sim;
+    cft_film_scene(&s, 2, 1);
+    s.solver = CF_SOLVER_NEWTON;
+    s.criterion = CF_CRIT_FORCE;
+    s.ftol = 1e-10;
+    s.max_updates = 1000;
+    if (!(sim = cft_sim_open(r, &s))) return NULL;
+    cft_break_by_hand(sim, cft_h_index(2, 0, 1));
+    sim->y[0] = 0x1p48;
+    sim->y[2] = 0x1p48 + 1.0;
+    sim->k[cft_v_index(2, 1, 0, 0)] = ka;
+    sim->l0[cft_v_index(2, 1, 0, 0)] = la;
+    sim->k[cft_v_index(2, 1, 1, 0)] = -2.0;
+    return sim;
+}
+
+/* "when rejected steps raise mu beyond [MU_MAX = 1e12] ... CF_ERR_DIVERGED" (relax_newton.c):
+ * a shift of exactly 1e12 is not beyond it, one of 1e12 (1 + 5e-16) is. coarse_film(ka, la),
+ * A stretched by d = 1 - la = 0.0322: the first factorization fails (B's pivot), the one at
+ * mu = 10 does not, and A's step is s = -ka d / (ka + 10) = -0.0319 in y (x has no force),
+ * checked in the scratch. That is more than half of 1/16: A lands 1/16 lower, compressed by
+ * 1/16 - d = 0.0303, past the spring's rest, and the energy falls by much less than pred:
+ * rho = act / pred = 0.115 (E by cft_energy before and after, pred rebuilt from the step),
+ * accepted, mu <- 10 (1 - c^3), c = 2 rho - 1, nu = 2 (relax_newton.c's header). Every step
+ * from there, at mu >= 14.5, is ka 0.0303 / (ka + mu) < 0.0299 < 1/32 long: it rounds to
+ * nothing, so each trial is rejected (E unchanged: newton/unmoved_step) and multiplies mu by
+ * nu = 2, 4, ..., 256: by 2^36 after 8. ka and la were found by a search so that mu after the
+ * first step is exactly 1e12 / 2^36 (the first state: 1e12 = MU_MAX after the 8th rejection,
+ * so a 9th trial, rejected too, ends the relaxation: CF_ERR_DIVERGED after 1 + 9 trials + 8
+ * restoring evaluations = 18) or in (1e12, 1e12 + 1] / 2^36 (the second: beyond MU_MAX after
+ * the 8th, diverged after 1 + 8 + 7 = 16); the test first checks that mu, from rho, is there.
+ * Fails on `mu >= MU_MAX` after a rejection (the first state diverged after 16) and on MU_MAX
+ * 1e12 + 1 (the second after 18). */
+static void test_newton_shift_limit_after_rejections(cft *t)
+{
+    static const struct {
+        double ka, la;
+        int64_t evaluations;
+    } cases[2] = {{0x1.f4000003fa917p+9, 0x1.ef82841029af8p-1, 18},
+                  {0x1.f4000003fa96fp+9, 0x1.ef82841029af8p-1, 16}};
+    int c;
+    for (c = 0; c < 2; c++) {
+        const double ka = cases[c].ka, la = cases[c].la, y0 = 0x1p48 + 1.0;
+        double e0, e1, pred, tt, rho, cc, shrink, mu, mu8, fy;
+        cft_sim r, r0;
+        cf_sim *sim, *start;
+        cf_status st;
+        CFT_REQUIRE(t, (start = coarse_film(&r0, ka, la)) != NULL, "2 x 1 film");
+        (void)cfi_forces(start);
+        e0 = cft_energy(start);
+        fy = start->fy[2];
+        CFT_REQUIRE(t, (sim = coarse_film(&r, ka, la)) != NULL, "2 x 1 film");
+        sim->sc.max_updates = 1;
+        st = cfi_relax(sim);
+        pred = rebuilt_pred(start, cfi_solver_scratch(sim, 0), 10.0, &tt);
+        e1 = cft_energy(sim);
+        rho = (e0 - e1) / pred;
+        cc = 2.0 * rho - 1.0;
+        shrink = 1.0 - cc * cc * cc;
+        mu = 10.0 * (shrink > 1.0 / 3.0 ? shrink : 1.0 / 3.0);
+        mu8 = mu * 0x1p36;
+        if (t->verbose)
+            printf("    state %d: step %.6f (by hand %.6f), y %.17g, rho %.17g, mu %.17g, "
+                   "times 2^36 %.17g\n", c, cfi_solver_scratch(sim, 0)[1], fy / (ka + 10.0),
+                   sim->y[2] - y0, rho, mu, mu8);
+        CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT && sim->y[2] == y0 - 0.0625 && sim->x[2] == 0.0 &&
+                         sim->x[3] == 1.0 && sim->y[3] == 1.0 &&
+                         fabs(cfi_solver_scratch(sim, 0)[1] - fy / (ka + 10.0)) < 1e-15 &&
+                         tt == 1.0 && rho > 0.1 && rho < 0.12 &&
+                         (c == 0 ? mu8 == 1e12 : mu8 > 1e12 && mu8 <= 1e12 + 1.0),
+                  "state %d, cap 1: %s, A moved by %.17g (want -1/16), step %.17g (at mu 10: "
+                  "%.17g), rho %.17g, mu %.17g: mu 2^36 %.17g, want %s", c, cf_status_name(st),
+                  sim->y[2] - y0, cfi_solver_scratch(sim, 0)[1], fy / (ka + 10.0), rho, mu, mu8,
+                  c == 0 ? "1e12 exactly" : "in (1e12, 1e12 + 1]");
+        cft_sim_close(&r);
+        cft_sim_close(&r0);
+        CFT_REQUIRE(t, (sim = coarse_film(&r, ka, la)) != NULL, "2 x 1 film");
+        st = cfi_relax(sim);
+        if (t->verbose)
+            printf("    state %d: %s after %lld evaluations, A moved by %g\n", c,
+                   cf_status_name(st), (long long)sim->last_relax.updates, sim->y[2] - y0);
+        CFT_CHECK(t, st == CF_ERR_DIVERGED && sim->last_relax.updates == cases[c].evaluations &&
+                         sim->y[2] == y0 - 0.0625,
+                  "state %d (mu 2^36 %s 1e12): %s after %lld evaluations, A moved by %.17g: want "
+                  "CF_ERR_DIVERGED after %lld, at the first step's end", c, c ? ">" : "==",
+                  cf_status_name(st), (long long)sim->last_relax.updates, sim->y[2] - y0,
+                  (long long)cases[c].evaluations);
+        cft_sim_close(&r);
+    }
+}
+
 void suite_newton(cft *t)
 {
     cft_run(t, "newton/equilibrium", CFT_QUICK, test_newton_equilibrium);
@@ -1944,5 +2050,7 @@ void suite_newton(cft *t)
     cft_run(t, "newton/writes_own_arrays", CFT_QUICK, test_newton_writes_own_arrays);
     cft_run(t, "newton/unmoved_step", CFT_QUICK, test_newton_unmoved_step);
     cft_run(t, "newton/noise_rule_boundary", CFT_QUICK, test_newton_noise_rule_boundary);
+    cft_run(t, "newton/shift_limit_after_rejections", CFT_QUICK,
+            test_newton_shift_limit_after_rejections);
     cft_run(t, "newton/l20h8_force_history", CFT_FULL, test_newton_l20h8_force);
 }
