@@ -1081,9 +1081,53 @@ static void test_keys(cft *t)
               "fixed_updates 1e9+1: field '%s'", field);
 }
 
+/* The kernel's max node force squared is the largest f2 = Fx^2 + Fy^2 of a free node whenever
+ * every f2 is finite, however large (forces.c, fmax_of: it reproduces the scalar formulation),
+ * and a finite force beyond the limit is divergence, never NaN (forces.h, cfi_check_force).
+ * A 10 x 1 film (L >= NARROW: the chunked path; its top row is row 1, one row_chunk over
+ * columns 1..8) with node (0, 1) moved to x = X = 1.34e154 (X^2 = 1.7956e308, below DBL_MAX)
+ * and its horizontal spring broken: its adhesion spring, of length fl(sqrt(X^2 + 1)) = X, has
+ * c = (X - 1) / X = 1 and pulls it by (-X, -1), so f2 = X^2 (+ 1, lost). Node (9, 1) moved by
+ * -1e152 in x pulls on its left and adhesion springs with about 1e152 each: f2 about 1e304 and
+ * 4e304, the sum of all f2 still finite. So the answer is X^2 and the status CF_ERR_DIVERGED.
+ * The spring forces sit so that a ninth lane of the top-row chunk (node (9, 1) read with the
+ * first adhesion spring as its right spring) would find a force of X + 2e152, beyond
+ * sqrt(DBL_MAX) = 1.3408e154: an infinite f2 in a lane that is no node. */
+static void test_kernel_fmax_near_overflow(cft *t)
+{
+    const int L = 10;
+    const double X = 1.34e154;
+    cf_scene s;
+    cft_sim w;
+    cf_sim *sim;
+    double f2, f, want = 0.0;
+    cf_status st;
+    int n;
+    cft_film_scene(&s, L, 1);
+    sim = cft_sim_open(&w, &s);
+    CFT_REQUIRE(t, sim != NULL, "init");
+    cft_break_by_hand(sim, cft_h_index(L, 0, 1));
+    sim->x[cft_node(L, 0, 1)] = X;
+    sim->x[cft_node(L, L - 1, 1)] = (double)(L - 1) - 1e152;
+    st = cfi_evaluate(sim, &f2, &f);
+    for (n = L; n < sim->nodes; n++) {
+        const double g2 = sim->fx[n] * sim->fx[n] + sim->fy[n] * sim->fy[n];
+        want = g2 > want ? g2 : want;
+    }
+    CFT_REQUIRE(t, sim->fx[cft_node(L, 0, 1)] == -X && sim->fy[cft_node(L, 0, 1)] == -1.0 &&
+                       want == X * X && X * X <= DBL_MAX,
+                "not the state meant: node (0, 1) force (%g, %g), max f2 %g",
+                sim->fx[cft_node(L, 0, 1)], sim->fy[cft_node(L, 0, 1)], want);
+    CFT_CHECK(t, f2 == want && st == CF_ERR_DIVERGED,
+              "max node force squared %g (want %g, the largest f2), status %s (want diverged)",
+              f2, want, cf_status_name(st));
+    cft_sim_close(&w);
+}
+
 void suite_engine(cft *t)
 {
     cft_run(t, "engine/workspace_exact_size", CFT_QUICK, test_workspace_size);
+    cft_run(t, "engine/kernel_fmax_near_overflow", CFT_QUICK, test_kernel_fmax_near_overflow);
     cft_run(t, "engine/workspace_largest_lattice", CFT_QUICK, test_workspace_large);
     cft_run(t, "engine/validate_every_field", CFT_QUICK, test_validate_ranges);
     cft_run(t, "engine/scene_defaults_documented", CFT_QUICK, test_scene_defaults_documented);
