@@ -716,6 +716,111 @@ static void test_writes_own_arrays(cft *t)
     }
 }
 
+/* The state of cg/restart_keeps_zero_sign on a 2 x 2 film: node C = (0, 1) at x = -0 with its
+ * three springs broken and compressed (natural length 2, length 1); node A = (1, 1) at
+ * (1, y0) on its adhesion spring alone (k 32, natural length 1); node B = (1, 2) moved to
+ * (2, 1), joined to A by the spring (1, 1)-(1, 2) of stiffness kt and natural length 0.5; every
+ * other spring broken. */
+static void zero_sign_state(cf_sim *sim, double y0, double kt)
+{
+    const int L = 2, H = 2, C = cft_node(L, 0, 1), A = cft_node(L, 1, 1), B = cft_node(L, 1, 2);
+    const int ab = cft_v_index(L, H, 1, 1);
+    const int gone[] = {cft_h_index(L, 0, 1), cft_h_index(L, 0, 2), cft_v_index(L, H, 0, 0),
+                        cft_v_index(L, H, 0, 1)};
+    int i;
+    for (i = 0; i < sim->nodes; i++) {
+        sim->x[i] = (double)(i % L);
+        sim->y[i] = (double)(i / L);
+    }
+    for (i = 0; i < 4; i++) {
+        cft_break_by_hand(sim, gone[i]);
+        sim->l0[gone[i]] = 2.0;
+    }
+    sim->x[C] = -0.0;
+    sim->y[A] = y0;
+    sim->x[B] = 2.0;
+    sim->y[B] = 1.0;
+    sim->k[cft_v_index(L, H, 1, 0)] = 32.0;
+    sim->k[ab] = kt;
+    sim->l0[ab] = 0.5;
+}
+
+/* cg's dot product, over the free nodes in its order. */
+static double cg_dot(const cf_sim *sim, const double *ax, const double *ay, const double *bx,
+                     const double *by)
+{
+    double s = 0.0;
+    int n;
+    for (n = sim->L; n < sim->nodes; n++) s += ax[n] * bx[n] + ay[n] * by[n];
+    return s;
+}
+
+/* PR+'s restart is steepest descent, d = F bit for bit (relax_cg.c: "beta = 0 is a
+ * steepest-descent restart"), also where F.(F - g) / g.g rounds to -0: the direction's +0 and -0
+ * are the force's own, and a position of -0 (a checkpoint may carry one) reaches the state hash
+ * by its bits. On zero_sign_state's film C's force is -0 in x at every position met: its springs
+ * are broken and compressed, c = (0 (len - 2)) / len = -0, so c dx is -0 on the right (dx = 1)
+ * and up (dx = +0 - (-0) = +0) and +0 down (dx = -0 - 0 = -0), and F_Cx = ((-0 - 0) + -0) - +0
+ * = -0. So the first search (d = F) leaves x_C = -0 + t (-0) = -0. A's first step is
+ * the step cap, t = 0.1 / |F_Ay| with F_Ay = -32 (y0 - 1) = -3.2, onto y = 1, where its
+ * adhesion spring is slack; y0 is the first double from 1.1 up at which it lands on 1.0 exactly
+ * (checked). There the only force left is the kt spring's, now horizontal: +-phi1 in x on A and
+ * B, phi1 = kt (1 - 0.5) with kt chosen so that phi1^2 = 150 x 2^-1074, while before the step it
+ * was phi0 = phi1 (1.005 - 0.5) / (0.5 x 1.005) (length sqrt(1 + 0.01)), so F.g = 2 fl(phi1
+ * phi0) = 302 x 2^-1074 and F.F = 300 x 2^-1074 (both checked, in cg's order): the search is
+ * accepted (|s| = F.g far below ETA s0 = 1.024), f = phi1 is above ftol 1e-300, and beta =
+ * -2 x 2^-1074 / 10.24 rounds to -0 (checked). The restart's direction is then F, -0 for C,
+ * and its first trial (the second evaluation) leaves x_C = -0 + t (-0) = -0. */
+static void test_restart_keeps_zero_sign(cft *t)
+{
+    const int L = 2, C = cft_node(L, 0, 1), A = cft_node(L, 1, 1);
+    const double u = 4.9406564584124654e-324, kt = 2.0 * sqrt(150.0 * u);
+    double y0 = 1.1, g[2][6], ff = 0.0, fg = 0.0, gg = 0.0, beta = 1.0;
+    cf_scene s;
+    cft_sim w;
+    cf_sim *sim;
+    cf_status st;
+    int j, n, found = 0;
+    cft_film_scene(&s, L, 2);
+    s.solver = CF_SOLVER_CG;
+    s.criterion = CF_CRIT_FORCE;
+    s.ftol = 1e-300;
+    s.max_updates = 1;
+    sim = cft_sim_open(&w, &s);
+    CFT_REQUIRE(t, sim != NULL && sim->nodes == 6, "init");
+    for (j = 0; j < 1000 && !found; j++, y0 = nextafter(y0, 2.0)) {
+        zero_sign_state(sim, y0, kt);
+        (void)cfi_forces(sim);
+        for (n = 0; n < 6; n++) g[0][n] = sim->fx[n], g[1][n] = sim->fy[n];
+        st = cfi_relax(sim);
+        found = st == CF_ERR_UPDATE_LIMIT && sim->y[A] == 1.0;
+        if (found) break;
+    }
+    if (found) {
+        ff = cg_dot(sim, sim->fx, sim->fy, sim->fx, sim->fy);
+        fg = cg_dot(sim, sim->fx, sim->fy, g[0], g[1]);
+        gg = cg_dot(sim, g[0], g[1], g[0], g[1]);
+        beta = (ff - fg) / gg;
+    }
+    cft_sim_close(&w);
+    CFT_REQUIRE(t, found, "no y0 within 1000 ulps of 1.1 from which A's first step lands on 1");
+    CFT_REQUIRE(t, ff == 300.0 * u && fg == 302.0 * u && gg > 10.0 && beta == 0.0 &&
+                       signbit(beta) && cft_same_bits(g[0][C], -0.0),
+                "not the state meant: F.F %g u, F.g %g u, g.g %g, beta %g, g_Cx %g", ff / u,
+                fg / u, gg, beta, g[0][C]);
+    s.max_updates = 2;
+    sim = cft_sim_open(&w, &s);
+    CFT_REQUIRE(t, sim != NULL, "init");
+    zero_sign_state(sim, y0, kt);
+    st = cfi_relax(sim);
+    CFT_CHECK(t, st == CF_ERR_UPDATE_LIMIT && sim->last_relax.updates == 2 &&
+                     cft_same_bits(sim->x[C], -0.0),
+              "after the restart's first trial: %s after %lld evaluations, x_C %g (sign bit "
+              "%d), want -0: d = F", cf_status_name(st), (long long)sim->last_relax.updates,
+              sim->x[C], signbit(sim->x[C]) != 0);
+    cft_sim_close(&w);
+}
+
 void suite_cg(cft *t)
 {
     cft_run(t, "cg/rejects", CFT_QUICK, test_rejects);
@@ -736,4 +841,5 @@ void suite_cg(cft *t)
     cft_run(t, "cg/restart_flat", CFT_QUICK, test_restart_flat);
     cft_run(t, "cg/accept_at_eta", CFT_QUICK, test_accept_at_eta);
     cft_run(t, "cg/writes_own_arrays", CFT_QUICK, test_writes_own_arrays);
+    cft_run(t, "cg/restart_keeps_zero_sign", CFT_QUICK, test_restart_keeps_zero_sign);
 }
