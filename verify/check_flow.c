@@ -1435,32 +1435,30 @@ static void test_flow2_slide_from_rest(cft *t)
               same1 ? "at evaluation 1's positions" : "elsewhere");
 }
 
-/* flow2 goes back on a change of direction of fmax, d d_prev < 0 (relax_flow.c: "d changing
- * sign between two steps"), and a step over which fmax does not change at all (d = 0) is no
- * change of sign, before or after. A 4 x 1 film with its row's natural lengths 0.9, flow2:12
- * (dt 0.1: flow_m dt^2 8 = 0.96), stagnation_rel with ftol 1e-320: ftol fmax underflows to 0
- * once fmax is below about 1e-4, so the relative stagnation test |fmax(k) - fmax(k-1)| < ftol
- * fmax(k-1) m cannot hold and flow2 relaxes down to the rounding floor (fmax near 1e-14), where
- * the moves F h are at the last bits of the positions and a long step can leave fmax exactly as
- * it was. Found from the runs capped at 1..1200 evaluations: a long step from evaluation a
- * (nothing fits under a cap of a + 1, both evaluations under a + 2) that leaves fmax as it was,
- * followed by one from a + 2 to a + 4 over which fmax falls. Neither may be taken back, and the
- * second is a long step too: d = 0 gives d r = 0, no shrinking trend, so next_m does not
- * shorten it (relax_flow.c: the prediction needs d r < 0). So the runs capped at a + 3 and a + 5
- * end after a + 2 and a + 4 evaluations (going back, or a single update, would be evaluation
- * a + 3 or a + 5; a cap stops a relaxation before an evaluation that would pass it, and a long
- * step needs two). */
+/* flow2 goes back on a change of direction of fmax (relax_flow.c: "d changing sign between two
+ * steps"), and a step over which fmax does not change at all (d = 0) is no change of sign, before
+ * or after. A film of one row with its natural lengths 0.9, flow2:12 (dt 0.1: flow_m dt^2 8 =
+ * 0.96), stagnation_rel with ftol 1e-320: ftol fmax underflows to 0 once fmax is below about
+ * 1e-4, so the relative stagnation test |fmax(k) - fmax(k-1)| < ftol fmax(k-1) m cannot hold and
+ * flow2 relaxes down to the rounding floor (fmax near 1e-14), where the moves F h are at the last
+ * bits of the positions and a long step can leave fmax exactly as it was. Found from the runs
+ * capped at 1..1200 evaluations: a long step from evaluation a (nothing fits under a cap of
+ * a + 1, both evaluations under a + 2) that leaves fmax as it was, followed by one from a + 2 to
+ * a + 4 over which fmax falls (4 x 1 film) or rises (3 x 1). Neither may be taken back, and the
+ * second is a long step too: d = 0 gives r = d, and d r = 0, no shrinking trend, so next_m does
+ * not shorten it (relax_flow.c: the prediction needs d and r of opposite signs). So the runs
+ * capped at a + 3 and a + 5 end after a + 2 and a + 4 evaluations (going back, or a single
+ * update, would be evaluation a + 3 or a + 5; a cap stops a relaxation before an evaluation that
+ * would pass it, and a long step needs two). */
 #define FLOOR_CAPS 1200
-static void test_flow2_unchanged_fmax(cft *t)
+static void floor_runs(cft *t, int L, int64_t *evals, double *fmax)
 {
-    static int64_t evals[FLOOR_CAPS + 1];
-    static double fmax[FLOOR_CAPS + 1];
-    int c, a = 0;
+    int c;
     for (c = 1; c <= FLOOR_CAPS; c++) {
         cf_scene s;
         cft_sim w;
         cf_sim *sim;
-        cft_film_scene(&s, 4, 1);
+        cft_film_scene(&s, L, 1);
         s.solver = CF_SOLVER_FLOW2;
         s.criterion = CF_CRIT_STAGNATION_REL;
         s.ftol = 1e-320;
@@ -1475,23 +1473,39 @@ static void test_flow2_unchanged_fmax(cft *t)
         fmax[c] = sim->fmax;
         cft_sim_close(&w);
     }
+}
+
+static void check_after_unchanged(cft *t, int L, int rising)
+{
+    static int64_t evals[FLOOR_CAPS + 1];
+    static double fmax[FLOOR_CAPS + 1];
+    int c, a = 0;
+    floor_runs(t, L, evals, fmax);
     for (c = 1; c + 5 <= FLOOR_CAPS && !a; c++)
         if (evals[c] == c && evals[c + 1] == c && evals[c + 2] == c + 2 &&
-            fmax[c + 2] == fmax[c] && fmax[c] < 1e-13)
+            fmax[c + 2] == fmax[c] && fmax[c] < 1e-13 &&
+            (rising ? fmax[c + 4] > fmax[c + 2] : fmax[c + 4] < fmax[c + 2]))
             a = c;
-    CFT_REQUIRE(t, a > 0, "no long step at the rounding floor that leaves fmax as it was in %d "
-                          "evaluations (the film changed?)", FLOOR_CAPS);
-    CFT_REQUIRE(t, evals[a + 3] == a + 2, "the step from %d, fmax unchanged (%.17g), was taken "
-                "back or followed by a single update (cap %d: %lld evaluations)", a, fmax[a],
-                a + 3, (long long)evals[a + 3]);
-    CFT_REQUIRE(t, evals[a + 4] == a + 4 && fmax[a + 4] < fmax[a + 2],
-                "after the step from %d: not a long step that lowers fmax (the film changed?)", a);
+    CFT_REQUIRE(t, a > 0, "%d x 1: no long step at the rounding floor that leaves fmax as it was, "
+                "then fmax %s, in %d evaluations (the film changed?)", L,
+                rising ? "higher" : "lower", FLOOR_CAPS);
     if (t->verbose)
-        printf("    fmax %.17g over the step from %d, %.17g at %d\n", fmax[a], a, fmax[a + 4],
-               a + 4);
-    CFT_CHECK(t, evals[a + 5] == a + 4, "the step from %d, fmax falling after a step that left it "
-              "unchanged, was taken back (cap %d: %lld evaluations)", a + 2, a + 5,
-              (long long)evals[a + 5]);
+        printf("    %d x 1: fmax %.17g over the step from %d, %.17g at %d\n", L, fmax[a], a,
+               fmax[a + 4], a + 4);
+    CFT_CHECK(t, evals[a + 3] == a + 2, "%d x 1: the step from %d, fmax unchanged (%.17g), was "
+              "taken back or followed by a single update (cap %d: %lld evaluations)", L, a,
+              fmax[a], a + 3, (long long)evals[a + 3]);
+    CFT_CHECK(t, evals[a + 4] == a + 4, "%d x 1: after the step from %d, not a long step (cap %d: "
+              "%lld evaluations)", L, a, a + 4, (long long)evals[a + 4]);
+    CFT_CHECK(t, evals[a + 5] == a + 4, "%d x 1: the step from %d, fmax %s after a step that left "
+              "it unchanged, was taken back (cap %d: %lld evaluations)", L, a + 2,
+              rising ? "rising" : "falling", a + 5, (long long)evals[a + 5]);
+}
+
+static void test_flow2_unchanged_fmax(cft *t)
+{
+    check_after_unchanged(t, 4, 0);
+    check_after_unchanged(t, 3, 1);
 }
 
 /* Flow's decisions are differences, ratios and sign tests of fmax, so they do not depend on the
