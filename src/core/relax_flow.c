@@ -102,8 +102,8 @@ static int gate_switch(cf_sim *sim, double f2_start, double f2_end)
     return 0;
 }
 
-/* a b < 0 without the product, which underflows to -0 where both are below about 1e-154 (a
- * film of tiny k): flow's decisions then do not depend on the force scale. */
+/* a b < 0 without the product, which underflows to -0 once |a b| is below the smallest
+ * subnormal (changes of fmax on a film of tiny k): so flow does not depend on the force scale. */
 static int opposite_signs(double a, double b) { return a < 0.0 ? b > 0.0 : a > 0.0 && b < 0.0; }
 
 /* The next step, in paper updates. d, d_prev: per-update change of fmax over the last two
