@@ -526,6 +526,16 @@ static void test_newton_noise_floor_high_energy(cft *t)
     }
 }
 
+/* The scene of the films these tests set by hand: L x H, newton under criterion force, ftol
+ * 1e-10. */
+static void newton_scene(cf_scene *s, int L, int H)
+{
+    cft_film_scene(s, L, H);
+    s->solver = CF_SOLVER_NEWTON;
+    s->criterion = CF_CRIT_FORCE;
+    s->ftol = 1e-10;
+}
+
 /* The 2 x 1 film of the hand-made Levenberg-Marquardt steps below: free nodes A (node 2) and B
  * (node 3) at (0, ya) and (1, ya) over the substrate nodes P (0, 0) and Q (1, 0), the adhesion
  * springs P-A and Q-B of natural length la (at rest when ya = la), the spring A-B of lh, every
@@ -534,10 +544,7 @@ static cf_sim *mirror_film(cft_sim *r, double la, double lh, double ya)
 {
     cf_scene s;
     cf_sim *sim;
-    cft_film_scene(&s, 2, 1);
-    s.solver = CF_SOLVER_NEWTON;
-    s.criterion = CF_CRIT_FORCE;
-    s.ftol = 1e-10;
+    newton_scene(&s, 2, 1);
     if (!(sim = cft_sim_open(r, &s))) return NULL;
     sim->x[2] = 0.0;
     sim->y[2] = ya;
@@ -1287,10 +1294,7 @@ static void test_newton_workspace_end(cft *t)
     unsigned char *map, *before;
     long stray;
     int c;
-    cft_film_scene(&s, 2, 1);
-    s.solver = CF_SOLVER_NEWTON;
-    s.criterion = CF_CRIT_FORCE;
-    s.ftol = 1e-10;
+    newton_scene(&s, 2, 1);
     CFT_REQUIRE(t, page > 0 && cf_workspace_bytes(&s, &bytes) == CF_OK, "workspace size");
     span = (bytes + (size_t)page - 1) / (size_t)page * (size_t)page;
 #ifndef MAP_ANONYMOUS
@@ -1653,10 +1657,7 @@ static void test_newton_writes_own_arrays(cft *t)
         cf_sim *sim;
         cf_status st;
         unsigned char *p;
-        cft_film_scene(&s, L, H);
-        s.solver = CF_SOLVER_NEWTON;
-        s.criterion = CF_CRIT_FORCE;
-        s.ftol = 1e-10;
+        newton_scene(&s, L, H);
         sim = cft_sim_open(&w, &s);
         CFT_REQUIRE(t, sim != NULL && sim->nodes % 2 == film, "%d x %d: init", L, H);
         aux = (unsigned char *)sim->solver_scratch;
@@ -1749,10 +1750,7 @@ static cf_sim *weighted_film(cft_sim *r, const dense_film *f, double kc)
     cf_scene s;
     cf_sim *sim;
     int i;
-    cft_film_scene(&s, 3, 1);
-    s.solver = CF_SOLVER_NEWTON;
-    s.criterion = CF_CRIT_FORCE;
-    s.ftol = 1e-10;
+    newton_scene(&s, 3, 1);
     if (!(sim = cft_sim_open(r, &s))) return NULL;
     for (i = 0; i < 2; i++) {
         sim->x[3 + i] = f->p[2 * i];
@@ -1931,10 +1929,7 @@ static cf_sim *coarse_film(cft_sim *r, double ka, double la)
 {
     cf_scene s;
     cf_sim *sim;
-    cft_film_scene(&s, 2, 1);
-    s.solver = CF_SOLVER_NEWTON;
-    s.criterion = CF_CRIT_FORCE;
-    s.ftol = 1e-10;
+    newton_scene(&s, 2, 1);
     s.max_updates = 1000;
     if (!(sim = cft_sim_open(r, &s))) return NULL;
     cft_break_by_hand(sim, cft_h_index(2, 0, 1));
