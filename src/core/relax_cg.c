@@ -63,7 +63,7 @@ static double next_step(double lo, double slo, int bracketed, double hi, double 
     }
     t = ps > slo ? lo + slo * ((lo - pa) / (ps - slo)) : 4.0 * lo; /* slope falling: secant */
     if (t < 1.1 * lo) t = 1.1 * lo;
-    if (t > 4.0 * lo) t = 4.0 * lo;
+    if (!(t <= 4.0 * lo)) t = 4.0 * lo; /* NaN too: the bound holds whatever the secant */
     return t < tmax ? t : tmax;
 }
 
