@@ -1513,8 +1513,8 @@ static void test_flow2_unchanged_fmax(cft *t)
  * (dt^2 k, and so every step dt^2 F, unchanged; power-of-two factors, exact while the squared
  * forces stay normal) must move every node to the same bits in the same evaluations, with fmax
  * scaled by 2^-2q, for flow and flow2 under stagnation. At q = 249 the squares are still normal
- * but next_m's trend test d r falls below the smallest subnormal: tested as a product, it reads
- * as 0 and changes the schedule. */
+ * but the product d r of next_m's trend test is below the smallest subnormal: the test must
+ * compare the signs of d and r, not the sign of their product (which would read as 0). */
 #define SCALE_Q 249
 static void test_force_scale_free(cft *t)
 {

@@ -1786,6 +1786,19 @@ static double rebuilt_pred(const cf_sim *start, const double *v, double mu, doub
     return t * fs - 0.5 * t * t * (fs - mu * ss);
 }
 
+/* rebuilt_pred of step v at mu 1 from weighted_film(f, kc)'s start, with its forces. */
+static double weighted_pred(const dense_film *f, double kc, const double *v, double *t_out)
+{
+    cft_sim r;
+    cf_sim *sim = weighted_film(&r, f, kc);
+    double pred;
+    if (!sim) return -1.0;
+    (void)cfi_forces(sim);
+    pred = rebuilt_pred(sim, v, 1.0, t_out);
+    cft_sim_close(&r);
+    return pred;
+}
+
 /* Where the predicted decrease is not above the energy sum's rounding (pred <= NOISE E, NOISE
  * = 1e-13) a step is judged on the sum of squared forces, and with rho = 1 (relax_newton.c);
  * above it, on the energy. The state of newton/stops_on_a_rejected_trial, whose first step
@@ -1822,10 +1835,8 @@ static void test_newton_noise_rule_boundary(cft *t)
     (void)cfi_relax(sim);
     memcpy(v1, cfi_solver_scratch(sim, 0), sizeof v1);
     cft_sim_close(&r);
-    CFT_REQUIRE(t, (sim = weighted_film(&r, &start, 0.0)) != NULL, "3 x 1 film");
-    (void)cfi_forces(sim);
-    pred = rebuilt_pred(sim, v1, 1.0, &t1);
-    cft_sim_close(&r);
+    pred = weighted_pred(&start, 0.0, v1, &t1);
+    CFT_REQUIRE(t, pred > 0.0, "3 x 1 film: pred %g", pred);
     for (c = 0; c < 3; c++) {
         double e, p, tc;
         const double *v;
@@ -1837,7 +1848,7 @@ static void test_newton_noise_rule_boundary(cft *t)
             /* an E within 3 ulps of pred / 1e-13 with 1e-13 E == pred; the weight's share of
              * the sum is 2 E - 2 small (the tie is checked below on E as newton sums it) */
             static const int ulps[7] = {0, 1, -1, 2, -2, 3, -3};
-            double want = pred / 1e-13;
+            double want = 0.0;
             int k, u;
             for (k = 0; k < 7; k++) {
                 want = pred / 1e-13;
@@ -1853,14 +1864,7 @@ static void test_newton_noise_rule_boundary(cft *t)
         sim->sc.max_updates = 1;
         st = cfi_relax(sim);
         v = cfi_solver_scratch(sim, 0);
-        {
-            cft_sim r2;
-            cf_sim *s2 = weighted_film(&r2, &start, kc);
-            CFT_REQUIRE(t, s2 != NULL, "3 x 1 film");
-            (void)cfi_forces(s2);
-            p = rebuilt_pred(s2, v, 1.0, &tc);
-            cft_sim_close(&r2);
-        }
+        p = weighted_pred(&start, kc, v, &tc);
         for (n = 3; n < 6; n++) {
             const int q = 2 * (n - 3);
             at_start = at_start && sim->x[n] == sx[n] && sim->y[n] == sy[n];
